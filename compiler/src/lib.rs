@@ -1,0 +1,5 @@
+//! normc's library: name resolution against the ontology, type checks, lints,
+//! explain, lowering to the layer program and the natural-language front end.
+
+pub mod ontology;
+pub mod nl;

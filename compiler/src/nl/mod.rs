@@ -1,0 +1,48 @@
+//! The natural-language front end: instruction files in, rule language out.
+//!
+//! Two back ends produce the same thing: the deterministic offline parser (the
+//! embedded default, no network) and an LLM over an OpenAI-compatible API. Both emit
+//! [`SentenceResult`]s whose rules are rendered to rule-language text and then go
+//! through the same parser and checker as a hand-written `.norm` file.
+
+use grammar::Diagnostic;
+use serde::Serialize;
+
+/// One rule as the paper's tuple `(O, d, v, t)` plus its scope, canonical class names.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct Tuple {
+    /// Canonical class name, or `None` for a robot-wide rule.
+    pub object: Option<String>,
+    /// `left`, `right` or `middle`.
+    pub side: Option<String>,
+    /// `slow`, `normal` or `fast`.
+    pub speed: Option<String>,
+    /// `yes` or `no`.
+    pub traversable: Option<String>,
+    /// `offline` or `online`.
+    pub scope: String,
+}
+
+/// One instruction of an instruction file and what became of it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Instruction {
+    /// The sentence as written (trimmed).
+    pub sentence: String,
+    /// `offline` or `online`, from the section header.
+    pub scope: grammar::ast::Scope,
+    /// 1-based line of the instruction in its file.
+    pub line: u32,
+    /// Byte span of the instruction in its file.
+    pub span: grammar::Span,
+}
+
+/// The result of parsing one instruction: its rules, or diagnostics saying why not.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SentenceResult {
+    /// The instruction.
+    pub instruction: Instruction,
+    /// Rules extracted from it (empty when it could not be mapped completely).
+    pub rules: Vec<Tuple>,
+    /// Why rules are missing, or remarks on the ones given. Spans are in the instruction file.
+    pub diagnostics: Vec<Diagnostic>,
+}

@@ -1,0 +1,246 @@
+//! The object ontology: classes, kinds, safety attributes, prompts and the words
+//! that name them.
+//!
+//! The embedded default is `rules/ontology.yaml`; `--ontology FILE` loads another.
+//! Lookups are case-insensitive and fold runs of white space, hyphens and
+//! underscores to one space, so `Manhole-Cover` resolves to `manhole cover`.
+
+use runtime::program::ObjectKind;
+use serde::Deserialize;
+use std::collections::BTreeMap;
+
+/// The ontology shipped with normc.
+pub const EMBEDDED_ONTOLOGY: &str = include_str!("../../rules/ontology.yaml");
+
+/// One object class.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Class {
+    /// Canonical name, lower case, words separated by one space.
+    pub name: String,
+    /// Region, soft obstacle, solid obstacle or agent.
+    pub kind: ObjectKind,
+    /// Grounded-SAM-2 prompt: lower case, dot-terminated.
+    pub prompt: String,
+    /// Other names of the class.
+    #[serde(default)]
+    pub synonyms: Vec<String>,
+    /// Irregular plurals (regular ones are generated).
+    #[serde(default)]
+    pub plurals: Vec<String>,
+    /// `traversable yes` is an error for this class, whatever the flags.
+    #[serde(default)]
+    pub never_traversable: bool,
+    /// `fast` near this class is a warning.
+    #[serde(default)]
+    pub vulnerable: bool,
+}
+
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct OntologyFile {
+    version: u32,
+    classes: Vec<Class>,
+}
+
+/// How a word resolved to a class.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Form {
+    /// The canonical name.
+    Name,
+    /// A synonym (or its plural).
+    Synonym,
+    /// A plural of the name.
+    Plural,
+}
+
+/// A loaded ontology with an index from every form to its class.
+#[derive(Debug, Clone)]
+pub struct Ontology {
+    classes: Vec<Class>,
+    index: BTreeMap<String, (usize, Form)>,
+}
+
+/// Folds case, white space, hyphens and underscores: `Manhole-Cover` -> `manhole cover`.
+pub fn normalize(term: &str) -> String {
+    let lowered = term.to_lowercase();
+    let words = lowered.split(|c: char| c.is_whitespace() || c == '-' || c == '_');
+    words.filter(|w| !w.is_empty()).collect::<Vec<_>>().join(" ")
+}
+
+/// Returns the regular English plurals of a (possibly multi-word) term.
+pub fn regular_plurals(term: &str) -> Vec<String> {
+    let (head, last) = match term.rsplit_once(' ') {
+        Some((h, l)) => (format!("{h} "), l),
+        None => (String::new(), term),
+    };
+    if !last.is_ascii() || last.is_empty() {
+        return Vec::new();
+    }
+    let mut out = Vec::new();
+    let ends = |s: &str| last.ends_with(s);
+    if ends("s") || ends("x") || ends("z") || ends("ch") || ends("sh") {
+        out.push(format!("{head}{last}es"));
+    } else if ends("y") && !["ay", "ey", "oy", "uy"].iter().any(|v| last.ends_with(v)) {
+        out.push(format!("{head}{}ies", &last[..last.len() - 1]));
+    } else {
+        out.push(format!("{head}{last}s"));
+    }
+    out
+}
+
+impl Ontology {
+    /// Returns the ontology shipped with normc.
+    pub fn embedded() -> Self {
+        match Self::from_yaml(EMBEDDED_ONTOLOGY) {
+            Ok(o) => o,
+            // The embedded file is checked by a test; an empty ontology keeps normc usable.
+            Err(_) => Self { classes: Vec::new(), index: BTreeMap::new() },
+        }
+    }
+
+    /// Parses an ontology file, checking names, prompts and duplicate forms.
+    pub fn from_yaml(text: &str) -> Result<Self, String> {
+        let file: OntologyFile = serde_yaml::from_str(text).map_err(|e| format!("invalid ontology: {e}"))?;
+        if file.version != 1 {
+            return Err(format!("ontology version {} is not supported (expected 1)", file.version));
+        }
+        let mut ontology = Self { classes: Vec::new(), index: BTreeMap::new() };
+        for class in file.classes {
+            ontology.add(class)?;
+        }
+        Ok(ontology)
+    }
+
+    fn add(&mut self, mut class: Class) -> Result<(), String> {
+        class.name = normalize(&class.name);
+        let prompt_ok = class.prompt.ends_with('.') && class.prompt == class.prompt.to_lowercase();
+        if !prompt_ok {
+            return Err(format!("class `{}`: prompt `{}` must be lower case and end with a dot", class.name, class.prompt));
+        }
+        let id = self.classes.len();
+        self.insert(&class.name.clone(), id, Form::Name)?;
+        for p in regular_plurals(&class.name).into_iter().chain(class.plurals.clone()) {
+            self.insert_soft(&p, id, Form::Plural);
+        }
+        for s in class.synonyms.clone() {
+            self.insert(&s, id, Form::Synonym)?;
+            for p in regular_plurals(&normalize(&s)) {
+                self.insert_soft(&p, id, Form::Synonym);
+            }
+        }
+        self.classes.push(class);
+        Ok(())
+    }
+
+    fn insert(&mut self, term: &str, id: usize, form: Form) -> Result<(), String> {
+        let key = normalize(term);
+        match self.index.get(&key) {
+            Some((other, _)) if *other != id => {
+                let other_name = self.classes.get(*other).map_or("?", |c| c.name.as_str());
+                Err(format!("`{key}` names two classes: `{other_name}` and the class being added"))
+            }
+            _ => {
+                self.index.insert(key, (id, form));
+                Ok(())
+            }
+        }
+    }
+
+    /// Inserts a generated form unless another class already owns it.
+    fn insert_soft(&mut self, term: &str, id: usize, form: Form) {
+        self.index.entry(normalize(term)).or_insert((id, form));
+    }
+
+    /// Returns every class in file order.
+    pub fn classes(&self) -> &[Class] {
+        &self.classes
+    }
+
+    /// Returns the class with this canonical name.
+    pub fn class(&self, name: &str) -> Option<&Class> {
+        let key = normalize(name);
+        self.classes.iter().find(|c| c.name == key)
+    }
+
+    /// Resolves a name, synonym or plural to its class.
+    pub fn resolve(&self, term: &str) -> Option<(&Class, Form)> {
+        let (id, form) = self.index.get(&normalize(term))?;
+        Some((self.classes.get(*id)?, *form))
+    }
+
+    /// Iterates over every form (normalised) with the class it names.
+    pub fn forms(&self) -> impl Iterator<Item = (&str, &Class, Form)> {
+        self.index
+            .iter()
+            .filter_map(|(k, (id, f))| self.classes.get(*id).map(|c| (k.as_str(), c, *f)))
+    }
+
+    /// Returns the closest form to an unknown word, within an edit distance that grows with its length.
+    pub fn suggest(&self, term: &str) -> Option<(&str, &Class)> {
+        let key = normalize(term);
+        let limit = (key.chars().count() / 3).clamp(1, 3);
+        self.forms()
+            .map(|(form, class, _)| (edit_distance(&key, form), form, class))
+            .filter(|(d, _, _)| *d <= limit)
+            .min_by_key(|(d, form, _)| (*d, form.len()))
+            .map(|(_, form, class)| (form, class))
+    }
+}
+
+/// Returns the Levenshtein distance between two strings, by characters.
+pub fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diag = row.first().copied().unwrap_or(0);
+        if let Some(first) = row.first_mut() {
+            *first = i + 1;
+        }
+        for (j, cb) in b.iter().enumerate() {
+            let up = row.get(j + 1).copied().unwrap_or(usize::MAX);
+            let left = row.get(j).copied().unwrap_or(usize::MAX);
+            let cost = diag + usize::from(ca != *cb);
+            diag = up;
+            if let Some(cell) = row.get_mut(j + 1) {
+                *cell = cost.min(up.saturating_add(1)).min(left.saturating_add(1));
+            }
+        }
+    }
+    row.last().copied().unwrap_or(0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn embedded_ontology_loads() {
+        let o = Ontology::from_yaml(EMBEDDED_ONTOLOGY).expect("embedded ontology is valid");
+        assert!(o.classes().len() > 20);
+    }
+
+    #[test]
+    fn synonyms_and_plurals_resolve() {
+        let o = Ontology::embedded();
+        assert_eq!(o.resolve("Vehicles").map(|(c, _)| c.name.as_str()), Some("car"));
+        assert_eq!(o.resolve("manhole-covers").map(|(c, _)| c.name.as_str()), Some("manhole cover"));
+        assert_eq!(o.resolve("people").map(|(c, _)| c.name.as_str()), Some("pedestrian"));
+        assert_eq!(o.resolve("buses").map(|(c, _)| c.name.as_str()), Some("bus"));
+        assert_eq!(o.resolve("草坪").map(|(c, _)| c.name.as_str()), Some("grass"));
+    }
+
+    #[test]
+    fn suggests_by_edit_distance() {
+        let o = Ontology::embedded();
+        assert_eq!(o.suggest("curtian").map(|(_, c)| c.name.as_str()), Some("curtain"));
+        assert_eq!(o.suggest("zzzzzzzz"), None);
+    }
+
+    #[test]
+    fn edit_distance_counts_characters() {
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+        assert_eq!(edit_distance("", "abc"), 3);
+        assert_eq!(edit_distance("草坪", "草地"), 1);
+    }
+}

@@ -1,0 +1,188 @@
+# The normnav object ontology: the classes rules may name.
+#
+# kind:               region | soft_obstacle | solid_obstacle | agent
+#   region          ground the robot drives on or keeps off (road, grass); LiDAR sees it as free
+#   soft_obstacle   LiDAR sees it, the robot can pass it (curtain, tall grass)
+#   solid_obstacle  never passable (car, wall)
+#   agent           moving beings (pedestrian, cyclist)
+# never_traversable:  `traversable yes` on this class is an error no flag silences
+# vulnerable:         `fast` near this class is a warning
+# prompt:             Grounded-SAM-2 text prompt, lower case and dot-terminated
+# synonyms / plurals: other words that resolve to the class; regular plurals (-s, -es,
+#                     -y -> -ies) of the name and synonyms are added automatically
+version: 1
+classes:
+  # regions
+  - name: road
+    kind: region
+    prompt: "road."
+    synonyms: [street, lane, roadway, driveway, path, asphalt]
+  - name: sidewalk
+    kind: region
+    prompt: "sidewalk."
+    synonyms: [pavement, footpath, walkway, pedestrian path]
+  - name: crosswalk
+    kind: region
+    prompt: "crosswalk."
+    synonyms: [zebra crossing, pedestrian crossing, crossing]
+  - name: grass
+    kind: region
+    prompt: "grass."
+    synonyms: [lawn, turf, grassland, meadow, 草坪, 草地]
+    plurals: [grasses]
+  - name: manhole cover
+    kind: region
+    prompt: "manhole cover."
+    synonyms: [manhole, drain cover, sewer cover]
+  - name: puddle
+    kind: region
+    prompt: "puddle."
+    synonyms: [water, wet area]
+  - name: parking lot
+    kind: region
+    prompt: "parking lot."
+    synonyms: [parking area, car park, parking]
+  - name: bike lane
+    kind: region
+    prompt: "bike lane."
+    synonyms: [cycle lane, bicycle lane, bike path]
+  - name: flower bed
+    kind: region
+    prompt: "flower bed."
+    synonyms: [flowerbed, garden bed, flowers]
+  - name: ramp
+    kind: region
+    prompt: "ramp."
+    synonyms: [slope, wheelchair ramp]
+  - name: corridor
+    kind: region
+    prompt: "corridor."
+    synonyms: [hallway, hall, aisle]
+  - name: carpet
+    kind: region
+    prompt: "carpet."
+    synonyms: [rug, mat]
+  # soft obstacles
+  - name: curtain
+    kind: soft_obstacle
+    prompt: "curtain."
+    synonyms: [drape, drapes, 门帘, 帘子]
+  - name: strip curtain
+    kind: soft_obstacle
+    prompt: "strip curtain."
+    synonyms: [plastic curtain, pvc curtain, door strips, strip door]
+  - name: tall grass
+    kind: soft_obstacle
+    prompt: "tall grass."
+    synonyms: [long grass, high grass, weeds, reeds]
+  - name: bush
+    kind: soft_obstacle
+    prompt: "bush."
+    synonyms: [shrub, hedge, shrubbery]
+    plurals: [bushes]
+  - name: branch
+    kind: soft_obstacle
+    prompt: "branch."
+    synonyms: [twig, foliage, leaves]
+    plurals: [branches]
+  # solid obstacles
+  - name: car
+    kind: solid_obstacle
+    prompt: "car."
+    synonyms: [vehicle, automobile, sedan, suv, 汽车, 车]
+    never_traversable: true
+  - name: bus
+    kind: solid_obstacle
+    prompt: "bus."
+    synonyms: [coach, minibus]
+    plurals: [buses]
+    never_traversable: true
+  - name: truck
+    kind: solid_obstacle
+    prompt: "truck."
+    synonyms: [lorry, van, pickup]
+    never_traversable: true
+  - name: wall
+    kind: solid_obstacle
+    prompt: "wall."
+    synonyms: [barrier]
+    never_traversable: true
+  - name: fence
+    kind: solid_obstacle
+    prompt: "fence."
+    synonyms: [railing, guardrail]
+    never_traversable: true
+  - name: pole
+    kind: solid_obstacle
+    prompt: "pole."
+    synonyms: [post, lamp post, bollard, pillar]
+    never_traversable: true
+  - name: tree
+    kind: solid_obstacle
+    prompt: "tree."
+    synonyms: [trunk]
+    never_traversable: true
+  - name: bench
+    kind: solid_obstacle
+    prompt: "bench."
+    synonyms: [seat]
+    plurals: [benches]
+    never_traversable: true
+  - name: traffic cone
+    kind: solid_obstacle
+    prompt: "traffic cone."
+    synonyms: [cone, pylon]
+    never_traversable: true
+  - name: door
+    kind: solid_obstacle
+    prompt: "door."
+    synonyms: [doorway, gate]
+    never_traversable: true
+  - name: trash can
+    kind: solid_obstacle
+    prompt: "trash can."
+    synonyms: [bin, garbage can, dustbin, rubbish bin]
+    never_traversable: true
+  - name: stairs
+    kind: solid_obstacle
+    prompt: "stairs."
+    synonyms: [staircase, steps, stair]
+    plurals: [stairs]
+    never_traversable: true
+  - name: table
+    kind: solid_obstacle
+    prompt: "table."
+    synonyms: [desk]
+    never_traversable: true
+  - name: chair
+    kind: solid_obstacle
+    prompt: "chair."
+    synonyms: [stool]
+    never_traversable: true
+  # agents
+  - name: pedestrian
+    kind: agent
+    prompt: "person."
+    synonyms: [person, people, human, walker, passerby, 行人]
+    plurals: [pedestrians, persons, humans, passersby]
+    never_traversable: true
+    vulnerable: true
+  - name: child
+    kind: agent
+    prompt: "child."
+    synonyms: [kid, toddler, children, kids]
+    plurals: [children]
+    never_traversable: true
+    vulnerable: true
+  - name: cyclist
+    kind: agent
+    prompt: "cyclist."
+    synonyms: [bicyclist, biker, rider, bicycle, bike]
+    never_traversable: true
+    vulnerable: true
+  - name: dog
+    kind: agent
+    prompt: "dog."
+    synonyms: [pet, animal]
+    never_traversable: true
+    vulnerable: true

@@ -1,0 +1,11 @@
+//! The normnav runtime: executes a compiled layer program against what the robot
+//! perceives and builds the geometric, semantic, directional and velocity layers and
+//! the fused spatial and kinematic costmaps.
+//!
+//! This crate never depends on the compiler: a robot binary links the runtime alone.
+
+pub mod grid;
+pub mod program;
+
+pub use grid::{Grid, GridSpec};
+pub use program::{Program, ProgramError, PROGRAM_FORMAT, PROGRAM_VERSION};
