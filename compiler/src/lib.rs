@@ -2,4 +2,6 @@
 //! explain, lowering to the layer program and the natural-language front end.
 
 pub mod ontology;
+pub mod model;
 pub mod nl;
+pub mod codes;

@@ -4,8 +4,12 @@
 //!
 //! This crate never depends on the compiler: a robot binary links the runtime alone.
 
+pub mod frame;
 pub mod grid;
+pub mod output;
 pub mod program;
 
+pub use frame::Frame;
 pub use grid::{Grid, GridSpec};
+pub use output::{Layers, TickStats};
 pub use program::{Program, ProgramError, PROGRAM_FORMAT, PROGRAM_VERSION};

@@ -1,0 +1,172 @@
+//! The checked representation of a rule file, shared by the checker, the lints,
+//! `explain`, lowering and the natural-language front end.
+//!
+//! The checker (`check`) turns a syntax tree into [`Checked`]; lints read it;
+//! lowering turns it into a [`runtime::Program`]. Every value keeps the span it
+//! came from so later stages can point at the source.
+
+use crate::ontology::Ontology;
+use grammar::{Diagnostic, Span};
+use runtime::program::{Mode, ObjectKind, Params, Scope, Side, Speed};
+
+/// A source file given to the compiler.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Source {
+    /// Name as given on the command line (`-` for standard input).
+    pub name: String,
+    /// The whole text.
+    pub text: String,
+}
+
+impl Source {
+    /// Creates a source from a name and its text.
+    pub fn new(name: impl Into<String>, text: impl Into<String>) -> Self {
+        Self { name: name.into(), text: text.into() }
+    }
+
+    /// Returns the 1-based line and column (in characters) of a byte offset.
+    pub fn line_col(&self, offset: usize) -> (u32, u32) {
+        let offset = floor_char_boundary(&self.text, offset);
+        let before = self.text.get(..offset).unwrap_or("");
+        let line = before.matches('\n').count() + 1;
+        let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+        (line as u32, col as u32)
+    }
+
+    /// Returns the text of a span, or an empty string when it is not inside the source.
+    pub fn slice(&self, span: Span) -> &str {
+        self.text.get(span.start..span.end).unwrap_or("")
+    }
+}
+
+fn floor_char_boundary(text: &str, offset: usize) -> usize {
+    let mut o = offset.min(text.len());
+    while o > 0 && !text.is_char_boundary(o) {
+        o -= 1;
+    }
+    o
+}
+
+/// Compiler settings that come from the command line.
+#[derive(Debug, Clone, Default)]
+pub struct Options {
+    /// Unknown objects are errors instead of warnings.
+    pub strict: bool,
+    /// Overrides the program's `mode` parameter (`--mode paper`).
+    pub mode: Option<Mode>,
+}
+
+/// What a checked rule is about.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TargetRef {
+    /// A robot-wide rule.
+    Robot,
+    /// An object class.
+    Class {
+        /// Canonical class name (the written name, normalised, when unknown).
+        name: String,
+        /// Kind from the ontology (`SolidObstacle` for unknown classes: the safe default).
+        kind: ObjectKind,
+        /// Whether the ontology knows the class.
+        known: bool,
+    },
+}
+
+/// A typed value with the span it was written at.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Spanned<T> {
+    /// The value.
+    pub value: T,
+    /// Where it was written (the field, name and value).
+    pub span: Span,
+}
+
+/// One rule after resolution and type checks.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CheckedRule {
+    /// Index of the rule's item in the file.
+    pub item: usize,
+    /// Span of the whole rule.
+    pub span: Span,
+    /// 1-based line of the rule.
+    pub line: u32,
+    /// The rule's text as written.
+    pub text: String,
+    /// Scope (offline when omitted).
+    pub scope: Scope,
+    /// Resolved target.
+    pub target: TargetRef,
+    /// Span of the target as written.
+    pub target_span: Span,
+    /// Side, when given and well-typed.
+    pub side: Option<Spanned<Side>>,
+    /// Speed, when given and well-typed.
+    pub speed: Option<Spanned<Speed>>,
+    /// Traversability, when given and well-typed.
+    pub traversable: Option<Spanned<bool>>,
+    /// The sentence the rule came from.
+    pub provenance: Option<String>,
+}
+
+impl CheckedRule {
+    /// Returns the class name, or `None` for a robot-wide rule.
+    pub fn class(&self) -> Option<&str> {
+        match &self.target {
+            TargetRef::Robot => None,
+            TargetRef::Class { name, .. } => Some(name),
+        }
+    }
+}
+
+/// A parameter as set in the file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamSetting {
+    /// Canonical parameter name (`alpha`, `speed.slow`, ...).
+    pub name: String,
+    /// Span of the whole `param` line.
+    pub span: Span,
+    /// Span of the value (and unit).
+    pub value_span: Span,
+}
+
+/// A rule file after resolution and type checks.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Checked {
+    /// Effective parameters (defaults where the file sets none).
+    pub params: Params,
+    /// Parameters the file sets, in source order.
+    pub settings: Vec<ParamSetting>,
+    /// Rules that resolved and type-checked, in source order (with their errors reported).
+    pub rules: Vec<CheckedRule>,
+}
+
+/// Everything the compiler found out about one source.
+#[derive(Debug, Clone)]
+pub struct Compilation {
+    /// The source.
+    pub source: Source,
+    /// The syntax tree (possibly partial when the parser recovered from errors).
+    pub file: grammar::File,
+    /// The checked file.
+    pub checked: Checked,
+    /// The lowered program, when there is no error.
+    pub program: Option<runtime::Program>,
+    /// Every diagnostic, sorted by position.
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+impl Compilation {
+    /// Returns whether any diagnostic is an error.
+    pub fn has_errors(&self) -> bool {
+        self.diagnostics.iter().any(Diagnostic::is_error)
+    }
+}
+
+/// Everything a compile needs besides the source.
+#[derive(Debug, Clone)]
+pub struct Context {
+    /// The object ontology.
+    pub ontology: Ontology,
+    /// Command-line settings.
+    pub options: Options,
+}
