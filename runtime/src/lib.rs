@@ -5,6 +5,7 @@
 //! This crate never depends on the compiler: a robot binary links the runtime alone.
 
 pub mod frame;
+pub mod gradient;
 pub mod grid;
 pub mod output;
 pub mod program;

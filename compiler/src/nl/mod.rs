@@ -46,3 +46,11 @@ pub struct SentenceResult {
     /// Why rules are missing, or remarks on the ones given. Spans are in the instruction file.
     pub diagnostics: Vec<Diagnostic>,
 }
+
+/// A way of turning instructions into rules: the offline parser or an LLM.
+pub trait Backend {
+    /// Short name for messages, such as `offline` or `llm (qwen-vl-max)`.
+    fn name(&self) -> String;
+    /// Parses every instruction; one result per instruction, in order.
+    fn parse(&mut self, instructions: &[Instruction], ctx: &crate::model::Context) -> Vec<SentenceResult>;
+}
