@@ -17,7 +17,8 @@ fn main() {
         })
         .unwrap_or_default();
     pages.sort();
-    let mut out = String::from("/// Every diagnostic page, sorted by code.\npub static CODE_PAGES: &[(&str, &str)] = &[\n");
+    let mut out =
+        String::from("/// Every diagnostic page, sorted by code.\npub static CODE_PAGES: &[(&str, &str)] = &[\n");
     for (code, path) in &pages {
         println!("cargo:rerun-if-changed={path}");
         let _ = writeln!(out, "    ({code:?}, include_str!({path:?})),");

@@ -16,7 +16,13 @@ pub fn page(code: &str) -> Option<&'static str> {
 /// Returns the one-line title of a code: the page's first heading without the code.
 pub fn title(code: &str) -> Option<&'static str> {
     let first = page(code)?.lines().next()?;
-    Some(first.trim_start_matches('#').trim().split_once(':').map_or(first, |(_, t)| t.trim()))
+    Some(
+        first
+            .trim_start_matches('#')
+            .trim()
+            .split_once(':')
+            .map_or(first, |(_, t)| t.trim()),
+    )
 }
 
 /// Iterates over every documented code, sorted.
@@ -31,7 +37,10 @@ mod tests {
     #[test]
     fn every_page_has_the_three_sections() {
         for (code, page) in CODE_PAGES {
-            assert!(page.starts_with(&format!("# {code}: ")), "{code}: first line must be `# {code}: title`");
+            assert!(
+                page.starts_with(&format!("# {code}: ")),
+                "{code}: first line must be `# {code}: title`"
+            );
             for section in ["## What it means", "## Why", "## Example"] {
                 assert!(page.contains(section), "{code}: missing `{section}`");
             }

@@ -1,7 +1,7 @@
 //! normc's library: name resolution against the ontology, type checks, lints,
 //! explain, lowering to the layer program and the natural-language front end.
 
-pub mod ontology;
+pub mod codes;
 pub mod model;
 pub mod nl;
-pub mod codes;
+pub mod ontology;

@@ -21,7 +21,10 @@ pub struct Source {
 impl Source {
     /// Creates a source from a name and its text.
     pub fn new(name: impl Into<String>, text: impl Into<String>) -> Self {
-        Self { name: name.into(), text: text.into() }
+        Self {
+            name: name.into(),
+            text: text.into(),
+        }
     }
 
     /// Returns the 1-based line and column (in characters) of a byte offset.

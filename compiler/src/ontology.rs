@@ -95,7 +95,10 @@ impl Ontology {
         match Self::from_yaml(EMBEDDED_ONTOLOGY) {
             Ok(o) => o,
             // The embedded file is checked by a test; an empty ontology keeps normc usable.
-            Err(_) => Self { classes: Vec::new(), index: BTreeMap::new() },
+            Err(_) => Self {
+                classes: Vec::new(),
+                index: BTreeMap::new(),
+            },
         }
     }
 
@@ -103,9 +106,15 @@ impl Ontology {
     pub fn from_yaml(text: &str) -> Result<Self, String> {
         let file: OntologyFile = serde_yaml::from_str(text).map_err(|e| format!("invalid ontology: {e}"))?;
         if file.version != 1 {
-            return Err(format!("ontology version {} is not supported (expected 1)", file.version));
+            return Err(format!(
+                "ontology version {} is not supported (expected 1)",
+                file.version
+            ));
         }
-        let mut ontology = Self { classes: Vec::new(), index: BTreeMap::new() };
+        let mut ontology = Self {
+            classes: Vec::new(),
+            index: BTreeMap::new(),
+        };
         for class in file.classes {
             ontology.add(class)?;
         }
@@ -116,7 +125,10 @@ impl Ontology {
         class.name = normalize(&class.name);
         let prompt_ok = class.prompt.ends_with('.') && class.prompt == class.prompt.to_lowercase();
         if !prompt_ok {
-            return Err(format!("class `{}`: prompt `{}` must be lower case and end with a dot", class.name, class.prompt));
+            return Err(format!(
+                "class `{}`: prompt `{}` must be lower case and end with a dot",
+                class.name, class.prompt
+            ));
         }
         let id = self.classes.len();
         self.insert(&class.name.clone(), id, Form::Name)?;
@@ -138,7 +150,9 @@ impl Ontology {
         match self.index.get(&key) {
             Some((other, _)) if *other != id => {
                 let other_name = self.classes.get(*other).map_or("?", |c| c.name.as_str());
-                Err(format!("`{key}` names two classes: `{other_name}` and the class being added"))
+                Err(format!(
+                    "`{key}` names two classes: `{other_name}` and the class being added"
+                ))
             }
             _ => {
                 self.index.insert(key, (id, form));
@@ -224,7 +238,10 @@ mod tests {
     fn synonyms_and_plurals_resolve() {
         let o = Ontology::embedded();
         assert_eq!(o.resolve("Vehicles").map(|(c, _)| c.name.as_str()), Some("car"));
-        assert_eq!(o.resolve("manhole-covers").map(|(c, _)| c.name.as_str()), Some("manhole cover"));
+        assert_eq!(
+            o.resolve("manhole-covers").map(|(c, _)| c.name.as_str()),
+            Some("manhole cover")
+        );
         assert_eq!(o.resolve("people").map(|(c, _)| c.name.as_str()), Some("pedestrian"));
         assert_eq!(o.resolve("buses").map(|(c, _)| c.name.as_str()), Some("bus"));
         assert_eq!(o.resolve("草坪").map(|(c, _)| c.name.as_str()), Some("grass"));

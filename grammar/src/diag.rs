@@ -62,8 +62,17 @@ impl Diagnostic {
         span: Span,
         label: impl Into<String>,
     ) -> Self {
-        let labels = vec![Label { span, message: label.into() }];
-        Self { code, severity, message: message.into(), labels, help: None }
+        let labels = vec![Label {
+            span,
+            message: label.into(),
+        }];
+        Self {
+            code,
+            severity,
+            message: message.into(),
+            labels,
+            help: None,
+        }
     }
 
     /// Adds help text.
@@ -74,7 +83,10 @@ impl Diagnostic {
 
     /// Adds a secondary label.
     pub fn with_label(mut self, span: Span, message: impl Into<String>) -> Self {
-        self.labels.push(Label { span, message: message.into() });
+        self.labels.push(Label {
+            span,
+            message: message.into(),
+        });
         self
     }
 

@@ -46,7 +46,11 @@ fn default_extent() -> f64 {
 
 impl Default for RollingWindow {
     fn default() -> Self {
-        Self { resolution: default_resolution(), size_x: default_extent(), size_y: default_extent() }
+        Self {
+            resolution: default_resolution(),
+            size_x: default_extent(),
+            size_y: default_extent(),
+        }
     }
 }
 
@@ -65,7 +69,9 @@ pub enum GridSource {
 
 impl Default for GridSource {
     fn default() -> Self {
-        Self::Rolling { rolling: RollingWindow::default() }
+        Self::Rolling {
+            rolling: RollingWindow::default(),
+        }
     }
 }
 

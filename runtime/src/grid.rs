@@ -35,7 +35,10 @@ impl GridSpec {
     pub fn cell_center(&self, ix: usize, iy: usize) -> Option<Point2<f64>> {
         (ix < self.width && iy < self.height).then(|| {
             let r = self.resolution;
-            Point2::new(self.origin[0] + (ix as f64 + 0.5) * r, self.origin[1] + (iy as f64 + 0.5) * r)
+            Point2::new(
+                self.origin[0] + (ix as f64 + 0.5) * r,
+                self.origin[1] + (iy as f64 + 0.5) * r,
+            )
         })
     }
 
@@ -66,7 +69,10 @@ pub struct Grid<T> {
 impl<T: Copy> Grid<T> {
     /// Creates a grid filled with one value.
     pub fn filled(spec: GridSpec, value: T) -> Self {
-        Self { spec, data: vec![value; spec.len()] }
+        Self {
+            spec,
+            data: vec![value; spec.len()],
+        }
     }
 
     /// Refills the grid with one value, reshaping it (reusing the buffer) when the spec changed.
