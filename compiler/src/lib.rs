@@ -5,3 +5,4 @@ pub mod codes;
 pub mod model;
 pub mod nl;
 pub mod ontology;
+pub mod render;
