@@ -5,6 +5,8 @@
 //! [`SentenceResult`]s whose rules are rendered to rule-language text and then go
 //! through the same parser and checker as a hand-written `.norm` file.
 
+pub mod llm;
+
 use grammar::Diagnostic;
 use serde::Serialize;
 
