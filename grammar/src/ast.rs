@@ -143,3 +143,250 @@ pub enum ParamValue {
     /// A word such as `paper` (for `param mode = paper`).
     Word(String),
 }
+
+/// What a unit measures.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Dimension {
+    /// Metres, centimetres, millimetres.
+    Length,
+    /// Metres, kilometres or centimetres per time.
+    Speed,
+}
+
+/// A unit the language knows: `m`, `cm`, `mm`, `m/s`, `km/h`, `cm/s`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+pub enum Unit {
+    /// `m`
+    Metre,
+    /// `cm`
+    Centimetre,
+    /// `mm`
+    Millimetre,
+    /// `m/s`
+    MetrePerSecond,
+    /// `km/h`
+    KilometrePerHour,
+    /// `cm/s`
+    CentimetrePerSecond,
+}
+
+impl Unit {
+    /// Every unit, lengths first.
+    pub const ALL: [Unit; 6] = [
+        Unit::Metre,
+        Unit::Centimetre,
+        Unit::Millimetre,
+        Unit::MetrePerSecond,
+        Unit::KilometrePerHour,
+        Unit::CentimetrePerSecond,
+    ];
+
+    /// Returns the unit written as `text` (exactly, as in the grammar), if any.
+    pub fn parse(text: &str) -> Option<Unit> {
+        Unit::ALL.into_iter().find(|u| u.as_str() == text)
+    }
+
+    /// Returns the unit as it is written.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Unit::Metre => "m",
+            Unit::Centimetre => "cm",
+            Unit::Millimetre => "mm",
+            Unit::MetrePerSecond => "m/s",
+            Unit::KilometrePerHour => "km/h",
+            Unit::CentimetrePerSecond => "cm/s",
+        }
+    }
+
+    /// Returns what the unit measures.
+    pub fn dimension(self) -> Dimension {
+        match self {
+            Unit::Metre | Unit::Centimetre | Unit::Millimetre => Dimension::Length,
+            _ => Dimension::Speed,
+        }
+    }
+
+    /// Returns `value` in SI units: metres for lengths, metres per second for speeds.
+    pub fn to_si(self, value: f64) -> f64 {
+        value * self.si_factor()
+    }
+
+    /// Returns the factor that converts this unit to metres or metres per second.
+    pub fn si_factor(self) -> f64 {
+        match self {
+            Unit::Metre | Unit::MetrePerSecond => 1.0,
+            Unit::Centimetre | Unit::CentimetrePerSecond => 0.01,
+            Unit::Millimetre => 0.001,
+            Unit::KilometrePerHour => 1.0 / 3.6,
+        }
+    }
+}
+
+impl ParamValue {
+    /// Returns the unit of a number, when it has one the language knows.
+    pub fn unit(&self) -> Option<Unit> {
+        match self {
+            ParamValue::Number { unit: Some(u), .. } => Unit::parse(&u.node),
+            _ => None,
+        }
+    }
+
+    /// Returns the number, if the value is one.
+    pub fn number(&self) -> Option<f64> {
+        match self {
+            ParamValue::Number { value, .. } => Some(*value),
+            ParamValue::Word(_) => None,
+        }
+    }
+}
+
+impl Target {
+    /// Returns the target as written: `robot` or the object name.
+    pub fn as_str(&self) -> &str {
+        match self {
+            Target::Robot => "robot",
+            Target::Object(name) => name,
+        }
+    }
+}
+
+impl Scope {
+    /// Returns the keyword: `offline` or `online`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Scope::Offline => "offline",
+            Scope::Online => "online",
+        }
+    }
+}
+
+impl Item {
+    /// Returns the rule, if the item is one.
+    pub fn as_rule(&self) -> Option<&Rule> {
+        match self {
+            Item::Rule(rule) => Some(rule),
+            _ => None,
+        }
+    }
+
+    /// Returns the parameter, if the item is one.
+    pub fn as_param(&self) -> Option<&Param> {
+        match self {
+            Item::Param(param) => Some(param),
+            _ => None,
+        }
+    }
+}
+
+impl File {
+    /// Iterates over the rules in source order, with their item spans.
+    pub fn rules(&self) -> impl Iterator<Item = (&Rule, Span)> {
+        self.items.iter().filter_map(|i| Some((i.node.as_rule()?, i.span)))
+    }
+
+    /// Iterates over the parameters in source order, with their item spans.
+    pub fn params(&self) -> impl Iterator<Item = (&Param, Span)> {
+        self.items.iter().filter_map(|i| Some((i.node.as_param()?, i.span)))
+    }
+
+    /// Returns a copy with every span set to `0..0`, for comparing trees by content.
+    pub fn without_spans(&self) -> File {
+        let mut copy = self.clone();
+        copy.clear_spans();
+        copy
+    }
+
+    /// Returns whether two files hold the same items, ignoring where they were written.
+    pub fn eq_ignoring_spans(&self, other: &File) -> bool {
+        self.without_spans() == other.without_spans()
+    }
+}
+
+/// Sets every span inside a tree node to `0..0`.
+pub trait ClearSpans {
+    /// Sets every span inside `self` to `0..0`.
+    fn clear_spans(&mut self);
+}
+
+impl<T: ClearSpans> ClearSpans for Node<T> {
+    fn clear_spans(&mut self) {
+        self.span = Span::default();
+        self.node.clear_spans();
+    }
+}
+
+impl<T: ClearSpans> ClearSpans for Option<T> {
+    fn clear_spans(&mut self) {
+        if let Some(inner) = self {
+            inner.clear_spans();
+        }
+    }
+}
+
+impl<T: ClearSpans> ClearSpans for Vec<T> {
+    fn clear_spans(&mut self) {
+        self.iter_mut().for_each(ClearSpans::clear_spans);
+    }
+}
+
+impl ClearSpans for String {
+    fn clear_spans(&mut self) {}
+}
+
+impl ClearSpans for Scope {
+    fn clear_spans(&mut self) {}
+}
+
+impl ClearSpans for Target {
+    fn clear_spans(&mut self) {}
+}
+
+impl ClearSpans for File {
+    fn clear_spans(&mut self) {
+        self.items.clear_spans();
+    }
+}
+
+impl ClearSpans for Item {
+    fn clear_spans(&mut self) {
+        match self {
+            Item::Rule(rule) => rule.clear_spans(),
+            Item::Param(param) => param.clear_spans(),
+            Item::Comment(_) | Item::Blank => {}
+        }
+    }
+}
+
+impl ClearSpans for Rule {
+    fn clear_spans(&mut self) {
+        self.scope.clear_spans();
+        self.target.clear_spans();
+        self.fields.clear_spans();
+        self.provenance.clear_spans();
+        self.trailing_comment.clear_spans();
+    }
+}
+
+impl ClearSpans for Field {
+    fn clear_spans(&mut self) {
+        self.name.clear_spans();
+        self.value.clear_spans();
+    }
+}
+
+impl ClearSpans for Param {
+    fn clear_spans(&mut self) {
+        self.name.clear_spans();
+        self.value.clear_spans();
+        self.trailing_comment.clear_spans();
+    }
+}
+
+impl ClearSpans for ParamValue {
+    fn clear_spans(&mut self) {
+        if let ParamValue::Number { unit, .. } = self {
+            unit.clear_spans();
+        }
+    }
+}

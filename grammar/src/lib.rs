@@ -5,6 +5,10 @@
 
 pub mod ast;
 pub mod diag;
+pub mod format;
+pub mod lexer;
+pub mod parser;
 
 pub use ast::{File, Node, Span};
 pub use diag::{Diagnostic, Label, Severity};
+pub use parser::{parse, Parsed};
