@@ -333,10 +333,17 @@ impl LlmConfig {
         if self.grammar && self.preset != Preset::LlamaCpp {
             return Err(config_error(
                 "`--llm-grammar` needs the `llamacpp` preset",
-                format!("the preset is `{}`; GBNF grammars are a llama.cpp feature", self.preset.name()),
+                format!(
+                    "the preset is `{}`; GBNF grammars are a llama.cpp feature",
+                    self.preset.name()
+                ),
             ));
         }
-        self.cache_dir = args.cache_dir.clone().or(self.cache_dir.take()).or_else(|| default_cache_dir(env));
+        self.cache_dir = args
+            .cache_dir
+            .clone()
+            .or(self.cache_dir.take())
+            .or_else(|| default_cache_dir(env));
         self.record_dir = args.record.clone();
         self.mode = match (&args.replay, args.offline) {
             (Some(_), true) => {
@@ -381,7 +388,11 @@ fn pick_base_url(
     file: &FileConfig,
     env: &dyn Fn(&str) -> Option<String>,
 ) -> Result<String, Diagnostic> {
-    let url = args.llm.clone().or(file.base_url.clone()).or_else(|| env("NORMC_LLM_URL"));
+    let url = args
+        .llm
+        .clone()
+        .or(file.base_url.clone())
+        .or_else(|| env("NORMC_LLM_URL"));
     match url {
         Some(u) if u.starts_with("http://") || u.starts_with("https://") => Ok(u.trim_end_matches('/').to_string()),
         Some(u) => Err(config_error(
@@ -411,14 +422,20 @@ fn pick_preset(args: &LlmArgs, file: &FileConfig, url: &str) -> Result<Preset, D
 
 fn find_key(preset: Preset, env: &dyn Fn(&str) -> Option<String>) -> Option<ApiKey> {
     let usual = preset.key_variable();
-    std::iter::once("NORMC_API_KEY")
-        .chain(usual)
-        .find_map(|var| env(var).filter(|v| !v.trim().is_empty()).map(|v| ApiKey::new(v.trim(), var)))
+    std::iter::once("NORMC_API_KEY").chain(usual).find_map(|var| {
+        env(var)
+            .filter(|v| !v.trim().is_empty())
+            .map(|v| ApiKey::new(v.trim(), var))
+    })
 }
 
 fn default_cache_dir(env: &dyn Fn(&str) -> Option<String>) -> Option<PathBuf> {
     let xdg = env("XDG_CACHE_HOME").filter(|v| !v.is_empty()).map(PathBuf::from);
-    let home = || env("HOME").filter(|v| !v.is_empty()).map(|h| Path::new(&h).join(".cache"));
+    let home = || {
+        env("HOME")
+            .filter(|v| !v.is_empty())
+            .map(|h| Path::new(&h).join(".cache"))
+    };
     xdg.or_else(home).map(|base| base.join("normc"))
 }
 
@@ -463,7 +480,10 @@ mod tests {
             ..LlmArgs::default()
         };
         let c = LlmConfig::resolve_with(&args, &env_of(&[("DASHSCOPE_API_KEY", "k1"), ("HOME", "/h")])).unwrap();
-        assert_eq!(c.api_key.as_ref().map(|k| k.variable.as_str()), Some("DASHSCOPE_API_KEY"));
+        assert_eq!(
+            c.api_key.as_ref().map(|k| k.variable.as_str()),
+            Some("DASHSCOPE_API_KEY")
+        );
         assert_eq!(c.model, "qwen-vl-max");
         assert_eq!(c.base_url, "https://dashscope.aliyuncs.com/compatible-mode/v1");
         assert_eq!(c.cache_dir, Some(PathBuf::from("/h/.cache/normc")));
@@ -483,21 +503,33 @@ mod tests {
             llm: Some("localhost:8080".into()),
             ..LlmArgs::default()
         };
-        assert_eq!(LlmConfig::resolve_with(&bad_url, &env_of(&[])).unwrap_err().code, codes::CONFIG);
+        assert_eq!(
+            LlmConfig::resolve_with(&bad_url, &env_of(&[])).unwrap_err().code,
+            codes::CONFIG
+        );
         let none = LlmArgs::default();
-        assert_eq!(LlmConfig::resolve_with(&none, &env_of(&[])).unwrap_err().code, codes::CONFIG);
+        assert_eq!(
+            LlmConfig::resolve_with(&none, &env_of(&[])).unwrap_err().code,
+            codes::CONFIG
+        );
         let grammar = LlmArgs {
             llm: Some("https://api.openai.com/v1".into()),
             llm_grammar: true,
             ..LlmArgs::default()
         };
-        assert_eq!(LlmConfig::resolve_with(&grammar, &env_of(&[])).unwrap_err().code, codes::CONFIG);
+        assert_eq!(
+            LlmConfig::resolve_with(&grammar, &env_of(&[])).unwrap_err().code,
+            codes::CONFIG
+        );
         let preset = LlmArgs {
             llm: Some("http://x/v1".into()),
             preset: Some("claude".into()),
             ..LlmArgs::default()
         };
-        assert!(LlmConfig::resolve_with(&preset, &env_of(&[])).unwrap_err().message.contains("`claude`"));
+        assert!(LlmConfig::resolve_with(&preset, &env_of(&[]))
+            .unwrap_err()
+            .message
+            .contains("`claude`"));
     }
 
     #[test]
