@@ -209,16 +209,16 @@ impl Unit {
 
     /// Returns `value` in SI units: metres for lengths, metres per second for speeds.
     pub fn to_si(self, value: f64) -> f64 {
-        value * self.si_factor()
+        value / self.per_si()
     }
 
-    /// Returns the factor that converts this unit to metres or metres per second.
-    pub fn si_factor(self) -> f64 {
+    /// Returns how many of this unit make one metre (or one metre per second).
+    pub fn per_si(self) -> f64 {
         match self {
             Unit::Metre | Unit::MetrePerSecond => 1.0,
-            Unit::Centimetre | Unit::CentimetrePerSecond => 0.01,
-            Unit::Millimetre => 0.001,
-            Unit::KilometrePerHour => 1.0 / 3.6,
+            Unit::Centimetre | Unit::CentimetrePerSecond => 100.0,
+            Unit::Millimetre => 1000.0,
+            Unit::KilometrePerHour => 3.6,
         }
     }
 }

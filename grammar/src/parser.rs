@@ -267,8 +267,8 @@ fn bad_number(tok: &Token<'_>) -> Diagnostic {
         format!("write digits after the point, such as `{text}0`, or drop the point")
     } else if text.trim_start_matches('-').starts_with('.') {
         format!("write a digit before the point, such as `{}`", text.replacen('.', "0.", 1))
-    } else if text.contains(['e', 'E']) {
-        "exponents are not supported; write the number out, such as `0.001`".to_string()
+    } else if let Some(plain) = text.parse::<f64>().ok().filter(|v| v.is_finite()) {
+        format!("exponents are not supported; write the number out in full: `{plain}`")
     } else {
         "numbers are written like `3`, `0.5` or `-1.25`".to_string()
     };
@@ -313,8 +313,8 @@ fn end_of_line<'s, 'a>(t: Toks<'s, 'a>, context: &str, help: &str) -> PResult<'s
 /// Parses a rule: `[scope] target ":" field {"," field} ["from" string] [comment]`.
 fn rule<'s, 'a>(t: Toks<'s, 'a>, cx: &mut Cx) -> PResult<'s, 'a, Rule> {
     let (t, scope) = scope(t)?;
-    let (t, target) = target(t, scope.as_ref())?;
-    let (t, _) = colon(t, &target)?;
+    let (t, (target, words)) = target(t, scope.as_ref())?;
+    let (t, _) = colon(t, &words)?;
     let (t, fields) = fields(t, cx)?;
     let (t, provenance) = provenance(t, cx)?;
     let (t, trailing_comment) = trailing_comment(t)?;
@@ -351,7 +351,7 @@ fn scope<'s, 'a>(t: Toks<'s, 'a>) -> PResult<'s, 'a, Option<Node<Scope>>> {
 }
 
 /// Parses the target: `robot` or the words of an object name.
-fn target<'s, 'a>(t: Toks<'s, 'a>, scope: Option<&Node<Scope>>) -> PResult<'s, 'a, Node<Target>> {
+fn target<'s, 'a>(t: Toks<'s, 'a>, scope: Option<&Node<Scope>>) -> PResult<'s, 'a, (Node<Target>, Vec<Token<'a>>)> {
     let (rest, words) = nom::multi::many0(token(TokenKind::Word))(t)?;
     let (Some(head), Some(last)) = (words.first(), words.last()) else {
         return fail(missing_target(&first(t), scope));
@@ -365,7 +365,7 @@ fn target<'s, 'a>(t: Toks<'s, 'a>, scope: Option<&Node<Scope>>) -> PResult<'s, '
         [only] => Target::Object(only.text.to_string()),
         _ => Target::Object(join_words(&words)),
     };
-    Ok((rest, Node::new(node, span)))
+    Ok((rest, (Node::new(node, span), words)))
 }
 
 /// Joins the words of an object name with single spaces.
@@ -407,39 +407,38 @@ fn second_scope(tok: &Token<'_>, second: Scope, first_scope: Option<&Node<Scope>
     }
 }
 
-/// Parses the `:` after the target.
-fn colon<'s, 'a>(t: Toks<'s, 'a>, target: &Node<Target>) -> PResult<'s, 'a, Token<'a>> {
+/// Parses the `:` after the target, whose words are `words`.
+fn colon<'s, 'a>(t: Toks<'s, 'a>, words: &[Token<'a>]) -> PResult<'s, 'a, Token<'a>> {
     match token(TokenKind::Colon)(t) {
         Ok(ok) => Ok(ok),
-        Err(_) => fail(missing_colon(&first(t), target)),
+        Err(_) => fail(missing_colon(&first(t), words)),
     }
 }
 
 /// Returns the diagnostic for a target not followed by `:`, suggesting where it goes.
-fn missing_colon(tok: &Token<'_>, target: &Node<Target>) -> Diagnostic {
-    let label = format!("expected `:` here, found {}", describe(tok));
-    let diag = Diagnostic::error("P002", "expected `:` after the object name", tok.span, label)
-        .with_label(target.span, "the object name");
+fn missing_colon(tok: &Token<'_>, words: &[Token<'_>]) -> Diagnostic {
+    let (Some(head), Some(last)) = (words.first(), words.last()) else {
+        return unexpected(tok, "here");
+    };
     if tok.kind == TokenKind::Equals {
-        return diag.with_help(format!(
-            "rules use `:` after the object: `{}: side left`; `=` is for `param` lines",
-            target.node.as_str()
-        ));
+        let target = join_words(words);
+        return Diagnostic::error("P002", "expected `:` after the object name", tok.span, "expected `:` here, found `=`")
+            .with_label(head.span.join(last.span), "the object name")
+            .with_help(format!("rules use `:` after the object: `{target}: side left`; `=` is for `param` lines"));
     }
-    diag.with_help(colon_suggestion(target.node.as_str()))
-}
-
-/// Suggests where the `:` goes when the target swallowed a field name (`car side left`).
-fn colon_suggestion(target: &str) -> String {
-    let words: Vec<&str> = target.split(' ').collect();
-    let field_at = words.iter().skip(1).position(|w| FIELD_VALUES.iter().any(|(f, _)| f == w)).map(|i| i + 1);
-    match field_at {
-        Some(i) => {
-            let (object, fields) = words.split_at(i);
-            format!("write `{}: {}`", object.join(" "), fields.join(" "))
-        }
-        None => format!("write the object, then `:`, then its fields: `{target}: side left`"),
-    }
+    let more = if tok.kind == TokenKind::Comma { ", ..." } else { "" };
+    let split = words.iter().skip(1).position(|w| values_of(w.text).is_some()).map(|i| i + 1);
+    let (object, rest) = words.split_at(split.unwrap_or(words.len()));
+    let object_end = object.last().map_or(head.span.end, |w| w.span.end);
+    let at = if rest.is_empty() { tok.span } else { Span::new(object_end, object_end) };
+    let label = if rest.is_empty() { format!("expected `:` here, found {}", describe(tok)) } else { "expected `:` here".into() };
+    let help = match rest {
+        [] => format!("write the object, then `:`, then its fields: `{}: side left`", join_words(object)),
+        _ => format!("write `{}: {}{more}`", join_words(object), join_words(rest)),
+    };
+    Diagnostic::error("P002", "expected `:` after the object name", at, label)
+        .with_label(head.span.join(Span::new(object_end, object_end)), "the object name")
+        .with_help(help)
 }
 
 /// Parses the field list: one or more fields separated by `,`.
@@ -451,7 +450,7 @@ fn fields<'s, 'a>(t: Toks<'s, 'a>, cx: &mut Cx) -> PResult<'s, 'a, Vec<Node<Fiel
         let (rest, f) = field(t, after.as_ref(), cx)?;
         fields.push(f);
         t = rest;
-        match between_fields(t)? {
+        match between_fields(t, fields.last().map_or(0, |f: &Node<Field>| f.span.end))? {
             (rest, Some(comma)) => {
                 t = rest;
                 after = Some(comma);
@@ -462,14 +461,14 @@ fn fields<'s, 'a>(t: Toks<'s, 'a>, cx: &mut Cx) -> PResult<'s, 'a, Vec<Node<Fiel
 }
 
 /// Parses what follows a field: `,` (returned) or the end of the list.
-fn between_fields<'s, 'a>(t: Toks<'s, 'a>) -> PResult<'s, 'a, Option<Token<'a>>> {
+fn between_fields<'s, 'a>(t: Toks<'s, 'a>, field_end: usize) -> PResult<'s, 'a, Option<Token<'a>>> {
     let tok = first(t);
     match tok.kind {
         TokenKind::Comma => Ok((t.get(1..).unwrap_or_default(), Some(tok))),
         TokenKind::Eol | TokenKind::Comment => Ok((t, None)),
         TokenKind::Word if tok.text == "from" => Ok((t, None)),
         TokenKind::Word => fail(
-            Diagnostic::error("P006", "expected `,` between fields", Span::new(tok.span.start, tok.span.start), "add `,` here")
+            Diagnostic::error("P006", "expected `,` between fields", Span::new(field_end, field_end), "add `,` here")
                 .with_label(tok.span, "the next field starts here")
                 .with_help("separate fields with `, `, such as `side left, speed slow`"),
         ),
@@ -696,6 +695,14 @@ fn param_value<'s, 'a>(t: Toks<'s, 'a>, name: &Node<String>) -> PResult<'s, 'a, 
     }
 }
 
+/// Returns at most the first 16 characters of `text`, marking a cut with `...`.
+fn abbreviated(text: &str) -> String {
+    match text.char_indices().nth(16) {
+        Some((i, _)) => format!("{}...", text.get(..i).unwrap_or(text)),
+        None => text.to_string(),
+    }
+}
+
 /// Parses a number and its optional unit.
 fn number_value<'s, 'a>(t: Toks<'s, 'a>) -> PResult<'s, 'a, Node<ParamValue>> {
     let (t, num) = token(TokenKind::Number)(t)?;
@@ -703,7 +710,7 @@ fn number_value<'s, 'a>(t: Toks<'s, 'a>) -> PResult<'s, 'a, Node<ParamValue>> {
         Ok(v) if f64::is_finite(v) => v,
         _ => {
             return fail(
-                Diagnostic::error("P012", format!("number `{}` is too large", num.text), num.span, "out of range")
+                Diagnostic::error("P012", format!("number `{}` is too large", abbreviated(num.text)), num.span, "out of range")
                     .with_help("numbers must fit a 64-bit float"),
             )
         }
