@@ -4,6 +4,8 @@
 //!
 //! This crate never depends on the compiler: a robot binary links the runtime alone.
 
+#[cfg(feature = "export")]
+pub mod export;
 pub mod frame;
 pub mod gradient;
 pub mod grid;
