@@ -1,0 +1,587 @@
+//! `normc explain FILE`: what each rule does to the layers, in plain words and numbers.
+//!
+//! Everything comes from the checked file (which lines say what) and the lowered
+//! program (what the runtime will execute); gradient numbers come from the runtime's
+//! own curve, so the explanation and the costmaps always agree.
+
+use super::profile::{cheap_ranges, cost_at, samples, sparkline, FREE_COST};
+use crate::model::{Checked, CheckedRule, Compilation, Source, TargetRef};
+use runtime::program::{
+    DirectionalOp, Enlarge, Mode, ObjectKind, ObjectRule, Origin, Params, Program, RobotRule, Scope, SemanticOp, Side,
+    Speed, VelocityOp,
+};
+use std::fmt::Write as _;
+
+/// Samples shown as numbers across the box (t = 0, 0.1, ..., 1).
+const PROFILE_STEPS: u32 = 10;
+/// Samples in the sparkline across the box.
+const SPARK_STEPS: u32 = 20;
+/// Samples used to find the part of the box cheaper than free space.
+const CHEAP_STEPS: u32 = 1000;
+
+/// Returns the explanation of a compiled file, or a short note when errors left no program.
+pub fn explain_program(compilation: &Compilation) -> String {
+    match &compilation.program {
+        Some(program) => explain_parts(&compilation.checked, program, &compilation.source),
+        None => no_program(compilation),
+    }
+}
+
+/// Returns the explanation of a program from its checked file and source.
+pub fn explain_parts(checked: &Checked, program: &Program, source: &Source) -> String {
+    let mut out = String::new();
+    header(&mut out, checked, program, source);
+    for object in &program.objects {
+        object_section(&mut out, object, checked, &program.params, source);
+    }
+    orphan_rules(&mut out, checked, program, source);
+    robot_section(&mut out, &program.robot, checked, &program.params, source);
+    overrides_section(&mut out, checked, program, source);
+    params_section(&mut out, checked, &program.params, source);
+    out
+}
+
+fn no_program(compilation: &Compilation) -> String {
+    let errors = compilation.diagnostics.iter().filter(|d| d.is_error()).count();
+    let name = &compilation.source.name;
+    format!(
+        "{name}: nothing to explain: the file has {errors} error{} and compiles to no program\n  \
+         run `normc check {name}` to see them\n",
+        plural(errors)
+    )
+}
+
+fn header(out: &mut String, checked: &Checked, program: &Program, source: &Source) {
+    let robot = checked.rules.iter().filter(|r| r.target == TargetRef::Robot).count();
+    let objects = program.objects.len();
+    let _ = writeln!(
+        out,
+        "{}: {} rule{}, {objects} object{}, {robot} robot-wide rule{}; mode {}",
+        source.name,
+        checked.rules.len(),
+        plural(checked.rules.len()),
+        plural(objects),
+        plural(robot),
+        mode_word(program.params.mode)
+    );
+    if !program.vocabulary.prompt.is_empty() {
+        let _ = writeln!(out, "grounding prompt: \"{}\"", program.vocabulary.prompt);
+    }
+}
+
+// ---------------------------------------------------------------- one object
+
+fn object_section(out: &mut String, object: &ObjectRule, checked: &Checked, params: &Params, source: &Source) {
+    let rules: Vec<&CheckedRule> = checked
+        .rules
+        .iter()
+        .filter(|r| r.class() == Some(&object.class))
+        .collect();
+    let _ = writeln!(out, "\n{} ({})", object.class, kind_words(object.kind));
+    rule_list(out, &rules, source);
+    let _ = writeln!(out, "  fields:");
+    for field in [Field::Side, Field::Speed, Field::Traversable] {
+        field_lines(out, field, effective(object, field), &rules, source);
+    }
+    semantic_lines(out, object, params);
+    match &object.directional {
+        Some(op) => directional_lines(out, op, params),
+        None => {
+            let _ = writeln!(out, "  directional layer (C_dir): none (no side rule)");
+        }
+    }
+    match &object.velocity {
+        Some(op) => velocity_lines(out, op, params),
+        None => {
+            let _ = writeln!(out, "  velocity layer (C_vel): none (no speed rule)");
+        }
+    }
+}
+
+fn rule_list(out: &mut String, rules: &[&CheckedRule], source: &Source) {
+    let _ = writeln!(out, "  rules:");
+    rule_lines(out, rules, source);
+}
+
+fn rule_lines(out: &mut String, rules: &[&CheckedRule], source: &Source) {
+    for rule in rules {
+        let at = format!("{}:{}", source.name, rule.line);
+        let _ = writeln!(
+            out,
+            "    {at:<width$}  {:<7}  {}",
+            scope_word(rule.scope),
+            rule.text.trim(),
+            width = at_width(source)
+        );
+        if let Some(sentence) = &rule.provenance {
+            let _ = writeln!(
+                out,
+                "    {:<width$}  {:<7}  from the sentence \"{sentence}\"",
+                "",
+                "",
+                width = at_width(source)
+            );
+        }
+    }
+}
+
+fn at_width(source: &Source) -> usize {
+    source.name.chars().count() + 4
+}
+
+/// A field of a rule.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Field {
+    Side,
+    Speed,
+    Traversable,
+}
+
+impl Field {
+    fn name(self) -> &'static str {
+        match self {
+            Self::Side => "side",
+            Self::Speed => "speed",
+            Self::Traversable => "traversable",
+        }
+    }
+
+    /// Returns the value a rule gives this field, as written in the language.
+    fn value(self, rule: &CheckedRule) -> Option<&'static str> {
+        match self {
+            Self::Side => rule.side.map(|s| side_word(s.value)),
+            Self::Speed => rule.speed.map(|s| speed_word(s.value)),
+            Self::Traversable => rule.traversable.map(|t| if t.value { "yes" } else { "no" }),
+        }
+    }
+}
+
+/// The rule that sets a field in the program, with the value it sets.
+type Effective<'a> = Option<(&'a Origin, &'static str)>;
+
+/// Returns the rule that sets a field of an object in the program, with the value it sets.
+fn effective(object: &ObjectRule, field: Field) -> Effective<'_> {
+    match field {
+        Field::Side => object.directional.as_ref().map(|d| (&d.origin, side_word(d.side))),
+        Field::Speed => object.velocity.as_ref().map(|v| (&v.origin, speed_word(v.speed))),
+        Field::Traversable => match &object.semantic {
+            SemanticOp::Stated { value, origin } => Some((origin, if *value { "yes" } else { "no" })),
+            SemanticOp::Infer => None,
+        },
+    }
+}
+
+/// Writes which line sets a field and which other lines it overrides.
+fn field_lines(out: &mut String, field: Field, effective: Effective, rules: &[&CheckedRule], source: &Source) {
+    match effective {
+        Some((origin, value)) => {
+            let _ = writeln!(
+                out,
+                "    {:<12} {value:<7} set by {}",
+                field.name(),
+                origin_words(origin)
+            );
+        }
+        None => {
+            let _ = writeln!(out, "    {:<12} {:<7} not stated", field.name(), "-");
+        }
+    }
+    let winner_line = effective.map(|(o, _)| o.line);
+    for loser in rules
+        .iter()
+        .filter(|r| field.value(r).is_some() && Some(r.line) != winner_line)
+    {
+        let lost = field.value(loser).unwrap_or("-");
+        let at = format!("{}:{}", source.name, loser.line);
+        let why = match (loser.scope, effective.map(|(o, _)| o.scope)) {
+            (Scope::Offline, Some(Scope::Online)) => "inactive while the online rule holds",
+            _ => "not used",
+        };
+        let scope = scope_word(loser.scope);
+        let _ = writeln!(
+            out,
+            "    {:<20} overrides {at} ({scope} `{} {lost}`): {why}",
+            "",
+            field.name()
+        );
+    }
+}
+
+// ---------------------------------------------------------------- layers
+
+fn semantic_lines(out: &mut String, object: &ObjectRule, params: &Params) {
+    let (head, lines) = match &object.semantic {
+        SemanticOp::Stated { value: false, origin } => (
+            format!("stated non-traversable by {}", origin_words(origin)),
+            vec!["C_sem = 2 inside the box: the fused map is 255 (lethal) there whatever LiDAR sees".to_string()],
+        ),
+        SemanticOp::Stated { value: true, origin } => (
+            format!("stated traversable by {}", origin_words(origin)),
+            vec![stated_traversable(object.kind, params.mode).to_string()],
+        ),
+        SemanticOp::Infer => ("inferred at run time".to_string(), inferred(params)),
+    };
+    let _ = writeln!(out, "  semantic layer (C_sem): {head}");
+    for line in lines {
+        let _ = writeln!(out, "    {line}");
+    }
+}
+
+fn stated_traversable(kind: ObjectKind, mode: Mode) -> &'static str {
+    match (mode, kind) {
+        (Mode::Paper, _) | (Mode::Default, ObjectKind::SoftObstacle) => {
+            "C_sem = 1 inside the box: the fused map is 100 (free) there even where LiDAR sees an obstacle"
+        }
+        (Mode::Default, ObjectKind::Region) => {
+            "C_sem = 0: semantic avoidance is lifted, but LiDAR obstacles inside the region stand"
+        }
+        (Mode::Default, _) => "C_sem = 0 inside the box: geometry stands (only soft obstacles are forced free)",
+    }
+}
+
+fn inferred(params: &Params) -> Vec<String> {
+    let otherwise = match params.mode {
+        Mode::Default => "otherwise traversable: C_sem = 0, geometry stands",
+        Mode::Paper => "otherwise traversable: C_sem = 1 (paper mode), the box is free (100) whatever LiDAR sees",
+    };
+    vec![
+        format!(
+            "non-traversable when the mean C_geo over the box is above tau = {}: C_sem = 2, lethal (255)",
+            num(params.tau)
+        ),
+        otherwise.to_string(),
+    ]
+}
+
+fn directional_lines(out: &mut String, op: &DirectionalOp, params: &Params) {
+    let _ = writeln!(
+        out,
+        "  directional layer (C_dir): keep {}, set by {}",
+        side_word(op.side),
+        origin_words(&op.origin)
+    );
+    let _ = writeln!(
+        out,
+        "    c1 = {}, c2 = {}, c3 = {}, alpha = {}, mode {}",
+        num(op.c1),
+        num(op.c2),
+        num(op.c3),
+        num(op.alpha),
+        mode_word(op.mode)
+    );
+    for line in enlarge_words(op.enlarge, params.margin_m) {
+        let _ = writeln!(out, "    {line}");
+    }
+    profile_lines(out, op, params);
+    if op.mode == Mode::Paper {
+        let _ = writeln!(
+            out,
+            "    paper mode: C_spat takes C_dir only where C_dir > 0; cells where it floors to 0 keep the fused value"
+        );
+    }
+}
+
+fn enlarge_words(enlarge: Enlarge, margin: f64) -> Vec<String> {
+    let m = num(margin);
+    match enlarge {
+        Enlarge::Always => vec![
+            format!("box: enlarged by margin = {m} m on every side (stated non-traversable)"),
+            format!(
+                "  the object's own box stays lethal (255) in C_spat: the gradient shows in the {m} m strip around it"
+            ),
+        ],
+        Enlarge::IfNonTraversable => vec![
+            format!("box: enlarged by margin = {m} m on every side when the object is non-traversable at run time"),
+            format!(
+                "  then its own box stays lethal (255) in C_spat and the gradient shows in the {m} m strip around it;"
+            ),
+            "  when traversable, the gradient covers the box itself".to_string(),
+        ],
+        Enlarge::Never => {
+            vec!["box: not enlarged (stated traversable): the gradient covers the box itself".to_string()]
+        }
+    }
+}
+
+fn profile_lines(out: &mut String, op: &DirectionalOp, params: &Params) {
+    let at = |t| cost_at(op, params, t);
+    let _ = writeln!(
+        out,
+        "    cost across the box as the robot sees it: left edge {}, centre {}, right edge {}",
+        at(0.0),
+        at(0.5),
+        at(1.0)
+    );
+    let profile = samples(op, params, PROFILE_STEPS);
+    let ts: String = profile.iter().map(|(t, _)| format!("{t:>5.1}")).collect();
+    let costs: String = profile.iter().map(|(_, c)| format!("{c:>5}")).collect();
+    let _ = writeln!(out, "      t   {ts}\n      cost{costs}");
+    let spark = sparkline(samples(op, params, SPARK_STEPS).into_iter().map(|(_, c)| c));
+    let _ = writeln!(out, "      left {spark} right");
+    let _ = writeln!(out, "    {}", cheap_words(op, params));
+}
+
+fn cheap_words(op: &DirectionalOp, params: &Params) -> String {
+    let ranges = cheap_ranges(op, params, CHEAP_STEPS);
+    if ranges.is_empty() {
+        return format!("no part of the box costs less than free space ({FREE_COST})");
+    }
+    let cheap = samples(op, params, CHEAP_STEPS)
+        .iter()
+        .filter(|(_, c)| *c < FREE_COST)
+        .count();
+    let share = (cheap as f64 * 100.0 / f64::from(CHEAP_STEPS + 1)).round();
+    let spans: Vec<String> = ranges.iter().map(|(a, b)| format!("t = {a:.2}..{b:.2}")).collect();
+    format!(
+        "cheaper than free space ({FREE_COST}), drawing the planner: {} ({share}% of the width)",
+        spans.join(" and ")
+    )
+}
+
+fn velocity_lines(out: &mut String, op: &VelocityOp, params: &Params) {
+    let _ = writeln!(
+        out,
+        "  velocity layer (C_vel): speed {}, set by {}",
+        speed_word(op.speed),
+        origin_words(&op.origin)
+    );
+    let (cost, meaning, target) = (op.cost, speed_meaning(op.speed), num(op.target_mps));
+    let _ = writeln!(
+        out,
+        "    C_vel = {cost} inside the box ({meaning}); target {target} m/s"
+    );
+    let _ = writeln!(
+        out,
+        "    the velocity limiter allows at most {} inside the box",
+        allowed_words(op, params)
+    );
+    let _ = writeln!(out, "    where speed boxes overlap, the slowest rule wins");
+}
+
+fn speed_meaning(speed: Speed) -> &'static str {
+    match speed {
+        Speed::Slow => "slow = c_min",
+        Speed::Normal => "normal = floor((c_min + c_max) / 2)",
+        Speed::Fast => "fast = c_max",
+    }
+}
+
+fn allowed_words(op: &VelocityOp, params: &Params) -> String {
+    if op.target_mps > params.max_speed_mps {
+        format!(
+            "{} m/s, the platform's maximum (the target {} m/s is above it)",
+            num(params.max_speed_mps),
+            num(op.target_mps)
+        )
+    } else {
+        format!("{} m/s", num(op.target_mps))
+    }
+}
+
+// ---------------------------------------------------------------- the rest
+
+fn orphan_rules(out: &mut String, checked: &Checked, program: &Program, source: &Source) {
+    let known = |class: &str| program.objects.iter().any(|o| o.class == class);
+    let orphans: Vec<&CheckedRule> = checked
+        .rules
+        .iter()
+        .filter(|r| r.class().is_some_and(|c| !known(c)))
+        .collect();
+    if orphans.is_empty() {
+        return;
+    }
+    let _ = writeln!(out, "\nrules without layer operations (nothing to write)");
+    rule_lines(out, &orphans, source);
+}
+
+fn robot_section(out: &mut String, robot: &RobotRule, checked: &Checked, params: &Params, source: &Source) {
+    let rules = robot_rules(checked);
+    let _ = writeln!(out, "\nrobot-wide");
+    if !rules.is_empty() {
+        rule_list(out, &rules, source);
+        let _ = writeln!(out, "  fields:");
+        field_lines(out, Field::Speed, robot_effective(robot), &rules, source);
+    }
+    match &robot.velocity {
+        Some(op) => {
+            let (speed, by) = (speed_word(op.speed), origin_words(&op.origin));
+            let (target, cost) = (num(op.target_mps), op.cost);
+            let _ = writeln!(
+                out,
+                "  default speed {speed}, set by {by}: target {target} m/s (C_vel = {cost})"
+            );
+            let _ = writeln!(
+                out,
+                "    wherever no object rule sets a speed, the velocity limiter allows at most {}",
+                allowed_words(op, params)
+            );
+        }
+        None => {
+            let _ = writeln!(
+                out,
+                "  no default speed: outside speed-rule boxes the velocity limiter allows the platform's maximum, \
+                 {} m/s",
+                num(params.max_speed_mps)
+            );
+        }
+    }
+}
+
+fn robot_rules(checked: &Checked) -> Vec<&CheckedRule> {
+    checked.rules.iter().filter(|r| r.target == TargetRef::Robot).collect()
+}
+
+fn robot_effective(robot: &RobotRule) -> Effective<'_> {
+    robot.velocity.as_ref().map(|v| (&v.origin, speed_word(v.speed)))
+}
+
+fn overrides_section(out: &mut String, checked: &Checked, program: &Program, source: &Source) {
+    let _ = writeln!(out, "\nwhat overrides what");
+    let mut any = false;
+    for object in &program.objects {
+        let rules: Vec<&CheckedRule> = checked
+            .rules
+            .iter()
+            .filter(|r| r.class() == Some(&object.class))
+            .collect();
+        for field in [Field::Side, Field::Speed, Field::Traversable] {
+            any |= override_line(out, &object.class, field, effective(object, field), &rules, source);
+        }
+    }
+    let robot = robot_effective(&program.robot);
+    any |= override_line(out, "robot", Field::Speed, robot, &robot_rules(checked), source);
+    if !any {
+        let _ = writeln!(out, "  nothing: no online rule overrides an offline one");
+    }
+}
+
+/// Writes the line "online N overrides offline M" for one field, returning whether there was one.
+fn override_line(
+    out: &mut String,
+    target: &str,
+    field: Field,
+    effective: Effective,
+    rules: &[&CheckedRule],
+    source: &Source,
+) -> bool {
+    let Some((origin, won)) = effective.filter(|(o, _)| o.scope == Scope::Online) else {
+        return false;
+    };
+    let losers: Vec<String> = rules
+        .iter()
+        .filter(|r| r.scope == Scope::Offline)
+        .filter_map(|r| {
+            field
+                .value(r)
+                .map(|v| format!("offline {}:{} (`{} {v}`)", source.name, r.line, field.name()))
+        })
+        .collect();
+    if losers.is_empty() {
+        return false;
+    }
+    let _ = writeln!(
+        out,
+        "  {}, field `{}`: online {}:{} (`{} {won}`) overrides {}\n    the offline rule is inactive \
+         while the online rule holds",
+        target,
+        field.name(),
+        origin.file,
+        origin.line,
+        field.name(),
+        losers.join(" and ")
+    );
+    true
+}
+
+fn params_section(out: &mut String, checked: &Checked, params: &Params, source: &Source) {
+    let _ = writeln!(out, "\nparameters");
+    for (name, value) in param_values(params) {
+        let set = checked.settings.iter().find(|s| s.name == name);
+        let how = match set {
+            Some(s) => {
+                let (line, _) = source.line_col(s.span.start);
+                format!("`{}` at {}:{line}", source.slice(s.value_span).trim(), source.name)
+            }
+            None => "default".to_string(),
+        };
+        let _ = writeln!(out, "  {name:<13} {value:<10} {how}");
+    }
+}
+
+/// Returns every parameter with its value and SI unit, in the order the language documents them.
+fn param_values(p: &Params) -> Vec<(&'static str, String)> {
+    let metres = |v: f64| format!("{} m", num(v));
+    let speed = |v: f64| format!("{} m/s", num(v));
+    vec![
+        ("alpha", num(p.alpha)),
+        ("margin", metres(p.margin_m)),
+        ("tau", num(p.tau)),
+        ("c_min", num(p.c_min)),
+        ("c_max", num(p.c_max)),
+        ("speed.slow", speed(p.speed_slow_mps)),
+        ("speed.normal", speed(p.speed_normal_mps)),
+        ("speed.fast", speed(p.speed_fast_mps)),
+        ("max_speed", speed(p.max_speed_mps)),
+        ("z_min", metres(p.z_min_m)),
+        ("h_max", metres(p.h_max_m)),
+        ("robot_radius", metres(p.robot_radius_m)),
+        ("mode", mode_word(p.mode).to_string()),
+    ]
+}
+
+// ---------------------------------------------------------------- words
+
+fn origin_words(origin: &Origin) -> String {
+    format!("{}:{} ({})", origin.file, origin.line, scope_word(origin.scope))
+}
+
+fn num(value: f64) -> String {
+    format!("{value}")
+}
+
+fn plural(n: usize) -> &'static str {
+    if n == 1 {
+        ""
+    } else {
+        "s"
+    }
+}
+
+fn scope_word(scope: Scope) -> &'static str {
+    match scope {
+        Scope::Offline => "offline",
+        Scope::Online => "online",
+    }
+}
+
+fn mode_word(mode: Mode) -> &'static str {
+    match mode {
+        Mode::Default => "default",
+        Mode::Paper => "paper",
+    }
+}
+
+fn side_word(side: Side) -> &'static str {
+    match side {
+        Side::Left => "left",
+        Side::Right => "right",
+        Side::Middle => "middle",
+    }
+}
+
+fn speed_word(speed: Speed) -> &'static str {
+    match speed {
+        Speed::Slow => "slow",
+        Speed::Normal => "normal",
+        Speed::Fast => "fast",
+    }
+}
+
+fn kind_words(kind: ObjectKind) -> &'static str {
+    match kind {
+        ObjectKind::Region => "region",
+        ObjectKind::SoftObstacle => "soft obstacle: LiDAR sees it, the robot can pass it",
+        ObjectKind::SolidObstacle => "solid obstacle",
+        ObjectKind::Agent => "agent",
+    }
+}
