@@ -44,8 +44,10 @@ impl GridSpec {
 
     /// Returns the cell holding a point, or `None` outside the grid or for non-finite input.
     pub fn cell_of(&self, point_in_grid: Point2<f64>) -> Option<(usize, usize)> {
-        let fx = (point_in_grid.x - self.origin[0]) / self.resolution;
-        let fy = (point_in_grid.y - self.origin[1]) / self.resolution;
+        // Multiplying by the inverse resolution is how the geometric layer bins points too.
+        let inv = 1.0 / self.resolution;
+        let fx = (point_in_grid.x - self.origin[0]) * inv;
+        let fy = (point_in_grid.y - self.origin[1]) * inv;
         if !(fx.is_finite() && fy.is_finite()) || fx < 0.0 || fy < 0.0 {
             return None;
         }
@@ -80,6 +82,16 @@ impl<T: Copy> Grid<T> {
         self.spec = spec;
         self.data.clear();
         self.data.resize(spec.len(), value);
+    }
+
+    /// Moves the grid to `spec`, reusing the buffer; cells keep their values unless the
+    /// cell count changed, in which case every cell becomes `value`.
+    pub(crate) fn respec(&mut self, spec: GridSpec, value: T) {
+        self.spec = spec;
+        if self.data.len() != spec.len() {
+            self.data.clear();
+            self.data.resize(spec.len(), value);
+        }
     }
 
     /// Returns the value of a cell, or `None` outside the grid.

@@ -4,14 +4,28 @@
 //!
 //! This crate never depends on the compiler: a robot binary links the runtime alone.
 
+pub mod bench;
+pub mod cells;
+pub mod curve;
+pub mod directional;
+pub mod engine;
 #[cfg(feature = "export")]
 pub mod export;
 pub mod frame;
+pub mod geometric;
 pub mod gradient;
 pub mod grid;
+pub mod labels;
+mod load;
 pub mod output;
+pub mod planning;
 pub mod program;
+pub mod semantic;
+mod validate;
+pub mod velocity;
+pub mod window;
 
+pub use engine::{Runtime, RuntimeConfig, RuntimeError, TickError};
 pub use frame::Frame;
 pub use grid::{Grid, GridSpec};
 pub use output::{Layers, TickStats};

@@ -1,0 +1,138 @@
+//! The cells a box covers: those whose centres lie inside the closed box, clipped to the grid.
+
+use crate::grid::GridSpec;
+
+/// An inclusive, non-empty rectangle of cells inside the grid.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct CellRect {
+    /// First column.
+    pub ix0: usize,
+    /// Last column (inclusive).
+    pub ix1: usize,
+    /// First row.
+    pub iy0: usize,
+    /// Last row (inclusive).
+    pub iy1: usize,
+}
+
+impl CellRect {
+    /// Returns the number of columns.
+    pub fn width(&self) -> usize {
+        self.ix1 - self.ix0 + 1
+    }
+
+    /// Returns the number of rows.
+    pub fn height(&self) -> usize {
+        self.iy1 - self.iy0 + 1
+    }
+
+    /// Returns the number of cells.
+    pub fn len(&self) -> usize {
+        self.width() * self.height()
+    }
+
+    /// Returns whether the rectangle has no cell (never, by construction).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+/// Returns the cells whose centres lie inside the closed box `[xmin, ymin, xmax, ymax]`,
+/// or `None` when it covers no cell centre (also for NaN or inverted boxes).
+pub fn covered_cells(spec: &GridSpec, bbox: [f64; 4]) -> Option<CellRect> {
+    let [xmin, ymin, xmax, ymax] = bbox;
+    let (ix0, ix1) = axis_range(spec.origin[0], spec.resolution, spec.width, xmin, xmax)?;
+    let (iy0, iy1) = axis_range(spec.origin[1], spec.resolution, spec.height, ymin, ymax)?;
+    Some(CellRect { ix0, ix1, iy0, iy1 })
+}
+
+/// Returns the centre coordinate of cell `i` along one axis, as [`GridSpec::cell_center`] computes it.
+pub fn centre(origin: f64, resolution: f64, i: usize) -> f64 {
+    origin + (i as f64 + 0.5) * resolution
+}
+
+fn axis_range(origin: f64, r: f64, n: usize, lo: f64, hi: f64) -> Option<(usize, usize)> {
+    if n == 0 || lo.is_nan() || hi.is_nan() || lo > hi {
+        return None;
+    }
+    let first = first_at_or_above(origin, r, n, lo)?;
+    let last = last_at_or_below(origin, r, n, hi)?;
+    (first <= last).then_some((first, last))
+}
+
+/// Returns the smallest cell whose centre is `>= lo`.
+fn first_at_or_above(origin: f64, r: f64, n: usize, lo: f64) -> Option<usize> {
+    let guess = ((lo - origin) / r - 0.5).ceil();
+    let mut i = guess.clamp(0.0, n as f64) as usize;
+    while i > 0 && centre(origin, r, i - 1) >= lo {
+        i -= 1;
+    }
+    while i < n && centre(origin, r, i) < lo {
+        i += 1;
+    }
+    (i < n).then_some(i)
+}
+
+/// Returns the largest cell whose centre is `<= hi`.
+fn last_at_or_below(origin: f64, r: f64, n: usize, hi: f64) -> Option<usize> {
+    let guess = ((hi - origin) / r - 0.5).floor();
+    // `i` counts one past the candidate so that "none" is 0.
+    let mut i = (guess + 1.0).clamp(0.0, n as f64) as usize;
+    while i < n && centre(origin, r, i) <= hi {
+        i += 1;
+    }
+    while i > 0 && centre(origin, r, i - 1) > hi {
+        i -= 1;
+    }
+    i.checked_sub(1)
+}
+
+/// Iterates over the rectangle's rows of a row-major slice, each clipped to the rectangle's columns.
+pub fn rect_rows<T>(data: &[T], width: usize, rect: CellRect) -> impl Iterator<Item = &[T]> {
+    data.chunks_exact(width.max(1))
+        .skip(rect.iy0)
+        .take(rect.height())
+        .filter_map(move |row| row.get(rect.ix0..=rect.ix1))
+}
+
+/// Iterates mutably over the rectangle's rows of a row-major slice, clipped to its columns.
+pub fn rect_rows_mut<T>(data: &mut [T], width: usize, rect: CellRect) -> impl Iterator<Item = &mut [T]> {
+    data.chunks_exact_mut(width.max(1))
+        .skip(rect.iy0)
+        .take(rect.height())
+        .filter_map(move |row| row.get_mut(rect.ix0..=rect.ix1))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spec() -> GridSpec {
+        GridSpec {
+            resolution: 0.05,
+            width: 200,
+            height: 200,
+            origin: [-5.0, -5.0],
+        }
+    }
+
+    #[test]
+    fn closed_box_includes_centres_on_its_edges() {
+        let s = spec();
+        let r = covered_cells(&s, [1.0, -0.5, 2.0, 0.5]).unwrap();
+        assert_eq!((r.ix0, r.ix1, r.iy0, r.iy1), (120, 139, 90, 109));
+        let c = s.cell_center(120, 90).unwrap();
+        let on_edge = covered_cells(&s, [c.x, c.y, c.x, c.y]).unwrap();
+        assert_eq!((on_edge.ix0, on_edge.ix1, on_edge.iy0, on_edge.iy1), (120, 120, 90, 90));
+    }
+
+    #[test]
+    fn off_grid_and_empty_boxes_cover_nothing() {
+        let s = spec();
+        assert_eq!(covered_cells(&s, [10.0, 10.0, 11.0, 11.0]), None);
+        assert_eq!(covered_cells(&s, [0.01, 0.01, 0.02, 0.02]), None);
+        assert_eq!(covered_cells(&s, [1.0, 1.0, 0.0, 2.0]), None);
+        let clipped = covered_cells(&s, [-100.0, 4.9, 100.0, 100.0]).unwrap();
+        assert_eq!((clipped.ix0, clipped.ix1, clipped.iy0, clipped.iy1), (0, 199, 198, 199));
+    }
+}

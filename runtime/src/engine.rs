@@ -1,0 +1,481 @@
+//! The runtime: a layer program executed against frames, tick after tick, into reused buffers.
+//!
+//! Parameters of a tick are the program's, overridden by the frame's `params`, then by
+//! the runtime configuration's `params`, then by its `mode` (the operator's flags win).
+//! Every check of a frame happens before any layer is written, so a failed tick leaves
+//! the previous tick's layers untouched.
+
+use crate::cells::{covered_cells, CellRect};
+use crate::curve::{Curve, CurveKey};
+use crate::directional::{self, Lateral, Target};
+use crate::frame::{Frame, FrameObject, ParamOverrides, Pose, RollingWindow};
+use crate::geometric;
+use crate::grid::{Grid, GridSpec};
+use crate::labels::LabelIndex;
+use crate::output::{Layers, ObjectReport, TickStats, TraversabilitySource};
+use crate::planning::Inflation;
+use crate::program::{Enlarge, Mode, Params, Program, ProgramError};
+use crate::semantic;
+use crate::velocity::{self, SpeedLimit};
+use crate::window;
+use nalgebra::Point2;
+use std::fmt;
+
+/// How a runtime is set up beyond its program.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct RuntimeConfig {
+    /// Overrides the program's mode (`--mode paper`).
+    pub mode: Option<Mode>,
+    /// Overrides program and frame parameters.
+    pub params: ParamOverrides,
+    /// When set, every frame that asks for a rolling window (or gives no grid) gets this one.
+    pub rolling_window: Option<RollingWindow>,
+}
+
+/// Why a runtime cannot be built.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RuntimeError {
+    /// The program breaks an invariant.
+    Program(ProgramError),
+    /// The configuration's overrides or window are invalid.
+    Config(String),
+}
+
+impl fmt::Display for RuntimeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Program(e) => write!(f, "{e}"),
+            Self::Config(m) => write!(f, "invalid runtime configuration: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for RuntimeError {}
+
+/// Why a frame cannot be processed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TickError {
+    /// An object's box has a NaN or infinite coordinate.
+    NonFiniteBox {
+        /// Index of the object in the frame.
+        index: usize,
+        /// Its label.
+        label: String,
+        /// The box as given.
+        bbox: [f64; 4],
+    },
+    /// An object's box has `xmin > xmax` or `ymin > ymax`.
+    InvertedBox {
+        /// Index of the object in the frame.
+        index: usize,
+        /// Its label.
+        label: String,
+        /// The box as given.
+        bbox: [f64; 4],
+    },
+    /// The robot pose has a NaN or infinite component.
+    Pose(Pose),
+    /// The grid (fixed or rolling) is unusable.
+    Grid(String),
+    /// The frame's parameter overrides break an invariant.
+    Params(String),
+}
+
+impl fmt::Display for TickError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NonFiniteBox { index, label, bbox } => write!(
+                f,
+                "object {index} (`{label}`): box {bbox:?} has a NaN or infinite coordinate"
+            ),
+            Self::InvertedBox { index, label, bbox: [xmin, ymin, xmax, ymax] } => write!(
+                f,
+                "object {index} (`{label}`): box [{xmin}, {ymin}, {xmax}, {ymax}] is inverted; expected [xmin, ymin, xmax, ymax] with xmin <= xmax and ymin <= ymax"
+            ),
+            Self::Pose(p) => write!(f, "robot pose (x {}, y {}, yaw {}) is not finite", p.x, p.y, p.yaw),
+            Self::Grid(m) => write!(f, "unusable grid: {m}"),
+            Self::Params(m) => write!(f, "invalid parameter override: {m}"),
+        }
+    }
+}
+
+impl std::error::Error for TickError {}
+
+/// A matched object of the current tick.
+#[derive(Debug, Clone, Copy)]
+struct Matched {
+    rule: usize,
+    bbox: [f64; 4],
+    rect: Option<CellRect>,
+    traversable: bool,
+}
+
+/// Executes a layer program tick after tick.
+#[derive(Debug, Clone)]
+pub struct Runtime {
+    program: Program,
+    config: RuntimeConfig,
+    params: Params,
+    pose: Pose,
+    labels: LabelIndex,
+    curves: Vec<Curve>,
+    inflation: Inflation,
+    matched: Vec<Matched>,
+    columns: Vec<f64>,
+    layers: Layers,
+    ticked: bool,
+}
+
+impl Runtime {
+    /// Validates the program and configuration and prepares the runtime.
+    pub fn new(program: Program, config: RuntimeConfig) -> Result<Runtime, RuntimeError> {
+        program.validate().map_err(RuntimeError::Program)?;
+        let params = effective_params(&program.params, &ParamOverrides::default(), &config);
+        params.validate().map_err(|e| RuntimeError::Config(e.to_string()))?;
+        if let Some(w) = &config.rolling_window {
+            window::rolling_spec(w, &Pose::default()).map_err(RuntimeError::Config)?;
+        }
+        let mut runtime = Runtime {
+            labels: LabelIndex::new(&program),
+            program,
+            config,
+            params,
+            pose: Pose::default(),
+            curves: Vec::new(),
+            inflation: Inflation::default(),
+            matched: Vec::new(),
+            columns: Vec::new(),
+            layers: empty_layers(),
+            ticked: false,
+        };
+        runtime.prepare_curves();
+        Ok(runtime)
+    }
+
+    /// Returns the program.
+    pub fn program(&self) -> &Program {
+        &self.program
+    }
+
+    /// Returns the configuration.
+    pub fn config(&self) -> &RuntimeConfig {
+        &self.config
+    }
+
+    /// Returns the parameters of the last tick (before any tick: program and configuration).
+    pub fn params(&self) -> &Params {
+        &self.params
+    }
+
+    /// Returns the robot pose of the last tick.
+    pub fn pose(&self) -> &Pose {
+        &self.pose
+    }
+
+    /// Returns the layers of the last successful tick, or `None` before the first.
+    pub fn layers(&self) -> Option<&Layers> {
+        self.ticked.then_some(&self.layers)
+    }
+
+    /// Returns the speed limit at the robot's position in the last tick, or `None` before the first.
+    pub fn speed_limit_at_robot(&self) -> Option<SpeedLimit> {
+        let layers = self.layers()?;
+        let robot = Point2::new(self.pose.x, self.pose.y);
+        Some(velocity::speed_limit_at(
+            layers,
+            &self.params,
+            &self.program.robot,
+            robot,
+        ))
+    }
+
+    /// Builds every layer of one frame into the runtime's buffers and returns them.
+    pub fn tick(&mut self, frame: &Frame) -> Result<&Layers, TickError> {
+        let params = effective_params(&self.program.params, &frame.params, &self.config);
+        params.validate().map_err(|e| TickError::Params(e.to_string()))?;
+        let spec = check_frame(frame, self.config.rolling_window.as_ref())?;
+        let alpha_override = self.config.params.alpha.or(frame.params.alpha);
+        self.params = params;
+        self.pose = frame.robot;
+        self.reset(spec);
+        self.geometric(frame);
+        self.semantic(frame);
+        self.directional(frame.robot.yaw, alpha_override);
+        self.velocity();
+        self.fuse_and_plan();
+        self.ticked = true;
+        Ok(&self.layers)
+    }
+
+    /// Tabulates the gradient of every side rule with the current parameters.
+    fn prepare_curves(&mut self) {
+        let ops = self.program.objects.iter().filter_map(|o| o.directional.as_ref());
+        let keys: Vec<CurveKey> = ops
+            .map(|op| curve_key(op, &self.params, self.config.params.alpha))
+            .collect();
+        for key in keys {
+            curve_index(&mut self.curves, key);
+        }
+    }
+
+    fn reset(&mut self, spec: GridSpec) {
+        let l = &mut self.layers;
+        l.geo.reset(spec, geometric::FREE);
+        l.sem.reset(spec, semantic::NONE);
+        l.dir.reset(spec, 0);
+        l.dir_mask.reset(spec, false);
+        l.vel.reset(spec, 0);
+        l.vel_mask.reset(spec, false);
+        l.fused.respec(spec, 0);
+        l.spat.respec(spec, 0);
+        l.kin.respec(spec, 0);
+        l.blocked.respec(spec, false);
+        l.stats = TickStats::default();
+    }
+
+    fn geometric(&mut self, frame: &Frame) {
+        let l = &mut self.layers;
+        let spec = *l.geo.spec();
+        let p = &self.params;
+        geometric::mark_points(
+            l.geo.as_mut_slice(),
+            &spec,
+            &frame.points,
+            p.z_min_m,
+            p.h_max_m,
+            &mut l.stats,
+        );
+    }
+
+    /// Matches objects, decides their traversability and writes the semantic layer and `I`.
+    fn semantic(&mut self, frame: &Frame) {
+        self.matched.clear();
+        let l = &mut self.layers;
+        let spec = *l.geo.spec();
+        let mut reported = 0;
+        for (index, object) in frame.objects.iter().enumerate() {
+            let Some(rule_index) = self.labels.rule_of(&object.label) else {
+                l.stats.objects_unknown_label += 1;
+                continue;
+            };
+            let Some(rule) = self.program.objects.get(rule_index) else {
+                continue;
+            };
+            let rect = covered_cells(&spec, object.bbox);
+            l.stats.objects_empty_box += usize::from(rect.is_none());
+            let mean = rect.map(|r| semantic::mean_geo(l.geo.as_slice(), spec.width, r));
+            let (traversable, source) = semantic::traversability(rule, mean, self.params.tau);
+            if let Some(r) = rect {
+                let value = semantic::semantic_value(rule, traversable, self.params.mode);
+                semantic::paint_max(l.sem.as_mut_slice(), spec.width, r, value);
+            }
+            let facts = ReportFacts {
+                index,
+                class: &rule.class,
+                rect,
+                mean,
+                traversable,
+                source,
+            };
+            write_report(&mut l.objects, reported, object, &facts);
+            reported += 1;
+            self.matched.push(Matched {
+                rule: rule_index,
+                bbox: object.bbox,
+                rect,
+                traversable,
+            });
+        }
+        l.objects.truncate(reported);
+        l.stats.objects_total = frame.objects.len();
+        semantic::fuse(l.geo.as_slice(), l.sem.as_slice(), l.fused.as_mut_slice());
+    }
+
+    /// Writes the gradient of every matched object with a side rule.
+    fn directional(&mut self, yaw: f64, alpha_override: Option<f64>) {
+        let l = &mut self.layers;
+        let spec = *l.dir.spec();
+        let mut target = Target {
+            dir: l.dir.as_mut_slice(),
+            mask: l.dir_mask.as_mut_slice(),
+            spec: &spec,
+            columns: &mut self.columns,
+        };
+        for m in &self.matched {
+            let Some(op) = self.program.objects.get(m.rule).and_then(|r| r.directional.as_ref()) else {
+                continue;
+            };
+            let enlarge = match op.enlarge {
+                Enlarge::Always => true,
+                Enlarge::Never => false,
+                Enlarge::IfNonTraversable => !m.traversable,
+            };
+            let bbox = if enlarge {
+                directional::enlarged(m.bbox, self.params.margin_m)
+            } else {
+                m.bbox
+            };
+            let Some(rect) = covered_cells(&spec, bbox) else {
+                continue;
+            };
+            let key = curve_key(op, &self.params, alpha_override);
+            let index = curve_index(&mut self.curves, key);
+            let Some(curve) = self.curves.get(index) else { continue };
+            let lateral = Lateral::of_box(bbox, yaw);
+            directional::paint(&mut target, rect, &lateral, curve, self.params.c_min, self.params.c_max);
+        }
+    }
+
+    /// Writes the speed of every matched object with a speed rule.
+    fn velocity(&mut self) {
+        let l = &mut self.layers;
+        let width = l.vel.spec().width;
+        for m in &self.matched {
+            let Some(op) = self.program.objects.get(m.rule).and_then(|r| r.velocity.as_ref()) else {
+                continue;
+            };
+            let Some(rect) = m.rect else { continue };
+            let cost = velocity::speed_cost(op.speed, &self.params);
+            velocity::paint(l.vel.as_mut_slice(), l.vel_mask.as_mut_slice(), width, rect, cost);
+        }
+    }
+
+    /// Builds the spatial and kinematic costmaps and the planning space.
+    fn fuse_and_plan(&mut self) {
+        let l = &mut self.layers;
+        let (fused, dir, mask) = (l.fused.as_slice(), l.dir.as_slice(), l.dir_mask.as_slice());
+        spatial(fused, dir, mask, self.params.mode, l.spat.as_mut_slice());
+        l.kin.as_mut_slice().copy_from_slice(l.vel.as_slice());
+        let spec = *l.spat.spec();
+        let (radius, r) = (self.params.robot_radius_m, spec.resolution);
+        self.inflation
+            .inflate(l.spat.as_slice(), spec.width, radius, r, l.blocked.as_mut_slice());
+    }
+}
+
+/// Returns the program's parameters with the frame's, then the configuration's overrides.
+fn effective_params(base: &Params, frame: &ParamOverrides, config: &RuntimeConfig) -> Params {
+    let mut p = config.params.apply(&frame.apply(base));
+    if let Some(mode) = config.mode {
+        p.mode = mode;
+    }
+    p
+}
+
+/// Checks pose, grid and boxes of a frame and returns its grid.
+fn check_frame(frame: &Frame, window: Option<&RollingWindow>) -> Result<GridSpec, TickError> {
+    let pose = frame.robot;
+    if !(pose.x.is_finite() && pose.y.is_finite() && pose.yaw.is_finite()) {
+        return Err(TickError::Pose(pose));
+    }
+    let spec = window::grid_for(&frame.grid, &pose, window).map_err(TickError::Grid)?;
+    for (index, object) in frame.objects.iter().enumerate() {
+        check_box(index, object)?;
+    }
+    Ok(spec)
+}
+
+fn check_box(index: usize, object: &FrameObject) -> Result<(), TickError> {
+    let [xmin, ymin, xmax, ymax] = object.bbox;
+    let (label, bbox) = (object.label.clone(), object.bbox);
+    if !object.bbox.iter().all(|v| v.is_finite()) {
+        return Err(TickError::NonFiniteBox { index, label, bbox });
+    }
+    if xmin > xmax || ymin > ymax {
+        return Err(TickError::InvertedBox { index, label, bbox });
+    }
+    Ok(())
+}
+
+/// Returns the curve key of a side rule: its own alpha unless one is overridden.
+fn curve_key(op: &crate::program::DirectionalOp, params: &Params, alpha_override: Option<f64>) -> CurveKey {
+    CurveKey {
+        side: op.side,
+        mode: params.mode,
+        alpha: alpha_override.unwrap_or(op.alpha),
+        c_min: params.c_min,
+        c_max: params.c_max,
+    }
+}
+
+/// Returns the index of a key's curve, tabulating it the first time.
+fn curve_index(curves: &mut Vec<Curve>, key: CurveKey) -> usize {
+    match curves.iter().position(|c| *c.key() == key) {
+        Some(i) => i,
+        None => {
+            curves.push(Curve::new(key));
+            curves.len() - 1
+        }
+    }
+}
+
+/// `C_spat`: 255 where `I` is; else `C_dir` inside a directional box (paper: where `C_dir > 0`); else `I`.
+fn spatial(fused: &[u8], dir: &[u8], mask: &[bool], mode: Mode, spat: &mut [u8]) {
+    let cells = spat.iter_mut().zip(fused).zip(dir).zip(mask);
+    match mode {
+        Mode::Default => cells.for_each(|(((s, i), d), m)| *s = if *i == 255 || !*m { *i } else { *d }),
+        Mode::Paper => cells.for_each(|(((s, i), d), _)| *s = if *i == 255 || *d == 0 { *i } else { *d }),
+    }
+}
+
+/// What a report says beyond the object itself.
+struct ReportFacts<'a> {
+    index: usize,
+    class: &'a str,
+    rect: Option<CellRect>,
+    mean: Option<f64>,
+    traversable: bool,
+    source: TraversabilitySource,
+}
+
+/// Writes report `k`, reusing the strings of an earlier tick's report when there is one.
+fn write_report(reports: &mut Vec<ObjectReport>, k: usize, object: &FrameObject, facts: &ReportFacts<'_>) {
+    let cells = facts.rect.map_or(0, |r| r.len());
+    match reports.get_mut(k) {
+        Some(r) => {
+            r.label.clear();
+            r.label.push_str(&object.label);
+            r.class.clear();
+            r.class.push_str(facts.class);
+            r.index = facts.index;
+            r.bbox = object.bbox;
+            r.cells = cells;
+            r.mean_geo = facts.mean;
+            r.traversable = facts.traversable;
+            r.source = facts.source;
+        }
+        None => reports.push(ObjectReport {
+            index: facts.index,
+            label: object.label.clone(),
+            class: facts.class.to_string(),
+            bbox: object.bbox,
+            cells,
+            mean_geo: facts.mean,
+            traversable: facts.traversable,
+            source: facts.source,
+        }),
+    }
+}
+
+fn empty_layers() -> Layers {
+    let spec = GridSpec {
+        resolution: 0.05,
+        width: 0,
+        height: 0,
+        origin: [0.0, 0.0],
+    };
+    Layers {
+        geo: Grid::filled(spec, geometric::FREE),
+        sem: Grid::filled(spec, 0),
+        fused: Grid::filled(spec, 0),
+        dir: Grid::filled(spec, 0),
+        dir_mask: Grid::filled(spec, false),
+        vel: Grid::filled(spec, 0),
+        vel_mask: Grid::filled(spec, false),
+        spat: Grid::filled(spec, 0),
+        kin: Grid::filled(spec, 0),
+        blocked: Grid::filled(spec, false),
+        objects: Vec::new(),
+        stats: TickStats::default(),
+    }
+}

@@ -1,0 +1,155 @@
+//! The planning space: cells within the robot radius of a lethal cell, as Nav2's inflation
+//! layer marks them (a cell is blocked when its centre is at most `R + 1e-9` from the
+//! centre of a 255 cell).
+//!
+//! A disk is the union of horizontal spans, one per row offset, so the dilation works on
+//! bit rows: each row's lethal bits are dilated sideways one cell at a time, and every
+//! row offset whose span has reached its half-width ORs them into its target row.
+
+/// Distance slack of the inflation test, in metres.
+pub const RADIUS_SLACK: f64 = 1e-9;
+
+/// Reusable state of the planning-space inflation.
+#[derive(Debug, Clone, Default)]
+pub struct Inflation {
+    /// `(radius, resolution)` the kernel was built for.
+    key: Option<(f64, f64)>,
+    /// Half-width in cells of the disk's span at each row offset `0..=k`.
+    half_widths: Vec<usize>,
+    /// Lethal bits, dilated in place, one row of `words` words per grid row.
+    dilated: Vec<u64>,
+    /// Blocked bits.
+    blocked: Vec<u64>,
+}
+
+impl Inflation {
+    /// Returns the kernel's half-widths per row offset (rebuilt only when radius or resolution change).
+    pub fn kernel(&mut self, radius: f64, resolution: f64) -> &[usize] {
+        if self.key != Some((radius, resolution)) {
+            self.half_widths.clear();
+            self.half_widths.extend(disk_half_widths(radius, resolution));
+            self.key = Some((radius, resolution));
+        }
+        &self.half_widths
+    }
+
+    /// Marks `blocked` wherever a lethal cell (value 255 in `spat`) lies within the radius.
+    pub fn inflate(&mut self, spat: &[u8], width: usize, radius: f64, resolution: f64, blocked: &mut [bool]) {
+        let words = width.div_ceil(64).max(1);
+        let height = spat.len() / width.max(1);
+        self.kernel(radius, resolution);
+        pack_lethal(spat, width, words, &mut self.dilated);
+        self.blocked.clear();
+        self.blocked.resize(self.dilated.len(), 0);
+        let max_half = self.half_widths.first().copied().unwrap_or(0);
+        for level in 0..=max_half {
+            if level > 0 {
+                self.dilated.chunks_exact_mut(words).for_each(dilate_row);
+            }
+            for (dy, _) in self.half_widths.iter().enumerate().filter(|(_, w)| **w == level) {
+                or_shifted(&mut self.blocked, &self.dilated, dy * words, height * words);
+            }
+        }
+        unpack(&self.blocked, width, words, blocked);
+    }
+}
+
+/// Returns, for each row offset `dy = 0..=k`, the largest `dx` with the cell centre within the radius.
+fn disk_half_widths(radius: f64, resolution: f64) -> impl Iterator<Item = usize> {
+    let limit = radius + RADIUS_SLACK;
+    let within = move |dx: usize, dy: usize| (dx as f64 * resolution).hypot(dy as f64 * resolution) <= limit;
+    let reach = (limit / resolution).floor().clamp(0.0, 1e6) as usize + 1;
+    (0..=reach).take_while(move |dy| within(0, *dy)).map(move |dy| {
+        let mut dx = 0;
+        while dx < reach && within(dx + 1, dy) {
+            dx += 1;
+        }
+        dx
+    })
+}
+
+/// Packs `spat == 255` into bit rows.
+fn pack_lethal(spat: &[u8], width: usize, words: usize, bits: &mut Vec<u64>) {
+    bits.clear();
+    for row in spat.chunks_exact(width.max(1)) {
+        let mut n = 0;
+        for chunk in row.chunks(64) {
+            let mut word = 0u64;
+            for (k, v) in chunk.iter().enumerate() {
+                word |= u64::from(*v == 255) << k;
+            }
+            bits.push(word);
+            n += 1;
+        }
+        bits.extend(std::iter::repeat_n(0, words - n));
+    }
+}
+
+/// Dilates one bit row by one cell to each side.
+fn dilate_row(row: &mut [u64]) {
+    let mut prev = 0u64;
+    for j in 0..row.len() {
+        let next = row.get(j + 1).copied().unwrap_or(0);
+        if let Some(w) = row.get_mut(j) {
+            let cur = *w;
+            *w = cur | (cur << 1) | (prev >> 63) | (cur >> 1) | (next << 63);
+            prev = cur;
+        }
+    }
+}
+
+/// ORs `src` into `dst` shifted by `offset` words up and down (rows `iy + dy` and `iy - dy`).
+fn or_shifted(dst: &mut [u64], src: &[u64], offset: usize, len: usize) {
+    if offset >= len {
+        return;
+    }
+    let up = dst.iter_mut().skip(offset).zip(src.iter());
+    up.for_each(|(d, s)| *d |= *s);
+    if offset > 0 {
+        let down = dst.iter_mut().zip(src.iter().skip(offset));
+        down.for_each(|(d, s)| *d |= *s);
+    }
+}
+
+/// Expands bit rows into one flag per cell.
+fn unpack(bits: &[u64], width: usize, words: usize, blocked: &mut [bool]) {
+    for (row, row_bits) in blocked.chunks_exact_mut(width.max(1)).zip(bits.chunks_exact(words)) {
+        for (chunk, word) in row.chunks_mut(64).zip(row_bits) {
+            for (k, b) in chunk.iter_mut().enumerate() {
+                *b = (word >> k) & 1 != 0;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn kernel_of_the_scout_radius() {
+        let widths: Vec<usize> = disk_half_widths(0.35, 0.05).collect();
+        assert_eq!(widths, vec![7, 6, 6, 6, 5, 4, 3, 0]);
+        let none: Vec<usize> = disk_half_widths(0.0, 0.05).collect();
+        assert_eq!(none, vec![0]);
+    }
+
+    #[test]
+    fn inflation_matches_a_brute_force_disk() {
+        let (w, h) = (70, 9);
+        let mut spat = vec![100u8; w * h];
+        for i in [0, 63, 64, 65, 130, 280, w * h - 1] {
+            spat[i] = 255;
+        }
+        let mut blocked = vec![false; w * h];
+        Inflation::default().inflate(&spat, w, 0.12, 0.05, &mut blocked);
+        for (i, cell) in blocked.iter().enumerate() {
+            let (x, y) = ((i % w) as f64, (i / w) as f64);
+            let near = (0..w * h).filter(|j| spat[*j] == 255).any(|j| {
+                let (u, v) = ((j % w) as f64, (j / w) as f64);
+                ((x - u) * 0.05).hypot((y - v) * 0.05) <= 0.12 + RADIUS_SLACK
+            });
+            assert_eq!(*cell, near, "cell {i}");
+        }
+    }
+}

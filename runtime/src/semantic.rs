@@ -1,0 +1,66 @@
+//! The semantic layer: stated or inferred traversability written into object boxes, and
+//! its fusion with geometry (`I` in the paper).
+
+use crate::cells::{rect_rows, rect_rows_mut, CellRect};
+use crate::output::TraversabilitySource;
+use crate::program::{Mode, ObjectKind, ObjectRule, SemanticOp};
+
+/// `C_sem` where geometry stands.
+pub const NONE: u8 = 0;
+/// `C_sem` of a box forced free.
+pub const FREE: u8 = 1;
+/// `C_sem` of a box forced lethal.
+pub const LETHAL: u8 = 2;
+
+/// Returns the mean geometric cost over a rectangle of cells.
+pub fn mean_geo(geo: &[u8], width: usize, rect: CellRect) -> f64 {
+    let sum: u64 = rect_rows(geo, width, rect)
+        .map(|row| row.iter().map(|v| u64::from(*v)).sum::<u64>())
+        .sum();
+    sum as f64 / rect.len() as f64
+}
+
+/// Returns whether an object is traversable at this tick, and how that was decided.
+///
+/// An inferred object is non-traversable when its mean geometric cost exceeds `tau`;
+/// a box covering no cell has no mean and is inferred traversable.
+pub fn traversability(rule: &ObjectRule, mean: Option<f64>, tau: f64) -> (bool, TraversabilitySource) {
+    match &rule.semantic {
+        SemanticOp::Stated { value, .. } => (*value, TraversabilitySource::Stated),
+        SemanticOp::Infer => (mean.is_none_or(|m| m <= tau), TraversabilitySource::Inferred),
+    }
+}
+
+/// Returns the `C_sem` value of an object's box.
+///
+/// Default mode: 2 when non-traversable, 1 only for a soft obstacle stated traversable,
+/// else 0. Paper mode: 1 inside every traversable box, stated or inferred.
+pub fn semantic_value(rule: &ObjectRule, traversable: bool, mode: Mode) -> u8 {
+    if !traversable {
+        return LETHAL;
+    }
+    let stated_yes = matches!(rule.semantic, SemanticOp::Stated { value: true, .. });
+    match mode {
+        Mode::Paper => FREE,
+        Mode::Default if stated_yes && rule.kind == ObjectKind::SoftObstacle => FREE,
+        Mode::Default => NONE,
+    }
+}
+
+/// Writes a value into a rectangle where it exceeds what is there (2 over 1 over 0).
+pub fn paint_max(sem: &mut [u8], width: usize, rect: CellRect, value: u8) {
+    for row in rect_rows_mut(sem, width, rect) {
+        row.iter_mut().for_each(|c| *c = (*c).max(value));
+    }
+}
+
+/// Fuses geometry with semantics: `I = C_geo` where `C_sem = 0`, 100 where 1, 255 where 2.
+pub fn fuse(geo: &[u8], sem: &[u8], fused: &mut [u8]) {
+    for ((i, g), s) in fused.iter_mut().zip(geo).zip(sem) {
+        *i = match *s {
+            NONE => *g,
+            FREE => 100,
+            _ => 255,
+        };
+    }
+}
