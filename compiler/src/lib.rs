@@ -2,6 +2,7 @@
 //! explain, lowering to the layer program and the natural-language front end.
 
 pub mod codes;
+pub mod explain;
 pub mod model;
 pub mod nl;
 pub mod ontology;
