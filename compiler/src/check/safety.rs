@@ -1,0 +1,56 @@
+//! Safety: `traversable yes` on a class that must never be driven through (S201).
+//!
+//! The error fires for classes the ontology marks `never_traversable`, for every
+//! solid obstacle, and for unknown classes (kept as solid obstacles, the safe
+//! default). No flag silences it: `traversable yes` makes the semantic layer free the
+//! object's box, and a wrong box over a person or a car would be a collision.
+
+use crate::model::{CheckedRule, Context, TargetRef};
+use grammar::Diagnostic;
+use runtime::program::ObjectKind;
+
+/// Reports `traversable yes` on never-traversable, solid and unknown classes.
+pub fn check_safety(rules: &[CheckedRule], ctx: &Context, diags: &mut Vec<Diagnostic>) {
+    for rule in rules {
+        let Some(t) = rule.traversable.filter(|t| t.value) else {
+            continue;
+        };
+        let TargetRef::Class { name, kind, known } = &rule.target else {
+            continue;
+        };
+        let never = ctx.ontology.class(name).is_some_and(|c| c.never_traversable);
+        if never || !known || *kind == ObjectKind::SolidObstacle {
+            diags.push(unsafe_traversable(name, *kind, *known, t.span));
+        }
+    }
+}
+
+/// Returns the kind's name in prose.
+pub fn kind_name(kind: ObjectKind) -> &'static str {
+    match kind {
+        ObjectKind::Region => "region",
+        ObjectKind::SoftObstacle => "soft obstacle",
+        ObjectKind::SolidObstacle => "solid obstacle",
+        ObjectKind::Agent => "agent",
+    }
+}
+
+fn unsafe_traversable(name: &str, kind: ObjectKind, known: bool, span: grammar::Span) -> Diagnostic {
+    let (message, help) = if known {
+        (
+            format!("`{name}` ({}) can never be traversable", kind_name(kind)),
+            format!(
+                "the robot must not drive through a {name}; `traversable yes` lifts LiDAR obstacles only for soft \
+                 obstacles such as `curtain`"
+            ),
+        )
+    } else {
+        (
+            format!(
+                "`{name}` is not in the ontology and is treated as a solid obstacle, which can never be traversable"
+            ),
+            "if the robot may pass it, add the class to the ontology as a `soft_obstacle`".to_string(),
+        )
+    };
+    Diagnostic::error("S201", message, span, "unsafe: makes the object's box free").with_help(help)
+}
