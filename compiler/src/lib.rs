@@ -4,6 +4,7 @@
 pub mod check;
 pub mod codes;
 pub mod compile;
+pub mod explain;
 pub mod lints;
 pub mod lower;
 pub mod model;
