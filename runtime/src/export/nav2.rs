@@ -122,13 +122,14 @@ impl FilterInfo {
         })
     }
 
-    /// Returns the mask value (1..=100, never 0 which Nav2 reads as "no limit") for a speed.
+    /// Returns the mask value for a speed: rounded down so the limit never exceeds the speed,
+    /// but at least 1, because Nav2 reads 0 as "no limit".
     pub fn encode_speed(&self, speed_mps: f64, max_speed_mps: f64) -> u8 {
         let target = match self.filter_type {
             FilterType::SpeedPercent => speed_mps / max_speed_mps * 100.0,
             FilterType::SpeedAbsolute | FilterType::Keepout => speed_mps,
         };
-        let v = ((target - self.base) / self.multiplier).round();
+        let v = ((target - self.base) / self.multiplier + 1e-6).floor();
         if v.is_finite() {
             v.clamp(1.0, 100.0) as u8
         } else {

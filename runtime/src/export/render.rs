@@ -182,9 +182,9 @@ fn draw_object(canvas: &mut Canvas, layout: &Layout, object: &ObjectReport) {
     canvas.rect_outline(x - 1, y - 1, w + 2, h + 2, 3, colormap::WHITE);
     let pass = if object.traversable { "passable" } else { "not passable" };
     let text = format!("{} ({pass})", object.class);
-    let th = i64::from(font::GLYPH_H);
+    let th = 2 * i64::from(font::GLYPH_H);
     let ty = if y - th - 6 >= 0 { y - th - 6 } else { y + 6 };
-    canvas.label(x, ty, &text, 1, colormap::WHITE, colormap::BLACK);
+    canvas.label(x, ty, &text, 2, colormap::WHITE, colormap::BLACK);
 }
 
 /// Draws the path as an orange polyline with a black border.
@@ -210,7 +210,7 @@ fn draw_robot(canvas: &mut Canvas, layout: &Layout, pose: &Pose, radius_m: f64) 
     }
     let c = layout.world_pixel(pose.x, pose.y);
     let r = layout.metres(radius_m.max(0.0));
-    let len = (2.0 * r).max(24.0);
+    let len = (1.6 * r).max(24.0);
     let (dx, dy) = (pose.yaw.cos(), -pose.yaw.sin());
     let at = |along: f64, across: f64| (c.0 + dx * along - dy * across, c.1 + dy * along + dx * across);
     let tri = [
@@ -245,15 +245,8 @@ fn draw_legend(canvas: &mut Canvas, layout: &Layout, layer: LayerName, params: &
     let spec = &layout.spec;
     let facts = format!("{} x {} cells, {} m", spec.width, spec.height, spec.resolution);
     canvas.text(x, y + 8, &facts, 1, colormap::WHITE);
-    canvas.text(x, y + 20, "+y up, +x right; mode ", 1, colormap::WHITE);
     let mode = format!("{:?}", params.mode).to_lowercase();
-    canvas.text(
-        x + i64::from(font::text_width("+y up, +x right; mode ")) + 6,
-        y + 20,
-        &mode,
-        1,
-        colormap::WHITE,
-    );
+    canvas.text(x, y + 20, &format!("+y up, +x right; mode {mode}"), 1, colormap::WHITE);
 }
 
 /// Semantic legend entries.
@@ -320,10 +313,9 @@ fn speed_key(canvas: &mut Canvas, x: i64, y: i64, params: &Params) -> i64 {
     let speeds = [params.speed_slow_mps, params.speed_normal_mps, params.speed_fast_mps];
     for ((v, name), mps) in classes.iter().zip(speeds) {
         let v = v.clamp(0.0, 255.0) as u8;
-        tick(canvas, x, y, 255, v, &format!("{v} {name} {mps}"));
+        tick(canvas, x, y, 255, v, &format!("{v} {name} {mps} m/s"));
     }
-    canvas.text(x + 34, y + 270, "(m/s)", 1, colormap::WHITE);
-    swatches(canvas, x, y + 284, &[(colormap::NO_RULE, "no speed rule")])
+    swatches(canvas, x, y + 266, &[(colormap::NO_RULE, "no speed rule")])
 }
 
 /// Draws the key of the overlays (robot, object boxes, path); returns the y below it.

@@ -91,7 +91,7 @@ fn paint(l: &mut Layers, ix: usize, iy: usize, x: f64, y: f64) {
             set(&mut l.spat, d.floor() as u8);
         }
     }
-    let near_car = x >= CAR[0] - 0.3 && x <= CAR[2] + 0.3 && y >= CAR[1] - 0.3 && y <= CAR[3] + 0.3;
+    let near_car = inside([CAR[0] - 0.3, CAR[1] - 0.3, CAR[2] + 0.3, CAR[3] + 0.3], x, y);
     *l.blocked.get_mut(ix, iy).unwrap() = near_car;
     for (b, v) in [(GRASS, 0u8), (LANE, 255u8)] {
         if inside(b, x, y) {
@@ -109,7 +109,7 @@ fn objects() -> Vec<ObjectReport> {
             label: "car".into(),
             class: "car".into(),
             bbox: CAR,
-            cells: 110,
+            cells: 100,
             mean_geo: Some(255.0),
             traversable: false,
             source: TraversabilitySource::Inferred,
