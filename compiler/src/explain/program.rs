@@ -10,6 +10,7 @@ use runtime::program::{
     DirectionalOp, Enlarge, Mode, ObjectKind, ObjectRule, Origin, Params, Program, RobotRule, Scope, SemanticOp, Side,
     Speed, VelocityOp,
 };
+use runtime::velocity::{default_limit, speed_for_value};
 use std::fmt::Write as _;
 
 /// Samples shown as numbers across the box (t = 0, 0.1, ..., 1).
@@ -352,10 +353,17 @@ fn velocity_lines(out: &mut String, op: &VelocityOp, params: &Params) {
     );
     let _ = writeln!(
         out,
-        "    the velocity limiter allows at most {} inside the box",
+        "    the velocity limiter allows at most {}",
         allowed_words(op, params)
     );
-    let _ = writeln!(out, "    where speed boxes overlap, the slowest rule wins");
+    let _ = writeln!(
+        out,
+        "      while the robot's cell, or one ahead on its path, is in the box"
+    );
+    let _ = writeln!(
+        out,
+        "    there it replaces the robot-wide default; where speed boxes overlap, the slowest wins"
+    );
 }
 
 fn speed_meaning(speed: Speed) -> &'static str {
@@ -366,15 +374,17 @@ fn speed_meaning(speed: Speed) -> &'static str {
     }
 }
 
+/// Returns the limiter's speed for an object's velocity value, from the runtime's own limiter.
 fn allowed_words(op: &VelocityOp, params: &Params) -> String {
-    if op.target_mps > params.max_speed_mps {
+    let allowed = speed_for_value(op.cost, params);
+    if op.target_mps > allowed {
         format!(
             "{} m/s, the platform's maximum (the target {} m/s is above it)",
-            num(params.max_speed_mps),
+            num(allowed),
             num(op.target_mps)
         )
     } else {
-        format!("{} m/s", num(op.target_mps))
+        format!("{} m/s", num(allowed))
     }
 }
 
@@ -402,18 +412,19 @@ fn robot_section(out: &mut String, robot: &RobotRule, checked: &Checked, params:
         let _ = writeln!(out, "  fields:");
         field_lines(out, Field::Speed, robot_effective(robot), &rules, source);
     }
+    let limit = default_limit(params, robot);
     match &robot.velocity {
         Some(op) => {
-            let (speed, by) = (speed_word(op.speed), origin_words(&op.origin));
-            let (target, cost) = (num(op.target_mps), op.cost);
+            let (speed, by, target) = (speed_word(op.speed), origin_words(&op.origin), num(op.target_mps));
+            let _ = writeln!(out, "  default speed {speed}, set by {by}: target {target} m/s");
             let _ = writeln!(
                 out,
-                "  default speed {speed}, set by {by}: target {target} m/s (C_vel = {cost})"
+                "    where no object speed rule covers the robot's cell, the velocity limiter allows at most {} m/s",
+                num(limit.mps)
             );
             let _ = writeln!(
                 out,
-                "    wherever no object rule sets a speed, the velocity limiter allows at most {}",
-                allowed_words(op, params)
+                "    (a fallback of the limiter: it writes no velocity-layer cells)"
             );
         }
         None => {
@@ -421,7 +432,7 @@ fn robot_section(out: &mut String, robot: &RobotRule, checked: &Checked, params:
                 out,
                 "  no default speed: outside speed-rule boxes the velocity limiter allows the platform's maximum, \
                  {} m/s",
-                num(params.max_speed_mps)
+                num(limit.mps)
             );
         }
     }
