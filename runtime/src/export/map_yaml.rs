@@ -64,11 +64,12 @@ impl MapYaml {
             MapMode::Scale => (1.0, 0.0),
             MapMode::Trinary | MapMode::Raw => (DEFAULT_OCCUPIED_THRESH, DEFAULT_FREE_THRESH),
         };
+        let [x0, y0] = spec.origin;
         Self {
             image: image.to_string(),
             mode,
             resolution: spec.resolution,
-            origin: [spec.origin[0], spec.origin[1], 0.0],
+            origin: [x0, y0, 0.0],
             negate: 0,
             occupied_thresh,
             free_thresh,

@@ -28,13 +28,13 @@ pub mod speed;
 pub mod summary;
 
 pub use layer::{LayerName, ParseLayerNameError};
-pub use render::render_png;
+pub use render::{render_png, render_png_with_params};
 pub use summary::{summary, Summary};
 
 use crate::frame::Frame;
 use crate::grid::GridSpec;
 use crate::output::Layers;
-use crate::program::Program;
+use crate::program::{Params, Program};
 use map_yaml::{MapMode, MapYaml};
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -146,11 +146,24 @@ pub fn checked_spec(layers: &Layers) -> Result<GridSpec, ExportError> {
     }
 }
 
-/// Writes every export file of one tick into `dir` (created if missing) and returns their paths.
+/// Writes every export file of one tick into `dir` (created if missing) and returns their paths;
+/// the parameters are the program's with the frame's overrides.
 pub fn write_layers(
     layers: &Layers,
     frame: &Frame,
     program: &Program,
+    dir: &Path,
+) -> Result<Vec<PathBuf>, ExportError> {
+    write_layers_with_params(layers, frame, program, &effective_params(frame, program), dir)
+}
+
+/// Writes every export file of one tick with the tick's effective parameters
+/// (`Runtime::params()` after the tick, which include configuration overrides such as `--mode`).
+pub fn write_layers_with_params(
+    layers: &Layers,
+    frame: &Frame,
+    program: &Program,
+    params: &Params,
     dir: &Path,
 ) -> Result<Vec<PathBuf>, ExportError> {
     let spec = checked_spec(layers)?;
@@ -161,11 +174,15 @@ pub fn write_layers(
         let yaml = MapYaml::new(&spec, &format!("{layer}.pgm"), MapMode::Raw);
         written.extend(write_map(dir, layer.as_str(), &bytes, &yaml)?);
     }
-    let params = frame.params.apply(&program.params);
-    written.extend(nav2::write_nav2(layers, program, &params, dir)?);
-    let summary = summary::summary(layers, frame, program, &params);
+    written.extend(nav2::write_nav2(layers, program, params, dir)?);
+    let summary = summary::summary(layers, frame, program, params);
     written.push(summary::write_summary(&summary, dir)?);
     Ok(written)
+}
+
+/// Returns the program's parameters with the frame's overrides applied.
+pub fn effective_params(frame: &Frame, program: &Program) -> Params {
+    frame.params.apply(&program.params)
 }
 
 /// Writes `<stem>.pgm` and `<stem>.yaml` and returns both paths.

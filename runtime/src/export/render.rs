@@ -74,8 +74,9 @@ impl Layout {
     /// Returns the (fractional) pixel position of a point in the grid frame.
     pub fn world_pixel(&self, x: f64, y: f64) -> (f64, f64) {
         let (r, s) = (self.spec.resolution, f64::from(self.scale));
-        let px = (x - self.spec.origin[0]) / r * s;
-        let py = f64::from(self.map_height) - (y - self.spec.origin[1]) / r * s;
+        let [x0, y0] = self.spec.origin;
+        let px = (x - x0) / r * s;
+        let py = f64::from(self.map_height) - (y - y0) / r * s;
         (px, py)
     }
 
@@ -96,7 +97,7 @@ pub struct Image {
     pub rgb: Vec<u8>,
 }
 
-/// Writes a PNG picture of one layer to `out`.
+/// Writes a PNG picture of one layer to `out` (parameters: the program's with the frame's overrides).
 pub fn render_png(
     layer: LayerName,
     layers: &Layers,
@@ -105,7 +106,20 @@ pub fn render_png(
     path: Option<&[[f64; 2]]>,
     out: &Path,
 ) -> Result<(), ExportError> {
-    let image = render_image(layer, layers, frame, program, path)?;
+    let params = super::effective_params(frame, program);
+    render_png_with_params(layer, layers, frame, &params, path, out)
+}
+
+/// Writes a PNG picture of one layer with the tick's effective parameters (`Runtime::params()`).
+pub fn render_png_with_params(
+    layer: LayerName,
+    layers: &Layers,
+    frame: &Frame,
+    params: &Params,
+    path: Option<&[[f64; 2]]>,
+    out: &Path,
+) -> Result<(), ExportError> {
+    let image = render_image(layer, layers, frame, params, path)?;
     write_png(&image, out)
 }
 
@@ -114,22 +128,21 @@ pub fn render_image(
     layer: LayerName,
     layers: &Layers,
     frame: &Frame,
-    program: &Program,
+    params: &Params,
     path: Option<&[[f64; 2]]>,
 ) -> Result<Image, ExportError> {
     let spec = checked_spec(layers)?;
     let layout = Layout::for_spec(&spec)?;
-    let params = frame.params.apply(&program.params);
     let mut canvas = Canvas::new(layout.width, layout.height, colormap::PANEL);
     draw_cells(&mut canvas, &layout, layer, layers);
-    for object in &layers.objects {
-        draw_object(&mut canvas, &layout, object);
-    }
     if let Some(points) = path {
         draw_path(&mut canvas, &layout, points);
     }
+    for object in &layers.objects {
+        draw_object(&mut canvas, &layout, object);
+    }
     draw_robot(&mut canvas, &layout, &frame.robot, params.robot_radius_m);
-    draw_legend(&mut canvas, &layout, layer, &params, path.is_some());
+    draw_legend(&mut canvas, &layout, layer, params, path.is_some());
     Ok(Image {
         width: canvas.width,
         height: canvas.height,

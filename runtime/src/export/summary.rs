@@ -7,6 +7,7 @@ use crate::frame::{Frame, Pose};
 use crate::grid::{Grid, GridSpec};
 use crate::output::{Layers, ObjectReport, TickStats};
 use crate::program::{Mode, Params, Program, Speed};
+use crate::velocity;
 use nalgebra::Point2;
 use serde::Serialize;
 use std::path::{Path, PathBuf};
@@ -190,28 +191,23 @@ fn robot_cell(spec: &GridSpec, pose: &Pose) -> Option<(usize, usize)> {
     spec.cell_of(Point2::new(pose.x, pose.y))
 }
 
-/// Returns the speed limit at the robot: its cell's kinematic value where a speed rule covers
-/// it, else the robot-wide default, else the maximum speed.
+/// Returns the speed limit at the robot, from [`crate::velocity::speed_limit_at`]: its cell's
+/// kinematic value where a speed rule covers it, else the robot-wide default, else the maximum speed.
 pub fn speed_limit_at_robot(layers: &Layers, frame: &Frame, program: &Program, params: &Params) -> SpeedLimit {
-    let cell = robot_cell(layers.kin.spec(), &frame.robot);
-    let ruled = cell.filter(|&(ix, iy)| layers.vel_mask.get(ix, iy) == Some(true));
-    let kin = ruled.and_then(|(ix, iy)| layers.kin.get(ix, iy));
-    let (mps, source, class) = match (kin, speed::robot_default(program, params)) {
-        (Some(k), _) => (
-            speed::speed_of_cost(params, k),
+    let point = Point2::new(frame.robot.x, frame.robot.y);
+    let limit = velocity::speed_limit_at(layers, params, &program.robot, point);
+    let (source, class, kin) = match limit.source {
+        velocity::SpeedSource::Rule { value, .. } => (
             SpeedSource::ObjectRule,
-            speed::class_of_cost(params, k),
+            speed::class_of_cost(params, value),
+            Some(value),
         ),
-        (None, Some(d)) => (
-            d,
-            SpeedSource::RobotRule,
-            program.robot.velocity.as_ref().map(|v| v.speed),
-        ),
-        (None, None) => (params.max_speed_mps, SpeedSource::MaxSpeed, None),
+        velocity::SpeedSource::RobotDefault { speed } => (SpeedSource::RobotRule, Some(speed), None),
+        velocity::SpeedSource::MaxSpeed => (SpeedSource::MaxSpeed, None, None),
     };
     SpeedLimit {
-        mps,
-        percent_of_max: round4(mps / params.max_speed_mps * 100.0),
+        mps: limit.mps,
+        percent_of_max: round4(limit.mps / params.max_speed_mps * 100.0),
         source,
         class,
         kin,
