@@ -546,8 +546,15 @@ fn origin_words(origin: &Origin) -> String {
     format!("{}:{} ({})", origin.file, origin.line, scope_word(origin.scope))
 }
 
+/// Formats a number with at most three decimals and no trailing zeros (`3`, `127.5`, `1.667`).
 fn num(value: f64) -> String {
-    format!("{value}")
+    let text = format!("{value:.3}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    if text == "-0" {
+        "0".to_string()
+    } else {
+        text.to_string()
+    }
 }
 
 fn plural(n: usize) -> &'static str {
