@@ -20,7 +20,7 @@ use std::path::Path;
 /// The map's longer side is upscaled to at least this many pixels.
 pub const MIN_MAP_PX: usize = 600;
 /// Width of the legend panel in pixels.
-pub const PANEL_W: u32 = 260;
+pub const PANEL_W: u32 = 290;
 /// Height of the canvas at least (the legend needs it).
 pub const MIN_HEIGHT: u32 = 600;
 /// Largest picture rendered, in pixels.

@@ -213,12 +213,32 @@ pub fn frame(x: f64, y: f64, yaw: f64) -> Frame {
     }
 }
 
+/// A fresh, empty directory for one test, removed when dropped (kept when
+/// `NORMNAV_KEEP_TEST_OUTPUT` is set, to look at the files).
+pub struct OutDir(PathBuf);
+
+impl std::ops::Deref for OutDir {
+    type Target = std::path::Path;
+
+    fn deref(&self) -> &std::path::Path {
+        &self.0
+    }
+}
+
+impl Drop for OutDir {
+    fn drop(&mut self) {
+        if std::env::var_os("NORMNAV_KEEP_TEST_OUTPUT").is_none() {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
+    }
+}
+
 /// Returns a fresh, empty directory for one test.
-pub fn out_dir(name: &str) -> PathBuf {
+pub fn out_dir(name: &str) -> OutDir {
     let dir = std::env::temp_dir().join(format!("normnav-export-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::fs::create_dir_all(&dir).unwrap();
-    dir
+    OutDir(dir)
 }
 
 /// Returns the pixels of a P5 file (after its `P5\nW H\n255\n` header), top row first.
