@@ -123,7 +123,10 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(128))]
 
     #[test]
-    fn any_span_renders_in_every_format(text in text_strategy(), spans in prop::collection::vec((0usize..200, 0usize..200), 1..4)) {
+    fn any_span_renders_in_every_format(
+        text in text_strategy(),
+        spans in prop::collection::vec((0usize..200, 0usize..200), 1..4),
+    ) {
         let source = Source::new("p.norm", text.clone());
         let mut diag = Diagnostic::error("P001", "unexpected character", Span::new(spans[0].0, spans[0].1), "here");
         for (s, e) in spans.iter().skip(1) {
