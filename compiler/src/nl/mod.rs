@@ -5,7 +5,14 @@
 //! [`SentenceResult`]s whose rules are rendered to rule-language text and then go
 //! through the same parser and checker as a hand-written `.norm` file.
 
+pub mod corpus;
+pub mod emit;
+pub mod instructions;
 pub mod llm;
+pub mod offline;
+pub mod pipeline;
+
+pub use offline::OfflineParser;
 
 use grammar::Diagnostic;
 use serde::Serialize;

@@ -1,0 +1,219 @@
+//! Renders parsed instructions: rule-language text (one rule per line, each with its
+//! sentence as `from "..."` provenance) and the tuples view (one JSON line per
+//! sentence) printed by `normc parse FILE --emit tuples`.
+
+use crate::nl::{SentenceResult, Tuple};
+use grammar::Span;
+use serde::Serialize;
+
+/// Generated rule-language text and where each rule came from.
+#[derive(Debug, Clone, PartialEq, Eq, Default)]
+pub struct Dsl {
+    /// The rule file.
+    pub text: String,
+    /// One entry per generated rule line.
+    pub origins: Vec<Origin>,
+}
+
+/// Where one generated rule line came from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Origin {
+    /// Byte span of the line in [`Dsl::text`] (without the newline).
+    pub span: Span,
+    /// 1-based line in [`Dsl::text`].
+    pub line: u32,
+    /// Index of the sentence result the rule came from.
+    pub result: usize,
+}
+
+impl Dsl {
+    /// Returns the index of the sentence result whose rule line contains a byte offset.
+    pub fn result_at(&self, offset: usize) -> Option<usize> {
+        self.origins
+            .iter()
+            .find(|o| o.span.start <= offset && offset <= o.span.end)
+            .map(|o| o.result)
+    }
+}
+
+/// Quotes a string for the rule language, escaping `"`, `\`, newlines and tabs.
+pub fn quote(text: &str) -> String {
+    let mut out = String::with_capacity(text.len() + 2);
+    out.push('"');
+    for c in text.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            '\t' => out.push_str("\\t"),
+            '\r' => {}
+            _ => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+/// Returns one rule line (without newline): `online car: side left, speed slow from "..."`.
+pub fn rule_line(tuple: &Tuple, sentence: Option<&str>) -> String {
+    let target = tuple.object.as_deref().unwrap_or("robot");
+    let fields: Vec<String> = [
+        ("side", &tuple.side),
+        ("speed", &tuple.speed),
+        ("traversable", &tuple.traversable),
+    ]
+    .into_iter()
+    .filter_map(|(name, value)| value.as_ref().map(|v| format!("{name} {v}")))
+    .collect();
+    let mut line = format!("{} {target}: {}", tuple.scope, fields.join(", "));
+    if let Some(s) = sentence {
+        line.push_str(" from ");
+        line.push_str(&quote(s));
+    }
+    line
+}
+
+/// Renders every result as a rule file; sentences without rules become comments naming the code.
+pub fn dsl(results: &[SentenceResult]) -> Dsl {
+    let mut out = Dsl::default();
+    let mut line = 1u32;
+    for (index, result) in results.iter().enumerate() {
+        if result.rules.is_empty() {
+            out.text.push_str(&no_rule_comment(result));
+            out.text.push('\n');
+            line += 1;
+            continue;
+        }
+        for tuple in &result.rules {
+            let start = out.text.len();
+            out.text.push_str(&rule_line(tuple, Some(&result.instruction.sentence)));
+            out.origins.push(Origin {
+                span: Span::new(start, out.text.len()),
+                line,
+                result: index,
+            });
+            out.text.push('\n');
+            line += 1;
+        }
+    }
+    out
+}
+
+fn no_rule_comment(result: &SentenceResult) -> String {
+    let codes: Vec<&str> = result.diagnostics.iter().map(|d| d.code).collect();
+    let sentence = result.instruction.sentence.replace(['\n', '\r'], " ");
+    match codes.is_empty() {
+        true => format!("# no rule: {sentence}"),
+        false => format!("# no rule ({}): {sentence}", codes.join(", ")),
+    }
+}
+
+#[derive(Serialize)]
+struct TupleLine<'a> {
+    sentence: &'a str,
+    rules: &'a [Tuple],
+    diagnostics: &'a [grammar::Diagnostic],
+}
+
+/// Returns the tuples view of one result as one line of JSON (no newline), keys in a fixed order.
+pub fn tuples_line(result: &SentenceResult) -> String {
+    let line = TupleLine {
+        sentence: &result.instruction.sentence,
+        rules: &result.rules,
+        diagnostics: &result.diagnostics,
+    };
+    serde_json::to_string(&line).unwrap_or_default()
+}
+
+/// Returns the tuples view of every result, one JSON line each.
+pub fn tuples(results: &[SentenceResult]) -> String {
+    let mut out = String::new();
+    for r in results {
+        out.push_str(&tuples_line(r));
+        out.push('\n');
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::nl::Instruction;
+    use grammar::ast::Scope;
+
+    fn tuple(object: Option<&str>, side: Option<&str>, speed: Option<&str>) -> Tuple {
+        Tuple {
+            object: object.map(str::to_string),
+            side: side.map(str::to_string),
+            speed: speed.map(str::to_string),
+            traversable: None,
+            scope: "online".into(),
+        }
+    }
+
+    #[test]
+    fn rule_lines_carry_escaped_provenance() {
+        let t = tuple(Some("manhole cover"), Some("left"), Some("slow"));
+        assert_eq!(
+            rule_line(&t, Some("say \"left\" \\ ok")),
+            r#"online manhole cover: side left, speed slow from "say \"left\" \\ ok""#
+        );
+        assert_eq!(
+            rule_line(&tuple(None, None, Some("slow")), None),
+            "online robot: speed slow"
+        );
+    }
+
+    #[test]
+    fn dsl_records_origins_and_comments_refusals() {
+        let instruction = Instruction {
+            sentence: "pass the car on the left".into(),
+            scope: Scope::Online,
+            line: 1,
+            span: Span::new(0, 24),
+        };
+        let ok = SentenceResult {
+            instruction: instruction.clone(),
+            rules: vec![tuple(Some("car"), Some("left"), None)],
+            diagnostics: vec![],
+        };
+        let refused = SentenceResult {
+            instruction,
+            rules: vec![],
+            diagnostics: vec![grammar::Diagnostic::error("T403", "x", Span::new(0, 1), "y")],
+        };
+        let out = dsl(&[refused, ok]);
+        assert_eq!(
+            out.text,
+            "# no rule (T403): pass the car on the left\nonline car: side left from \"pass the car on the left\"\n"
+        );
+        assert_eq!(out.origins.len(), 1);
+        assert_eq!(out.origins[0].line, 2);
+        assert_eq!(out.result_at(out.origins[0].span.start + 3), Some(1));
+        assert_eq!(out.result_at(0), None);
+    }
+
+    #[test]
+    fn tuples_use_null_for_empty_fields() {
+        let r = SentenceResult {
+            instruction: Instruction {
+                sentence: "move slowly".into(),
+                scope: Scope::Offline,
+                line: 1,
+                span: Span::new(0, 11),
+            },
+            rules: vec![Tuple {
+                object: None,
+                side: None,
+                speed: Some("slow".into()),
+                traversable: None,
+                scope: "offline".into(),
+            }],
+            diagnostics: vec![],
+        };
+        assert_eq!(
+            tuples_line(&r),
+            r#"{"sentence":"move slowly","rules":[{"object":null,"side":null,"speed":"slow","traversable":null,"scope":"offline"}],"diagnostics":[]}"#
+        );
+    }
+}
