@@ -1,1 +1,5 @@
-fn main() {}
+//! The `normc` binary: see `normc --help`.
+
+fn main() -> std::process::ExitCode {
+    compiler::cli::main().into()
+}
