@@ -2,6 +2,7 @@
 //! explain, lowering to the layer program and the natural-language front end.
 
 pub mod check;
+pub mod cli;
 pub mod codes;
 pub mod compile;
 pub mod explain;
