@@ -87,3 +87,11 @@ fn heldout_accuracy_is_reported() {
     assert!(entries.len() >= 30);
     insta::assert_yaml_snapshot!("heldout_tuples", rows(&entries, &results));
 }
+
+#[test]
+fn second_heldout_batch_accuracy_is_reported() {
+    let (entries, results, report) = run("heldout-2.yaml");
+    print_report("held-out (second batch)", &report);
+    assert!(entries.len() >= 30);
+    insta::assert_yaml_snapshot!("heldout2_tuples", rows(&entries, &results));
+}
