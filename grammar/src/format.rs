@@ -167,7 +167,10 @@ mod tests {
     fn formats_the_canonical_way() {
         let src = "\n\n  online   car :side left,speed slow   from \"a \\\"b\\\"\"#c  \n\n\n#x\nparam  margin=1.0m\n\n";
         let out = format_source(src).unwrap();
-        assert_eq!(out, "online car: side left, speed slow from \"a \\\"b\\\"\"  #c\n\n#x\nparam margin = 1.0 m\n");
+        assert_eq!(
+            out,
+            "online car: side left, speed slow from \"a \\\"b\\\"\"  #c\n\n#x\nparam margin = 1.0 m\n"
+        );
         assert_eq!(format_source(&out).unwrap(), out);
     }
 

@@ -75,7 +75,12 @@ pub fn lex_line<'a>(line: &'a str, offset: usize, out: &mut Vec<Token<'a>>) {
             return;
         };
         let span = Span::new(start, start + text.len());
-        out.push(Token { kind, text, span, spaced });
+        out.push(Token {
+            kind,
+            text,
+            span,
+            spaced,
+        });
         rest = next;
     }
 }
@@ -85,14 +90,14 @@ fn next_token(input: &str) -> Option<(TokenKind, &str, &str)> {
     if input.is_empty() {
         return None;
     }
+    if let Ok((rest, text)) = word(input) {
+        return Some((TokenKind::Word, text, rest));
+    }
     if let Ok((rest, text)) = comment(input) {
         return Some((TokenKind::Comment, text, rest));
     }
     if input.starts_with('"') {
         return Some(string(input));
-    }
-    if let Ok((rest, text)) = word(input) {
-        return Some((TokenKind::Word, text, rest));
     }
     if let Ok((rest, text)) = number_chunk(input) {
         return Some(number(text, rest, input));
@@ -144,9 +149,11 @@ fn comment(input: &str) -> IResult<&str, &str> {
 /// Recognises the maximal run that starts like a number: `-`? then a digit or `.digit`.
 fn number_chunk(input: &str) -> IResult<&str, &str> {
     let start = alt((digit1, recognize(pair(char('.'), digit1))));
-    recognize(tuple((opt(char('-')), start, take_while(|c: char| c.is_ascii_alphanumeric() || c == '.' || c == '_'))))(
-        input,
-    )
+    recognize(tuple((
+        opt(char('-')),
+        start,
+        take_while(|c: char| c.is_ascii_alphanumeric() || c == '.' || c == '_'),
+    )))(input)
 }
 
 /// Recognises a well-formed number: `-`? digits, then optionally `.` digits.
@@ -206,7 +213,10 @@ pub struct BadEscape {
 ///
 /// Returns the text and every unknown escape; an unknown escape keeps its character.
 pub fn unescape(literal: &str, offset: usize) -> (String, Vec<BadEscape>) {
-    let body = literal.strip_prefix('"').and_then(|s| s.strip_suffix('"')).unwrap_or(literal);
+    let body = literal
+        .strip_prefix('"')
+        .and_then(|s| s.strip_suffix('"'))
+        .unwrap_or(literal);
     let mut out = String::with_capacity(body.len());
     let mut bad = Vec::new();
     let mut chars = body.char_indices();
@@ -296,16 +306,28 @@ mod tests {
     #[test]
     fn lexes_strings() {
         use TokenKind::*;
-        assert_eq!(kinds(r#""a \" b" "open"#), vec![(Str, r#""a \" b""#), (Unterminated, r#""open"#), (Eol, "")]);
+        assert_eq!(
+            kinds(r#""a \" b" "open"#),
+            vec![(Str, r#""a \" b""#), (Unterminated, r#""open"#), (Eol, "")]
+        );
         let (text, bad) = unescape(r#""x\ty\q""#, 10);
         assert_eq!(text, "x\tyq");
-        assert_eq!(bad, vec![BadEscape { text: "\\q".into(), span: Span::new(15, 17) }]);
+        assert_eq!(
+            bad,
+            vec![BadEscape {
+                text: "\\q".into(),
+                span: Span::new(15, 17)
+            }]
+        );
     }
 
     #[test]
     fn lexes_non_ascii_words_and_junk() {
         use TokenKind::*;
-        assert_eq!(kinds("草坪：;"), vec![(Word, "草坪"), (Junk, "："), (Junk, ";"), (Eol, "")]);
+        assert_eq!(
+            kinds("草坪：;"),
+            vec![(Word, "草坪"), (Junk, "："), (Junk, ";"), (Eol, "")]
+        );
     }
 
     #[test]

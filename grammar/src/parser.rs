@@ -40,7 +40,10 @@ const BOM: &str = "\u{feff}";
 
 /// Parses a whole rule file; never panics, whatever the input.
 pub fn parse(src: &str) -> Parsed {
-    let mut state = State::default();
+    let mut state = State {
+        items: Vec::with_capacity(src.bytes().filter(|b| *b == b'\n').count() + 1),
+        ..State::default()
+    };
     let (body, mut offset) = match src.strip_prefix(BOM) {
         Some(rest) => (rest, BOM.len()),
         None => (src, 0),
@@ -107,13 +110,21 @@ type Toks<'s, 'a> = &'s [Token<'a>];
 /// The result of a token parser.
 type PResult<'s, 'a, T> = IResult<Toks<'s, 'a>, T, Fail>;
 
-/// Why a token parser stopped: a diagnostic ready to report.
+/// Why a token parser stopped.
+///
+/// Backtracking (`nom::Err::Error`) is cheap: it only records where; a committed
+/// failure carries the diagnostic to report.
 #[derive(Debug)]
-struct Fail(Box<Diagnostic>);
+enum Fail {
+    /// The parser did not match at this token; an alternative may.
+    Backtrack(Span),
+    /// The line is wrong; report this.
+    Report(Box<Diagnostic>),
+}
 
 impl<'s, 'a> ParseError<Toks<'s, 'a>> for Fail {
     fn from_error_kind(input: Toks<'s, 'a>, _kind: ErrorKind) -> Self {
-        Fail::new(unexpected(&first(input), "here"))
+        Fail::Backtrack(first(input).span)
     }
 
     fn append(_input: Toks<'s, 'a>, _kind: ErrorKind, other: Self) -> Self {
@@ -124,7 +135,22 @@ impl<'s, 'a> ParseError<Toks<'s, 'a>> for Fail {
 impl Fail {
     /// Wraps a diagnostic.
     fn new(diag: Diagnostic) -> Self {
-        Fail(Box::new(diag))
+        Fail::Report(Box::new(diag))
+    }
+
+    /// Returns the diagnostic to report, describing a backtrack by the token at its span.
+    fn into_diagnostic(self, tokens: Toks<'_, '_>) -> Diagnostic {
+        match self {
+            Fail::Report(diag) => *diag,
+            Fail::Backtrack(span) => {
+                let tok = tokens
+                    .iter()
+                    .find(|t| t.span == span)
+                    .copied()
+                    .unwrap_or_else(|| first(tokens));
+                unexpected(&tok, "here")
+            }
+        }
     }
 }
 
@@ -181,7 +207,12 @@ fn describe(tok: &Token<'_>) -> String {
 
 /// Returns the generic "unexpected token" diagnostic.
 fn unexpected(tok: &Token<'_>, context: &str) -> Diagnostic {
-    Diagnostic::error("P017", format!("unexpected {} {context}", describe(tok)), tok.span, "not expected here")
+    Diagnostic::error(
+        "P017",
+        format!("unexpected {} {context}", describe(tok)),
+        tok.span,
+        "not expected here",
+    )
 }
 
 /// Parses one non-blank line; returns the item or the diagnostic that stops it.
@@ -199,7 +230,7 @@ fn parse_line(tokens: Toks<'_, '_>, cx: &mut Cx) -> Result<Node<Item>, Diagnosti
     };
     match result {
         Ok((_, item)) => Ok(Node::new(item, span)),
-        Err(nom::Err::Error(Fail(d)) | nom::Err::Failure(Fail(d))) => Err(*d),
+        Err(nom::Err::Error(f) | nom::Err::Failure(f)) => Err(f.into_diagnostic(tokens)),
         Err(nom::Err::Incomplete(_)) => Err(unexpected(&first(tokens), "here")),
     }
 }
@@ -207,7 +238,11 @@ fn parse_line(tokens: Toks<'_, '_>, cx: &mut Cx) -> Result<Node<Item>, Diagnosti
 /// Returns the span from the first token to the last one before the end of the line.
 fn line_span(tokens: Toks<'_, '_>) -> Span {
     let start = tokens.first().map_or(0, |t| t.span.start);
-    let end = tokens.iter().rev().find(|t| t.kind != TokenKind::Eol).map_or(start, |t| t.span.end);
+    let end = tokens
+        .iter()
+        .rev()
+        .find(|t| t.kind != TokenKind::Eol)
+        .map_or(start, |t| t.span.end);
     Span::new(start, end)
 }
 
@@ -218,13 +253,20 @@ fn is_terminator(tok: &Token<'_>) -> bool {
 
 /// Reports `;` at the end of a line and returns the tokens without it, when there is one.
 fn strip_terminators<'a>(tokens: Toks<'_, 'a>, cx: &mut Cx) -> Option<Vec<Token<'a>>> {
-    let tail = tokens.iter().rposition(|t| !matches!(t.kind, TokenKind::Eol | TokenKind::Comment))?;
+    let tail = tokens
+        .iter()
+        .rposition(|t| !matches!(t.kind, TokenKind::Eol | TokenKind::Comment))?;
     let last = tokens.get(tail)?;
     if !is_terminator(last) || tail == 0 {
         return None;
     }
-    let diag = Diagnostic::error("P001", format!("unexpected `{}` at the end of the line", last.text), last.span, "remove this")
-        .with_help("lines need no terminator: each rule or parameter ends at the end of its line");
+    let diag = Diagnostic::error(
+        "P001",
+        format!("unexpected `{}` at the end of the line", last.text),
+        last.span,
+        "remove this",
+    )
+    .with_help("lines need no terminator: each rule or parameter ends at the end of its line");
     cx.soft.push(diag);
     let mut kept: Vec<Token<'a>> = tokens.iter().take(tail).copied().collect();
     kept.extend(tokens.iter().skip(tail + 1).copied());
@@ -236,8 +278,13 @@ fn lexical_error(tok: &Token<'_>) -> Option<Diagnostic> {
     match tok.kind {
         TokenKind::Junk => Some(junk(tok)),
         TokenKind::Unterminated => Some(
-            Diagnostic::error("P007", "unterminated string", tok.span, "this string has no closing `\"`")
-                .with_help("close the string with `\"` on the same line; write `\\\"` for a quote inside it"),
+            Diagnostic::error(
+                "P007",
+                "unterminated string",
+                tok.span,
+                "this string has no closing `\"`",
+            )
+            .with_help("close the string with `\"` on the same line; write `\\\"` for a quote inside it"),
         ),
         TokenKind::BadNumber => Some(bad_number(tok)),
         _ => None,
@@ -246,7 +293,12 @@ fn lexical_error(tok: &Token<'_>) -> Option<Diagnostic> {
 
 /// Returns the diagnostic for a stray character, with advice for the look-alikes.
 fn junk(tok: &Token<'_>) -> Diagnostic {
-    let diag = Diagnostic::error("P001", format!("unexpected character `{}`", tok.text), tok.span, "not part of the language");
+    let diag = Diagnostic::error(
+        "P001",
+        format!("unexpected character `{}`", tok.text),
+        tok.span,
+        "not part of the language",
+    );
     let help = match tok.text {
         "：" => "use the ASCII colon `:`",
         "，" | "、" => "use the ASCII comma `,` between fields",
@@ -266,7 +318,10 @@ fn bad_number(tok: &Token<'_>) -> Diagnostic {
     let help = if text.ends_with('.') {
         format!("write digits after the point, such as `{text}0`, or drop the point")
     } else if text.trim_start_matches('-').starts_with('.') {
-        format!("write a digit before the point, such as `{}`", text.replacen('.', "0.", 1))
+        format!(
+            "write a digit before the point, such as `{}`",
+            text.replacen('.', "0.", 1)
+        )
     } else if let Some(plain) = text.parse::<f64>().ok().filter(|v| v.is_finite()) {
         format!("exponents are not supported; write the number out in full: `{plain}`")
     } else {
@@ -314,7 +369,7 @@ fn end_of_line<'s, 'a>(t: Toks<'s, 'a>, context: &str, help: &str) -> PResult<'s
 fn rule<'s, 'a>(t: Toks<'s, 'a>, cx: &mut Cx) -> PResult<'s, 'a, Rule> {
     let (t, scope) = scope(t)?;
     let (t, (target, words)) = target(t, scope.as_ref())?;
-    let (t, _) = colon(t, &words)?;
+    let (t, _) = colon(t, words)?;
     let (t, fields) = fields(t, cx)?;
     let (t, provenance) = provenance(t, cx)?;
     let (t, trailing_comment) = trailing_comment(t)?;
@@ -351,8 +406,9 @@ fn scope<'s, 'a>(t: Toks<'s, 'a>) -> PResult<'s, 'a, Option<Node<Scope>>> {
 }
 
 /// Parses the target: `robot` or the words of an object name.
-fn target<'s, 'a>(t: Toks<'s, 'a>, scope: Option<&Node<Scope>>) -> PResult<'s, 'a, (Node<Target>, Vec<Token<'a>>)> {
-    let (rest, words) = nom::multi::many0(token(TokenKind::Word))(t)?;
+fn target<'s, 'a>(t: Toks<'s, 'a>, scope: Option<&Node<Scope>>) -> PResult<'s, 'a, (Node<Target>, Toks<'s, 'a>)> {
+    let count = t.iter().take_while(|w| w.kind == TokenKind::Word).count();
+    let (words, rest) = t.split_at(count.min(t.len()));
     let (Some(head), Some(last)) = (words.first(), words.last()) else {
         return fail(missing_target(&first(t), scope));
     };
@@ -360,10 +416,10 @@ fn target<'s, 'a>(t: Toks<'s, 'a>, scope: Option<&Node<Scope>>) -> PResult<'s, '
         return fail(second_scope(head, second, scope));
     }
     let span = head.span.join(last.span);
-    let node = match words.as_slice() {
+    let node = match words {
         [only] if only.text == "robot" => Target::Robot,
         [only] => Target::Object(only.text.to_string()),
-        _ => Target::Object(join_words(&words)),
+        _ => Target::Object(join_words(words)),
     };
     Ok((rest, (Node::new(node, span), words)))
 }
@@ -422,18 +478,40 @@ fn missing_colon(tok: &Token<'_>, words: &[Token<'_>]) -> Diagnostic {
     };
     if tok.kind == TokenKind::Equals {
         let target = join_words(words);
-        return Diagnostic::error("P002", "expected `:` after the object name", tok.span, "expected `:` here, found `=`")
-            .with_label(head.span.join(last.span), "the object name")
-            .with_help(format!("rules use `:` after the object: `{target}: side left`; `=` is for `param` lines"));
+        return Diagnostic::error(
+            "P002",
+            "expected `:` after the object name",
+            tok.span,
+            "expected `:` here, found `=`",
+        )
+        .with_label(head.span.join(last.span), "the object name")
+        .with_help(format!(
+            "rules use `:` after the object: `{target}: side left`; `=` is for `param` lines"
+        ));
     }
     let more = if tok.kind == TokenKind::Comma { ", ..." } else { "" };
-    let split = words.iter().skip(1).position(|w| values_of(w.text).is_some()).map(|i| i + 1);
+    let split = words
+        .iter()
+        .skip(1)
+        .position(|w| values_of(w.text).is_some())
+        .map(|i| i + 1);
     let (object, rest) = words.split_at(split.unwrap_or(words.len()));
     let object_end = object.last().map_or(head.span.end, |w| w.span.end);
-    let at = if rest.is_empty() { tok.span } else { Span::new(object_end, object_end) };
-    let label = if rest.is_empty() { format!("expected `:` here, found {}", describe(tok)) } else { "expected `:` here".into() };
+    let at = if rest.is_empty() {
+        tok.span
+    } else {
+        Span::new(object_end, object_end)
+    };
+    let label = if rest.is_empty() {
+        format!("expected `:` here, found {}", describe(tok))
+    } else {
+        "expected `:` here".into()
+    };
     let help = match rest {
-        [] => format!("write the object, then `:`, then its fields: `{}: side left`", join_words(object)),
+        [] => format!(
+            "write the object, then `:`, then its fields: `{}: side left`",
+            join_words(object)
+        ),
         _ => format!("write `{}: {}{more}`", join_words(object), join_words(rest)),
     };
     Diagnostic::error("P002", "expected `:` after the object name", at, label)
@@ -468,13 +546,23 @@ fn between_fields<'s, 'a>(t: Toks<'s, 'a>, field_end: usize) -> PResult<'s, 'a, 
         TokenKind::Eol | TokenKind::Comment => Ok((t, None)),
         TokenKind::Word if tok.text == "from" => Ok((t, None)),
         TokenKind::Word => fail(
-            Diagnostic::error("P006", "expected `,` between fields", Span::new(field_end, field_end), "add `,` here")
-                .with_label(tok.span, "the next field starts here")
-                .with_help("separate fields with `, `, such as `side left, speed slow`"),
+            Diagnostic::error(
+                "P006",
+                "expected `,` between fields",
+                Span::new(field_end, field_end),
+                "add `,` here",
+            )
+            .with_label(tok.span, "the next field starts here")
+            .with_help("separate fields with `, `, such as `side left, speed slow`"),
         ),
         TokenKind::Str => fail(
-            Diagnostic::error("P009", "expected `from` before the sentence", tok.span, "this sentence has no `from`")
-                .with_help("write the sentence after the fields as `from \"...\"`"),
+            Diagnostic::error(
+                "P009",
+                "expected `from` before the sentence",
+                tok.span,
+                "this sentence has no `from`",
+            )
+            .with_help("write the sentence after the fields as `from \"...\"`"),
         ),
         _ => fail(unexpected(&tok, "after the field").with_help("fields are a name and a value, separated by `, `")),
     }
@@ -482,7 +570,9 @@ fn between_fields<'s, 'a>(t: Toks<'s, 'a>, field_end: usize) -> PResult<'s, 'a, 
 
 /// Returns whether the input starts a provenance (`from` then a string or nothing else).
 fn at_provenance(t: Toks<'_, '_>) -> bool {
-    peek_word(t) == Some("from") && t.get(1).is_some_and(|n| matches!(n.kind, TokenKind::Str | TokenKind::Eol))
+    peek_word(t) == Some("from")
+        && t.get(1)
+            .is_some_and(|n| matches!(n.kind, TokenKind::Str | TokenKind::Eol))
 }
 
 /// Parses one field: a name then a value. `after` is the `,` before it, if any.
@@ -538,8 +628,16 @@ fn field_value<'s, 'a>(t: Toks<'s, 'a>, name: &Token<'a>, cx: &mut Cx) -> PResul
 
 /// Returns the (soft) diagnostic for `side = left`.
 fn separator_in_field(sep: &Token<'_>, name: &Token<'_>, value: &Token<'_>) -> Diagnostic {
-    Diagnostic::error("P005", format!("unexpected `{}` in a field", sep.text), sep.span, "remove this")
-        .with_help(format!("fields are written `{} {}`, a name and a value separated by a space", name.text, value.text))
+    Diagnostic::error(
+        "P005",
+        format!("unexpected `{}` in a field", sep.text),
+        sep.span,
+        "remove this",
+    )
+    .with_help(format!(
+        "fields are written `{} {}`, a name and a value separated by a space",
+        name.text, value.text
+    ))
 }
 
 /// Returns the values a field takes, for help text.
@@ -551,7 +649,11 @@ fn values_of(name: &str) -> Option<&'static str> {
 fn missing_value(tok: &Token<'_>, name: &Token<'_>) -> Diagnostic {
     let message = match tok.kind {
         TokenKind::Number | TokenKind::Str => {
-            format!("expected a word as the value of `{}`, found {}", name.text, describe(tok))
+            format!(
+                "expected a word as the value of `{}`, found {}",
+                name.text,
+                describe(tok)
+            )
         }
         _ => format!("expected a value after `{}`", name.text),
     };
@@ -562,7 +664,8 @@ fn missing_value(tok: &Token<'_>, name: &Token<'_>) -> Diagnostic {
     };
     let help = match (name.text, tok.kind) {
         ("speed", TokenKind::Number) => {
-            "speeds are named `slow`, `normal` or `fast`; set their values with `param speed.slow = 0.3 m/s`".to_string()
+            "speeds are named `slow`, `normal` or `fast`; set their values with `param speed.slow = 0.3 m/s`"
+                .to_string()
         }
         (n, _) => match values_of(n) {
             Some(values) => format!("`{n}` takes {values}, such as `{n} {}`", example_value(n)),
@@ -589,9 +692,14 @@ fn provenance<'s, 'a>(t: Toks<'s, 'a>, cx: &mut Cx) -> PResult<'s, 'a, Option<No
     let Ok((rest, lit)) = token(TokenKind::Str)(rest) else {
         let found = first(rest);
         return fail(
-            Diagnostic::error("P009", format!("expected a string after `from`, found {}", describe(&found)), found.span, "expected a string")
-                .with_label(from.span, "`from` introduces the sentence the rule came from")
-                .with_help("write the sentence in double quotes: `from \"pass the car on the left\"`"),
+            Diagnostic::error(
+                "P009",
+                format!("expected a string after `from`, found {}", describe(&found)),
+                found.span,
+                "expected a string",
+            )
+            .with_label(from.span, "`from` introduces the sentence the rule came from")
+            .with_help("write the sentence in double quotes: `from \"pass the car on the left\"`"),
         );
     };
     Ok((rest, Some(string_node(&lit, cx))))
@@ -602,8 +710,13 @@ fn string_node(lit: &Token<'_>, cx: &mut Cx) -> Node<String> {
     let (text, bad) = unescape(lit.text, lit.span.start);
     for escape in bad {
         cx.soft.push(
-            Diagnostic::error("P008", format!("unknown escape `{}` in a string", escape.text), escape.span, "unknown escape")
-                .with_help("strings know `\\\"`, `\\\\`, `\\n` and `\\t`; write `\\\\` for a backslash"),
+            Diagnostic::error(
+                "P008",
+                format!("unknown escape `{}` in a string", escape.text),
+                escape.span,
+                "unknown escape",
+            )
+            .with_help("strings know `\\\"`, `\\\\`, `\\n` and `\\t`; write `\\\\` for a backslash"),
         );
     }
     Node::new(text, lit.span)
@@ -637,9 +750,14 @@ fn param_name<'s, 'a>(t: Toks<'s, 'a>, kw: &Token<'a>) -> PResult<'s, 'a, Node<S
     let head = first(t);
     if head.kind != TokenKind::Word {
         return fail(
-            Diagnostic::error("P015", format!("expected a parameter name after `param`, found {}", describe(&head)), head.span, "expected a name")
-                .with_label(kw.span, "this starts a parameter")
-                .with_help("write `param NAME = VALUE`, such as `param alpha = 3.0`"),
+            Diagnostic::error(
+                "P015",
+                format!("expected a parameter name after `param`, found {}", describe(&head)),
+                head.span,
+                "expected a name",
+            )
+            .with_label(kw.span, "this starts a parameter")
+            .with_help("write `param NAME = VALUE`, such as `param alpha = 3.0`"),
         );
     }
     let mut t = t.get(1..).unwrap_or_default();
@@ -651,9 +769,14 @@ fn param_name<'s, 'a>(t: Toks<'s, 'a>, kw: &Token<'a>) -> PResult<'s, 'a, Node<S
         }
         if next.kind != TokenKind::Word || next.spaced {
             return fail(
-                Diagnostic::error("P015", "expected a word after `.` in the parameter name", next.span, "expected a word")
-                    .with_label(dot.span, "after this `.`")
-                    .with_help("dotted names are written without spaces, such as `speed.slow`"),
+                Diagnostic::error(
+                    "P015",
+                    "expected a word after `.` in the parameter name",
+                    next.span,
+                    "expected a word",
+                )
+                .with_label(dot.span, "after this `.`")
+                .with_help("dotted names are written without spaces, such as `speed.slow`"),
             );
         }
         text.push('.');
@@ -675,9 +798,14 @@ fn equals<'s, 'a>(t: Toks<'s, 'a>, name: &Node<String>) -> PResult<'s, 'a, Token
         _ => format!("write `param {} = VALUE`, such as `param alpha = 3.0`", name.node),
     };
     fail(
-        Diagnostic::error("P010", "expected `=` after the parameter name", tok.span, format!("expected `=`, found {}", describe(&tok)))
-            .with_label(name.span, "the parameter")
-            .with_help(help),
+        Diagnostic::error(
+            "P010",
+            "expected `=` after the parameter name",
+            tok.span,
+            format!("expected `=`, found {}", describe(&tok)),
+        )
+        .with_label(name.span, "the parameter")
+        .with_help(help),
     )
 }
 
@@ -688,9 +816,14 @@ fn param_value<'s, 'a>(t: Toks<'s, 'a>, name: &Node<String>) -> PResult<'s, 'a, 
         TokenKind::Number => number_value(t),
         TokenKind::Word => word_value(t),
         _ => fail(
-            Diagnostic::error("P011", format!("expected a value for `{}`, found {}", name.node, describe(&tok)), tok.span, "expected a value")
-                .with_label(name.span, "the parameter")
-                .with_help("a value is a number with an optional unit or a word, such as `1.0 m` or `paper`"),
+            Diagnostic::error(
+                "P011",
+                format!("expected a value for `{}`, found {}", name.node, describe(&tok)),
+                tok.span,
+                "expected a value",
+            )
+            .with_label(name.span, "the parameter")
+            .with_help("a value is a number with an optional unit or a word, such as `1.0 m` or `paper`"),
         ),
     }
 }
@@ -710,8 +843,13 @@ fn number_value<'s, 'a>(t: Toks<'s, 'a>) -> PResult<'s, 'a, Node<ParamValue>> {
         Ok(v) if f64::is_finite(v) => v,
         _ => {
             return fail(
-                Diagnostic::error("P012", format!("number `{}` is too large", abbreviated(num.text)), num.span, "out of range")
-                    .with_help("numbers must fit a 64-bit float"),
+                Diagnostic::error(
+                    "P012",
+                    format!("number `{}` is too large", abbreviated(num.text)),
+                    num.span,
+                    "out of range",
+                )
+                .with_help("numbers must fit a 64-bit float"),
             )
         }
     };
@@ -805,8 +943,16 @@ fn word_value<'s, 'a>(t: Toks<'s, 'a>) -> PResult<'s, 'a, Node<ParamValue>> {
     if let Some(u) = unit_tokens(t).and_then(|(text, _, _)| Unit::parse(&text)) {
         let span = unit_tokens(t).map_or(first(t).span, |(_, span, _)| span);
         return fail(
-            Diagnostic::error("P013", format!("unit `{}` with no number", u.as_str()), span, "expected a number before the unit")
-                .with_help(format!("write the number before the unit, such as `1.0 {}`", u.as_str())),
+            Diagnostic::error(
+                "P013",
+                format!("unit `{}` with no number", u.as_str()),
+                span,
+                "expected a number before the unit",
+            )
+            .with_help(format!(
+                "write the number before the unit, such as `1.0 {}`",
+                u.as_str()
+            )),
         );
     }
     let (rest, word) = token(TokenKind::Word)(t)?;

@@ -9,7 +9,10 @@ fn render(src: &str, diags: &[Diagnostic]) -> String {
         out.push_str(&format!("{} {}\n", d.code, d.message));
         for l in &d.labels {
             let text = src.get(l.span.start..l.span.end).unwrap_or("<bad span>");
-            out.push_str(&format!("  [{}..{}] `{}`: {}\n", l.span.start, l.span.end, text, l.message));
+            out.push_str(&format!(
+                "  [{}..{}] `{}`: {}\n",
+                l.span.start, l.span.end, text, l.message
+            ));
         }
         if let Some(h) = &d.help {
             out.push_str(&format!("  help: {h}\n"));
@@ -69,5 +72,25 @@ fn every_mistake_has_a_precise_diagnostic() {
         assert!(!parsed.diagnostics.is_empty(), "{name}: no diagnostic for {line:?}");
         let text = format!("{line}\n---\n{}", render(line, &parsed.diagnostics));
         insta::assert_snapshot!(*name, text);
+    }
+}
+
+#[test]
+fn every_parse_code_has_an_explain_page() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut codes = Vec::new();
+    for file in ["src/parser.rs", "src/lexer.rs", "src/format.rs"] {
+        let src = std::fs::read_to_string(root.join(file)).unwrap();
+        for (i, _) in src.match_indices("\"P0") {
+            codes.push(src[i + 1..i + 5].to_string());
+        }
+    }
+    codes.sort();
+    codes.dedup();
+    assert!(codes.len() >= 15, "{codes:?}");
+    for code in codes {
+        let page = root.join("../compiler/docs/codes").join(format!("{code}.md"));
+        let text = std::fs::read_to_string(&page).unwrap_or_else(|_| panic!("no page for {code}"));
+        assert!(text.starts_with(&format!("# {code}: ")), "{code}: bad first line");
     }
 }

@@ -50,7 +50,10 @@ fn canonical_form_rules() {
         ("param tau = 0150", "param tau = 0150\n"),
         ("a: b c\n\n\n\nd: e f\n\n", "a: b c\n\nd: e f\n"),
         ("\u{feff}car: side left\r\n", "car: side left\n"),
-        ("car: side left from \"tab\there\"", "car: side left from \"tab\\there\"\n"),
+        (
+            "car: side left from \"tab\there\"",
+            "car: side left from \"tab\\there\"\n",
+        ),
     ];
     for (src, want) in cases {
         assert_eq!(format_source(src).unwrap(), want, "{src:?}");

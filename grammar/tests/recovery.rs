@@ -17,7 +17,11 @@ fn three_bad_lines_give_three_diagnostics_and_keep_the_good_lines() {
         .map(|d| src[..d.primary_span().unwrap().start].matches('\n').count() + 1)
         .collect();
     assert_eq!(lines, [2, 4, 6]);
-    let targets: Vec<_> = parsed.file.rules().map(|(r, _)| r.target.node.as_str().to_string()).collect();
+    let targets: Vec<_> = parsed
+        .file
+        .rules()
+        .map(|(r, _)| r.target.node.as_str().to_string())
+        .collect();
     assert_eq!(targets, ["grass", "curtain", "robot"]);
     assert_eq!(parsed.file.params().count(), 1);
     common::assert_spans_valid(src, &parsed);
@@ -68,7 +72,13 @@ fn numbers_keep_their_text_sign_and_unit() {
     assert!(parsed.diagnostics.is_empty());
     let values: Vec<_> = parsed.file.params().map(|(p, _)| p.value.node.clone()).collect();
     match &values[..] {
-        [ParamValue::Number { value: a, text: ta, unit: Some(ua) }, ParamValue::Number { value: b, unit: None, .. }, c, ParamValue::Word(w)] => {
+        [ParamValue::Number {
+            value: a,
+            text: ta,
+            unit: Some(ua),
+        }, ParamValue::Number {
+            value: b, unit: None, ..
+        }, c, ParamValue::Word(w)] => {
             assert_eq!((*a, ta.as_str(), ua.node.as_str()), (-0.5, "-0.5", "m"));
             assert_eq!(*b, -1.0);
             assert!(c.unit().is_some_and(|u| (u.to_si(5.4) - 1.5).abs() < 1e-12));
@@ -88,6 +98,11 @@ fn non_ascii_words_with_accents_and_marks() {
 #[test]
 fn blank_lines_merge_into_one_item() {
     let parsed = parse("a: b c\n\n \n\t\nd: e f\n");
-    let kinds: Vec<_> = parsed.file.items.iter().map(|i| matches!(i.node, Item::Blank)).collect();
+    let kinds: Vec<_> = parsed
+        .file
+        .items
+        .iter()
+        .map(|i| matches!(i.node, Item::Blank))
+        .collect();
     assert_eq!(kinds, [false, true, false]);
 }

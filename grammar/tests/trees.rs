@@ -37,8 +37,17 @@ fn spans_cover_exactly_what_was_written() {
         let parsed = parse(&src);
         for (rule, span) in parsed.file.rules() {
             let text = &src[span.start..span.end];
-            assert!(!text.starts_with(char::is_whitespace) && !text.ends_with(char::is_whitespace), "{name}: {text:?}");
-            assert_eq!(&src[rule.target.span.start..rule.target.span.end].split_whitespace().collect::<Vec<_>>().join(" "), rule.target.node.as_str());
+            assert!(
+                !text.starts_with(char::is_whitespace) && !text.ends_with(char::is_whitespace),
+                "{name}: {text:?}"
+            );
+            assert_eq!(
+                &src[rule.target.span.start..rule.target.span.end]
+                    .split_whitespace()
+                    .collect::<Vec<_>>()
+                    .join(" "),
+                rule.target.node.as_str()
+            );
             for f in &rule.fields {
                 assert_eq!(&src[f.node.name.span.start..f.node.name.span.end], f.node.name.node);
                 assert_eq!(&src[f.node.value.span.start..f.node.value.span.end], f.node.value.node);

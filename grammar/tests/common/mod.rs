@@ -14,7 +14,9 @@ pub fn root() -> PathBuf {
 pub fn corpus() -> Vec<(String, PathBuf)> {
     let mut files = Vec::new();
     for (prefix, dir) in [("valid", "tests/fixtures/valid"), ("rules", "rules")] {
-        let Ok(entries) = std::fs::read_dir(root().join(dir)) else { continue };
+        let Ok(entries) = std::fs::read_dir(root().join(dir)) else {
+            continue;
+        };
         for path in entries.filter_map(Result::ok).map(|e| e.path()) {
             if path.extension().is_some_and(|x| x == "norm") {
                 let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("?").to_string();
