@@ -568,11 +568,9 @@ fn between_fields<'s, 'a>(t: Toks<'s, 'a>, field_end: usize) -> PResult<'s, 'a, 
     }
 }
 
-/// Returns whether the input starts a provenance (`from` then a string or nothing else).
+/// Returns whether the input starts a provenance: after the `:`, `from` is reserved.
 fn at_provenance(t: Toks<'_, '_>) -> bool {
     peek_word(t) == Some("from")
-        && t.get(1)
-            .is_some_and(|n| matches!(n.kind, TokenKind::Str | TokenKind::Eol))
 }
 
 /// Parses one field: a name then a value. `after` is the `,` before it, if any.
