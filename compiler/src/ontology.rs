@@ -202,26 +202,37 @@ impl Ontology {
     }
 }
 
-/// Returns the Levenshtein distance between two strings, by characters.
+/// Returns the edit distance between two strings, by characters, counting an adjacent swap as one edit.
 pub fn edit_distance(a: &str, b: &str) -> usize {
+    let a: Vec<char> = a.chars().collect();
     let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut diag = row.first().copied().unwrap_or(0);
-        if let Some(first) = row.first_mut() {
-            *first = i + 1;
-        }
-        for (j, cb) in b.iter().enumerate() {
-            let up = row.get(j + 1).copied().unwrap_or(usize::MAX);
-            let left = row.get(j).copied().unwrap_or(usize::MAX);
-            let cost = diag + usize::from(ca != *cb);
-            diag = up;
-            if let Some(cell) = row.get_mut(j + 1) {
-                *cell = cost.min(up.saturating_add(1)).min(left.saturating_add(1));
+    let width = b.len() + 1;
+    let mut d: Vec<usize> = vec![0; (a.len() + 1) * width];
+    let at = |i: usize, j: usize| i * width + j;
+    for i in 0..=a.len() {
+        for j in 0..=b.len() {
+            let value = osa_cell(&a, &b, &d, i, j, width);
+            if let Some(cell) = d.get_mut(at(i, j)) {
+                *cell = value;
             }
         }
     }
-    row.last().copied().unwrap_or(0)
+    d.last().copied().unwrap_or(0)
+}
+
+/// Computes one cell of the optimal-string-alignment table from the cells before it.
+fn osa_cell(a: &[char], b: &[char], d: &[usize], i: usize, j: usize, width: usize) -> usize {
+    if i == 0 || j == 0 {
+        return i.max(j);
+    }
+    let get = |i: usize, j: usize| d.get(i * width + j).copied().unwrap_or(usize::MAX - 1);
+    let (ca, cb) = (a.get(i - 1), b.get(j - 1));
+    let cost = usize::from(ca != cb);
+    let mut best = (get(i - 1, j) + 1).min(get(i, j - 1) + 1).min(get(i - 1, j - 1) + cost);
+    if i > 1 && j > 1 && ca == b.get(j - 2) && a.get(i - 2) == cb {
+        best = best.min(get(i - 2, j - 2) + 1);
+    }
+    best
 }
 
 #[cfg(test)]
@@ -259,5 +270,7 @@ mod tests {
         assert_eq!(edit_distance("kitten", "sitting"), 3);
         assert_eq!(edit_distance("", "abc"), 3);
         assert_eq!(edit_distance("草坪", "草地"), 1);
+        assert_eq!(edit_distance("cra", "car"), 1);
+        assert_eq!(edit_distance("abc", ""), 3);
     }
 }

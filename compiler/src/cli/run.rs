@@ -57,7 +57,7 @@ pub fn tick(cli: &Cli, args: &TickArgs) -> Result<ExitStatus, CliError> {
     let layers = rt.layers().ok_or_else(|| CliError::new("the tick produced no layers"))?;
     std::fs::create_dir_all(&args.out)
         .map_err(|e| CliError::new(format!("cannot create `{}`: {e}", args.out.display())))?;
-    let written = runtime::export::write_layers(layers, &frame, rt.program(), &args.out)
+    let written = runtime::export::write_layers_with_params(layers, &frame, rt.program(), rt.params(), &args.out)
         .map_err(|e| CliError::new(e.to_string()))?;
     for path in written {
         println!("{}", path.display());
@@ -85,7 +85,7 @@ pub fn render(cli: &Cli, args: &RenderArgs) -> Result<ExitStatus, CliError> {
     };
     let (rt, frame) = run_tick(cli, &args.program, &args.frame, args.mode)?;
     let layers = rt.layers().ok_or_else(|| CliError::new("the tick produced no layers"))?;
-    runtime::export::render::render_png(layer, layers, &frame, rt.program(), path.as_deref(), &args.output)
+    runtime::export::render::render_png_with_params(layer, layers, &frame, rt.params(), path.as_deref(), &args.output)
         .map_err(|e| CliError::new(e.to_string()))?;
     println!("{}", args.output.display());
     Ok(ExitStatus::Clean)
