@@ -471,52 +471,52 @@ fn colon<'s, 'a>(t: Toks<'s, 'a>, words: &[Token<'a>]) -> PResult<'s, 'a, Token<
     }
 }
 
+/// The message of P002.
+const MISSING_COLON: &str = "expected `:` after the object name";
+
 /// Returns the diagnostic for a target not followed by `:`, suggesting where it goes.
 fn missing_colon(tok: &Token<'_>, words: &[Token<'_>]) -> Diagnostic {
     let (Some(head), Some(last)) = (words.first(), words.last()) else {
         return unexpected(tok, "here");
     };
     if tok.kind == TokenKind::Equals {
-        let target = join_words(words);
-        return Diagnostic::error(
-            "P002",
-            "expected `:` after the object name",
-            tok.span,
-            "expected `:` here, found `=`",
-        )
-        .with_label(head.span.join(last.span), "the object name")
-        .with_help(format!(
-            "rules use `:` after the object: `{target}: side left`; `=` is for `param` lines"
-        ));
+        let help = format!(
+            "rules use `:` after the object: `{}: side left`; `=` is for `param` lines",
+            join_words(words)
+        );
+        return Diagnostic::error("P002", MISSING_COLON, tok.span, "expected `:` here, found `=`")
+            .with_label(head.span.join(last.span), "the object name")
+            .with_help(help);
     }
-    let more = if tok.kind == TokenKind::Comma { ", ..." } else { "" };
     let split = words
         .iter()
         .skip(1)
         .position(|w| values_of(w.text).is_some())
-        .map(|i| i + 1);
-    let (object, rest) = words.split_at(split.unwrap_or(words.len()));
-    let object_end = object.last().map_or(head.span.end, |w| w.span.end);
-    let at = if rest.is_empty() {
-        tok.span
-    } else {
-        Span::new(object_end, object_end)
-    };
-    let label = if rest.is_empty() {
-        format!("expected `:` here, found {}", describe(tok))
-    } else {
-        "expected `:` here".into()
-    };
-    let help = match rest {
-        [] => format!(
+        .map_or(words.len(), |i| i + 1);
+    let (object, fields) = words.split_at(split);
+    let object_span = object.last().map_or(head.span, |w| head.span.join(w.span));
+    let diag = match fields {
+        [] => Diagnostic::error(
+            "P002",
+            MISSING_COLON,
+            tok.span,
+            format!("expected `:` here, found {}", describe(tok)),
+        )
+        .with_help(format!(
             "write the object, then `:`, then its fields: `{}: side left`",
             join_words(object)
-        ),
-        _ => format!("write `{}: {}{more}`", join_words(object), join_words(rest)),
+        )),
+        _ => {
+            let more = if tok.kind == TokenKind::Comma { ", ..." } else { "" };
+            let at = Span::new(object_span.end, object_span.end);
+            Diagnostic::error("P002", MISSING_COLON, at, "expected `:` here").with_help(format!(
+                "write `{}: {}{more}`",
+                join_words(object),
+                join_words(fields)
+            ))
+        }
     };
-    Diagnostic::error("P002", "expected `:` after the object name", at, label)
-        .with_label(head.span.join(Span::new(object_end, object_end)), "the object name")
-        .with_help(help)
+    diag.with_label(object_span, "the object name")
 }
 
 /// Parses the field list: one or more fields separated by `,`.
@@ -747,42 +747,45 @@ fn param<'s, 'a>(t: Toks<'s, 'a>) -> PResult<'s, 'a, Param> {
 fn param_name<'s, 'a>(t: Toks<'s, 'a>, kw: &Token<'a>) -> PResult<'s, 'a, Node<String>> {
     let head = first(t);
     if head.kind != TokenKind::Word {
+        let message = format!("expected a parameter name after `param`, found {}", describe(&head));
+        return fail(
+            Diagnostic::error("P015", message, head.span, "expected a name")
+                .with_label(kw.span, "this starts a parameter")
+                .with_help("write `param NAME = VALUE`, such as `param alpha = 3.0`"),
+        );
+    }
+    let mut name = Node::new(head.text.to_string(), head.span);
+    let mut t = t.get(1..).unwrap_or_default();
+    while let Some(rest) = name_part(t, &mut name)? {
+        t = rest;
+    }
+    Ok((t, name))
+}
+
+/// Appends `.word` to a dotted name when the input starts with it; returns the rest, or `None` when done.
+fn name_part<'s, 'a>(t: Toks<'s, 'a>, name: &mut Node<String>) -> Result<Option<Toks<'s, 'a>>, nom::Err<Fail>> {
+    let (Some(dot), Some(next)) = (t.first(), t.get(1)) else {
+        return Ok(None);
+    };
+    if dot.kind != TokenKind::Dot || dot.spaced {
+        return Ok(None);
+    }
+    if next.kind != TokenKind::Word || next.spaced {
         return fail(
             Diagnostic::error(
                 "P015",
-                format!("expected a parameter name after `param`, found {}", describe(&head)),
-                head.span,
-                "expected a name",
+                "expected a word after `.` in the parameter name",
+                next.span,
+                "expected a word",
             )
-            .with_label(kw.span, "this starts a parameter")
-            .with_help("write `param NAME = VALUE`, such as `param alpha = 3.0`"),
+            .with_label(dot.span, "after this `.`")
+            .with_help("dotted names are written without spaces, such as `speed.slow`"),
         );
     }
-    let mut t = t.get(1..).unwrap_or_default();
-    let mut span = head.span;
-    let mut text = head.text.to_string();
-    while let (Some(dot), Some(next)) = (t.first(), t.get(1)) {
-        if dot.kind != TokenKind::Dot || dot.spaced {
-            break;
-        }
-        if next.kind != TokenKind::Word || next.spaced {
-            return fail(
-                Diagnostic::error(
-                    "P015",
-                    "expected a word after `.` in the parameter name",
-                    next.span,
-                    "expected a word",
-                )
-                .with_label(dot.span, "after this `.`")
-                .with_help("dotted names are written without spaces, such as `speed.slow`"),
-            );
-        }
-        text.push('.');
-        text.push_str(next.text);
-        span = span.join(next.span);
-        t = t.get(2..).unwrap_or_default();
-    }
-    Ok((t, Node::new(text, span)))
+    name.node.push('.');
+    name.node.push_str(next.text);
+    name.span = name.span.join(next.span);
+    Ok(Some(t.get(2..).unwrap_or_default()))
 }
 
 /// Parses the `=` after a parameter name.
