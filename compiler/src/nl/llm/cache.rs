@@ -21,6 +21,9 @@ pub struct Record {
     pub preset: String,
     /// The instruction being parsed.
     pub instruction: String,
+    /// Its scope (`offline` or `online`), which the request does not carry.
+    #[serde(default)]
+    pub scope: Option<String>,
     /// 0 for the first request, then 1, 2 ... for repair rounds.
     pub round: u32,
     /// The request.

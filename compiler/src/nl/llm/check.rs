@@ -49,7 +49,7 @@ pub fn judge(answer: &Answer, sentence: &str, scope: &str, ctx: &Context) -> Ver
     match answer {
         Answer::Refusal(reason) => Verdict::Refused(reason.clone()),
         Answer::Unusable(why) => problems(None, vec![why.clone()], Vec::new(), Vec::new()),
-        Answer::Rules(rules) if rules.is_empty() => Verdict::Refused("the model gave no rule".into()),
+        Answer::Rules(rules) if rules.is_empty() => Verdict::Refused("an empty `rules` list and no refusal".into()),
         Answer::Rules(rules) => judge_rules(rules, sentence, scope, ctx),
         Answer::RuleText(text) => judge_text(text, sentence, scope, ctx),
     }

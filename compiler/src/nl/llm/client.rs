@@ -130,11 +130,18 @@ fn read_limited(response: reqwest::blocking::Response, max: usize) -> Result<Str
     match response.take(limit).read_to_end(&mut bytes) {
         Ok(_) if bytes.len() > max => Err(Fault::TooLarge(max)),
         Ok(_) => Ok(String::from_utf8_lossy(&bytes).into_owned()),
-        Err(e) if is_timeout_text(&e.to_string()) || e.kind() == std::io::ErrorKind::TimedOut => {
-            Err(Fault::Timeout(format!("reading the response: {e}")))
-        }
-        Err(e) => Err(Fault::Connect(format!("reading the response: {e}"))),
+        Err(e) if io_timed_out(&e) => Err(Fault::Timeout(format!("reading the response: {}", error_chain(&e)))),
+        Err(e) => Err(Fault::Connect(format!("reading the response: {}", error_chain(&e)))),
     }
+}
+
+/// Returns whether reading a body failed because the read timeout passed.
+fn io_timed_out(error: &std::io::Error) -> bool {
+    let reqwest_timeout = error
+        .get_ref()
+        .and_then(|inner| inner.downcast_ref::<reqwest::Error>())
+        .is_some_and(reqwest::Error::is_timeout);
+    reqwest_timeout || error.kind() == std::io::ErrorKind::TimedOut || is_timeout_text(&error_chain(error))
 }
 
 fn is_timeout_text(text: &str) -> bool {

@@ -6,7 +6,12 @@ use serde_json::{json, Value};
 use sha2::{Digest, Sha256};
 
 /// Returns the JSON schema of an answer: `{"rules": [...], "refusal": string|null}`.
-pub fn answer_schema() -> Value {
+///
+/// With `strict` (OpenAI) every property is required. Otherwise `refusal` is optional,
+/// which also makes llama.cpp's schema grammar (used by Ollama too) put `rules` first:
+/// it orders required properties before optional ones, and JSON objects here are
+/// serialised with sorted keys, which would put `refusal` first.
+pub fn answer_schema(strict: bool) -> Value {
     let nullable_enum = |values: &[&str]| {
         let mut all: Vec<Value> = values.iter().map(|v| json!(v)).collect();
         all.push(Value::Null);
@@ -29,7 +34,7 @@ pub fn answer_schema() -> Value {
             "rules": { "type": "array", "items": rule },
             "refusal": { "type": ["string", "null"] },
         },
-        "required": ["rules", "refusal"],
+        "required": if strict { json!(["rules", "refusal"]) } else { json!(["rules"]) },
         "additionalProperties": false,
     })
 }
@@ -50,12 +55,12 @@ pub fn body(config: &LlmConfig, messages: &[Message], grammar: Option<&str>) -> 
             "max_tokens": config.max_tokens,
             "response_format": {
                 "type": "json_schema",
-                "json_schema": { "name": "normnav_rules", "strict": true, "schema": answer_schema() },
+                "json_schema": { "name": "normnav_rules", "strict": true, "schema": answer_schema(true) },
             },
         }),
         Preset::Ollama => json!({
             "stream": false,
-            "format": answer_schema(),
+            "format": answer_schema(false),
             "options": { "temperature": config.temperature, "num_predict": config.max_tokens },
         }),
         Preset::LlamaCpp => llama_fields(config, grammar),
@@ -71,7 +76,7 @@ fn llama_fields(config: &LlmConfig, grammar: Option<&str>) -> Value {
     let constraint = match grammar {
         Some(g) => json!({ "grammar": g }),
         // `json_object` + `schema`: both llama-server and the llama-cpp-python server accept it.
-        None => json!({ "response_format": { "type": "json_object", "schema": answer_schema() } }),
+        None => json!({ "response_format": { "type": "json_object", "schema": answer_schema(false) } }),
     };
     if let (Some(target), Some(more)) = (fields.as_object_mut(), constraint.as_object()) {
         target.extend(more.clone());

@@ -219,6 +219,7 @@ fn record_of(config: &LlmConfig, key: &str, ins: &Instruction, round: u32, body:
         prompt_version: PROMPT_VERSION.to_string(),
         preset: config.preset.name().to_string(),
         instruction: ins.sentence.clone(),
+        scope: Some(scope_name(ins.scope).to_string()),
         round,
         request: RecordedRequest {
             path,
@@ -385,7 +386,7 @@ fn skipped(fatal: &Diagnostic, ins: &Instruction) -> Diagnostic {
 
 fn refused(ins: &Instruction, reason: &str, answer: &str) -> Diagnostic {
     let message = format!("the model gave no rule for `{}`", excerpt(&ins.sentence));
-    let help = format!("the model said: `{}`; answer: `{}`", excerpt(reason), excerpt(answer));
+    let help = format!("reason: {}; the model answered: `{}`", excerpt(reason), excerpt(answer));
     codes::at(codes::REFUSED, message, ins.span, "no rule from this instruction").with_help(help)
 }
 
@@ -396,12 +397,15 @@ fn repair_failed(
     checks: Vec<Diagnostic>,
     problems: &[String],
 ) -> Vec<Diagnostic> {
+    let mut help = format!("the model answered: `{}`", excerpt(answer));
+    if checks.is_empty() {
+        // Nothing reached the checker: the answer itself is unusable (M511).
+        help.push_str(&format!("; problems: {}", problems.join("; ")));
+        let message = format!("the model's answer is still unusable after {rounds} repair round(s)");
+        let d = codes::at(codes::UNUSABLE, message, ins.span, "no rule from this instruction");
+        return vec![d.with_help(help)];
+    }
     let message = format!("the model's answer still fails the checks after {rounds} repair round(s)");
-    let help = format!(
-        "the model answered: `{}`; problems: {}",
-        excerpt(answer),
-        problems.join("; ")
-    );
     let head = codes::at(codes::REPAIR_FAILED, message, ins.span, "no rule from this instruction").with_help(help);
     let moved = checks.into_iter().map(|d| relabel(d, ins));
     std::iter::once(head).chain(moved).collect()
