@@ -142,7 +142,7 @@ proptest! {
     fn never_panics_and_never_mixes_rules_with_errors(s in "\\PC{0,80}") {
         let r = OfflineParser::default().parse_sentence(&s, Scope::Offline);
         let errors = r.diagnostics.iter().any(grammar::Diagnostic::is_error);
-        prop_assert!(!(errors && !r.rules.is_empty()));
+        prop_assert!(!errors || r.rules.is_empty());
     }
 
     #[test]

@@ -128,7 +128,8 @@ pub(crate) struct Unit {
 #[derive(Debug, Clone)]
 pub(crate) struct Lexicon {
     phrases: HashMap<String, Kind>,
-    max_words: usize,
+    /// Longest phrase (in words) starting with each word.
+    starts: HashMap<String, usize>,
     words: HashSet<String>,
     vocab: Vec<String>,
     chinese: HashMap<String, Cjk>,
@@ -142,7 +143,7 @@ impl Lexicon {
     pub(crate) fn new(ontology: &Ontology) -> Self {
         let mut lex = Self {
             phrases: HashMap::new(),
-            max_words: 1,
+            starts: HashMap::new(),
             words: HashSet::new(),
             vocab: Vec::new(),
             chinese: HashMap::new(),
@@ -174,7 +175,9 @@ impl Lexicon {
             return;
         }
         let count = key.split(' ').count();
-        self.max_words = self.max_words.max(count);
+        let first = key.split(' ').next().unwrap_or("").to_string();
+        let longest = self.starts.entry(first).or_insert(1);
+        *longest = (*longest).max(count);
         self.words.extend(key.split(' ').map(str::to_string));
         self.phrases.insert(key, kind);
     }
@@ -297,7 +300,9 @@ impl Lexicon {
     }
 
     fn match_at(&self, tokens: &[Token], i: usize) -> (Kind, usize) {
-        let limit = self.max_words.min(tokens.len().saturating_sub(i));
+        let longest = |w: &str| self.starts.get(w).copied().unwrap_or(1);
+        let first = tokens.get(i).map_or(1, |t| longest(&t.norm).max(longest(&t.lemma)));
+        let limit = first.min(tokens.len().saturating_sub(i));
         for n in (1..=limit).rev() {
             let Some(window) = tokens.get(i..i + n) else { continue };
             if window.iter().any(|t| t.punct.is_some()) {
