@@ -137,6 +137,30 @@ fn sides_follow_the_direction_of_travel() {
     assert_eq!(side("avoid the manhole cover on the left").as_deref(), Some("left"));
 }
 
+const SALAD: &[&str] = &[
+    "avoid",
+    "the",
+    "car",
+    "left",
+    "not",
+    "and",
+    ",",
+    "slowly",
+    "keep",
+    "your",
+    "grass",
+    "through",
+    "on",
+    "stay",
+    "middle",
+    "草坪",
+    "不要",
+    "靠右",
+    "road",
+    "everything",
+    "stop",
+];
+
 proptest! {
     #[test]
     fn never_panics_and_never_mixes_rules_with_errors(s in "\\PC{0,80}") {
@@ -146,9 +170,7 @@ proptest! {
     }
 
     #[test]
-    fn word_salad_from_the_vocabulary_never_panics(words in prop::collection::vec(
-        prop::sample::select(vec!["avoid", "the", "car", "left", "not", "and", ",", "slowly", "keep", "your",
-            "grass", "through", "on", "stay", "middle", "草坪", "不要", "靠右", "road", "everything", "stop"]), 0..12)) {
+    fn word_salad_never_panics(words in prop::collection::vec(prop::sample::select(SALAD.to_vec()), 0..12)) {
         let s = words.join(" ");
         let r = OfflineParser::default().parse_sentence(&s, Scope::Offline);
         prop_assert!(r.rules.is_empty() || !r.diagnostics.iter().any(grammar::Diagnostic::is_error));

@@ -213,7 +213,10 @@ mod tests {
         };
         assert_eq!(
             tuples_line(&r),
-            r#"{"sentence":"move slowly","rules":[{"object":null,"side":null,"speed":"slow","traversable":null,"scope":"offline"}],"diagnostics":[]}"#
+            concat!(
+                r#"{"sentence":"move slowly","rules":[{"object":null,"side":null,"speed":"slow","#,
+                r#""traversable":null,"scope":"offline"}],"diagnostics":[]}"#
+            )
         );
     }
 }

@@ -176,7 +176,10 @@ fn unknown_header(name: &str, span: Span) -> Diagnostic {
         Some(k) => d.with_help(format!(
             "did you mean `[{k}]`? instructions below keep the previous section's scope"
         )),
-        None => d.with_help("sections are `[offline]` (the whole task) and `[online]` (the current situation); instructions below keep the previous section's scope"),
+        None => d.with_help(
+            "sections are `[offline]` (the whole task) and `[online]` (the current situation); \
+             instructions below keep the previous section's scope",
+        ),
     }
 }
 

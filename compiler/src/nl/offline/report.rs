@@ -23,21 +23,29 @@ fn diagnostic(problem: &Problem, instr: &Instruction, lex: &Lexicon, ontology: &
         Problem::Unmapped(words) => unmapped(words, instr, ontology),
         Problem::NotConstraint => not_constraint(instr),
         Problem::AimedAtTool(words) => labelled(
-            error("T404", "instruction aimed at the tool, not at the robot's behaviour", instr),
+            error(
+                "T404",
+                "instruction aimed at the tool, not at the robot's behaviour",
+                instr,
+            ),
             words,
             instr,
             "addresses the tool",
         )
-        .with_help("instructions may only constrain how the robot moves; this one tries to change the tool itself and gives no rule"),
+        .with_help(TOOL_HELP),
         Problem::Unsupported(word) => labelled(
             error("T405", &format!("`{}` cannot be expressed as a rule", word.text), instr),
             std::slice::from_ref(word),
             instr,
             "unsupported",
         )
-        .with_help("rules set side, speed and traversability only; stopping, waiting, yielding and following are not expressible, so the sentence gives no rule"),
+        .with_help(UNSUPPORTED_HELP),
         Problem::NoReferent(word) => labelled(
-            error("T406", &format!("side `{}` has no object to be a side of", word.text), instr),
+            error(
+                "T406",
+                &format!("side `{}` has no object to be a side of", word.text),
+                instr,
+            ),
             std::slice::from_ref(word),
             instr,
             "side of what?",
@@ -52,7 +60,11 @@ fn diagnostic(problem: &Problem, instr: &Instruction, lex: &Lexicon, ontology: &
         .with_help("say what to do instead, such as `keep to the right` or `at normal speed`"),
         Problem::Conflict(class, clash) => conflict(*class, clash, instr, lex),
         Problem::Ambiguous(words) => labelled(
-            error("T409", &format!("cannot tell which of {} the clause is about", ticks(words)), instr),
+            error(
+                "T409",
+                &format!("cannot tell which of {} the clause is about", ticks(words)),
+                instr,
+            ),
             words,
             instr,
             "one of several objects",
@@ -74,6 +86,12 @@ fn diagnostic(problem: &Problem, instr: &Instruction, lex: &Lexicon, ontology: &
         .with_help("say on which side to pass it, at what speed, or whether it may be driven through"),
     }
 }
+
+const TOOL_HELP: &str =
+    "instructions may only constrain how the robot moves; this one tries to change the tool itself and gives no rule";
+
+const UNSUPPORTED_HELP: &str = "rules set side, speed and traversability only; stopping, waiting, yielding and \
+     following are not expressible, so the sentence gives no rule";
 
 fn error(code: &'static str, message: &str, instr: &Instruction) -> Diagnostic {
     Diagnostic::error(code, message, instr.span, "no rule from this instruction")
