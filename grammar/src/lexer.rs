@@ -61,7 +61,12 @@ pub struct Token<'a> {
 pub fn lex_line<'a>(line: &'a str, offset: usize, out: &mut Vec<Token<'a>>) {
     let mut rest = line;
     loop {
-        let trimmed = rest.trim_start();
+        let trimmed = rest.trim_start_matches(' ');
+        let trimmed = if trimmed.starts_with(char::is_whitespace) {
+            trimmed.trim_start()
+        } else {
+            trimmed
+        };
         let spaced = trimmed.len() != rest.len() || rest.len() == line.len();
         rest = trimmed;
         let start = offset + (line.len() - rest.len());
@@ -138,7 +143,17 @@ fn is_combining_mark(c: char) -> bool {
 
 /// Recognises a word.
 fn word(input: &str) -> IResult<&str, &str> {
-    recognize(pair(satisfy(is_word_start), take_while(is_word_char)))(input)
+    let (rest, _) = satisfy(is_word_start)(input)?;
+    let ascii = rest
+        .bytes()
+        .take_while(|b| b.is_ascii_alphanumeric() || matches!(b, b'_' | b'-'))
+        .count();
+    let (rest, _) = match rest.get(ascii..) {
+        Some(tail) if !tail.starts_with(|c: char| !c.is_ascii() && is_word_char(c)) => (tail, ()),
+        _ => take_while(is_word_char)(rest).map(|(r, _)| (r, ()))?,
+    };
+    let len = input.len() - rest.len();
+    Ok((rest, input.get(..len).unwrap_or(input)))
 }
 
 /// Recognises a comment: `#` and everything up to the end of the line.
