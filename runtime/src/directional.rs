@@ -2,7 +2,7 @@
 //! lateral axis of the robot's heading.
 
 use crate::cells::{centre, rect_rows_mut, CellRect};
-use crate::curve::Curve;
+use crate::curve::{Curve, BINS};
 use crate::gradient::degenerate_cost;
 use crate::grid::GridSpec;
 
@@ -85,13 +85,13 @@ pub fn paint(target: &mut Target<'_>, rect: CellRect, lateral: &Lateral, curve: 
     let xs = (rect.ix0..=rect.ix1).map(|ix| (centre(spec.origin[0], r, ix) - lateral.cx) * lateral.lx);
     target.columns.extend(xs);
     let (u1, span) = (lateral.u1, lateral.u1 - lateral.u3);
-    let inv_span = 1.0 / span;
+    let bins_per_metre = BINS as f64 / span;
     let rows = rect_rows_mut(target.dir, width, rect).zip(rect_rows_mut(target.mask, width, rect));
     for (k, (dir_row, mask_row)) in rows.enumerate() {
         let row_term = (centre(spec.origin[1], r, rect.iy0 + k) - lateral.cy) * lateral.ly;
         for ((d, m), col_term) in dir_row.iter_mut().zip(mask_row.iter_mut()).zip(target.columns.iter()) {
             let num = u1 - (col_term + row_term);
-            let cost = curve.cost(num * inv_span, || num / span);
+            let cost = curve.cost_at_bin(num * bins_per_metre, || num / span);
             *d = (*d).max(cost);
             *m = true;
         }

@@ -412,9 +412,13 @@ fn curve_index(curves: &mut Vec<Curve>, key: CurveKey) -> usize {
 /// `C_spat`: 255 where `I` is; else `C_dir` inside a directional box (paper: where `C_dir > 0`); else `I`.
 fn spatial(fused: &[u8], dir: &[u8], mask: &[bool], mode: Mode, spat: &mut [u8]) {
     let cells = spat.iter_mut().zip(fused).zip(dir).zip(mask);
+    let select = |i: u8, d: u8, take_dir: bool| {
+        let take = u8::from(take_dir & (i != 255)).wrapping_neg();
+        (d & take) | (i & !take)
+    };
     match mode {
-        Mode::Default => cells.for_each(|(((s, i), d), m)| *s = if *i == 255 || !*m { *i } else { *d }),
-        Mode::Paper => cells.for_each(|(((s, i), d), _)| *s = if *i == 255 || *d == 0 { *i } else { *d }),
+        Mode::Default => cells.for_each(|(((s, i), d), m)| *s = select(*i, *d, *m)),
+        Mode::Paper => cells.for_each(|(((s, i), d), _)| *s = select(*i, *d, *d > 0)),
     }
 }
 

@@ -74,15 +74,36 @@ fn pack_lethal(spat: &[u8], width: usize, words: usize, bits: &mut Vec<u64>) {
     for row in spat.chunks_exact(width.max(1)) {
         let mut n = 0;
         for chunk in row.chunks(64) {
-            let mut word = 0u64;
-            for (k, v) in chunk.iter().enumerate() {
-                word |= u64::from(*v == 255) << k;
-            }
-            bits.push(word);
+            bits.push(pack_word(chunk));
             n += 1;
         }
         bits.extend(std::iter::repeat_n(0, words - n));
     }
+}
+
+/// Packs up to 64 cells into a word, bit `k` set when cell `k` is 255.
+fn pack_word(cells: &[u8]) -> u64 {
+    let mut word = 0u64;
+    let mut octets = cells.chunks_exact(8);
+    for (j, octet) in octets.by_ref().enumerate() {
+        let mut bytes = [0u8; 8];
+        bytes.copy_from_slice(octet);
+        word |= u64::from(lethal_byte(u64::from_le_bytes(bytes))) << (8 * j);
+    }
+    let done = cells.len() - octets.remainder().len();
+    for (k, v) in octets.remainder().iter().enumerate() {
+        word |= u64::from(*v == 255) << (done + k);
+    }
+    word
+}
+
+/// Returns a byte whose bit `j` says whether byte `j` of `x` is 255.
+fn lethal_byte(x: u64) -> u8 {
+    let mut t = x & (x >> 4);
+    t &= t >> 2;
+    t &= t >> 1;
+    let lows = t & 0x0101_0101_0101_0101;
+    (lows.wrapping_mul(0x0102_0408_1020_4080) >> 56) as u8
 }
 
 /// Dilates one bit row by one cell to each side.
@@ -114,17 +135,42 @@ fn or_shifted(dst: &mut [u64], src: &[u64], offset: usize, len: usize) {
 /// Expands bit rows into one flag per cell.
 fn unpack(bits: &[u64], width: usize, words: usize, blocked: &mut [bool]) {
     for (row, row_bits) in blocked.chunks_exact_mut(width.max(1)).zip(bits.chunks_exact(words)) {
-        for (chunk, word) in row.chunks_mut(64).zip(row_bits) {
-            for (k, b) in chunk.iter_mut().enumerate() {
-                *b = (word >> k) & 1 != 0;
-            }
+        let bytes = row_bits.iter().flat_map(|w| w.to_le_bytes());
+        let mut octets = row.chunks_exact_mut(8);
+        let mut bytes = bytes.peekable();
+        for (octet, byte) in octets.by_ref().zip(bytes.by_ref()) {
+            octet.copy_from_slice(&spread_byte(byte));
+        }
+        if let Some(byte) = bytes.next() {
+            let rest = octets.into_remainder();
+            rest.iter_mut().zip(spread_byte(byte)).for_each(|(b, f)| *b = f);
         }
     }
+}
+
+/// Returns the eight bits of a byte as flags, bit 0 first.
+fn spread_byte(byte: u8) -> [bool; 8] {
+    // Copies of the reversed byte 9 bits apart never overlap; byte j's top bit is then bit j.
+    let spread = (u64::from(byte.reverse_bits()).wrapping_mul(0x8040_2010_0804_0201) & 0x8080_8080_8080_8080) >> 7;
+    spread.to_le_bytes().map(|b| b != 0)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn bit_tricks_pack_and_spread_every_byte() {
+        for byte in 0..=255u8 {
+            let cells: Vec<u8> = (0..8).map(|k| if byte >> k & 1 == 1 { 255 } else { 254 }).collect();
+            assert_eq!(pack_word(&cells), u64::from(byte));
+            let flags: Vec<bool> = (0..8).map(|k| byte >> k & 1 == 1).collect();
+            assert_eq!(spread_byte(byte).to_vec(), flags);
+        }
+        let cells: Vec<u8> = (0..61).map(|k| if k % 3 == 0 { 255 } else { 100 }).collect();
+        let expected = (0..61).filter(|k| k % 3 == 0).fold(0u64, |w, k| w | 1 << k);
+        assert_eq!(pack_word(&cells), expected);
+    }
 
     #[test]
     fn kernel_of_the_scout_radius() {

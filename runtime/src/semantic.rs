@@ -57,10 +57,9 @@ pub fn paint_max(sem: &mut [u8], width: usize, rect: CellRect, value: u8) {
 /// Fuses geometry with semantics: `I = C_geo` where `C_sem = 0`, 100 where 1, 255 where 2.
 pub fn fuse(geo: &[u8], sem: &[u8], fused: &mut [u8]) {
     for ((i, g), s) in fused.iter_mut().zip(geo).zip(sem) {
-        *i = match *s {
-            NONE => *g,
-            FREE => 100,
-            _ => 255,
-        };
+        let keep = u8::from(*s == NONE).wrapping_neg();
+        let free = u8::from(*s == FREE).wrapping_neg();
+        let lethal = u8::from(*s >= LETHAL).wrapping_neg();
+        *i = (*g & keep) | (100 & free) | lethal;
     }
 }
