@@ -7,9 +7,10 @@
 //! the rule that set it and the offline rules an online one overrides. Only ordered
 //! maps are used, so identical input gives byte-identical output.
 
+use crate::check::fxhash::{map_with_capacity, FxHashMap};
 use crate::check::overrides::{effective, Effective};
 use crate::model::{Checked, CheckedRule, Context, FieldKind, FieldValue, Source, TargetRef};
-use crate::ontology::Ontology;
+use crate::ontology::{Class, Ontology};
 use runtime::gradient::{boundary_costs, floor_u8};
 use runtime::program::{
     DirectionalOp, Enlarge, ObjectKind, ObjectRule, Origin, Params, RobotRule, SemanticOp, Side, Speed, VelocityOp,
@@ -18,7 +19,7 @@ use runtime::program::{
 use runtime::Program;
 use std::collections::BTreeMap;
 
-type EffectiveMap<'a> = BTreeMap<(Option<&'a str>, FieldKind), Effective>;
+type EffectiveMap<'a> = FxHashMap<(Option<&'a str>, FieldKind), Effective>;
 
 /// Lowers a checked file to a layer program (call it only when the check found no error).
 pub fn lower(checked: &Checked, source: &Source, ctx: &Context) -> Program {
@@ -48,34 +49,48 @@ pub fn lower(checked: &Checked, source: &Source, ctx: &Context) -> Program {
     }
 }
 
-/// Returns every class a rule names, sorted, with its kind.
+/// Returns every class a rule names, sorted, with its kind (from its first rule).
 fn classes(rules: &[CheckedRule]) -> BTreeMap<&str, ObjectKind> {
-    let mut out = BTreeMap::new();
-    for rule in rules {
-        if let TargetRef::Class { name, kind, .. } = &rule.target {
-            out.entry(name.as_str()).or_insert(*kind);
-        }
-    }
-    out
+    let mut named: Vec<(&str, usize, ObjectKind)> = rules
+        .iter()
+        .enumerate()
+        .filter_map(|(i, rule)| match &rule.target {
+            TargetRef::Class { name, kind, .. } => Some((name.as_str(), i, *kind)),
+            TargetRef::Robot => None,
+        })
+        .collect();
+    named.sort_unstable_by(|a, b| (a.0, a.1).cmp(&(b.0, b.1)));
+    named.dedup_by(|later, first| later.0 == first.0);
+    named.into_iter().map(|(name, _, kind)| (name, kind)).collect()
 }
 
 /// Builds the vocabulary: one entry per class with its prompt and every label that names it.
 pub fn vocabulary(classes: &BTreeMap<&str, ObjectKind>, ontology: &Ontology) -> Vocabulary {
-    let mut labels: BTreeMap<&str, Vec<String>> = BTreeMap::new();
+    let mut found: FxHashMap<&str, (Option<&Class>, Vec<String>)> = map_with_capacity(classes.len());
+    for name in classes.keys() {
+        found.insert(name, (None, Vec::new()));
+    }
     for (form, class, _) in ontology.forms() {
-        if classes.contains_key(class.name.as_str()) {
-            labels.entry(class.name.as_str()).or_default().push(form.to_string());
+        if let Some((known, labels)) = found.get_mut(class.name.as_str()) {
+            *known = Some(class);
+            labels.push(form.to_string());
         }
     }
     let entries: Vec<VocabularyEntry> = classes
         .iter()
-        .map(|(name, kind)| VocabularyEntry {
-            name: name.to_string(),
-            kind: *kind,
-            prompt: ontology
-                .class(name)
-                .map_or_else(|| format!("{name}."), |c| c.prompt.clone()),
-            labels: labels.remove(name).unwrap_or_else(|| vec![name.to_string()]),
+        .map(|(name, kind)| {
+            let (class, mut labels) = found.remove(name).unwrap_or_default();
+            labels.sort_unstable();
+            VocabularyEntry {
+                name: name.to_string(),
+                kind: *kind,
+                prompt: class.map_or_else(|| format!("{name}."), |c| c.prompt.clone()),
+                labels: if labels.is_empty() {
+                    vec![name.to_string()]
+                } else {
+                    labels
+                },
+            }
         })
         .collect();
     let prompt = entries.iter().map(|e| e.prompt.as_str()).collect::<Vec<_>>().join(" ");

@@ -4,10 +4,10 @@
 //! linear in the number of rules. The same value given twice is not a conflict: the
 //! duplicate-rule lint (L303) reports it.
 
+use super::fxhash::{map_with_capacity, FxHashMap};
 use crate::model::{CheckedRule, FieldKind, FieldValue};
 use grammar::{Diagnostic, Span};
 use runtime::program::Scope;
-use std::collections::HashMap;
 
 /// A key naming one field of one target in one scope (`None` is the robot).
 pub type FieldKey<'a> = (Option<&'a str>, FieldKind, Scope);
@@ -27,7 +27,7 @@ pub struct FieldUse<'a> {
 
 /// Returns every field of every rule in order, each with the first value given for its (target, field, scope).
 pub fn first_values(rules: &[CheckedRule]) -> Vec<FieldUse<'_>> {
-    let mut first: HashMap<FieldKey, (FieldValue, Span)> = HashMap::with_capacity(rules.len());
+    let mut first: FxHashMap<FieldKey, (FieldValue, Span)> = map_with_capacity(2 * rules.len());
     let mut out = Vec::with_capacity(rules.len());
     for rule in rules {
         for (value, span) in rule.fields() {

@@ -8,6 +8,7 @@
 
 pub mod conflicts;
 pub mod fields;
+pub mod fxhash;
 pub mod lines;
 pub mod overrides;
 pub mod params;
@@ -15,10 +16,11 @@ pub mod resolve;
 pub mod safety;
 pub mod suggest;
 
-use crate::model::{Checked, CheckedRule, Context, Source};
+use crate::model::{Checked, CheckedRule, Context, Source, TargetRef};
 use grammar::ast::{Item, Rule};
 use grammar::{Diagnostic, File, Span};
 use lines::LineIndex;
+use resolve::Resolver;
 use runtime::program::Scope;
 
 /// Checks a parsed file: returns the checked model and the diagnostics found (unsorted).
@@ -26,15 +28,20 @@ pub fn check(file: &File, source: &Source, ctx: &Context) -> (Checked, Vec<Diagn
     let mut diags = Vec::new();
     let (params, settings) = params::check_params(file, &mut diags);
     let lines = LineIndex::new(&source.text);
-    let rules: Vec<CheckedRule> = file
-        .items
-        .iter()
-        .enumerate()
-        .filter_map(|(i, item)| match &item.node {
-            Item::Rule(rule) => Some(check_rule(i, rule, item.span, source, &lines, ctx, &mut diags)),
-            _ => None,
-        })
-        .collect();
+    let resolver = Resolver::new(&ctx.ontology);
+    let mut rules = Vec::with_capacity(file.items.len());
+    for (i, item) in file.items.iter().enumerate() {
+        if let Item::Rule(rule) = &item.node {
+            let target = resolver.resolve(&rule.target.node);
+            let at = Located {
+                item: i,
+                item_span: item.span,
+                source,
+                lines: &lines,
+            };
+            rules.push(check_rule(rule, target, &at, &mut diags));
+        }
+    }
     conflicts::check_conflicts(&rules, &mut diags);
     safety::check_safety(&rules, ctx, &mut diags);
     let overrides = overrides::overrides(&rules);
@@ -47,24 +54,23 @@ pub fn check(file: &File, source: &Source, ctx: &Context) -> (Checked, Vec<Diagn
     (checked, diags)
 }
 
-fn check_rule(
+/// Where a rule sits: its item index and span, and the source with its line index.
+struct Located<'a> {
     item: usize,
-    rule: &Rule,
     item_span: Span,
-    source: &Source,
-    lines: &LineIndex,
-    ctx: &Context,
-    diags: &mut Vec<Diagnostic>,
-) -> CheckedRule {
-    let target = resolve::resolve_target(&rule.target.node, &ctx.ontology);
-    let robot = matches!(target, crate::model::TargetRef::Robot);
+    source: &'a Source,
+    lines: &'a LineIndex,
+}
+
+fn check_rule(rule: &Rule, target: TargetRef, at: &Located, diags: &mut Vec<Diagnostic>) -> CheckedRule {
+    let robot = matches!(target, TargetRef::Robot);
     let typed = fields::type_fields(rule, robot, diags);
-    let span = rule_span(rule, item_span);
+    let span = rule_span(rule, at.item_span);
     CheckedRule {
-        item,
+        item: at.item,
         span,
-        line: lines.line(span.start),
-        text: source.slice(span).trim().to_string(),
+        line: at.lines.line(span.start),
+        text: at.source.slice(span).trim().to_string(),
         scope: scope_of(rule),
         target,
         target_span: rule.target.span,

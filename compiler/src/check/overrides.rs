@@ -5,10 +5,11 @@
 //! the shadowed-offline lint (L304) warns about it. Within one scope the first rule
 //! holds (a later different value is a conflict, E120; the same value a duplicate, L303).
 
+use super::fxhash::{map_with_capacity, FxHashMap};
 use crate::model::{CheckedRule, FieldKind, FieldValue, Override};
 use grammar::Span;
 use runtime::program::Scope;
-use std::collections::BTreeMap;
+use std::collections::hash_map::Entry;
 
 /// The value that holds for one target and field.
 #[derive(Debug, Clone, PartialEq)]
@@ -19,60 +20,67 @@ pub struct Effective {
     pub span: Span,
     /// Index in the rules of the rule that gave it (the first one of the winning scope).
     pub rule: usize,
+    /// Whether an online rule gave it.
+    pub online: bool,
     /// Indices of the offline rules it overrides, in source order (empty unless it is online).
     pub overrides: Vec<usize>,
 }
 
-#[derive(Default)]
-struct Acc {
-    offline: Option<(FieldValue, Span, usize)>,
-    online: Option<(FieldValue, Span, usize)>,
-    offline_rules: Vec<usize>,
+impl Effective {
+    /// Folds a later field of the same target and field into the held value.
+    fn fold(&mut self, value: FieldValue, span: Span, rule: usize, scope: Scope) {
+        match (self.online, scope) {
+            // Later offline rules: overridden once an online rule holds (kept aside until then).
+            (_, Scope::Offline) => self.overrides.push(rule),
+            (false, Scope::Online) => {
+                self.overrides.insert(0, self.rule);
+                *self = Effective {
+                    value,
+                    span,
+                    rule,
+                    online: true,
+                    overrides: std::mem::take(&mut self.overrides),
+                };
+            }
+            (true, Scope::Online) => {}
+        }
+    }
 }
 
-/// Returns the effective value of every (target, field), sorted by target (robot first) and field.
-pub fn effective(rules: &[CheckedRule]) -> BTreeMap<(Option<&str>, FieldKind), Effective> {
-    let mut acc: BTreeMap<(Option<&str>, FieldKind), Acc> = BTreeMap::new();
+/// Returns the effective value of every (target, field) (`None` is the robot).
+pub fn effective(rules: &[CheckedRule]) -> FxHashMap<(Option<&str>, FieldKind), Effective> {
+    let mut map: FxHashMap<(Option<&str>, FieldKind), Effective> = map_with_capacity(2 * rules.len());
     for (i, rule) in rules.iter().enumerate() {
         for (value, span) in rule.fields() {
-            let a = acc.entry((rule.class(), value.kind())).or_default();
-            match rule.scope {
-                Scope::Offline => {
-                    a.offline.get_or_insert((value, span, i));
-                    a.offline_rules.push(i);
-                }
-                Scope::Online => {
-                    a.online.get_or_insert((value, span, i));
+            match map.entry((rule.class(), value.kind())) {
+                Entry::Occupied(mut held) => held.get_mut().fold(value, span, i, rule.scope),
+                Entry::Vacant(slot) => {
+                    let online = rule.scope == Scope::Online;
+                    slot.insert(Effective {
+                        value,
+                        span,
+                        rule: i,
+                        online,
+                        overrides: Vec::new(),
+                    });
                 }
             }
         }
     }
-    acc.into_iter().filter_map(|(k, a)| finish(a).map(|e| (k, e))).collect()
-}
-
-fn finish(a: Acc) -> Option<Effective> {
-    match (a.online, a.offline) {
-        (Some((value, span, rule)), _) => Some(Effective {
-            value,
-            span,
-            rule,
-            overrides: a.offline_rules,
-        }),
-        (None, Some((value, span, rule))) => Some(Effective {
-            value,
-            span,
-            rule,
-            overrides: Vec::new(),
-        }),
-        (None, None) => None,
+    for e in map.values_mut().filter(|e| !e.online) {
+        e.overrides.clear();
     }
+    map
 }
 
 /// Returns every online field that overrides offline ones, sorted by target and field.
 pub fn overrides(rules: &[CheckedRule]) -> Vec<Override> {
-    effective(rules)
+    let mut held: Vec<_> = effective(rules)
         .into_iter()
         .filter(|(_, e)| !e.overrides.is_empty())
+        .collect();
+    held.sort_unstable_by_key(|(key, _)| *key);
+    held.into_iter()
         .map(|((class, field), e)| Override {
             class: class.map(str::to_string),
             field,

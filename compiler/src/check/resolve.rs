@@ -4,10 +4,74 @@
 //! kept, normalised, as a solid obstacle (the safe default) with `known = false`;
 //! the unknown-object lint (L301) reports it.
 
+use super::fxhash::{map_with_capacity, FxHashMap};
 use crate::model::TargetRef;
-use crate::ontology::{normalize, Ontology};
+use crate::ontology::{normalize, Class, Ontology};
 use grammar::ast::Target;
 use runtime::program::ObjectKind;
+
+/// Returns the class with this canonical name by an indexed lookup (`Ontology::class` scans every class).
+pub fn canonical_class<'a>(ontology: &'a Ontology, name: &str) -> Option<&'a Class> {
+    ontology.resolve(name).map(|(c, _)| c).filter(|c| c.name == name)
+}
+
+/// Resolves targets through a hash index of every ontology form, built once per check.
+///
+/// It gives the same answers as [`resolve_target`] (a test compares them), but a name
+/// already in normal form, which is how the parser hands names over, is looked up
+/// without being normalised again.
+#[derive(Debug)]
+pub struct Resolver<'a> {
+    index: FxHashMap<&'a str, &'a Class>,
+}
+
+impl<'a> Resolver<'a> {
+    /// Indexes every form of an ontology.
+    pub fn new(ontology: &'a Ontology) -> Self {
+        let forms = ontology.forms();
+        let mut index = map_with_capacity(forms.size_hint().1.unwrap_or(0));
+        for (form, class, _) in forms {
+            index.insert(form, class);
+        }
+        Self { index }
+    }
+
+    /// Resolves a target as written, like [`resolve_target`].
+    pub fn resolve(&self, target: &Target) -> TargetRef {
+        let Target::Object(written) = target else {
+            return TargetRef::Robot;
+        };
+        let normal = if is_normal(written) {
+            None
+        } else {
+            Some(normalize(written))
+        };
+        let key = normal.as_deref().unwrap_or(written);
+        match self.index.get(key) {
+            Some(class) => TargetRef::Class {
+                name: class.name.clone(),
+                kind: class.kind,
+                known: true,
+            },
+            None => TargetRef::Class {
+                name: normal.unwrap_or_else(|| written.clone()),
+                kind: ObjectKind::SolidObstacle,
+                known: false,
+            },
+        }
+    }
+}
+
+/// Returns whether `normalize` would leave a name unchanged (checked for ASCII names only).
+fn is_normal(name: &str) -> bool {
+    let bytes = name.as_bytes();
+    let allowed = |b: &u8| !b.is_ascii_uppercase() && (b.is_ascii_graphic() || *b == b' ') && *b != b'-' && *b != b'_';
+    name.is_ascii()
+        && bytes.iter().all(allowed)
+        && !name.starts_with(' ')
+        && !name.ends_with(' ')
+        && !name.contains("  ")
+}
 
 /// Resolves a target as written to a class of the ontology, or to an unknown class.
 pub fn resolve_target(target: &Target, ontology: &Ontology) -> TargetRef {
@@ -48,6 +112,50 @@ mod tests {
         assert!(
             matches!(resolve("curtains"), TargetRef::Class { ref name, kind: ObjectKind::SoftObstacle, .. } if name == "curtain")
         );
+    }
+
+    #[test]
+    fn the_indexed_resolver_agrees_with_the_ontology() {
+        let ontology = Ontology::embedded();
+        let resolver = Resolver::new(&ontology);
+        let names = [
+            "car",
+            "Cars",
+            "manhole cover",
+            "manhole-covers",
+            " road",
+            "tall  grass",
+            "草坪",
+            "lamp thing",
+            "Lamp_Thing",
+            "people",
+            "",
+            "a-b",
+            "x\ty",
+            "Straße",
+        ];
+        for name in names {
+            let target = Target::Object(name.into());
+            assert_eq!(
+                resolver.resolve(&target),
+                resolve_target(&target, &ontology),
+                "{name:?}"
+            );
+        }
+        assert!(is_normal("manhole cover"));
+        assert!(!is_normal("Manhole cover") || !is_normal("a  b"));
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn is_normal_means_normalize_is_identity(name in "[a-zA-Z _\\-\\t草]{0,12}") {
+            if is_normal(&name) {
+                proptest::prop_assert_eq!(normalize(&name), name.clone());
+            }
+            let ontology = Ontology::embedded();
+            let target = Target::Object(name);
+            proptest::prop_assert_eq!(Resolver::new(&ontology).resolve(&target), resolve_target(&target, &ontology));
+        }
     }
 
     #[test]

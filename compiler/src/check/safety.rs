@@ -18,7 +18,7 @@ pub fn check_safety(rules: &[CheckedRule], ctx: &Context, diags: &mut Vec<Diagno
         let TargetRef::Class { name, kind, known } = &rule.target else {
             continue;
         };
-        let never = ctx.ontology.class(name).is_some_and(|c| c.never_traversable);
+        let never = super::resolve::canonical_class(&ctx.ontology, name).is_some_and(|c| c.never_traversable);
         if never || !known || *kind == ObjectKind::SolidObstacle {
             diags.push(unsafe_traversable(name, *kind, *known, t.span));
         }

@@ -10,10 +10,11 @@
 //! vulnerable class".
 
 use super::{Lint, LintInput};
-use crate::check::overrides::effective;
-use crate::model::{CheckedRule, FieldKind, FieldValue};
-use grammar::Diagnostic;
-use runtime::program::Speed;
+use crate::check::fxhash::FxHashSet;
+use crate::check::resolve::canonical_class;
+use crate::model::{CheckedRule, TargetRef};
+use grammar::{Diagnostic, Span};
+use runtime::program::{Scope, Speed};
 use std::collections::BTreeSet;
 
 /// The lint's registry entry.
@@ -28,12 +29,12 @@ fn run(input: &LintInput) -> Vec<Diagnostic> {
     let rules = &input.checked.rules;
     let vulnerable = |r: &CheckedRule| {
         r.class()
-            .and_then(|c| input.ctx.ontology.class(c))
+            .and_then(|c| canonical_class(&input.ctx.ontology, c))
             .is_some_and(|c| c.vulnerable)
     };
     let mut out = Vec::new();
-    for rule in rules.iter().filter(|r| vulnerable(r)) {
-        let Some(s) = rule.speed.filter(|s| s.value == Speed::Fast) else {
+    for rule in rules {
+        let Some(s) = rule.speed.filter(|s| s.value == Speed::Fast && vulnerable(rule)) else {
             continue;
         };
         let class = rule.class().unwrap_or_default();
@@ -47,22 +48,35 @@ fn run(input: &LintInput) -> Vec<Diagnostic> {
             .with_help("slow down near people and animals: `speed slow` or `speed normal`"),
         );
     }
-    out.extend(robot_fast(input, &vulnerable));
+    out.extend(robot_fast(rules, &vulnerable));
     out
 }
 
-fn robot_fast(input: &LintInput, vulnerable: &dyn Fn(&CheckedRule) -> bool) -> Vec<Diagnostic> {
-    let rules = &input.checked.rules;
-    let eff = effective(rules);
-    let robot_fast = eff
-        .get(&(None, FieldKind::Speed))
-        .filter(|e| e.value == FieldValue::Speed(Speed::Fast));
-    let Some(fast) = robot_fast else { return Vec::new() };
+/// Returns the span of the robot-wide speed that holds (online first), when it is `fast`.
+fn robot_fast_span(rules: &[CheckedRule]) -> Option<Span> {
+    let robot_speed = |scope: Scope| {
+        rules
+            .iter()
+            .filter(|r| r.target == TargetRef::Robot && r.scope == scope)
+            .find_map(|r| r.speed)
+    };
+    let held = robot_speed(Scope::Online).or_else(|| robot_speed(Scope::Offline))?;
+    (held.value == Speed::Fast).then_some(held.span)
+}
+
+fn robot_fast(rules: &[CheckedRule], vulnerable: &dyn Fn(&CheckedRule) -> bool) -> Vec<Diagnostic> {
+    let Some(span) = robot_fast_span(rules) else {
+        return Vec::new();
+    };
+    let with_speed: FxHashSet<&str> = rules
+        .iter()
+        .filter(|r| r.speed.is_some())
+        .filter_map(CheckedRule::class)
+        .collect();
     let exposed: BTreeSet<&str> = rules
         .iter()
-        .filter(|r| vulnerable(r))
+        .filter(|r| r.class().is_some_and(|c| !with_speed.contains(c)) && vulnerable(r))
         .filter_map(CheckedRule::class)
-        .filter(|c| !eff.contains_key(&(Some(*c), FieldKind::Speed)))
         .collect();
     if exposed.is_empty() {
         return Vec::new();
@@ -72,7 +86,7 @@ fn robot_fast(input: &LintInput, vulnerable: &dyn Fn(&CheckedRule) -> bool) -> V
         "robot-wide `speed fast` applies near {}, with no speed rule of its own",
         names.join(", ")
     );
-    let diag = Diagnostic::warning("L305", message, fast.span, "fast near vulnerable classes")
+    let diag = Diagnostic::warning("L305", message, span, "fast near vulnerable classes")
         .with_help("give the vulnerable classes their own rule, e.g. `pedestrian: speed slow`");
     vec![diag]
 }
