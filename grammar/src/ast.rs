@@ -209,7 +209,11 @@ impl Unit {
 
     /// Returns `value` in SI units: metres for lengths, metres per second for speeds.
     pub fn to_si(self, value: f64) -> f64 {
-        value / self.per_si()
+        match self {
+            // 5.4 km/h is exactly 1.5 m/s this way; dividing by 3.6 gives 1.5000000000000002.
+            Unit::KilometrePerHour => value * 1000.0 / 3600.0,
+            _ => value / self.per_si(),
+        }
     }
 
     /// Returns how many of this unit make one metre (or one metre per second).
