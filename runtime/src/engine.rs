@@ -377,12 +377,20 @@ fn check_frame(frame: &Frame, window: Option<&RollingWindow>) -> Result<GridSpec
 
 fn check_box(index: usize, object: &FrameObject) -> Result<(), TickError> {
     let [xmin, ymin, xmax, ymax] = object.bbox;
-    let (label, bbox) = (object.label.clone(), object.bbox);
+    let bbox = object.bbox;
     if !object.bbox.iter().all(|v| v.is_finite()) {
-        return Err(TickError::NonFiniteBox { index, label, bbox });
+        return Err(TickError::NonFiniteBox {
+            index,
+            label: object.label.clone(),
+            bbox,
+        });
     }
     if xmin > xmax || ymin > ymax {
-        return Err(TickError::InvertedBox { index, label, bbox });
+        return Err(TickError::InvertedBox {
+            index,
+            label: object.label.clone(),
+            bbox,
+        });
     }
     Ok(())
 }

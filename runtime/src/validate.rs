@@ -55,41 +55,42 @@ impl Params {
 }
 
 fn check_ranges(p: &Params) -> Result<(), String> {
-    let fail = |cond: bool, msg: String| if cond { Err(msg) } else { Ok(()) };
-    fail(
-        p.alpha <= 0.0,
-        format!("`alpha` must be greater than 0, got {}", p.alpha),
-    )?;
-    fail(
-        p.margin_m < 0.0,
-        format!("`margin` must not be negative, got {} m", p.margin_m),
-    )?;
-    fail(p.c_min < 0.0, format!("`c_min` must be at least 0, got {}", p.c_min))?;
-    fail(p.c_max > 255.0, format!("`c_max` must be at most 255, got {}", p.c_max))?;
-    fail(
-        p.c_min >= p.c_max,
-        format!("`c_min` ({}) must be less than `c_max` ({})", p.c_min, p.c_max),
-    )?;
+    // Messages are built only on failure: validation runs every tick and must not allocate.
+    let fail = |cond: bool, msg: &dyn Fn() -> String| if cond { Err(msg()) } else { Ok(()) };
+    fail(p.alpha <= 0.0, &|| {
+        format!("`alpha` must be greater than 0, got {}", p.alpha)
+    })?;
+    fail(p.margin_m < 0.0, &|| {
+        format!("`margin` must not be negative, got {} m", p.margin_m)
+    })?;
+    fail(p.c_min < 0.0, &|| {
+        format!("`c_min` must be at least 0, got {}", p.c_min)
+    })?;
+    fail(p.c_max > 255.0, &|| {
+        format!("`c_max` must be at most 255, got {}", p.c_max)
+    })?;
+    fail(p.c_min >= p.c_max, &|| {
+        format!("`c_min` ({}) must be less than `c_max` ({})", p.c_min, p.c_max)
+    })?;
     let speeds = [p.speed_slow_mps, p.speed_normal_mps, p.speed_fast_mps, p.max_speed_mps];
-    fail(
-        speeds.iter().any(|s| *s <= 0.0),
-        "speeds must be greater than 0 m/s".to_string(),
-    )?;
+    fail(speeds.iter().any(|s| *s <= 0.0), &|| {
+        "speeds must be greater than 0 m/s".to_string()
+    })?;
     fail(
         p.speed_slow_mps > p.speed_normal_mps || p.speed_normal_mps > p.speed_fast_mps,
-        format!(
-            "speeds must satisfy slow <= normal <= fast, got {} / {} / {} m/s",
-            p.speed_slow_mps, p.speed_normal_mps, p.speed_fast_mps
-        ),
+        &|| {
+            format!(
+                "speeds must satisfy slow <= normal <= fast, got {} / {} / {} m/s",
+                p.speed_slow_mps, p.speed_normal_mps, p.speed_fast_mps
+            )
+        },
     )?;
-    fail(
-        p.z_min_m >= p.h_max_m,
-        format!("`z_min` ({} m) must be below `h_max` ({} m)", p.z_min_m, p.h_max_m),
-    )?;
-    fail(
-        p.robot_radius_m < 0.0,
-        format!("`robot_radius` must not be negative, got {} m", p.robot_radius_m),
-    )
+    fail(p.z_min_m >= p.h_max_m, &|| {
+        format!("`z_min` ({} m) must be below `h_max` ({} m)", p.z_min_m, p.h_max_m)
+    })?;
+    fail(p.robot_radius_m < 0.0, &|| {
+        format!("`robot_radius` must not be negative, got {} m", p.robot_radius_m)
+    })
 }
 
 /// Returns the lower-case name of an enum value, as the program's files spell it.

@@ -26,13 +26,16 @@ fn small_grid() -> GridSpec {
     }
 }
 
+/// Per class: kind index, stated traversability, side index, speed index.
+type RuleSpec = (usize, Option<bool>, Option<usize>, Option<usize>);
+
 #[derive(Debug, Clone)]
 struct Case {
     mode: Mode,
     alpha: f64,
     yaw: f64,
     /// Per class: kind, stated traversability, side, speed.
-    rules: Vec<(usize, Option<bool>, Option<usize>, Option<usize>)>,
+    rules: Vec<RuleSpec>,
     /// Per object: class, box.
     objects: Vec<(usize, [f64; 4])>,
     points: Vec<[f64; 3]>,

@@ -1,6 +1,8 @@
 //! Shared test helpers: programs built by hand (as the compiler lowers them) and a naive,
 //! cell-by-cell reference implementation of the costmap conventions.
 #![allow(dead_code)]
+// The reference is deliberately naive: plain index loops over every cell.
+#![allow(clippy::needless_range_loop, clippy::collapsible_if)]
 
 use runtime::frame::{Frame, FrameObject, GridSource, Pose};
 use runtime::gradient::{boundary_costs, degenerate_cost, directional_cost};
