@@ -28,10 +28,12 @@ fn run(input: &LintInput) -> Vec<Diagnostic> {
     };
     let mut out = Vec::new();
     for rule in &input.checked.rules {
-        let TargetRef::Class { known: false, .. } = &rule.target else {
+        let TargetRef::Class { known: false, name, .. } = &rule.target else {
             continue;
         };
-        let written = input.source.slice(rule.target_span);
+        let written = Some(input.source.slice(rule.target_span))
+            .filter(|w| !w.is_empty())
+            .unwrap_or(name);
         let diag = Diagnostic::new(
             "L301",
             severity,
