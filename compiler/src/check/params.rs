@@ -77,18 +77,28 @@ pub fn quantity(name: &str) -> Option<Quantity> {
     PARAMS.iter().find(|(n, _)| *n == name).map(|(_, q)| *q)
 }
 
-/// Returns a unit's quantity and its factor to SI.
+/// Returns a unit's quantity and the number its values are divided by to get SI units.
 pub fn unit(unit: &str) -> Option<(Quantity, f64)> {
     let u = match unit {
         "m" => (Quantity::Length, 1.0),
-        "cm" => (Quantity::Length, 0.01),
-        "mm" => (Quantity::Length, 0.001),
+        "cm" => (Quantity::Length, 100.0),
+        "mm" => (Quantity::Length, 1000.0),
         "m/s" => (Quantity::Speed, 1.0),
-        "km/h" => (Quantity::Speed, 1.0 / 3.6),
-        "cm/s" => (Quantity::Speed, 0.01),
+        "km/h" => (Quantity::Speed, 3.6),
+        "cm/s" => (Quantity::Speed, 100.0),
         _ => return None,
     };
     Some(u)
+}
+
+/// Converts a value to SI: divides by the unit's divisor and rounds to 12 significant digits,
+/// so that decimal input stays decimal (`5.4 km/h` is 1.5 m/s, `35 cm` is 0.35 m).
+pub fn to_si(value: f64, divisor: f64) -> f64 {
+    if divisor == 1.0 {
+        return value;
+    }
+    let exact = value / divisor;
+    format!("{exact:.11e}").parse().unwrap_or(exact)
 }
 
 /// A typed parameter value.
@@ -185,7 +195,7 @@ fn convert(name: &str, q: Quantity, value: f64, written: Option<&grammar::Node<S
     let Some(u) = written else { return Ok(value) };
     let units = q.units();
     match unit(&u.node) {
-        Some((uq, factor)) if uq == q => Ok(value * factor),
+        Some((uq, divisor)) if uq == q => Ok(to_si(value, divisor)),
         Some((uq, _)) if q == Quantity::Unitless => Err(unit_error(
             format!("`{name}` has no unit, found {} unit `{}`", uq.noun(), u.node),
             u.span,
@@ -459,6 +469,18 @@ mod tests {
         assert!((p.speed_fast_mps - 1.0).abs() < 1e-12);
         assert!((p.speed_slow_mps - 0.2).abs() < 1e-12);
         assert!((p.h_max_m - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn conversions_keep_decimal_values_exact() {
+        assert_eq!(to_si(5.4, 3.6), 1.5);
+        assert_eq!(to_si(2.88, 3.6), 0.8);
+        assert_eq!(to_si(35.0, 100.0), 0.35);
+        assert_eq!(to_si(5.0, 100.0), 0.05);
+        assert_eq!(to_si(1.0, 1000.0), 0.001);
+        assert_eq!(to_si(0.1, 1.0), 0.1);
+        assert_eq!(to_si(-30.0, 100.0), -0.3);
+        assert!(to_si(f64::INFINITY, 100.0).is_infinite());
     }
 
     #[test]
