@@ -37,7 +37,7 @@ fn backend(url: &str, rounds: u32) -> LlmBackend {
         .ok()
         .map(|k| compiler::nl::llm::config::ApiKey::new(k, "NORMC_API_KEY"));
     config.repair_rounds = rounds;
-    config.read_timeout = Duration::from_secs(120);
+    config.read_timeout = Duration::from_secs(300);
     config.record_dir = std::env::var("NORMC_LLM_RECORD").ok().map(PathBuf::from);
     config.grammar = std::env::var("NORMC_LLM_TEST_GRAMMAR").is_ok_and(|v| v == "1");
     LlmBackend::new(config).unwrap()
@@ -167,7 +167,11 @@ fn live_corpus_accuracy() {
         .and_then(|v| v.parse().ok())
         .unwrap_or(usize::MAX);
     // NORMC_LLM_STRIDE=n keeps every n-th case: a sample across all categories.
-    let stride: usize = std::env::var("NORMC_LLM_STRIDE").ok().and_then(|v| v.parse().ok()).unwrap_or(1).max(1);
+    let stride: usize = std::env::var("NORMC_LLM_STRIDE")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(1)
+        .max(1);
     let cases: Vec<Case> = cases.into_iter().step_by(stride).take(limit).collect();
     let rounds = std::env::var("NORMC_LLM_REPAIR_ROUNDS")
         .ok()

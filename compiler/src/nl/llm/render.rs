@@ -20,26 +20,9 @@ pub fn rule_body(tuple: &Tuple) -> String {
     format!("{target}: {}", fields.join(", "))
 }
 
-/// Returns a whole rule line with scope and the sentence as provenance.
+/// Returns a whole rule line with scope and the sentence as provenance (the NL front end's emitter).
 pub fn rule_line(tuple: &Tuple, sentence: &str) -> String {
-    format!("{} {} from {}", tuple.scope, rule_body(tuple), quote(sentence))
-}
-
-/// Quotes a string for the rule language.
-pub fn quote(text: &str) -> String {
-    let mut out = String::from("\"");
-    for c in text.chars() {
-        match c {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            '\n' => out.push_str("\\n"),
-            '\t' => out.push_str("\\t"),
-            '\r' => out.push(' '),
-            c => out.push(c),
-        }
-    }
-    out.push('"');
-    out
+    crate::nl::emit::rule_line(tuple, Some(sentence))
 }
 
 /// Resolves the object a model named through the ontology, as the checker would,

@@ -7,7 +7,7 @@ use super::check::{judge, Verdict};
 use super::client::{Exchange, Fault};
 use super::codes;
 use super::config::{LlmConfig, Mode};
-use super::prompt::{Message, Prompt, Style, PROMPT_VERSION};
+use super::prompt::{named_classes, Message, Prompt, Style, PROMPT_VERSION};
 use super::{gbnf, request, LlmBackend, Trace};
 use crate::model::Context;
 use crate::nl::{Instruction, SentenceResult, Tuple};
@@ -72,6 +72,9 @@ impl<'a> Session<'a> {
         let scope = scope_name(ins.scope);
         let mut messages = self.prompt.messages(&ins.sentence);
         let rounds = self.backend.config.repair_rounds;
+        // A refusal of a sentence that names known classes is questioned once (a repair round).
+        let named = named_classes(&self.ctx.ontology, &ins.sentence);
+        let mut challenged = false;
         for round in 0..=rounds {
             let reply = match self.ask(&messages, ins, round, trace) {
                 Ok(reply) => reply,
@@ -86,6 +89,11 @@ impl<'a> Session<'a> {
             trace.repair_rounds = round;
             match verdict {
                 Verdict::Accepted { tuples, .. } => return accepted(ins, tuples),
+                Verdict::Refused(_) if round < rounds && !challenged && !named.is_empty() => {
+                    challenged = true;
+                    messages.push(Message::new("assistant", reply.content));
+                    messages.push(self.prompt.challenge(&ins.sentence, &named));
+                }
                 Verdict::Refused(reason) => return failed(ins, vec![refused(ins, &reason, &reply.content)]),
                 Verdict::Problems {
                     problems, diagnostics, ..
