@@ -79,16 +79,12 @@ pub fn quantity(name: &str) -> Option<Quantity> {
 
 /// Returns a unit's quantity and the number its values are divided by to get SI units.
 pub fn unit(unit: &str) -> Option<(Quantity, f64)> {
-    let u = match unit {
-        "m" => (Quantity::Length, 1.0),
-        "cm" => (Quantity::Length, 100.0),
-        "mm" => (Quantity::Length, 1000.0),
-        "m/s" => (Quantity::Speed, 1.0),
-        "km/h" => (Quantity::Speed, 3.6),
-        "cm/s" => (Quantity::Speed, 100.0),
-        _ => return None,
+    let unit = grammar::ast::Unit::parse(unit)?;
+    let quantity = match unit.dimension() {
+        grammar::ast::Dimension::Length => Quantity::Length,
+        grammar::ast::Dimension::Speed => Quantity::Speed,
     };
-    Some(u)
+    Some((quantity, unit.per_si()))
 }
 
 /// Converts a value to SI: divides by the unit's divisor and rounds to 12 significant digits,
