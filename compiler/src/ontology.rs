@@ -68,6 +68,12 @@ pub fn normalize(term: &str) -> String {
     words.filter(|w| !w.is_empty()).collect::<Vec<_>>().join(" ")
 }
 
+/// Returns whether a term is already in the form [`normalize`] gives (the common case, no allocation).
+fn is_normalized(term: &str) -> bool {
+    let clean = |c: char| !(c.is_uppercase() || c.is_whitespace() && c != ' ' || c == '-' || c == '_');
+    !term.starts_with(' ') && !term.ends_with(' ') && !term.contains("  ") && term.chars().all(clean)
+}
+
 /// Returns the regular English plurals of a (possibly multi-word) term.
 pub fn regular_plurals(term: &str) -> Vec<String> {
     let (head, last) = match term.rsplit_once(' ') {
@@ -179,7 +185,8 @@ impl Ontology {
 
     /// Resolves a name, synonym or plural to its class.
     pub fn resolve(&self, term: &str) -> Option<(&Class, Form)> {
-        let (id, form) = self.index.get(&normalize(term))?;
+        let hit = if is_normalized(term) { self.index.get(term) } else { self.index.get(&normalize(term)) };
+        let (id, form) = hit?;
         Some((self.classes.get(*id)?, *form))
     }
 
@@ -256,6 +263,13 @@ mod tests {
         assert_eq!(o.resolve("people").map(|(c, _)| c.name.as_str()), Some("pedestrian"));
         assert_eq!(o.resolve("buses").map(|(c, _)| c.name.as_str()), Some("bus"));
         assert_eq!(o.resolve("草坪").map(|(c, _)| c.name.as_str()), Some("grass"));
+    }
+
+    #[test]
+    fn normalized_fast_path_agrees_with_normalize() {
+        for t in ["car", "manhole cover", "Car", "manhole-cover", " car", "car  x", "a_b", "草坪", "tab\tx"] {
+            assert_eq!(is_normalized(t), normalize(t) == t, "{t:?}");
+        }
     }
 
     #[test]
