@@ -13,7 +13,7 @@ use crate::program::{Mode, Side};
 /// Number of bins over `[0, 1]` (a power of two, so `0.5` and every `i / BINS` are exact).
 pub const BINS: usize = 1 << 16;
 /// Largest error in `t` the table tolerates (far above the rounding of a cell's `t`).
-const T_SLACK: f64 = 1e-12;
+const T_SLACK: f64 = 1e-9;
 /// Table entry meaning "evaluate exactly".
 const EXACT: u16 = 0x100;
 
@@ -93,6 +93,22 @@ impl Curve {
     #[cold]
     #[inline(never)]
     fn exact_cost(&self, t: f64) -> u8 {
+        self.key.exact(t)
+    }
+
+    /// Returns the floored cost in bin `i`, or `None` when the bin needs the exact function.
+    #[inline]
+    pub fn tabulated(&self, i: usize) -> Option<u8> {
+        match self.table.get(i) {
+            Some(&c) if c < EXACT => Some(c as u8),
+            _ => None,
+        }
+    }
+
+    /// Returns the exact floored cost at `t` (the table's fallback).
+    #[cold]
+    #[inline(never)]
+    pub fn exact(&self, t: f64) -> u8 {
         self.key.exact(t)
     }
 

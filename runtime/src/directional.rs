@@ -85,17 +85,31 @@ pub fn paint(target: &mut Target<'_>, rect: CellRect, lateral: &Lateral, curve: 
     let xs = (rect.ix0..=rect.ix1).map(|ix| (centre(spec.origin[0], r, ix) - lateral.cx) * lateral.lx);
     target.columns.extend(xs);
     let (u1, span) = (lateral.u1, lateral.u1 - lateral.u3);
+    // The bin of a cell is affine along a row: walk it in 32.32 fixed point. Over a row
+    // of 8192 cells the walk drifts less than 2^-19 bins, far inside the table's slack.
     let bins_per_metre = BINS as f64 / span;
+    let step = fixed(-(r * lateral.lx) * bins_per_metre);
     let rows = rect_rows_mut(target.dir, width, rect).zip(rect_rows_mut(target.mask, width, rect));
     for (k, (dir_row, mask_row)) in rows.enumerate() {
         let row_term = (centre(spec.origin[1], r, rect.iy0 + k) - lateral.cy) * lateral.ly;
-        for ((d, m), col_term) in dir_row.iter_mut().zip(mask_row.iter_mut()).zip(target.columns.iter()) {
-            let num = u1 - (col_term + row_term);
-            let cost = curve.cost_at_bin(num * bins_per_metre, || num / span);
+        let first = target.columns.first().copied().unwrap_or(0.0);
+        let mut bin = fixed((u1 - (first + row_term)) * bins_per_metre);
+        let cells = dir_row.iter_mut().zip(mask_row.iter_mut()).zip(target.columns.iter());
+        for ((d, m), col_term) in cells {
+            let cost = match curve.tabulated((bin >> 32) as usize) {
+                Some(c) => c,
+                None => curve.exact((u1 - (col_term + row_term)) / span),
+            };
             *d = (*d).max(cost);
             *m = true;
+            bin = bin.wrapping_add(step);
         }
     }
+}
+
+/// Converts bins to 32.32 fixed point (saturating; far out of range means "exact").
+fn fixed(bins: f64) -> i64 {
+    (bins * 4_294_967_296.0) as i64
 }
 
 fn paint_constant(target: &mut Target<'_>, rect: CellRect, cost: u8) {

@@ -21,38 +21,31 @@ pub fn mark_points(
     let (x0, y0) = (spec.origin[0], spec.origin[1]);
     let (w, h) = (spec.width as f64, spec.height as f64);
     let width = spec.width;
-    let (mut on_grid_count, mut obstacles) = (0usize, 0usize);
+    let last = (geo.len() as u64).saturating_sub(1);
+    let (mut non_finite, mut on_grid_count, mut obstacles) = (0usize, 0usize, 0usize);
     // Branch-free: free cells hold 100 and obstacles 255, so OR-ing 255 marks a cell and
-    // OR-ing 0 changes nothing. Non-finite points fail the range tests.
+    // OR-ing 0 changes nothing.
     for &[x, y, z] in points {
+        let finite = (x * 0.0 == 0.0) & (y * 0.0 == 0.0) & (z * 0.0 == 0.0);
         let fx = (x - x0) * inv;
         let fy = (y - y0) * inv;
-        let on_grid = (fx >= 0.0) & (fx < w) & (fy >= 0.0) & (fy < h) & (z.abs() < f64::INFINITY);
+        let on_grid = finite & (fx >= 0.0) & (fx < w) & (fy >= 0.0) & (fy < h);
         let obstacle = on_grid & (z > z_min) & (z < h_max);
+        non_finite += usize::from(!finite);
         on_grid_count += usize::from(on_grid);
         obstacles += usize::from(obstacle);
         // Truncation is the floor for on-grid points; a dropped point ORs 0 into some cell
-        // near its own (not one shared cell, which would chain every write through it).
-        // (i32 casts are cheaper than usize ones; grids are far below 2^31 cells per side.)
-        let (ix, iy) = (
-            fx.max(0.0).min(w - 1.0) as i32 as usize,
-            fy.max(0.0).min(h - 1.0) as i32 as usize,
-        );
-        if let Some(c) = geo.get_mut(iy * width + ix) {
+        // (its own or the last one; negative indices wrap to huge values and clamp there).
+        let cell = (fy as i64).wrapping_mul(width as i64).wrapping_add(fx as i64) as u64;
+        if let Some(c) = geo.get_mut(cell.min(last) as usize) {
             *c |= u8::from(obstacle).wrapping_neg();
         }
     }
-    let dropped = points.len() - on_grid_count;
-    let non_finite = if dropped > 0 { count_non_finite(points) } else { 0 };
-    let (off_grid, out_of_height) = (dropped - non_finite, on_grid_count - obstacles);
+    let off_grid = points.len() - non_finite - on_grid_count;
+    let out_of_height = on_grid_count - obstacles;
     stats.points_total = points.len();
     stats.points_non_finite = non_finite;
     stats.points_off_grid = off_grid;
     stats.points_out_of_height = out_of_height;
     stats.points_obstacle = points.len() - non_finite - off_grid - out_of_height;
-}
-
-/// Counts points with a NaN or infinite coordinate.
-fn count_non_finite(points: &[[f64; 3]]) -> usize {
-    points.iter().filter(|p| !p.iter().all(|v| v.is_finite())).count()
 }

@@ -139,20 +139,31 @@ fn unpack(bits: &[u64], width: usize, words: usize, blocked: &mut [bool]) {
         let mut octets = row.chunks_exact_mut(8);
         let mut bytes = bytes.peekable();
         for (octet, byte) in octets.by_ref().zip(bytes.by_ref()) {
-            octet.copy_from_slice(&spread_byte(byte));
+            octet.copy_from_slice(SPREAD.get(usize::from(byte)).unwrap_or(&[false; 8]));
         }
         if let Some(byte) = bytes.next() {
             let rest = octets.into_remainder();
-            rest.iter_mut().zip(spread_byte(byte)).for_each(|(b, f)| *b = f);
+            let flags = SPREAD.get(usize::from(byte)).unwrap_or(&[false; 8]);
+            rest.iter_mut().zip(flags).for_each(|(b, f)| *b = *f);
         }
     }
 }
 
-/// Returns the eight bits of a byte as flags, bit 0 first.
-fn spread_byte(byte: u8) -> [bool; 8] {
-    // Copies of the reversed byte 9 bits apart never overlap; byte j's top bit is then bit j.
-    let spread = (u64::from(byte.reverse_bits()).wrapping_mul(0x8040_2010_0804_0201) & 0x8080_8080_8080_8080) >> 7;
-    spread.to_le_bytes().map(|b| b != 0)
+/// The flags of every byte, bit 0 first.
+static SPREAD: [[bool; 8]; 256] = spread_table();
+
+const fn spread_table() -> [[bool; 8]; 256] {
+    let mut table = [[false; 8]; 256];
+    let mut byte = 0;
+    while byte < 256 {
+        let mut k = 0;
+        while k < 8 {
+            table[byte][k] = (byte >> k) & 1 == 1;
+            k += 1;
+        }
+        byte += 1;
+    }
+    table
 }
 
 #[cfg(test)]
@@ -165,7 +176,7 @@ mod tests {
             let cells: Vec<u8> = (0..8).map(|k| if byte >> k & 1 == 1 { 255 } else { 254 }).collect();
             assert_eq!(pack_word(&cells), u64::from(byte));
             let flags: Vec<bool> = (0..8).map(|k| byte >> k & 1 == 1).collect();
-            assert_eq!(spread_byte(byte).to_vec(), flags);
+            assert_eq!(SPREAD[usize::from(byte)].to_vec(), flags);
         }
         let cells: Vec<u8> = (0..61).map(|k| if k % 3 == 0 { 255 } else { 100 }).collect();
         let expected = (0..61).filter(|k| k % 3 == 0).fold(0u64, |w, k| w | 1 << k);
