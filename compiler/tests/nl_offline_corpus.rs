@@ -95,3 +95,11 @@ fn second_heldout_batch_accuracy_is_reported() {
     assert!(entries.len() >= 30);
     insta::assert_yaml_snapshot!("heldout2_tuples", rows(&entries, &results));
 }
+
+#[test]
+fn third_heldout_batch_accuracy_is_reported() {
+    let (entries, results, report) = run("heldout-3.yaml");
+    print_report("held-out (third batch)", &report);
+    assert!(entries.len() >= 30);
+    insta::assert_yaml_snapshot!("heldout3_tuples", rows(&entries, &results));
+}

@@ -610,10 +610,8 @@ impl Assembly {
                         subordinate: info.subordinate,
                     });
                 }
-                None => {
-                    let words = classes.iter().map(|&c| self.word_of(c)).collect();
-                    self.problems.push(Problem::NoConstraint(words));
-                }
+                // Nothing to negate: the objects stay without values and `finish` reports them.
+                None => {}
             }
             return;
         }
