@@ -601,17 +601,14 @@ impl Assembly {
     fn object_only(&mut self, classes: Vec<usize>, info: &ClauseInfo) {
         let last_fields = self.groups.last().map(|g| g.fields).filter(|f| !f.is_empty());
         if info.dangling_neg {
-            match last_fields.and_then(|f| f.negated()) {
-                Some(negated) => {
-                    self.apply_all(&classes, &negated);
-                    self.groups.push(Group {
-                        objects: classes,
-                        fields: negated,
-                        subordinate: info.subordinate,
-                    });
-                }
-                // Nothing to negate: the objects stay without values and `finish` reports them.
-                None => {}
+            // With nothing to negate the objects stay without values, and `finish` reports them.
+            if let Some(negated) = last_fields.and_then(|f| f.negated()) {
+                self.apply_all(&classes, &negated);
+                self.groups.push(Group {
+                    objects: classes,
+                    fields: negated,
+                    subordinate: info.subordinate,
+                });
             }
             return;
         }
