@@ -18,12 +18,12 @@ pub struct CellRect {
 impl CellRect {
     /// Returns the number of columns.
     pub fn width(&self) -> usize {
-        self.ix1 - self.ix0 + 1
+        (self.ix1 + 1).saturating_sub(self.ix0)
     }
 
     /// Returns the number of rows.
     pub fn height(&self) -> usize {
-        self.iy1 - self.iy0 + 1
+        (self.iy1 + 1).saturating_sub(self.iy0)
     }
 
     /// Returns the number of cells.

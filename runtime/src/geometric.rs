@@ -40,14 +40,14 @@ pub fn mark_points(
         }
     }
     let (non_finite, on_grid_non_finite) = count_non_finite(points, spec);
-    let on_grid_finite = on_grid_count - on_grid_non_finite;
-    let off_grid = points.len() - non_finite - on_grid_finite;
-    let out_of_height = on_grid_finite - obstacles;
+    let on_grid_finite = on_grid_count.saturating_sub(on_grid_non_finite);
+    let off_grid = points.len().saturating_sub(non_finite + on_grid_finite);
+    let out_of_height = on_grid_finite.saturating_sub(obstacles);
     stats.points_total = points.len();
     stats.points_non_finite = non_finite;
     stats.points_off_grid = off_grid;
     stats.points_out_of_height = out_of_height;
-    stats.points_obstacle = points.len() - non_finite - off_grid - out_of_height;
+    stats.points_obstacle = obstacles;
 }
 
 /// Counts points with a NaN or infinite coordinate, and how many of them the binning

@@ -158,6 +158,7 @@ const fn spread_table() -> [[bool; 8]; 256] {
     while byte < 256 {
         let mut k = 0;
         while k < 8 {
+            // Evaluated at compile time: an out-of-range index would fail the build, not a tick.
             table[byte][k] = (byte >> k) & 1 == 1;
             k += 1;
         }

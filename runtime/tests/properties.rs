@@ -259,3 +259,34 @@ fn covered(l: &runtime::Layers, lateral: &runtime::directional::Lateral) -> Vec<
     }
     out
 }
+
+fn coordinate() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        8 => -3.0..3.0f64,
+        1 => Just(f64::NAN),
+        1 => prop_oneof![Just(f64::INFINITY), Just(f64::NEG_INFINITY), Just(1e300)],
+    ]
+}
+
+proptest! {
+    #[test]
+    fn point_counts_match_a_naive_classification(
+        points in prop::collection::vec((coordinate(), coordinate(), -0.5..2.0f64, any::<bool>()), 0..200)
+    ) {
+        let points: Vec<[f64; 3]> = points.into_iter().map(|(x, y, z, nan_z)| [x, y, if nan_z && x > 2.0 { f64::NAN } else { z }]).collect();
+        let spec = small_grid();
+        let frame = Frame { grid: GridSource::Fixed(spec), points: points.clone(), ..Frame::default() };
+        let mut rt = Runtime::new(car_program(Mode::Default), RuntimeConfig::default()).unwrap();
+        let s = rt.tick(&frame).unwrap().stats;
+        let p = Params::default();
+        let (mut nf, mut off, mut height, mut obstacle) = (0, 0, 0, 0);
+        for q in &points {
+            if !q.iter().all(|v| v.is_finite()) { nf += 1; }
+            else if spec.cell_of(nalgebra::Point2::new(q[0], q[1])).is_none() { off += 1; }
+            else if !(q[2] > p.z_min_m && q[2] < p.h_max_m) { height += 1; }
+            else { obstacle += 1; }
+        }
+        prop_assert_eq!((s.points_total, s.points_non_finite, s.points_off_grid), (points.len(), nf, off));
+        prop_assert_eq!((s.points_out_of_height, s.points_obstacle), (height, obstacle));
+    }
+}
