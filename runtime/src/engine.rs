@@ -406,11 +406,17 @@ fn curve_key(op: &crate::program::DirectionalOp, params: &Params, alpha_override
     }
 }
 
+/// Curves kept at most; frames that vary `alpha` every tick must not grow the cache forever.
+const MAX_CURVES: usize = 32;
+
 /// Returns the index of a key's curve, tabulating it the first time.
 fn curve_index(curves: &mut Vec<Curve>, key: CurveKey) -> usize {
     match curves.iter().position(|c| *c.key() == key) {
         Some(i) => i,
         None => {
+            if curves.len() >= MAX_CURVES {
+                curves.clear();
+            }
             curves.push(Curve::new(key));
             curves.len() - 1
         }
