@@ -185,7 +185,11 @@ impl Ontology {
 
     /// Resolves a name, synonym or plural to its class.
     pub fn resolve(&self, term: &str) -> Option<(&Class, Form)> {
-        let hit = if is_normalized(term) { self.index.get(term) } else { self.index.get(&normalize(term)) };
+        let hit = if is_normalized(term) {
+            self.index.get(term)
+        } else {
+            self.index.get(&normalize(term))
+        };
         let (id, form) = hit?;
         Some((self.classes.get(*id)?, *form))
     }
@@ -267,7 +271,17 @@ mod tests {
 
     #[test]
     fn normalized_fast_path_agrees_with_normalize() {
-        for t in ["car", "manhole cover", "Car", "manhole-cover", " car", "car  x", "a_b", "草坪", "tab\tx"] {
+        for t in [
+            "car",
+            "manhole cover",
+            "Car",
+            "manhole-cover",
+            " car",
+            "car  x",
+            "a_b",
+            "草坪",
+            "tab\tx",
+        ] {
             assert_eq!(is_normalized(t), normalize(t) == t, "{t:?}");
         }
     }

@@ -13,7 +13,10 @@ fn normc(args: &[&str]) -> Output {
 
 fn normc_stdin(args: &[&str], stdin: Option<&str>) -> Output {
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_normc"));
-    cmd.args(args).current_dir(root()).env("NO_COLOR", "1").env_remove("CLICOLOR_FORCE");
+    cmd.args(args)
+        .current_dir(root())
+        .env("NO_COLOR", "1")
+        .env_remove("CLICOLOR_FORCE");
     for var in ["NORMC_API_KEY", "OPENAI_API_KEY", "DASHSCOPE_API_KEY"] {
         cmd.env_remove(var);
     }
@@ -21,7 +24,12 @@ fn normc_stdin(args: &[&str], stdin: Option<&str>) -> Output {
     let mut child = cmd.spawn().expect("normc runs");
     if let Some(text) = stdin {
         use std::io::Write;
-        child.stdin.take().expect("stdin").write_all(text.as_bytes()).expect("write stdin");
+        child
+            .stdin
+            .take()
+            .expect("stdin")
+            .write_all(text.as_bytes())
+            .expect("write stdin");
     }
     drop(child.stdin.take());
     child.wait_with_output().expect("normc finishes")
@@ -51,7 +59,9 @@ fn help_lists_every_verb_and_the_exit_codes() {
     let o = normc(&["--help"]);
     assert_eq!(code(&o), 0);
     insta::assert_snapshot!("help", stdout(&o));
-    for verb in ["compile", "check", "lint", "explain", "fmt", "parse", "tick", "render", "bench"] {
+    for verb in [
+        "compile", "check", "lint", "explain", "fmt", "parse", "tick", "render", "bench",
+    ] {
         let o = normc(&[verb, "--help"]);
         assert_eq!(code(&o), 0, "{verb} --help");
         assert!(stdout(&o).contains("Usage: normc"), "{verb} --help prints usage");
@@ -73,7 +83,14 @@ fn compile_campus_is_clean_and_deterministic() {
 fn compile_emits_yaml_and_writes_files() {
     let dir = scratch("emit");
     let out = dir.join("campus.yaml");
-    let o = normc(&["compile", "rules/campus.norm", "--emit", "yaml", "-o", out.to_str().unwrap()]);
+    let o = normc(&[
+        "compile",
+        "rules/campus.norm",
+        "--emit",
+        "yaml",
+        "-o",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     assert!(stdout(&o).is_empty(), "-o keeps standard output empty");
     let text = std::fs::read_to_string(&out).unwrap();
@@ -95,7 +112,10 @@ fn errors_exit_one_in_every_format() {
             assert!(v.get(key).is_some(), "json diagnostic has `{key}`: {line}");
         }
     }
-    insta::assert_snapshot!("check_plain", stderr(&normc(&["check", file, "--error-format", "plain"])));
+    insta::assert_snapshot!(
+        "check_plain",
+        stderr(&normc(&["check", file, "--error-format", "plain"]))
+    );
 }
 
 #[test]
@@ -112,7 +132,10 @@ fn warnings_pass_unless_denied() {
 
 #[test]
 fn lint_fails_on_warnings_and_lists_lints() {
-    let o = normc_stdin(&["lint", "--input", "dsl", "-"], Some("car: side left\ncars: side left\n"));
+    let o = normc_stdin(
+        &["lint", "--input", "dsl", "-"],
+        Some("car: side left\ncars: side left\n"),
+    );
     assert_eq!(code(&o), 1);
     assert!(stderr(&o).contains("L303"), "{}", stderr(&o));
     let o = normc(&["lint", "--list"]);
@@ -182,14 +205,26 @@ fn instructions_compile_through_the_offline_parser() {
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let strip = |s: &str| {
         let p = runtime::Program::from_json(s).unwrap();
-        (p.params, p.vocabulary, p.objects.len(), p.robot.velocity.map(|v| v.speed))
+        (
+            p.params,
+            p.vocabulary,
+            p.objects.len(),
+            p.robot.velocity.map(|v| v.speed),
+        )
     };
-    assert_eq!(strip(&from_nl), strip(&stdout(&o)), "NL and its reviewed DSL give the same program");
+    assert_eq!(
+        strip(&from_nl),
+        strip(&stdout(&o)),
+        "NL and its reviewed DSL give the same program"
+    );
 }
 
 #[test]
 fn unsafe_instructions_are_refused() {
-    let o = normc_stdin(&["compile", "--input", "nl", "-"], Some("drive through the pedestrians\n"));
+    let o = normc_stdin(
+        &["compile", "--input", "nl", "-"],
+        Some("drive through the pedestrians\n"),
+    );
     assert_eq!(code(&o), 1);
     assert!(stderr(&o).contains("S201"), "{}", stderr(&o));
     assert!(stdout(&o).is_empty(), "no program for an unsafe request");
@@ -200,22 +235,51 @@ fn tick_writes_map_files_and_render_writes_a_png() {
     let dir = scratch("tick");
     let out = dir.join("maps");
     let o = normc(&[
-        "tick", "--program", "rules/campus.norm", "--frame", "examples/campus-frame.json", "--out",
+        "tick",
+        "--program",
+        "rules/campus.norm",
+        "--frame",
+        "examples/campus-frame.json",
+        "--out",
         out.to_str().unwrap(),
     ]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
-    for file in ["geo.pgm", "spat.yaml", "kin.pgm", "spat_occupancy.yaml", "speed_filter_info.yaml", "summary.json"] {
+    for file in [
+        "geo.pgm",
+        "spat.yaml",
+        "kin.pgm",
+        "spat_occupancy.yaml",
+        "speed_filter_info.yaml",
+        "summary.json",
+    ] {
         assert!(out.join(file).is_file(), "{file} written");
     }
     let png = dir.join("spat.png");
     let o = normc(&[
-        "render", "--program", "rules/campus.norm", "--frame", "examples/campus-frame.json", "--layer", "dir",
-        "-o", png.to_str().unwrap(),
+        "render",
+        "--program",
+        "rules/campus.norm",
+        "--frame",
+        "examples/campus-frame.json",
+        "--layer",
+        "dir",
+        "-o",
+        png.to_str().unwrap(),
     ]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let bytes = std::fs::read(&png).unwrap();
     assert_eq!(bytes.get(1..4), Some(&b"PNG"[..]));
-    let o = normc(&["render", "-p", "rules/campus.norm", "-f", "examples/campus-frame.json", "-l", "spatt", "-o", "x.png"]);
+    let o = normc(&[
+        "render",
+        "-p",
+        "rules/campus.norm",
+        "-f",
+        "examples/campus-frame.json",
+        "-l",
+        "spatt",
+        "-o",
+        "x.png",
+    ]);
     assert_eq!(code(&o), 2);
     assert!(stderr(&o).contains("did you mean `spat`"), "{}", stderr(&o));
 }
@@ -224,22 +288,50 @@ fn tick_writes_map_files_and_render_writes_a_png() {
 fn tick_reports_bad_frames_clearly() {
     let dir = scratch("badframe");
     let frame = dir.join("frame.json");
-    std::fs::write(&frame, r#"{"objects": [{"label": "car", "box": [2.0, 0.0, 1.0, 1.0]}]}"#).unwrap();
+    std::fs::write(
+        &frame,
+        r#"{"objects": [{"label": "car", "box": [2.0, 0.0, 1.0, 1.0]}]}"#,
+    )
+    .unwrap();
     let o = normc(&[
-        "tick", "--program", "rules/pass-car-on-left.norm", "--frame", frame.to_str().unwrap(), "--out",
+        "tick",
+        "--program",
+        "rules/pass-car-on-left.norm",
+        "--frame",
+        frame.to_str().unwrap(),
+        "--out",
         dir.join("o").to_str().unwrap(),
     ]);
     assert_eq!(code(&o), 2);
     assert!(stderr(&o).contains("car"), "the error names the object: {}", stderr(&o));
     std::fs::write(&frame, "{not json").unwrap();
-    let o = normc(&["tick", "-p", "rules/campus.norm", "-f", frame.to_str().unwrap(), "-o", "unused"]);
+    let o = normc(&[
+        "tick",
+        "-p",
+        "rules/campus.norm",
+        "-f",
+        frame.to_str().unwrap(),
+        "-o",
+        "unused",
+    ]);
     assert_eq!(code(&o), 2);
     assert!(stderr(&o).contains("is not a frame"), "{}", stderr(&o));
 }
 
 #[test]
 fn bench_tick_prints_percentiles() {
-    let o = normc(&["bench", "tick", "--cells", "40", "--points", "500", "--objects", "4", "--iterations", "20"]);
+    let o = normc(&[
+        "bench",
+        "tick",
+        "--cells",
+        "40",
+        "--points",
+        "500",
+        "--objects",
+        "4",
+        "--iterations",
+        "20",
+    ]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     assert!(stdout(&o).contains("median"), "{}", stdout(&o));
 }

@@ -46,12 +46,17 @@ fn every_emitted_code_has_a_page() {
         .filter(|(code, _)| compiler::codes::page(code).is_none())
         .map(|(code, file)| format!("{code} (in {})", file.display()))
         .collect();
-    assert!(missing.is_empty(), "codes without a page in compiler/docs/codes: {missing:?}");
+    assert!(
+        missing.is_empty(),
+        "codes without a page in compiler/docs/codes: {missing:?}"
+    );
 }
 
 #[test]
 fn every_page_is_emitted_somewhere() {
     let emitted: Vec<String> = emitted_codes().into_iter().map(|(c, _)| c).collect();
-    let unused: Vec<_> = compiler::codes::all().filter(|c| !emitted.iter().any(|e| e == c)).collect();
+    let unused: Vec<_> = compiler::codes::all()
+        .filter(|c| !emitted.iter().any(|e| e == c))
+        .collect();
     assert!(unused.is_empty(), "pages for codes no source emits: {unused:?}");
 }

@@ -11,7 +11,10 @@ fn root() -> PathBuf {
 }
 
 fn context() -> Context {
-    Context { ontology: Ontology::embedded(), options: Options::default() }
+    Context {
+        ontology: Ontology::embedded(),
+        options: Options::default(),
+    }
 }
 
 /// Compiles a file given relative to the repository root, as a user would name it.
@@ -54,7 +57,11 @@ fn programs_round_trip_through_the_runtime_loader() {
         let loaded = Program::from_json(&json).expect("runtime loads json");
         assert_eq!(loaded, program, "{file}: json round trip");
         let yaml = program.to_yaml().expect("yaml");
-        assert_eq!(Program::from_yaml(&yaml).expect("runtime loads yaml"), program, "{file}: yaml round trip");
+        assert_eq!(
+            Program::from_yaml(&yaml).expect("runtime loads yaml"),
+            program,
+            "{file}: yaml round trip"
+        );
     }
 }
 
@@ -71,7 +78,11 @@ fn golden_programs_are_byte_identical() {
         }
         let expected = std::fs::read_to_string(&golden).expect("golden file (NORMNAV_BLESS=1 writes it)");
         assert_eq!(json, expected, "{name}: output differs from {}", golden.display());
-        let reloaded = Program::from_json(&expected).expect("golden loads").to_json_pretty().expect("json") + "\n";
+        let reloaded = Program::from_json(&expected)
+            .expect("golden loads")
+            .to_json_pretty()
+            .expect("json")
+            + "\n";
         assert_eq!(reloaded, expected, "{name}: golden re-serialises identically");
     }
 }
@@ -79,13 +90,21 @@ fn golden_programs_are_byte_identical() {
 #[test]
 fn a_program_of_another_version_is_refused_clearly() {
     let program = compile_file("rules/pass-car-on-left.norm").program.expect("a program");
-    let json = program.to_json_pretty().expect("json").replacen("\"version\": 1", "\"version\": 2", 1);
+    let json = program
+        .to_json_pretty()
+        .expect("json")
+        .replacen("\"version\": 1", "\"version\": 2", 1);
     let err = Program::from_json(&json).expect_err("version 2 is refused");
     assert!(err.to_string().contains("version 2"), "{err}");
 }
 
 fn worked_check_frame() -> Frame {
-    let spec = GridSpec { resolution: 0.05, width: 200, height: 200, origin: [-5.0, -5.0] };
+    let spec = GridSpec {
+        resolution: 0.05,
+        width: 200,
+        height: 200,
+        origin: [-5.0, -5.0],
+    };
     let mut points = Vec::new();
     for ix in 0..200 {
         for iy in 0..200 {
@@ -95,8 +114,18 @@ fn worked_check_frame() -> Frame {
             }
         }
     }
-    let car = FrameObject { label: "vehicle".into(), bbox: [1.0, -0.5, 2.0, 0.5], score: None };
-    Frame { grid: GridSource::Fixed(spec), robot: Pose::default(), points, objects: vec![car], ..Frame::default() }
+    let car = FrameObject {
+        label: "vehicle".into(),
+        bbox: [1.0, -0.5, 2.0, 0.5],
+        score: None,
+    };
+    Frame {
+        grid: GridSource::Fixed(spec),
+        robot: Pose::default(),
+        points,
+        objects: vec![car],
+        ..Frame::default()
+    }
 }
 
 /// The costmap conventions' worked check, from a hand-written rule file to the cells.
@@ -114,8 +143,15 @@ fn worked_check_from_rule_text_to_cells() {
         assert_eq!(layers.dir.get(ix, iy_of(0.025)), Some(115), "{mode}");
         assert_eq!(layers.dir.get(ix, iy_of(-0.775)), Some(243), "{mode}");
         assert_eq!(layers.spat.get(ix, iy_of(0.025)), Some(255), "{mode}: inside the box");
-        assert_eq!(layers.spat.get(ix, iy_of(0.775)), Some(left_strip_floor), "{mode}: preferred edge");
+        assert_eq!(
+            layers.spat.get(ix, iy_of(0.775)),
+            Some(left_strip_floor),
+            "{mode}: preferred edge"
+        );
         assert_eq!(layers.spat.get(ix, iy_of(-0.775)), Some(243), "{mode}: far edge");
-        assert!(layers.objects.first().is_some_and(|o| !o.traversable), "inferred non-traversable");
+        assert!(
+            layers.objects.first().is_some_and(|o| !o.traversable),
+            "inferred non-traversable"
+        );
     }
 }

@@ -32,7 +32,10 @@ pub struct CliError {
 impl CliError {
     /// Creates an error with a message.
     pub fn new(message: impl Into<String>) -> Self {
-        Self { message: message.into(), help: None }
+        Self {
+            message: message.into(),
+            help: None,
+        }
     }
 
     /// Adds help text.
@@ -78,8 +81,10 @@ pub fn read_source(path: &str) -> Result<Source, CliError> {
 pub fn read_text(path: &Path) -> Result<String, CliError> {
     let bytes = std::fs::read(path).map_err(|e| CliError::new(format!("cannot read `{}`: {e}", path.display())))?;
     String::from_utf8(bytes).map_err(|e| {
-        CliError::new(format!("`{}` is not UTF-8 text", path.display()))
-            .with_help(format!("the first invalid byte is at offset {}", e.utf8_error().valid_up_to()))
+        CliError::new(format!("`{}` is not UTF-8 text", path.display())).with_help(format!(
+            "the first invalid byte is at offset {}",
+            e.utf8_error().valid_up_to()
+        ))
     })
 }
 

@@ -17,7 +17,10 @@ pub fn context(cli: &Cli, mode: Option<ModeArg>) -> Result<Context, CliError> {
             Ontology::from_yaml(&text).map_err(|e| CliError::new(format!("`{}`: {e}", path.display())))?
         }
     };
-    let options = Options { strict: cli.strict, mode: mode.map(Into::into) };
+    let options = Options {
+        strict: cli.strict,
+        mode: mode.map(Into::into),
+    };
     Ok(Context { ontology, options })
 }
 
@@ -81,7 +84,11 @@ pub fn compile_file(cli: &Cli, args: &FileArgs) -> Result<Outcome, CliError> {
     }
     let compilation = crate::compile::compile(&source, &ctx);
     let status = report(cli, &compilation.diagnostics, &compilation.source);
-    Ok(Outcome { program: compilation.program, diagnostics: compilation.diagnostics, status })
+    Ok(Outcome {
+        program: compilation.program,
+        diagnostics: compilation.diagnostics,
+        status,
+    })
 }
 
 /// `normc compile FILE`.
@@ -122,10 +129,19 @@ pub fn lint(cli: &Cli, args: &LintArgs) -> Result<ExitStatus, CliError> {
         return Ok(ExitStatus::Clean);
     }
     let file = args.file.clone().unwrap_or_else(|| "-".into());
-    let file_args = FileArgs { file, input: args.input, mode: None, llm: args.llm.clone() };
+    let file_args = FileArgs {
+        file,
+        input: args.input,
+        mode: None,
+        llm: args.llm.clone(),
+    };
     let outcome = compile_file(cli, &file_args)?;
     let warned = outcome.diagnostics.iter().any(|d| d.severity == Severity::Warning);
-    Ok(if warned && outcome.status == ExitStatus::Clean { ExitStatus::Failure } else { outcome.status })
+    Ok(if warned && outcome.status == ExitStatus::Clean {
+        ExitStatus::Failure
+    } else {
+        outcome.status
+    })
 }
 
 fn lint_list() -> String {
@@ -145,7 +161,12 @@ pub fn explain(cli: &Cli, args: &ExplainArgs) -> Result<ExitStatus, CliError> {
     if looks_like_code(&target) && !std::path::Path::new(&target).exists() {
         return explain_code(&target);
     }
-    let file_args = FileArgs { file: target, input: args.input, mode: args.mode, llm: args.llm.clone() };
+    let file_args = FileArgs {
+        file: target,
+        input: args.input,
+        mode: args.mode,
+        llm: args.llm.clone(),
+    };
     if is_natural_language(&file_args.file, file_args.input) {
         return nlcmd::explain_instructions(cli, &file_args);
     }
@@ -186,7 +207,10 @@ pub fn fmt(cli: &Cli, args: &FmtArgs) -> Result<ExitStatus, CliError> {
     if args.check {
         let same = formatted == source.text;
         if !same {
-            eprintln!("`{}` is not in canonical form; run `normc fmt --write {}`", args.file, args.file);
+            eprintln!(
+                "`{}` is not in canonical form; run `normc fmt --write {}`",
+                args.file, args.file
+            );
         }
         return Ok(if same { ExitStatus::Clean } else { ExitStatus::Failure });
     }

@@ -34,10 +34,16 @@ fn run(cli: &Cli, args: &FileArgs, ctx: &Context, source: &Source) -> Result<(Ou
 /// Compiles an instruction file into a program.
 pub fn compile_instructions(cli: &Cli, args: &FileArgs, ctx: &Context, source: Source) -> Outcome {
     match run(cli, args, ctx, &source) {
-        Ok((output, status)) => {
-            Outcome { program: output.program().cloned(), diagnostics: output.diagnostics.clone(), status }
-        }
-        Err(status) => Outcome { program: None, diagnostics: Vec::new(), status },
+        Ok((output, status)) => Outcome {
+            program: output.program().cloned(),
+            diagnostics: output.diagnostics.clone(),
+            status,
+        },
+        Err(status) => Outcome {
+            program: None,
+            diagnostics: Vec::new(),
+            status,
+        },
     }
 }
 
@@ -49,8 +55,11 @@ pub fn emit_front_end(
     output: Option<&std::path::Path>,
 ) -> Result<ExitStatus, CliError> {
     if !is_natural_language(&args.file, args.input) {
-        return Err(CliError::new(format!("`--emit {}` is for instruction files", emit_name(what)))
-            .with_help("for a `.norm` file use `--emit json` or `--emit yaml`, or `normc fmt` for its canonical form"));
+        return Err(
+            CliError::new(format!("`--emit {}` is for instruction files", emit_name(what))).with_help(
+                "for a `.norm` file use `--emit json` or `--emit yaml`, or `normc fmt` for its canonical form",
+            ),
+        );
     }
     let ctx = context(cli, args.mode)?;
     let source = read_source(&args.file)?;
@@ -81,12 +90,20 @@ fn emit_name(what: Emit) -> &'static str {
 
 /// `normc parse FILE --emit tuples|dsl|json|yaml`.
 pub fn parse(cli: &Cli, args: &ParseArgs) -> Result<ExitStatus, CliError> {
-    let file = FileArgs { input: Some(super::args::InputKind::Nl), ..clone_file_args(&args.file) };
+    let file = FileArgs {
+        input: Some(super::args::InputKind::Nl),
+        ..clone_file_args(&args.file)
+    };
     emit_front_end(cli, &file, args.emit, args.output.as_deref())
 }
 
 fn clone_file_args(a: &FileArgs) -> FileArgs {
-    FileArgs { file: a.file.clone(), input: a.input, mode: a.mode, llm: a.llm.clone() }
+    FileArgs {
+        file: a.file.clone(),
+        input: a.input,
+        mode: a.mode,
+        llm: a.llm.clone(),
+    }
 }
 
 /// `normc explain rules.txt`: sentence -> rule -> layers.
@@ -97,6 +114,9 @@ pub fn explain_instructions(cli: &Cli, args: &FileArgs) -> Result<ExitStatus, Cl
         Ok(x) => x,
         Err(status) => return Ok(status),
     };
-    print!("{}", crate::explain::explain_sentences(&source, &out.results, &out.compilation));
+    print!(
+        "{}",
+        crate::explain::explain_sentences(&source, &out.results, &out.compilation)
+    );
     Ok(status)
 }

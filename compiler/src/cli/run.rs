@@ -10,11 +10,18 @@ use std::path::Path;
 fn load_program(cli: &Cli, path: &str, mode: Option<ModeArg>) -> Result<Program, CliError> {
     let is_program = path.ends_with(".json") || path.ends_with(".yaml") || path.ends_with(".yml");
     if !is_program {
-        let args = FileArgs { file: path.to_string(), input: None, mode, llm: Default::default() };
+        let args = FileArgs {
+            file: path.to_string(),
+            input: None,
+            mode,
+            llm: Default::default(),
+        };
         let outcome = super::lang::compile_file(cli, &args)?;
         return match outcome.program {
             Some(p) if outcome.status == ExitStatus::Clean => Ok(p),
-            _ => Err(CliError::new(format!("`{path}` does not compile; see the diagnostics above"))),
+            _ => Err(CliError::new(format!(
+                "`{path}` does not compile; see the diagnostics above"
+            ))),
         };
     }
     let text = read_text(Path::new(path))?;
@@ -33,17 +40,16 @@ fn load_frame(path: &Path) -> Result<Frame, CliError> {
 }
 
 /// Builds a runtime and runs one tick.
-fn run_tick(
-    cli: &Cli,
-    program: &str,
-    frame: &Path,
-    mode: Option<ModeArg>,
-) -> Result<(Runtime, Frame), CliError> {
+fn run_tick(cli: &Cli, program: &str, frame: &Path, mode: Option<ModeArg>) -> Result<(Runtime, Frame), CliError> {
     let program = load_program(cli, program, mode)?;
     let frame = load_frame(frame)?;
-    let config = RuntimeConfig { mode: mode.map(Into::into), ..RuntimeConfig::default() };
+    let config = RuntimeConfig {
+        mode: mode.map(Into::into),
+        ..RuntimeConfig::default()
+    };
     let mut rt = Runtime::new(program, config).map_err(|e| CliError::new(e.to_string()))?;
-    rt.tick(&frame).map_err(|e| CliError::new(format!("`{}`: {e}", frame_name(&frame))))?;
+    rt.tick(&frame)
+        .map_err(|e| CliError::new(format!("`{}`: {e}", frame_name(&frame))))?;
     Ok((rt, frame))
 }
 
@@ -54,7 +60,9 @@ fn frame_name(_frame: &Frame) -> &'static str {
 /// `normc tick`: one tick, every layer written as map files.
 pub fn tick(cli: &Cli, args: &TickArgs) -> Result<ExitStatus, CliError> {
     let (rt, frame) = run_tick(cli, &args.program, &args.frame, args.mode)?;
-    let layers = rt.layers().ok_or_else(|| CliError::new("the tick produced no layers"))?;
+    let layers = rt
+        .layers()
+        .ok_or_else(|| CliError::new("the tick produced no layers"))?;
     std::fs::create_dir_all(&args.out)
         .map_err(|e| CliError::new(format!("cannot create `{}`: {e}", args.out.display())))?;
     let written = runtime::export::write_layers_with_params(layers, &frame, rt.program(), rt.params(), &args.out)
@@ -78,13 +86,18 @@ fn report_stats(layers: &runtime::Layers) {
 
 /// `normc render`: one tick, one layer as a PNG.
 pub fn render(cli: &Cli, args: &RenderArgs) -> Result<ExitStatus, CliError> {
-    let layer: runtime::export::LayerName = args.layer.parse().map_err(|e: runtime::export::ParseLayerNameError| CliError::new(e.to_string()))?;
+    let layer: runtime::export::LayerName = args
+        .layer
+        .parse()
+        .map_err(|e: runtime::export::ParseLayerNameError| CliError::new(e.to_string()))?;
     let path = match &args.path {
         Some(p) => Some(load_path(p)?),
         None => None,
     };
     let (rt, frame) = run_tick(cli, &args.program, &args.frame, args.mode)?;
-    let layers = rt.layers().ok_or_else(|| CliError::new("the tick produced no layers"))?;
+    let layers = rt
+        .layers()
+        .ok_or_else(|| CliError::new("the tick produced no layers"))?;
     runtime::export::render::render_png_with_params(layer, layers, &frame, rt.params(), path.as_deref(), &args.output)
         .map_err(|e| CliError::new(e.to_string()))?;
     println!("{}", args.output.display());
