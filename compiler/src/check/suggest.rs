@@ -3,6 +3,8 @@
 //! The distance counts a swap of two neighbouring characters as one edit (optimal
 //! string alignment), so `lfet` is one edit from `left` and `alpah` from `alpha`.
 
+use crate::ontology::edit_distance as distance;
+
 /// Returns the candidate closest to a word, within an edit distance that grows with its length.
 pub fn closest<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str> {
     let limit = (word.chars().count() / 3).clamp(1, 3);
@@ -12,41 +14,6 @@ pub fn closest<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str> {
         .filter(|(d, c)| *d <= limit && *c != word)
         .min_by_key(|(d, _)| *d)
         .map(|(_, c)| c)
-}
-
-/// Returns the optimal-string-alignment distance between two strings, by characters.
-pub fn distance(a: &str, b: &str) -> usize {
-    let a: Vec<char> = a.chars().collect();
-    let b: Vec<char> = b.chars().collect();
-    let width = b.len() + 1;
-    let mut d: Vec<usize> = (0..(a.len() + 1) * width)
-        .map(|k| {
-            if k < width {
-                k
-            } else if k % width == 0 {
-                k / width
-            } else {
-                0
-            }
-        })
-        .collect();
-    let at = |d: &[usize], i: usize, j: usize| d.get(i * width + j).copied().unwrap_or(usize::MAX / 2);
-    for (i, ca) in a.iter().enumerate().map(|(i, c)| (i + 1, c)) {
-        for (j, cb) in b.iter().enumerate().map(|(j, c)| (j + 1, c)) {
-            let cost = usize::from(ca != cb);
-            let mut best = (at(&d, i - 1, j) + 1)
-                .min(at(&d, i, j - 1) + 1)
-                .min(at(&d, i - 1, j - 1) + cost);
-            let swapped = i > 1 && j > 1 && a.get(i - 2) == Some(cb) && b.get(j - 2) == Some(ca);
-            if swapped {
-                best = best.min(at(&d, i - 2, j - 2) + 1);
-            }
-            if let Some(cell) = d.get_mut(i * width + j) {
-                *cell = best;
-            }
-        }
-    }
-    at(&d, a.len(), b.len())
 }
 
 /// Returns a list of words as `` `a`, `b` or `c` ``.

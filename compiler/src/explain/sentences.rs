@@ -68,16 +68,7 @@ fn generated_rule<'a>(generated: &'a Compilation, tuple: &Tuple, sentence: &str)
 
 /// Returns a tuple in the rule language: `online car: side left, speed slow`.
 fn tuple_text(tuple: &Tuple) -> String {
-    let fields: Vec<String> = [
-        ("side", &tuple.side),
-        ("speed", &tuple.speed),
-        ("traversable", &tuple.traversable),
-    ]
-    .into_iter()
-    .filter_map(|(name, value)| value.as_ref().map(|v| format!("{name} {v}")))
-    .collect();
-    let target = tuple.object.as_deref().unwrap_or("robot");
-    format!("{} {target}: {}", tuple.scope, fields.join(", "))
+    format!("{} {}", tuple.scope, crate::nl::emit::rule_body(tuple))
 }
 
 fn plural(n: usize) -> &'static str {

@@ -36,26 +36,15 @@ impl Dsl {
     }
 }
 
-/// Quotes a string for the rule language, escaping `"`, `\`, newlines and tabs.
+/// Quotes a string for the rule language, escaping `"`, `\`, newlines and tabs (carriage returns are dropped).
 pub fn quote(text: &str) -> String {
     let mut out = String::with_capacity(text.len() + 2);
-    out.push('"');
-    for c in text.chars() {
-        match c {
-            '"' => out.push_str("\\\""),
-            '\\' => out.push_str("\\\\"),
-            '\n' => out.push_str("\\n"),
-            '\t' => out.push_str("\\t"),
-            '\r' => {}
-            _ => out.push(c),
-        }
-    }
-    out.push('"');
+    grammar::format::write_string(&mut out, &text.replace('\r', ""));
     out
 }
 
-/// Returns one rule line (without newline): `online car: side left, speed slow from "..."`.
-pub fn rule_line(tuple: &Tuple, sentence: Option<&str>) -> String {
+/// Returns the rule without scope and provenance: `car: side left, speed slow` (`robot` when no object).
+pub fn rule_body(tuple: &Tuple) -> String {
     let target = tuple.object.as_deref().unwrap_or("robot");
     let fields: Vec<String> = [
         ("side", &tuple.side),
@@ -65,7 +54,12 @@ pub fn rule_line(tuple: &Tuple, sentence: Option<&str>) -> String {
     .into_iter()
     .filter_map(|(name, value)| value.as_ref().map(|v| format!("{name} {v}")))
     .collect();
-    let mut line = format!("{} {target}: {}", tuple.scope, fields.join(", "));
+    format!("{target}: {}", fields.join(", "))
+}
+
+/// Returns one rule line (without newline): `online car: side left, speed slow from "..."`.
+pub fn rule_line(tuple: &Tuple, sentence: Option<&str>) -> String {
+    let mut line = format!("{} {}", tuple.scope, rule_body(tuple));
     if let Some(s) = sentence {
         line.push_str(" from ");
         line.push_str(&quote(s));
