@@ -5,7 +5,7 @@
 //! corpus (`NORMC_LLM_CORPUS`, default `tests/corpus/instructions.yaml`) and prints the
 //! exact-match accuracy per category, of the first answer and after the repair rounds.
 //! `NORMC_LLM_RECORD=DIR` also records every exchange there; `NORMC_LLM_STRIDE=n` keeps every
-//! n-th case and `NORMC_LLM_LIMIT=n` the first n (for slow machines).
+//! n-th case (starting at `NORMC_LLM_OFFSET`) and `NORMC_LLM_LIMIT=n` the first n (for slow machines).
 
 use compiler::model::{Context, Options};
 use compiler::nl::llm::{LlmBackend, LlmConfig, Preset};
@@ -16,7 +16,13 @@ use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 fn live_url() -> Option<String> {
-    std::env::var("NORMC_LLM_TEST_URL").ok().filter(|u| !u.is_empty())
+    let url = std::env::var("NORMC_LLM_TEST_URL").ok().filter(|u| !u.is_empty());
+    if url.is_none() {
+        // Written to the stderr handle, not with eprintln!, so the test harness does not capture it.
+        use std::io::Write as _;
+        let _ = std::io::stderr().write_all(b"skipped: NORMC_LLM_TEST_URL not set\n");
+    }
+    url
 }
 
 fn context() -> Context {
@@ -73,7 +79,6 @@ fn scoped_instructions(sentences: &[(String, String)]) -> Vec<Instruction> {
 #[test]
 fn live_server_answers_the_paper_instructions() {
     let Some(url) = live_url() else {
-        println!("skipped: NORMC_LLM_TEST_URL not set");
         return;
     };
     let sentences: Vec<String> = [
@@ -156,7 +161,6 @@ fn matches(case: &Case, rules: &[Tuple], has_error: bool) -> bool {
 #[ignore = "needs a live server: NORMC_LLM_TEST_URL"]
 fn live_corpus_accuracy() {
     let Some(url) = live_url() else {
-        println!("skipped: NORMC_LLM_TEST_URL not set");
         return;
     };
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
@@ -172,7 +176,11 @@ fn live_corpus_accuracy() {
         .and_then(|v| v.parse().ok())
         .unwrap_or(1)
         .max(1);
-    let cases: Vec<Case> = cases.into_iter().step_by(stride).take(limit).collect();
+    let offset: usize = std::env::var("NORMC_LLM_OFFSET")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(0);
+    let cases: Vec<Case> = cases.into_iter().skip(offset).step_by(stride).take(limit).collect();
     let rounds = std::env::var("NORMC_LLM_REPAIR_ROUNDS")
         .ok()
         .and_then(|v| v.parse().ok())

@@ -170,7 +170,8 @@ fn real_exchanges_replay_through_loopback() {
         }
         let text = describe(&result, &llm).replace(&server.url(), "http://127.0.0.1:PORT");
         assert_no_secret(&text);
-        let name = format!("real__{}", slug(sentence));
+        let style = if grammar { "gbnf__" } else { "" };
+        let name = format!("real__{style}{}", slug(sentence));
         insta::assert_snapshot!(name, text);
     }
 }
