@@ -96,7 +96,8 @@ fn bench(c: &mut Criterion) {
     assert_eq!(first.checked.rules.len(), RULES + 1);
     assert_eq!(first.checked.overrides.len(), CLASSES / 10);
     c.bench_function("compile_10k_rules", |b| {
-        b.iter(|| compile(std::hint::black_box(&source), &ctx))
+        // The result is dropped outside the timed region: freeing it is not part of compiling.
+        b.iter_with_large_drop(|| compile(std::hint::black_box(&source), &ctx))
     });
 }
 
