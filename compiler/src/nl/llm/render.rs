@@ -6,19 +6,7 @@ use crate::nl::Tuple;
 use crate::ontology::{normalize, Ontology};
 use runtime::program::{Side, Speed};
 
-/// Returns the rule line without scope and provenance: `car: side left, speed slow`.
-pub fn rule_body(tuple: &Tuple) -> String {
-    let target = tuple.object.as_deref().unwrap_or("robot");
-    let fields: Vec<String> = [
-        ("side", &tuple.side),
-        ("speed", &tuple.speed),
-        ("traversable", &tuple.traversable),
-    ]
-    .iter()
-    .filter_map(|(name, value)| value.as_ref().map(|v| format!("{name} {v}")))
-    .collect();
-    format!("{target}: {}", fields.join(", "))
-}
+pub use crate::nl::emit::rule_body;
 
 /// Returns a whole rule line with scope and the sentence as provenance (the NL front end's emitter).
 pub fn rule_line(tuple: &Tuple, sentence: &str) -> String {
