@@ -335,3 +335,37 @@ fn bench_tick_prints_percentiles() {
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     assert!(stdout(&o).contains("median"), "{}", stdout(&o));
 }
+
+#[test]
+fn tick_parameters_can_be_overridden_per_run() {
+    let dir = scratch("set");
+    let run = |name: &str, extra: &[&str]| {
+        let out = dir.join(name);
+        let mut args = vec![
+            "tick",
+            "-p",
+            "rules/campus.norm",
+            "-f",
+            "examples/campus-frame.json",
+            "-o",
+        ];
+        args.push(out.to_str().unwrap());
+        args.extend_from_slice(extra);
+        let o = normc(&args);
+        (
+            code(&o),
+            std::fs::read(out.join("dir.pgm")).unwrap_or_default(),
+            stderr(&o),
+        )
+    };
+    let (c, default, _) = run("default", &[]);
+    assert_eq!(c, 0);
+    let (c, linear, _) = run("linear", &["--set", "alpha=1"]);
+    assert_eq!(c, 0);
+    assert_ne!(default, linear, "alpha = 1 changes the directional layer");
+    let (c, same, _) = run("same", &["--set", "alpha=3"]);
+    assert_eq!((c, same), (0, default), "the program's own alpha changes nothing");
+    let (c, _, err) = run("bad", &["--set", "beta=1"]);
+    assert_eq!(c, 2);
+    assert!(err.contains("alpha, margin, tau"), "{err}");
+}

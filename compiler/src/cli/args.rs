@@ -212,6 +212,10 @@ pub struct TickArgs {
     /// Directory for the map files (created when missing).
     #[arg(long, short)]
     pub out: PathBuf,
+    /// Override a runtime parameter for this run, SI units: `--set alpha=2 --set margin=0.5`
+    /// (alpha, margin, tau, z_min, h_max, robot_radius).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
     /// Override the program's mode.
     #[arg(long, value_enum)]
     pub mode: Option<ModeArg>,
@@ -235,6 +239,10 @@ pub struct RenderArgs {
     /// The PNG to write.
     #[arg(long, short)]
     pub output: PathBuf,
+    /// Override a runtime parameter for this run, SI units: `--set alpha=2 --set margin=0.5`
+    /// (alpha, margin, tau, z_min, h_max, robot_radius).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
     /// Override the program's mode.
     #[arg(long, value_enum)]
     pub mode: Option<ModeArg>,

@@ -2,7 +2,7 @@
 
 use super::args::{BenchArgs, BenchWhat, Cli, FileArgs, ModeArg, RenderArgs, TickArgs};
 use super::io::{read_text, CliError, ExitStatus};
-use runtime::frame::Frame;
+use runtime::frame::{Frame, ParamOverrides};
 use runtime::{Program, Runtime, RuntimeConfig};
 use std::path::Path;
 
@@ -39,27 +39,63 @@ fn load_frame(path: &Path) -> Result<Frame, CliError> {
     parsed.map_err(|e| CliError::new(format!("`{}` is not a frame: {e}", path.display())))
 }
 
+/// Parses `--set NAME=VALUE` overrides of runtime parameters.
+fn overrides(set: &[String]) -> Result<ParamOverrides, CliError> {
+    let mut o = ParamOverrides::default();
+    for item in set {
+        let (name, value) = item.split_once('=').ok_or_else(|| {
+            CliError::new(format!("`--set {item}` is not `NAME=VALUE`")).with_help("for example `--set alpha=2`")
+        })?;
+        let number: f64 = value
+            .trim()
+            .parse()
+            .map_err(|_| CliError::new(format!("`--set {item}`: `{}` is not a number", value.trim())))?;
+        *override_slot(&mut o, name.trim())? = Some(number);
+    }
+    Ok(o)
+}
+
+/// Returns the override a `--set` name addresses.
+fn override_slot<'a>(o: &'a mut ParamOverrides, name: &str) -> Result<&'a mut Option<f64>, CliError> {
+    Ok(match name {
+        "alpha" => &mut o.alpha,
+        "margin" => &mut o.margin_m,
+        "tau" => &mut o.tau,
+        "z_min" => &mut o.z_min_m,
+        "h_max" => &mut o.h_max_m,
+        "robot_radius" => &mut o.robot_radius_m,
+        other => {
+            return Err(CliError::new(format!("`{other}` cannot be overridden per run"))
+                .with_help("use one of alpha, margin, tau, z_min, h_max, robot_radius"))
+        }
+    })
+}
+
 /// Builds a runtime and runs one tick.
-fn run_tick(cli: &Cli, program: &str, frame: &Path, mode: Option<ModeArg>) -> Result<(Runtime, Frame), CliError> {
+fn run_tick(
+    cli: &Cli,
+    program: &str,
+    frame_path: &Path,
+    mode: Option<ModeArg>,
+    set: &[String],
+) -> Result<(Runtime, Frame), CliError> {
+    let params = overrides(set)?;
     let program = load_program(cli, program, mode)?;
-    let frame = load_frame(frame)?;
+    let frame = load_frame(frame_path)?;
     let config = RuntimeConfig {
         mode: mode.map(Into::into),
+        params,
         ..RuntimeConfig::default()
     };
     let mut rt = Runtime::new(program, config).map_err(|e| CliError::new(e.to_string()))?;
     rt.tick(&frame)
-        .map_err(|e| CliError::new(format!("`{}`: {e}", frame_name(&frame))))?;
+        .map_err(|e| CliError::new(format!("`{}`: {e}", frame_path.display())))?;
     Ok((rt, frame))
-}
-
-fn frame_name(_frame: &Frame) -> &'static str {
-    "frame"
 }
 
 /// `normc tick`: one tick, every layer written as map files.
 pub fn tick(cli: &Cli, args: &TickArgs) -> Result<ExitStatus, CliError> {
-    let (rt, frame) = run_tick(cli, &args.program, &args.frame, args.mode)?;
+    let (rt, frame) = run_tick(cli, &args.program, &args.frame, args.mode, &args.set)?;
     let layers = rt
         .layers()
         .ok_or_else(|| CliError::new("the tick produced no layers"))?;
@@ -94,7 +130,7 @@ pub fn render(cli: &Cli, args: &RenderArgs) -> Result<ExitStatus, CliError> {
         Some(p) => Some(load_path(p)?),
         None => None,
     };
-    let (rt, frame) = run_tick(cli, &args.program, &args.frame, args.mode)?;
+    let (rt, frame) = run_tick(cli, &args.program, &args.frame, args.mode, &args.set)?;
     let layers = rt
         .layers()
         .ok_or_else(|| CliError::new("the tick produced no layers"))?;
