@@ -107,7 +107,7 @@ pub enum Emit {
 }
 
 /// A single input file.
-#[derive(Debug, Args)]
+#[derive(Debug, Clone, Args)]
 pub struct FileArgs {
     /// The input file; `-` reads standard input.
     pub file: String,

@@ -92,18 +92,9 @@ fn emit_name(what: Emit) -> &'static str {
 pub fn parse(cli: &Cli, args: &ParseArgs) -> Result<ExitStatus, CliError> {
     let file = FileArgs {
         input: Some(super::args::InputKind::Nl),
-        ..clone_file_args(&args.file)
+        ..args.file.clone()
     };
     emit_front_end(cli, &file, args.emit, args.output.as_deref())
-}
-
-fn clone_file_args(a: &FileArgs) -> FileArgs {
-    FileArgs {
-        file: a.file.clone(),
-        input: a.input,
-        mode: a.mode,
-        llm: a.llm.clone(),
-    }
 }
 
 /// `normc explain rules.txt`: sentence -> rule -> layers.
