@@ -131,22 +131,12 @@ impl Lowerer<'_> {
         let (FieldValue::Side(side), origin) = self.get(Some(class), FieldKind::Side)? else {
             return None;
         };
-        let (c1, c2, c3) = boundary_costs(side, self.params.c_min, self.params.c_max);
         let enlarge = match stated {
             Some(false) => Enlarge::Always,
             Some(true) => Enlarge::Never,
             None => Enlarge::IfNonTraversable,
         };
-        Some(DirectionalOp {
-            side,
-            c1,
-            c2,
-            c3,
-            alpha: self.params.alpha,
-            mode: self.params.mode,
-            enlarge,
-            origin,
-        })
+        Some(DirectionalOp::new(side, self.params, enlarge, origin))
     }
 
     fn velocity(&self, class: Option<&str>) -> Option<VelocityOp> {

@@ -91,17 +91,7 @@ fn setting(source: &Source, name: &str, line: u32) -> ParamSetting {
 }
 
 fn directional(side: Side, params: &Params, enlarge: Enlarge, origin: Origin) -> DirectionalOp {
-    let (c1, c2, c3) = runtime::gradient::boundary_costs(side, params.c_min, params.c_max);
-    DirectionalOp {
-        side,
-        c1,
-        c2,
-        c3,
-        alpha: params.alpha,
-        mode: params.mode,
-        enlarge,
-        origin,
-    }
+    DirectionalOp::new(side, params, enlarge, origin)
 }
 
 fn velocity(speed: Speed, params: &Params, origin: Origin) -> VelocityOp {

@@ -9,7 +9,6 @@
 
 use crate::engine::{Runtime, RuntimeConfig, RuntimeError, TickError};
 use crate::frame::{Frame, FrameObject, GridSource, ParamOverrides, Pose};
-use crate::gradient::boundary_costs;
 use crate::grid::GridSpec;
 use crate::program::{
     DirectionalOp, Enlarge, ObjectKind, ObjectRule, Origin, Params, Program, RobotRule, Scope, SemanticOp, Side, Speed,
@@ -181,18 +180,7 @@ fn synthetic_rule(i: usize, kind: ObjectKind, params: &Params) -> ObjectRule {
     };
     let directional = i.is_multiple_of(2).then(|| {
         let side = SIDES.get((i / 2) % SIDES.len()).copied().unwrap_or(Side::Left);
-        let (c1, c2, c3) = boundary_costs(side, params.c_min, params.c_max);
-        let (alpha, mode) = (params.alpha, params.mode);
-        DirectionalOp {
-            side,
-            c1,
-            c2,
-            c3,
-            alpha,
-            mode,
-            enlarge,
-            origin: origin(i),
-        }
+        DirectionalOp::new(side, params, enlarge, origin(i))
     });
     let velocity = i.is_multiple_of(3).then(|| {
         let speed = SPEEDS.get((i / 3) % SPEEDS.len()).copied().unwrap_or(Speed::Slow);

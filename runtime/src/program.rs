@@ -238,6 +238,24 @@ pub struct DirectionalOp {
     pub origin: Origin,
 }
 
+impl DirectionalOp {
+    /// Creates the operation for a side with the boundary costs of the paper's table and the program's alpha and mode.
+    pub fn new(side: Side, params: &Params, enlarge: Enlarge, origin: Origin) -> Self {
+        let (c1, c2, c3) = crate::gradient::boundary_costs(side, params.c_min, params.c_max);
+        let (alpha, mode) = (params.alpha, params.mode);
+        Self {
+            side,
+            c1,
+            c2,
+            c3,
+            alpha,
+            mode,
+            enlarge,
+            origin,
+        }
+    }
+}
+
 /// The velocity-layer operation of an object or of the robot.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

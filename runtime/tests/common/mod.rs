@@ -5,7 +5,7 @@
 #![allow(clippy::needless_range_loop, clippy::collapsible_if)]
 
 use runtime::frame::{Frame, FrameObject, GridSource, Pose};
-use runtime::gradient::{boundary_costs, degenerate_cost, directional_cost};
+use runtime::gradient::{degenerate_cost, directional_cost};
 use runtime::program::*;
 use runtime::{GridSpec, Layers};
 
@@ -30,17 +30,7 @@ pub fn entry(name: &str, kind: ObjectKind, labels: &[&str]) -> VocabularyEntry {
 }
 
 pub fn side_op(side: Side, params: &Params, enlarge: Enlarge) -> DirectionalOp {
-    let (c1, c2, c3) = boundary_costs(side, params.c_min, params.c_max);
-    DirectionalOp {
-        side,
-        c1,
-        c2,
-        c3,
-        alpha: params.alpha,
-        mode: params.mode,
-        enlarge,
-        origin: origin(),
-    }
+    DirectionalOp::new(side, params, enlarge, origin())
 }
 
 pub fn speed_op(speed: Speed, params: &Params) -> VelocityOp {
