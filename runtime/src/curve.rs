@@ -4,8 +4,13 @@
 //! monotone inside a bin (its only kink, at `t = 0.5`, is a bin edge), so the floored
 //! cost over a bin lies between the floors at its two edges. A bin whose edges floor
 //! to the same cost, even after widening the values by the most that any rounding of a
-//! cell's `t` could move them, stores that cost; every other bin (about one in a
-//! hundred) is marked for the exact function. A cell then costs one table read.
+//! cell's `t` could move them, stores that cost. A cell then costs one table read.
+//!
+//! The other bins (about one in a hundred) hold a step from one cost to the next. Where
+//! the step is single and steep, the bin names a threshold: the exact `t` where the
+//! floored curve steps, found by bisection on the exact function. A cell in such a bin
+//! compares its exact `t` with the threshold, and only a cell within [`T_BAND`] of it,
+//! or in a bin without a threshold, evaluates the exact function.
 
 use crate::gradient::{directional_cost, directional_value, floor_u8};
 use crate::program::{Mode, Side};
@@ -16,6 +21,12 @@ pub const BINS: usize = 1 << 16;
 const T_SLACK: f64 = 1e-9;
 /// Table entry meaning "evaluate exactly".
 const EXACT: u16 = 0x100;
+/// First table entry that names a threshold (`entry - THRESHOLD` indexes them).
+const THRESHOLD: u16 = EXACT + 1;
+/// Half-width in `t` of the band around a threshold where cells take the exact function.
+pub const T_BAND: f64 = 1e-9;
+/// Least distance of the real cost from the crossed integer just outside the band.
+const VALUE_MARGIN: f64 = 1e-10;
 
 /// What determines a curve.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -56,12 +67,24 @@ impl CurveKey {
     }
 }
 
+/// Where the floored curve steps inside one bin.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Threshold {
+    /// The smallest `t` of the bin with the cost `after`.
+    t: f64,
+    /// Cost below `t`.
+    before: u8,
+    /// Cost from `t` on.
+    after: u8,
+}
+
 /// A tabulated curve.
 #[derive(Debug, Clone)]
 pub struct Curve {
     key: CurveKey,
-    /// Cost per bin, or [`EXACT`].
+    /// Cost per bin, [`EXACT`], or [`THRESHOLD`] plus the index of the bin's threshold.
     table: Vec<u16>,
+    thresholds: Vec<Threshold>,
 }
 
 impl Curve {
@@ -69,8 +92,22 @@ impl Curve {
     pub fn new(key: CurveKey) -> Self {
         let slack = key.value_slack();
         let edges: Vec<f64> = (0..=BINS + 1).map(|i| key.value(i as f64 / BINS as f64)).collect();
-        let table = edges.windows(2).map(|w| tabulate_bin(w, slack)).collect();
-        Self { key, table }
+        let mut table: Vec<u16> = edges.windows(2).map(|w| tabulate_bin(w, slack)).collect();
+        let mut thresholds = Vec::new();
+        for (i, entry) in table.iter_mut().enumerate().filter(|(_, e)| **e == EXACT) {
+            let Some(th) = threshold_of(&key, i, slack) else {
+                continue;
+            };
+            let Some(named) = u16::try_from(thresholds.len())
+                .ok()
+                .and_then(|k| THRESHOLD.checked_add(k))
+            else {
+                break;
+            };
+            *entry = named;
+            thresholds.push(th);
+        }
+        Self { key, table, thresholds }
     }
 
     /// Returns the curve's key.
@@ -85,15 +122,9 @@ impl Curve {
         let i = bin.max(0.0).min(BINS as f64) as usize;
         match self.table.get(i) {
             Some(&c) if c < EXACT => c as u8,
-            _ => self.exact_cost(exact_t()),
+            Some(&c) => self.resolve(c, exact_t()),
+            None => self.resolve(EXACT, exact_t()),
         }
-    }
-
-    /// The table's rare fallback, kept out of the hot loop.
-    #[cold]
-    #[inline(never)]
-    fn exact_cost(&self, t: f64) -> u8 {
-        self.key.exact(t)
     }
 
     /// Returns the floored cost in bin `i`, or `None` when the bin needs the exact function.
@@ -110,6 +141,36 @@ impl Curve {
     #[inline(never)]
     pub fn exact(&self, t: f64) -> u8 {
         self.key.exact(t)
+    }
+
+    /// Writes the table entry of every cell of a row: the first at fixed-point bin `bin`
+    /// (32.32), each next `step` further. An entry above 255 asks for [`Curve::resolve`].
+    #[inline]
+    pub fn entries_along(&self, mut bin: i64, step: i64, out: &mut [u16]) {
+        for e in out.iter_mut() {
+            *e = self.table.get((bin >> 32) as usize).copied().unwrap_or(EXACT);
+            bin = bin.wrapping_add(step);
+        }
+    }
+
+    /// Returns the cost of a cell whose entry the table could not decide, from its exact `t`:
+    /// by the entry's threshold when `t` is clear of it, else by the exact function.
+    #[cold]
+    #[inline(never)]
+    pub fn resolve(&self, entry: u16, t: f64) -> u8 {
+        let named = entry
+            .checked_sub(THRESHOLD)
+            .and_then(|k| self.thresholds.get(usize::from(k)));
+        match named {
+            Some(th) if (t - th.t).abs() > T_BAND => {
+                if t < th.t {
+                    th.before
+                } else {
+                    th.after
+                }
+            }
+            _ => self.key.exact(t),
+        }
     }
 
     /// Returns the floored cost at `t`.
@@ -129,6 +190,51 @@ fn tabulate_bin(edges: &[f64], slack: f64) -> u16 {
         u16::from(f_lo)
     } else {
         EXACT
+    }
+}
+
+/// Returns the threshold of bin `i` when the floored curve takes exactly two costs over the
+/// bin (widened by the slack) and steps steeply enough that the band around the step
+/// holds every cell whose rounding could fall either way.
+fn threshold_of(key: &CurveKey, i: usize, slack: f64) -> Option<Threshold> {
+    let a = i as f64 / BINS as f64 - T_SLACK;
+    let b = (i + 1) as f64 / BINS as f64 + T_SLACK;
+    // Clamps at 0 and 1 and the kink at 0.5 break monotony: those bins stay exact.
+    if a <= 0.0 || b >= 1.0 || (a <= 0.5 && b >= 0.5) {
+        return None;
+    }
+    let (va, vb) = (key.value(a), key.value(b));
+    let (lo, hi) = (va.min(vb), va.max(vb));
+    if floor_u8(hi + slack).checked_sub(floor_u8(lo - slack)) != Some(1) {
+        return None;
+    }
+    let (before, after) = (key.exact(a), key.exact(b));
+    if before.abs_diff(after) != 1 {
+        return None;
+    }
+    let t = bisect(key, a, b, before);
+    let k = f64::from(before.max(after));
+    let (v_minus, v_plus) = (key.value(t - T_BAND), key.value(t + T_BAND));
+    let (high, low) = if after > before {
+        (v_plus, v_minus)
+    } else {
+        (v_minus, v_plus)
+    };
+    (high >= k + VALUE_MARGIN && low <= k - VALUE_MARGIN).then_some(Threshold { t, before, after })
+}
+
+/// Returns the smallest `t` in `(a, b]` whose exact cost differs from `before` (the cost at `a`).
+fn bisect(key: &CurveKey, mut a: f64, mut b: f64, before: u8) -> f64 {
+    loop {
+        let mid = a + (b - a) / 2.0;
+        if mid <= a || mid >= b {
+            return b;
+        }
+        if key.exact(mid) == before {
+            a = mid;
+        } else {
+            b = mid;
+        }
     }
 }
 
@@ -168,6 +274,47 @@ mod tests {
             c_max: 255.0,
         });
         let exact = curve.table.iter().filter(|c| **c == EXACT).count();
-        assert!(exact < BINS / 50, "{exact} exact bins");
+        assert!(exact < 10, "{exact} bins without a threshold");
+        assert!(curve.thresholds.len() > 250, "{} thresholds", curve.thresholds.len());
+    }
+
+    /// Every `t` a cell can have near a threshold: a few ulps, the band's edges, the bin's.
+    fn around(t: f64) -> Vec<f64> {
+        let ulps = (-4i64..=4).map(move |k| f64::from_bits(t.to_bits().wrapping_add_signed(k)));
+        let offsets = [
+            -2e-9, -1.0001e-9, -1e-9, -0.9999e-9, 0.9999e-9, 1e-9, 1.0001e-9, 2e-9, -1e-6, 1e-6,
+        ];
+        ulps.chain(offsets.iter().map(move |d| t + d)).collect()
+    }
+
+    #[test]
+    fn thresholds_agree_with_the_exact_curve_at_and_around_their_step() {
+        let keys = [
+            (Side::Left, Mode::Default, 3.0, 0.0, 255.0),
+            (Side::Right, Mode::Paper, 0.4, 0.0, 255.0),
+            (Side::Middle, Mode::Default, 7.5, 0.3, 250.7),
+            (Side::Middle, Mode::Paper, 1.0, 12.0, 40.0),
+            (Side::Left, Mode::Paper, 2.0, 0.999_999_9, 255.0),
+        ];
+        for (side, mode, alpha, c_min, c_max) in keys {
+            let key = CurveKey {
+                side,
+                mode,
+                alpha,
+                c_min,
+                c_max,
+            };
+            let curve = Curve::new(key);
+            assert!(!curve.thresholds.is_empty(), "{key:?}");
+            for (i, entry) in curve.table.iter().enumerate().filter(|(_, e)| **e >= THRESHOLD) {
+                let th = curve.thresholds[usize::from(*entry - THRESHOLD)];
+                for t in around(th.t) {
+                    let bin_t = i as f64 / BINS as f64;
+                    if (bin_t - T_SLACK..=bin_t + 1.0 / BINS as f64 + T_SLACK).contains(&t) {
+                        assert_eq!(curve.resolve(*entry, t), key.exact(t), "{key:?} bin {i} t={t}");
+                    }
+                }
+            }
+        }
     }
 }

@@ -70,41 +70,98 @@ pub struct Target<'a> {
     pub mask: &'a mut [bool],
     /// The grid.
     pub spec: &'a GridSpec,
-    /// Per-column scratch, reused between boxes and ticks.
-    pub columns: &'a mut Vec<f64>,
+    /// Table entries of one row of cells, reused between rows, boxes and ticks.
+    pub row: &'a mut Vec<u16>,
 }
 
 /// Writes one box's gradient (maximum over boxes) and sets its mask.
+///
+/// Each row is painted in three passes: table entries along the row, the exact curve
+/// for the rare entries the table cannot decide, then a maximum into the layer.
 pub fn paint(target: &mut Target<'_>, rect: CellRect, lateral: &Lateral, curve: &Curve, c_min: f64, c_max: f64) {
     if lateral.is_degenerate() {
         return paint_constant(target, rect, degenerate_cost(c_min, c_max));
     }
-    let spec = target.spec;
-    let (r, width) = (spec.resolution, spec.width);
-    target.columns.clear();
-    let xs = (rect.ix0..=rect.ix1).map(|ix| (centre(spec.origin[0], r, ix) - lateral.cx) * lateral.lx);
-    target.columns.extend(xs);
-    let (u1, span) = (lateral.u1, lateral.u1 - lateral.u3);
-    // The bin of a cell is affine along a row: walk it in 32.32 fixed point. Over a row
-    // of 8192 cells the walk drifts less than 2^-19 bins, far inside the table's slack.
-    let bins_per_metre = BINS as f64 / span;
-    let step = fixed(-(r * lateral.lx) * bins_per_metre);
+    let walk = RowWalk::new(target.spec, rect, lateral);
+    let width = target.spec.width;
+    target.row.clear();
+    target.row.resize(rect.width(), 0);
     let rows = rect_rows_mut(target.dir, width, rect).zip(rect_rows_mut(target.mask, width, rect));
     for (k, (dir_row, mask_row)) in rows.enumerate() {
-        let row_term = (centre(spec.origin[1], r, rect.iy0 + k) - lateral.cy) * lateral.ly;
-        let first = target.columns.first().copied().unwrap_or(0.0);
-        let mut bin = fixed((u1 - (first + row_term)) * bins_per_metre);
-        let cells = dir_row.iter_mut().zip(mask_row.iter_mut()).zip(target.columns.iter());
-        for ((d, m), col_term) in cells {
-            let cost = match curve.tabulated((bin >> 32) as usize) {
-                Some(c) => c,
-                None => curve.exact((u1 - (col_term + row_term)) / span),
-            };
-            *d = (*d).max(cost);
-            *m = true;
-            bin = bin.wrapping_add(step);
+        let row_term = walk.row_term(rect.iy0 + k);
+        curve.entries_along(walk.first_bin(row_term), walk.step, target.row);
+        if target.row.iter().fold(0, |acc, e| acc | e) > u16::from(u8::MAX) {
+            resolve_row(target.row, curve, &walk, row_term);
+        }
+        let cells = dir_row.iter_mut().zip(target.row.iter());
+        cells.for_each(|(d, e)| *d = (*d).max(low_byte(*e)));
+        mask_row.fill(true);
+    }
+}
+
+/// The lateral coordinate along the rows of one box: exact per cell, walked per row.
+struct RowWalk<'a> {
+    spec: &'a GridSpec,
+    lateral: &'a Lateral,
+    ix0: usize,
+    span: f64,
+    bins_per_metre: f64,
+    /// Bins from one cell to the next along a row, 32.32 fixed point.
+    step: i64,
+}
+
+impl<'a> RowWalk<'a> {
+    fn new(spec: &'a GridSpec, rect: CellRect, lateral: &'a Lateral) -> Self {
+        let span = lateral.u1 - lateral.u3;
+        let bins_per_metre = BINS as f64 / span;
+        // The bin of a cell is affine along a row: walk it in 32.32 fixed point. Over a row
+        // of 8192 cells the walk drifts less than 2^-19 bins, far inside the table's slack.
+        let step = fixed(-(spec.resolution * lateral.lx) * bins_per_metre);
+        Self {
+            spec,
+            lateral,
+            ix0: rect.ix0,
+            span,
+            bins_per_metre,
+            step,
         }
     }
+
+    /// Returns the row's share of `s`, `(y - cy) * ly`.
+    fn row_term(&self, iy: usize) -> f64 {
+        (centre(self.spec.origin[1], self.spec.resolution, iy) - self.lateral.cy) * self.lateral.ly
+    }
+
+    /// Returns the column's share of `s`, `(x - cx) * lx`.
+    fn col_term(&self, ix: usize) -> f64 {
+        (centre(self.spec.origin[0], self.spec.resolution, ix) - self.lateral.cx) * self.lateral.lx
+    }
+
+    /// Returns the fixed-point bin of the row's first cell.
+    fn first_bin(&self, row_term: f64) -> i64 {
+        fixed((self.lateral.u1 - (self.col_term(self.ix0) + row_term)) * self.bins_per_metre)
+    }
+
+    /// Returns the exact `t` of the `j`-th cell of a row.
+    fn t(&self, j: usize, row_term: f64) -> f64 {
+        (self.lateral.u1 - (self.col_term(self.ix0 + j) + row_term)) / self.span
+    }
+}
+
+/// Replaces every entry the table could not decide by the curve's cost at the cell's exact `t`.
+#[cold]
+#[inline(never)]
+fn resolve_row(row: &mut [u16], curve: &Curve, walk: &RowWalk<'_>, row_term: f64) {
+    for (j, e) in row.iter_mut().enumerate() {
+        if *e > u16::from(u8::MAX) {
+            *e = u16::from(curve.resolve(*e, walk.t(j, row_term)));
+        }
+    }
+}
+
+/// Returns the cost an entry holds once resolved (always below 256).
+fn low_byte(entry: u16) -> u8 {
+    entry.to_le_bytes()[0]
 }
 
 /// Converts bins to 32.32 fixed point (saturating; far out of range means "exact").

@@ -121,7 +121,7 @@ pub struct Runtime {
     curves: Vec<Curve>,
     inflation: Inflation,
     matched: Vec<Matched>,
-    columns: Vec<f64>,
+    row: Vec<u16>,
     layers: Layers,
     ticked: bool,
 }
@@ -144,7 +144,7 @@ impl Runtime {
             curves: Vec::new(),
             inflation: Inflation::default(),
             matched: Vec::new(),
-            columns: Vec::new(),
+            row: Vec::new(),
             layers: empty_layers(),
             ticked: false,
         };
@@ -299,7 +299,7 @@ impl Runtime {
             dir: l.dir.as_mut_slice(),
             mask: l.dir_mask.as_mut_slice(),
             spec: &spec,
-            columns: &mut self.columns,
+            row: &mut self.row,
         };
         for m in &self.matched {
             let Some(op) = self.program.objects.get(m.rule).and_then(|r| r.directional.as_ref()) else {
