@@ -1,4 +1,8 @@
 //! The geometric layer: 255 where a point lies strictly between `z_min` and `h_max`, else 100.
+//!
+//! A point's cell is the one [`GridSpec::cell_of`] names. On x86-64 the points are binned
+//! two at a time with SSE2 (the [`sse2`] module); elsewhere, and for the last few points,
+//! one at a time. Both give the same cells and counts, which a property test checks.
 
 use crate::grid::GridSpec;
 use crate::output::TickStats;
@@ -15,8 +19,8 @@ const MANTISSA: u64 = (1 << 52) - 1;
 const MAGIC: f64 = 4_503_599_627_370_496.0;
 
 /// Where the points land: grid origin, inverse resolution, size and height band.
-#[derive(Clone, Copy)]
-struct Binning {
+#[derive(Debug, Clone, Copy)]
+pub struct Binning {
     origin: [f64; 2],
     inv: f64,
     size: [f64; 2],
@@ -24,8 +28,31 @@ struct Binning {
     band: [f64; 2],
 }
 
+/// What binning a run of points counted.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Counts {
+    /// Points whose x and y fall on the grid (NaN never does).
+    pub on_grid: usize,
+    /// Points marked as obstacles.
+    pub obstacles: usize,
+    /// Sum of every coordinate: finite unless some coordinate is NaN or infinite (or the
+    /// sum overflows, which only sends the caller to the exact count).
+    pub sum: f64,
+}
+
+impl Counts {
+    fn add(self, other: Counts) -> Counts {
+        Counts {
+            on_grid: self.on_grid + other.on_grid,
+            obstacles: self.obstacles + other.obstacles,
+            sum: self.sum + other.sum,
+        }
+    }
+}
+
 impl Binning {
-    fn new(spec: &GridSpec, z_min: f64, h_max: f64) -> Self {
+    /// Prepares the binning of a grid and height band.
+    pub fn new(spec: &GridSpec, z_min: f64, h_max: f64) -> Self {
         Self {
             origin: spec.origin,
             inv: 1.0 / spec.resolution,
@@ -45,6 +72,33 @@ impl Binning {
         let [ix, iy] = f.map(floor_bits);
         (on_grid, obstacle, iy.wrapping_mul(self.width).wrapping_add(ix))
     }
+
+    /// Marks the obstacle cells of `points` in `geo`, one point at a time.
+    pub fn mark_scalar(&self, geo: &mut [u8], points: &[[f64; 3]]) -> Counts {
+        let mut counts = Counts::default();
+        for point in points {
+            let (on_grid, obstacle, cell) = self.bin(*point);
+            counts.on_grid += usize::from(on_grid);
+            counts.obstacles += usize::from(obstacle);
+            counts.sum += point[0] + point[1] + point[2];
+            // Branch-free: free cells hold 100 and obstacles 255, so OR-ing 255 marks a cell
+            // and OR-ing 0 (every dropped point, into whichever cell it names) changes nothing.
+            if let Some(c) = geo.get_mut(cell) {
+                *c |= u8::from(obstacle).wrapping_neg();
+            }
+        }
+        counts
+    }
+
+    /// Marks the obstacle cells of `points` in `geo`, as fast as the target allows.
+    pub fn mark(&self, geo: &mut [u8], points: &[[f64; 3]]) -> Counts {
+        #[cfg(target_arch = "x86_64")]
+        if let Some(wide) = sse2::Wide::new(self) {
+            let (quads, rest) = points.as_chunks::<4>();
+            return wide.mark(geo, quads).add(self.mark_scalar(geo, rest));
+        }
+        self.mark_scalar(geo, points)
+    }
 }
 
 /// Marks obstacle cells of `geo` (already filled with [`FREE`]) and counts what was dropped.
@@ -56,19 +110,8 @@ pub fn mark_points(
     h_max: f64,
     stats: &mut TickStats,
 ) {
-    let binning = Binning::new(spec, z_min, h_max);
-    let (mut on_grid_count, mut obstacles) = (0usize, 0usize);
-    for point in points {
-        let (on_grid, obstacle, cell) = binning.bin(*point);
-        on_grid_count += usize::from(on_grid);
-        obstacles += usize::from(obstacle);
-        // Branch-free: free cells hold 100 and obstacles 255, so OR-ing 255 marks a cell
-        // and OR-ing 0 (every dropped point, into whichever cell it names) changes nothing.
-        if let Some(c) = geo.get_mut(cell) {
-            *c |= u8::from(obstacle).wrapping_neg();
-        }
-    }
-    record(stats, points, spec, on_grid_count, obstacles);
+    let counts = Binning::new(spec, z_min, h_max).mark(geo, points);
+    record(stats, points, spec, counts);
 }
 
 /// Returns `floor(v)` for `v` in `[0, 2^52)` without a saturating cast (other inputs give
@@ -81,35 +124,128 @@ fn floor_bits(v: f64) -> usize {
 }
 
 /// Writes the point counts of a tick.
-fn record(stats: &mut TickStats, points: &[[f64; 3]], spec: &GridSpec, on_grid_count: usize, obstacles: usize) {
-    let (non_finite, on_grid_non_finite) = count_non_finite(points, spec);
-    let on_grid_finite = on_grid_count.saturating_sub(on_grid_non_finite);
+fn record(stats: &mut TickStats, points: &[[f64; 3]], spec: &GridSpec, counts: Counts) {
+    let (non_finite, on_grid_non_finite) = if counts.sum.is_finite() {
+        (0, 0)
+    } else {
+        count_non_finite(points, spec)
+    };
+    let on_grid_finite = counts.on_grid.saturating_sub(on_grid_non_finite);
     let off_grid = points.len().saturating_sub(non_finite + on_grid_finite);
-    let out_of_height = on_grid_finite.saturating_sub(obstacles);
+    let out_of_height = on_grid_finite.saturating_sub(counts.obstacles);
     stats.points_total = points.len();
     stats.points_non_finite = non_finite;
     stats.points_off_grid = off_grid;
     stats.points_out_of_height = out_of_height;
-    stats.points_obstacle = obstacles;
+    stats.points_obstacle = counts.obstacles;
 }
 
 /// Counts points with a NaN or infinite coordinate, and how many of them the binning
 /// loop saw on the grid (finite x and y inside it, z not finite).
 fn count_non_finite(points: &[[f64; 3]], spec: &GridSpec) -> (usize, usize) {
-    // Fast path: a vectorisable scan of every coordinate finds none in almost every frame.
-    let any = points
-        .as_flattened()
-        .iter()
-        .map(|v| usize::from(*v * 0.0 != 0.0))
-        .sum::<usize>();
-    if any == 0 {
-        return (0, 0);
-    }
     let bad = points.iter().filter(|p| !p.iter().all(|v| v.is_finite()));
     bad.fold((0, 0), |(n, on), p| {
         let xy_on_grid = spec.cell_of(nalgebra::Point2::new(p[0], p[1])).is_some();
         (n + 1, on + usize::from(xy_on_grid))
     })
+}
+
+/// Binning with SSE2, which every x86-64 CPU has: two points per instruction.
+///
+/// The range tests are the scalar ones, lane by lane. The cell comes from truncating
+/// `f = (p - origin) / resolution` to a 32-bit integer, which is the floor wherever the
+/// range tests pass (`0 <= f < size`, sizes below `2^31`); elsewhere the conversion
+/// yields some value the masks discard.
+#[cfg(target_arch = "x86_64")]
+pub mod sse2 {
+    use super::{Binning, Counts};
+    use safe_arch::{
+        add_i64_m128i, add_m128d, bitand_m128d, bitand_m128i, cast_to_m128i_from_m128d, cmp_le_mask_m128d,
+        cmp_lt_mask_m128d, m128d, m128i, move_mask_m128d, mul_m128d, mul_widen_u32_odd_m128i, set_splat_i64_m128i,
+        set_splat_m128d, sub_i64_m128i, sub_m128d, truncate_m128d_to_m128i, unpack_low_i32_m128i, zeroed_m128d,
+        zeroed_m128i,
+    };
+
+    /// A [`Binning`] with every constant splat into both lanes.
+    #[derive(Debug, Clone, Copy)]
+    pub struct Wide {
+        origin: [m128d; 2],
+        inv: m128d,
+        size: [m128d; 2],
+        band: [m128d; 2],
+        width: m128i,
+    }
+
+    /// Per-lane counters and the running sum.
+    struct Acc {
+        on_grid: m128i,
+        obstacles: m128i,
+        sum: m128d,
+    }
+
+    impl Wide {
+        /// Returns the wide binning, or `None` for a grid with a side of `2^31` cells or more.
+        pub fn new(b: &Binning) -> Option<Self> {
+            let fits = |v: f64| v < f64::from(i32::MAX);
+            (fits(b.size[0]) && fits(b.size[1])).then(|| Self {
+                origin: b.origin.map(set_splat_m128d),
+                inv: set_splat_m128d(b.inv),
+                size: b.size.map(set_splat_m128d),
+                band: b.band.map(set_splat_m128d),
+                width: set_splat_i64_m128i(b.width as i64),
+            })
+        }
+
+        /// Marks the obstacle cells of every point in `geo`, four per step.
+        pub fn mark(&self, geo: &mut [u8], quads: &[[[f64; 3]; 4]]) -> Counts {
+            let mut acc = Acc {
+                on_grid: zeroed_m128i(),
+                obstacles: zeroed_m128i(),
+                sum: zeroed_m128d(),
+            };
+            for [p0, p1, p2, p3] in quads {
+                self.pair(geo, p0, p1, &mut acc);
+                self.pair(geo, p2, p3, &mut acc);
+            }
+            let lanes = |v: m128i| <[i64; 2]>::from(v).iter().map(|n| *n as usize).sum();
+            let [s0, s1] = <[f64; 2]>::from(acc.sum);
+            Counts {
+                on_grid: lanes(acc.on_grid),
+                obstacles: lanes(acc.obstacles),
+                sum: s0 + s1,
+            }
+        }
+
+        /// Bins two points, marks their obstacle cells and counts them.
+        #[inline(always)]
+        fn pair(&self, geo: &mut [u8], p: &[f64; 3], q: &[f64; 3], acc: &mut Acc) {
+            let [x, y, z] = [0, 1, 2].map(|k| m128d::from([p[k], q[k]]));
+            let fx = mul_m128d(sub_m128d(x, self.origin[0]), self.inv);
+            let fy = mul_m128d(sub_m128d(y, self.origin[1]), self.inv);
+            let on = bitand_m128d(self.within(fx, self.size[0]), self.within(fy, self.size[1]));
+            let band = bitand_m128d(cmp_lt_mask_m128d(self.band[0], z), cmp_lt_mask_m128d(z, self.band[1]));
+            let obstacle = bitand_m128d(on, band);
+            acc.sum = add_m128d(acc.sum, add_m128d(add_m128d(x, y), z));
+            let on = cast_to_m128i_from_m128d(on);
+            acc.on_grid = sub_i64_m128i(acc.on_grid, on);
+            acc.obstacles = sub_i64_m128i(acc.obstacles, cast_to_m128i_from_m128d(obstacle));
+            let [ix, iy] = [fx, fy].map(|f| unpack_low_i32_m128i(truncate_m128d_to_m128i(f), zeroed_m128i()));
+            // Off the grid the cell is 0 and gets OR 0, which keeps every store in bounds.
+            let cell = bitand_m128i(add_i64_m128i(mul_widen_u32_odd_m128i(iy, self.width), ix), on);
+            let marks = move_mask_m128d(obstacle);
+            for (lane, cell) in <[i64; 2]>::from(cell).into_iter().enumerate() {
+                if let Some(c) = geo.get_mut(cell as usize) {
+                    *c |= u8::from((marks >> lane) & 1 == 1).wrapping_neg();
+                }
+            }
+        }
+
+        /// Returns the lanes with `0 <= f < size` (false for NaN).
+        #[inline(always)]
+        fn within(&self, f: m128d, size: m128d) -> m128d {
+            bitand_m128d(cmp_le_mask_m128d(zeroed_m128d(), f), cmp_lt_mask_m128d(f, size))
+        }
+    }
 }
 
 #[cfg(test)]
@@ -164,5 +300,59 @@ mod tests {
         mark_points(&mut geo, &spec, &[[0.2499, 0.1499, 0.5]], 0.05, 1.2, &mut stats);
         let marked: Vec<usize> = (0..geo.len()).filter(|i| geo[*i] == OBSTACLE).collect();
         assert_eq!(marked, vec![4 * 7 + 6]);
+    }
+
+    /// A coordinate on, beside or far from cell boundaries, or not finite.
+    fn coordinate(origin: f64, cells: usize) -> impl proptest::strategy::Strategy<Value = f64> {
+        use proptest::prelude::*;
+        let r = 0.05;
+        let edge = (0..=cells as i64 + 1).prop_map(move |k| origin + k as f64 * r);
+        let beside = (edge.clone(), -3i64..=3).prop_map(|(v, d)| f64::from_bits(v.to_bits().wrapping_add_signed(d)));
+        prop_oneof![
+            6 => (origin - 0.2)..(origin + cells as f64 * r + 0.2),
+            3 => edge,
+            3 => beside,
+            1 => Just(-0.0),
+            1 => Just(f64::NAN),
+            1 => prop_oneof![Just(f64::INFINITY), Just(f64::NEG_INFINITY), Just(1e300), Just(-3e9), Just(3e9)],
+        ]
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn every_binning_marks_the_cells_cell_of_names(
+            origin in prop_oneof_origin(),
+            (width, height) in (1usize..40, 1usize..40),
+            seeds in proptest::collection::vec((0u8..6, 0u8..6, -0.2..1.5f64), 0..64),
+            coords in proptest::collection::vec((coordinate(0.0, 40), coordinate(0.0, 40)), 64),
+        ) {
+            let spec = GridSpec { resolution: 0.05, width, height, origin: [origin, origin] };
+            // Shift the generated coordinates onto this grid's origin.
+            let points: Vec<[f64; 3]> = seeds.iter().zip(&coords).map(|(&(_, _, z), &(x, y))| [x + origin, y + origin, z]).collect();
+            let binning = Binning::new(&spec, 0.05, 1.2);
+            let mut scalar = vec![FREE; spec.len()];
+            let counts = binning.mark_scalar(&mut scalar, &points);
+            let mut fast = vec![FREE; spec.len()];
+            let fast_counts = binning.mark(&mut fast, &points);
+            proptest::prop_assert_eq!(&fast, &scalar);
+            proptest::prop_assert_eq!((fast_counts.on_grid, fast_counts.obstacles), (counts.on_grid, counts.obstacles));
+            let any_non_finite = points.iter().any(|p| p.iter().any(|v| !v.is_finite()));
+            if any_non_finite {
+                proptest::prop_assert!(!fast_counts.sum.is_finite() && !counts.sum.is_finite());
+            }
+            let mut reference = vec![FREE; spec.len()];
+            for p in &points {
+                let cell = spec.cell_of(nalgebra::Point2::new(p[0], p[1]));
+                if let (Some((ix, iy)), true) = (cell, p[2] > 0.05 && p[2] < 1.2) {
+                    reference[iy * width + ix] = OBSTACLE;
+                }
+            }
+            proptest::prop_assert_eq!(&scalar, &reference);
+        }
+    }
+
+    fn prop_oneof_origin() -> impl proptest::strategy::Strategy<Value = f64> {
+        use proptest::prelude::*;
+        prop_oneof![Just(0.0), Just(-1.0), Just(0.3), -5.0..5.0f64]
     }
 }
