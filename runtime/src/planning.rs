@@ -71,17 +71,45 @@ fn disk_half_widths(radius: f64, resolution: f64) -> impl Iterator<Item = usize>
 /// Packs `spat == 255` into bit rows.
 fn pack_lethal(spat: &[u8], width: usize, words: usize, bits: &mut Vec<u64>) {
     bits.clear();
-    for row in spat.chunks_exact(width.max(1)) {
-        let mut n = 0;
-        for chunk in row.chunks(64) {
-            bits.push(pack_word(chunk));
-            n += 1;
-        }
-        bits.extend(std::iter::repeat_n(0, words - n));
+    bits.resize(spat.len().div_ceil(width.max(1)) * words, 0);
+    for (row, out) in spat.chunks_exact(width.max(1)).zip(bits.chunks_exact_mut(words)) {
+        pack_row(row, out);
     }
 }
 
+/// Sets bit `k` of a zeroed bit row where cell `k` is 255, sixteen cells at a time.
+fn pack_row(row: &[u8], out: &mut [u64]) {
+    let (chunks, rest) = row.as_chunks::<16>();
+    for (k, chunk) in chunks.iter().enumerate() {
+        if let Some(word) = out.get_mut(k / 4) {
+            *word |= u64::from(lethal16(chunk)) << (16 * (k % 4));
+        }
+    }
+    let done = row.len() - rest.len();
+    for (j, v) in rest.iter().enumerate() {
+        if let Some(word) = out.get_mut((done + j) / 64) {
+            *word |= u64::from(*v == 255) << ((done + j) % 64);
+        }
+    }
+}
+
+/// Returns sixteen bits, bit `k` set when cell `k` is 255 (SSE2: one compare, one mask).
+#[cfg(target_arch = "x86_64")]
+fn lethal16(cells: &[u8; 16]) -> u16 {
+    use safe_arch::{cmp_eq_mask_i8_m128i, m128i, move_mask_i8_m128i, set_splat_i8_m128i};
+    let lethal = cmp_eq_mask_i8_m128i(m128i::from(*cells), set_splat_i8_m128i(-1));
+    move_mask_i8_m128i(lethal) as u16
+}
+
+/// Returns sixteen bits, bit `k` set when cell `k` is 255.
+#[cfg(not(target_arch = "x86_64"))]
+fn lethal16(cells: &[u8; 16]) -> u16 {
+    let (lo, hi) = cells.split_at(8);
+    u16::from(pack_word(lo) as u8) | (u16::from(pack_word(hi) as u8) << 8)
+}
+
 /// Packs up to 64 cells into a word, bit `k` set when cell `k` is 255.
+#[cfg(any(test, not(target_arch = "x86_64")))]
 fn pack_word(cells: &[u8]) -> u64 {
     let mut word = 0u64;
     let mut octets = cells.chunks_exact(8);
@@ -98,6 +126,7 @@ fn pack_word(cells: &[u8]) -> u64 {
 }
 
 /// Returns a byte whose bit `j` says whether byte `j` of `x` is 255.
+#[cfg(any(test, not(target_arch = "x86_64")))]
 fn lethal_byte(x: u64) -> u8 {
     let mut t = x & (x >> 4);
     t &= t >> 2;
@@ -182,6 +211,13 @@ mod tests {
         let cells: Vec<u8> = (0..61).map(|k| if k % 3 == 0 { 255 } else { 100 }).collect();
         let expected = (0..61).filter(|k| k % 3 == 0).fold(0u64, |w, k| w | 1 << k);
         assert_eq!(pack_word(&cells), expected);
+        for width in [1, 15, 16, 17, 61, 64, 65, 200] {
+            let row: Vec<u8> = (0..width).map(|k| [255, 254, 0, 255, 100][k % 5]).collect();
+            let mut out = vec![0u64; width.div_ceil(64)];
+            pack_row(&row, &mut out);
+            let expected: Vec<u64> = row.chunks(64).map(pack_word).collect();
+            assert_eq!(out, expected, "width {width}");
+        }
     }
 
     #[test]
