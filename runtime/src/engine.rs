@@ -11,7 +11,7 @@ use crate::directional::{self, Lateral, Target};
 use crate::frame::{Frame, FrameObject, ParamOverrides, Pose, RollingWindow};
 use crate::geometric;
 use crate::grid::{Grid, GridSpec};
-use crate::labels::LabelIndex;
+use crate::labels::{LabelIndex, LabelMemo};
 use crate::output::{Layers, ObjectReport, TickStats, TraversabilitySource};
 use crate::planning::Inflation;
 use crate::program::{Enlarge, Mode, Params, Program, ProgramError};
@@ -118,6 +118,7 @@ pub struct Runtime {
     params: Params,
     pose: Pose,
     labels: LabelIndex,
+    memo: LabelMemo,
     curves: Vec<Curve>,
     inflation: Inflation,
     matched: Vec<Matched>,
@@ -137,6 +138,7 @@ impl Runtime {
         }
         let mut runtime = Runtime {
             labels: LabelIndex::new(&program),
+            memo: LabelMemo::default(),
             program,
             config,
             params,
@@ -254,7 +256,7 @@ impl Runtime {
         let spec = *l.geo.spec();
         let mut reported = 0;
         for (index, object) in frame.objects.iter().enumerate() {
-            let Some(rule_index) = self.labels.rule_of(&object.label) else {
+            let Some(rule_index) = self.memo.rule_of(&self.labels, index, &object.label) else {
                 l.stats.objects_unknown_label += 1;
                 continue;
             };

@@ -39,6 +39,39 @@ impl LabelIndex {
     }
 }
 
+/// Remembers the rule of the label at each position of the last frame, so a detector
+/// that repeats its labels costs one string comparison per object instead of a fold.
+#[derive(Debug, Clone, Default)]
+pub struct LabelMemo {
+    /// `(label as given, its rule)` per object position.
+    slots: Vec<(String, Option<usize>)>,
+}
+
+impl LabelMemo {
+    /// Returns the rule of the label of the object at `position`, resolving it through
+    /// `index` when that position held another label last time.
+    pub fn rule_of(&mut self, index: &LabelIndex, position: usize, label: &str) -> Option<usize> {
+        if let Some((seen, rule)) = self.slots.get(position) {
+            if seen == label {
+                return *rule;
+            }
+        }
+        let rule = index.rule_of(label);
+        match self.slots.get_mut(position) {
+            Some(slot) => {
+                slot.0.clear();
+                slot.0.push_str(label);
+                slot.1 = rule;
+            }
+            None => {
+                self.slots.resize(position, (String::new(), None));
+                self.slots.push((label.to_string(), rule));
+            }
+        }
+        rule
+    }
+}
+
 /// Returns a label in lower case with whitespace trimmed and runs of it collapsed to one space.
 pub fn normalize(label: &str) -> String {
     folded_chars(label).collect()
@@ -66,6 +99,28 @@ fn hash_chars(chars: impl Iterator<Item = char>) -> u64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_memo_answers_as_the_index_does_when_labels_change() {
+        let program = crate::bench::synthetic_program(3);
+        let index = LabelIndex::new(&program);
+        let mut memo = LabelMemo::default();
+        let frames = [
+            vec!["Class0", "thing  1"],
+            vec!["Class0", "tree", "THING 2"],
+            vec!["class1"],
+            vec!["x", "y", "z", "class0"],
+        ];
+        for labels in frames {
+            for (i, label) in labels.iter().enumerate() {
+                assert_eq!(memo.rule_of(&index, i, label), index.rule_of(label), "{label}");
+                assert_eq!(memo.rule_of(&index, i, label), index.rule_of(label), "{label} again");
+            }
+        }
+        assert_eq!(memo.rule_of(&index, 9, "thing 1"), Some(1));
+        assert_eq!(memo.rule_of(&index, 1, "thing 1"), Some(1));
+        assert_eq!(memo.rule_of(&index, 1, "tree"), None);
+    }
 
     #[test]
     fn folding_ignores_case_and_whitespace() {
