@@ -94,8 +94,17 @@ impl Binning {
     pub fn mark(&self, geo: &mut [u8], points: &[[f64; 3]]) -> Counts {
         #[cfg(target_arch = "x86_64")]
         if let Some(wide) = sse2::Wide::new(self) {
-            let (quads, rest) = points.as_chunks::<4>();
-            return wide.mark(geo, quads).add(self.mark_scalar(geo, rest));
+            // The wide loop stores 255 for every point: an obstacle's into its own cell, any
+            // other's into a cell already marked. So the points up to the first obstacle
+            // go one at a time, and that obstacle's cell takes the other stores.
+            let Some(first) = points.iter().position(|p| self.bin(*p).1) else {
+                return self.mark_scalar(geo, points);
+            };
+            let (head, tail) = points.split_at(first + 1);
+            let counts = self.mark_scalar(geo, head);
+            let sink = head.last().map_or(0, |p| self.bin(*p).2);
+            let (quads, rest) = tail.as_chunks::<4>();
+            return counts.add(wide.mark(geo, quads, sink)).add(self.mark_scalar(geo, rest));
         }
         self.mark_scalar(geo, points)
     }
@@ -160,10 +169,10 @@ fn count_non_finite(points: &[[f64; 3]], spec: &GridSpec) -> (usize, usize) {
 pub mod sse2 {
     use super::{Binning, Counts};
     use safe_arch::{
-        add_i64_m128i, add_m128d, bitand_m128d, bitand_m128i, cast_to_m128i_from_m128d, cmp_le_mask_m128d,
-        cmp_lt_mask_m128d, m128d, m128i, move_mask_m128d, mul_m128d, mul_widen_u32_odd_m128i, set_splat_i64_m128i,
-        set_splat_m128d, sub_i64_m128i, sub_m128d, truncate_m128d_to_m128i, unpack_low_i32_m128i, zeroed_m128d,
-        zeroed_m128i,
+        add_i64_m128i, add_m128d, bitand_m128d, bitand_m128i, bitandnot_m128i, bitor_m128i, cast_to_m128i_from_m128d,
+        cmp_le_mask_m128d, cmp_lt_mask_m128d, m128d, m128i, min_m128d, mul_m128d, mul_widen_u32_odd_m128i,
+        set_splat_i64_m128i, set_splat_m128d, sub_i64_m128i, sub_m128d, truncate_m128d_to_m128i, unpack_low_i32_m128i,
+        zeroed_m128d, zeroed_m128i,
     };
 
     /// A [`Binning`] with every constant splat into both lanes.
@@ -196,16 +205,18 @@ pub mod sse2 {
             })
         }
 
-        /// Marks the obstacle cells of every point in `geo`, four per step.
-        pub fn mark(&self, geo: &mut [u8], quads: &[[[f64; 3]; 4]]) -> Counts {
+        /// Marks the obstacle cells of every point in `geo`, four per step; every other
+        /// point stores 255 into `sink`, which must already hold it.
+        pub fn mark(&self, geo: &mut [u8], quads: &[[[f64; 3]; 4]], sink: usize) -> Counts {
             let mut acc = Acc {
                 on_grid: zeroed_m128i(),
                 obstacles: zeroed_m128i(),
                 sum: zeroed_m128d(),
             };
+            let sink = set_splat_i64_m128i(sink as i64);
             for [p0, p1, p2, p3] in quads {
-                self.pair(geo, p0, p1, &mut acc);
-                self.pair(geo, p2, p3, &mut acc);
+                self.pair(geo, p0, p1, sink, &mut acc);
+                self.pair(geo, p2, p3, sink, &mut acc);
             }
             let lanes = |v: m128i| <[i64; 2]>::from(v).iter().map(|n| *n as usize).sum();
             let [s0, s1] = <[f64; 2]>::from(acc.sum);
@@ -218,32 +229,29 @@ pub mod sse2 {
 
         /// Bins two points, marks their obstacle cells and counts them.
         #[inline(always)]
-        fn pair(&self, geo: &mut [u8], p: &[f64; 3], q: &[f64; 3], acc: &mut Acc) {
+        fn pair(&self, geo: &mut [u8], p: &[f64; 3], q: &[f64; 3], sink: m128i, acc: &mut Acc) {
             let [x, y, z] = [0, 1, 2].map(|k| m128d::from([p[k], q[k]]));
             let fx = mul_m128d(sub_m128d(x, self.origin[0]), self.inv);
             let fy = mul_m128d(sub_m128d(y, self.origin[1]), self.inv);
-            let on = bitand_m128d(self.within(fx, self.size[0]), self.within(fy, self.size[1]));
+            // minpd yields its second operand when either is NaN: a NaN `fx` passes the
+            // lower test here but fails `fx < width`, and a NaN `fy` fails both.
+            let above = cmp_le_mask_m128d(zeroed_m128d(), min_m128d(fx, fy));
+            let below = bitand_m128d(cmp_lt_mask_m128d(fx, self.size[0]), cmp_lt_mask_m128d(fy, self.size[1]));
+            let on = bitand_m128d(above, below);
             let band = bitand_m128d(cmp_lt_mask_m128d(self.band[0], z), cmp_lt_mask_m128d(z, self.band[1]));
-            let obstacle = bitand_m128d(on, band);
-            acc.sum = add_m128d(acc.sum, add_m128d(add_m128d(x, y), z));
-            let on = cast_to_m128i_from_m128d(on);
-            acc.on_grid = sub_i64_m128i(acc.on_grid, on);
-            acc.obstacles = sub_i64_m128i(acc.obstacles, cast_to_m128i_from_m128d(obstacle));
+            let obstacle = cast_to_m128i_from_m128d(bitand_m128d(on, band));
+            // `f` is finite wherever the point is, unless it overflows (then the exact count runs).
+            acc.sum = add_m128d(acc.sum, add_m128d(add_m128d(fx, fy), z));
+            acc.on_grid = sub_i64_m128i(acc.on_grid, cast_to_m128i_from_m128d(on));
+            acc.obstacles = sub_i64_m128i(acc.obstacles, obstacle);
             let [ix, iy] = [fx, fy].map(|f| unpack_low_i32_m128i(truncate_m128d_to_m128i(f), zeroed_m128i()));
-            // Off the grid the cell is 0 and gets OR 0, which keeps every store in bounds.
-            let cell = bitand_m128i(add_i64_m128i(mul_widen_u32_odd_m128i(iy, self.width), ix), on);
-            let marks = move_mask_m128d(obstacle);
-            for (lane, cell) in <[i64; 2]>::from(cell).into_iter().enumerate() {
+            let cell = add_i64_m128i(mul_widen_u32_odd_m128i(iy, self.width), ix);
+            let cell = bitor_m128i(bitand_m128i(cell, obstacle), bitandnot_m128i(obstacle, sink));
+            for cell in <[i64; 2]>::from(cell) {
                 if let Some(c) = geo.get_mut(cell as usize) {
-                    *c |= u8::from((marks >> lane) & 1 == 1).wrapping_neg();
+                    *c = super::OBSTACLE;
                 }
             }
-        }
-
-        /// Returns the lanes with `0 <= f < size` (false for NaN).
-        #[inline(always)]
-        fn within(&self, f: m128d, size: m128d) -> m128d {
-            bitand_m128d(cmp_le_mask_m128d(zeroed_m128d(), f), cmp_lt_mask_m128d(f, size))
         }
     }
 }
