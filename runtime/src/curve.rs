@@ -1,7 +1,9 @@
 //! A tabulated directional gradient that gives exactly `gradient::directional_cost`, fast.
 //!
-//! The unit interval of `t` is cut into [`BINS`] bins. Every piece of the curve is
-//! monotone inside a bin (its only kink, at `t = 0.5`, is a bin edge), so the floored
+//! The unit interval of `t` is cut into [`BINS`] bins, and the table reaches half as far
+//! again on either side (where the curve is clamped), so that every `t` a cell can have
+//! indexes the table through a mask, with no bounds check. Every piece of the curve is
+//! monotone inside a bin (its kinks, at 0, 0.5 and 1, are bin edges), so the floored
 //! cost over a bin lies between the floors at its two edges. A bin whose edges floor
 //! to the same cost, even after widening the values by the most that any rounding of a
 //! cell's `t` could move them, stores that cost. A cell then costs one table read.
@@ -17,6 +19,12 @@ use crate::program::{Mode, Side};
 
 /// Number of bins over `[0, 1]` (a power of two, so `0.5` and every `i / BINS` are exact).
 pub const BINS: usize = 1 << 16;
+/// Bins of the table below `t = 0` (and above `t = 1`): `t` from -0.5 to 1.5.
+const BELOW: usize = BINS / 2;
+/// Entries of the table, a power of two.
+const TABLE_LEN: usize = 2 * BINS;
+/// Mask that keeps an index inside the table.
+const MASK: usize = TABLE_LEN - 1;
 /// Largest error in `t` the table tolerates (far above the rounding of a cell's `t`).
 const T_SLACK: f64 = 1e-9;
 /// Table entry meaning "evaluate exactly".
@@ -91,8 +99,13 @@ impl Curve {
     /// Tabulates the curve of a key.
     pub fn new(key: CurveKey) -> Self {
         let slack = key.value_slack();
-        let edges: Vec<f64> = (0..=BINS + 1).map(|i| key.value(i as f64 / BINS as f64)).collect();
+        let edges: Vec<f64> = (0..=TABLE_LEN).map(|i| key.value(edge_t(i))).collect();
         let mut table: Vec<u16> = edges.windows(2).map(|w| tabulate_bin(w, slack)).collect();
+        // Farther than the slack beyond 0 or 1 the curve is clamped: exactly its end costs.
+        let clamped = |i: usize| edge_t(i + 1) < -T_SLACK || edge_t(i) > 1.0 + T_SLACK;
+        for (i, entry) in table.iter_mut().enumerate().filter(|(i, _)| clamped(*i)) {
+            *entry = u16::from(key.exact(edge_t(i)));
+        }
         let mut thresholds = Vec::new();
         for (i, entry) in table.iter_mut().enumerate().filter(|(_, e)| **e == EXACT) {
             let Some(th) = threshold_of(&key, i, slack) else {
@@ -119,20 +132,15 @@ impl Curve {
     /// `t * BINS` by rounding only; `exact_t` gives the exact `t` when the table cannot.
     #[inline]
     pub fn cost_at_bin(&self, bin: f64, exact_t: impl FnOnce() -> f64) -> u8 {
-        let i = bin.max(0.0).min(BINS as f64) as usize;
+        if bin.is_nan() {
+            return self.key.exact(exact_t());
+        }
+        // Beyond the table the curve is clamped, as it is in the outermost entries.
+        let i = (bin + BELOW as f64).clamp(0.0, MASK as f64) as usize;
         match self.table.get(i) {
             Some(&c) if c < EXACT => c as u8,
             Some(&c) => self.resolve(c, exact_t()),
             None => self.resolve(EXACT, exact_t()),
-        }
-    }
-
-    /// Returns the floored cost in bin `i`, or `None` when the bin needs the exact function.
-    #[inline]
-    pub fn tabulated(&self, i: usize) -> Option<u8> {
-        match self.table.get(i) {
-            Some(&c) if c < EXACT => Some(c as u8),
-            _ => None,
         }
     }
 
@@ -144,11 +152,38 @@ impl Curve {
     }
 
     /// Writes the table entry of every cell of a row: the first at fixed-point bin `bin`
-    /// (32.32), each next `step` further. An entry above 255 asks for [`Curve::resolve`].
+    /// (32.32, 0 at `t = 0`), each next `step` further. An entry above 255 asks for
+    /// [`Curve::resolve`].
     #[inline]
-    pub fn entries_along(&self, mut bin: i64, step: i64, out: &mut [u16]) {
+    pub fn entries_along(&self, bin: i64, step: i64, out: &mut [u16]) {
+        let start = bin.checked_add((BELOW as i64) << 32);
+        let last = (out.len() as i64 - 1).max(0).checked_mul(step);
+        let last = start.zip(last).and_then(|(s, d)| s.checked_add(d));
+        let inside = |b: Option<i64>| b.is_some_and(|b| (0..(TABLE_LEN as i64) << 32).contains(&b));
+        let table = self
+            .table
+            .get(..TABLE_LEN)
+            .and_then(|t| <&[u16; TABLE_LEN]>::try_from(t).ok());
+        match (table, start) {
+            // The walk is affine: both ends inside the table put every cell inside it.
+            (Some(table), Some(start)) if inside(Some(start)) && inside(last) => {
+                let mut b = start;
+                for e in out.iter_mut() {
+                    *e = table.get(((b >> 32) as usize) & MASK).copied().unwrap_or(EXACT);
+                    b = b.wrapping_add(step);
+                }
+            }
+            _ => self.entries_checked(bin, step, out),
+        }
+    }
+
+    /// Writes the entries of a row that may leave the table (those cells ask for the exact curve).
+    #[cold]
+    #[inline(never)]
+    fn entries_checked(&self, mut bin: i64, step: i64, out: &mut [u16]) {
         for e in out.iter_mut() {
-            *e = self.table.get((bin >> 32) as usize).copied().unwrap_or(EXACT);
+            let i = usize::try_from((bin >> 32) + BELOW as i64).ok();
+            *e = i.and_then(|i| self.table.get(i)).copied().unwrap_or(EXACT);
             bin = bin.wrapping_add(step);
         }
     }
@@ -179,6 +214,11 @@ impl Curve {
     }
 }
 
+/// Returns the `t` of the lower edge of table entry `i`.
+fn edge_t(i: usize) -> f64 {
+    (i as f64 - BELOW as f64) / BINS as f64
+}
+
 /// Returns a bin's cost, or [`EXACT`] when its edges (widened by `slack`) floor differently.
 fn tabulate_bin(edges: &[f64], slack: f64) -> u16 {
     let (lo, hi) = match edges {
@@ -197,10 +237,9 @@ fn tabulate_bin(edges: &[f64], slack: f64) -> u16 {
 /// bin (widened by the slack) and steps steeply enough that the band around the step
 /// holds every cell whose rounding could fall either way.
 fn threshold_of(key: &CurveKey, i: usize, slack: f64) -> Option<Threshold> {
-    let a = i as f64 / BINS as f64 - T_SLACK;
-    let b = (i + 1) as f64 / BINS as f64 + T_SLACK;
-    // Clamps at 0 and 1 and the kink at 0.5 break monotony: those bins stay exact.
-    if a <= 0.0 || b >= 1.0 || (a <= 0.5 && b >= 0.5) {
+    let (a, b) = (edge_t(i) - T_SLACK, edge_t(i + 1) + T_SLACK);
+    // The clamps at 0 and 1 and the kink at 0.5 break monotony: those bins stay exact.
+    if [0.0, 0.5, 1.0].iter().any(|k| (a..=b).contains(k)) {
         return None;
     }
     let (va, vb) = (key.value(a), key.value(b));
@@ -255,13 +294,44 @@ mod tests {
                         c_max: 255.0,
                     };
                     let curve = Curve::new(key);
-                    for k in 0..=20_000 {
+                    for k in -12_000..=32_000 {
                         let t = f64::from(k) / 20_000.0;
                         assert_eq!(curve.cost(t), key.exact(t), "{side:?} {mode:?} {alpha} t={t}");
                     }
                 }
             }
         }
+    }
+
+    #[test]
+    fn rows_read_the_same_entries_inside_and_beyond_the_table() {
+        let curve = Curve::new(CurveKey {
+            side: Side::Middle,
+            mode: Mode::Default,
+            alpha: 2.0,
+            c_min: 0.0,
+            c_max: 255.0,
+        });
+        let one = 1i64 << 32;
+        let walks = [
+            (0, 1000 * one + 12345),
+            (-5 * one, 3 * one),
+            (70_000 * one, -7 * one / 3),
+            (-40_000 * one, 900 * one),
+        ];
+        for (bin, step) in walks {
+            let mut fast = vec![0u16; 200];
+            curve.entries_along(bin, step, &mut fast);
+            let mut checked = vec![0u16; 200];
+            curve.entries_checked(bin, step, &mut checked);
+            assert_eq!(fast, checked, "walk from {bin} by {step}");
+        }
+        let mut saturated = vec![0u16; 3];
+        curve.entries_along(i64::MAX, i64::MAX, &mut saturated);
+        assert_eq!(saturated, vec![EXACT; 3]);
+        assert_eq!(curve.cost(f64::NAN), curve.key.exact(f64::NAN));
+        assert_eq!(curve.cost(-3.0), curve.key.exact(-3.0));
+        assert_eq!(curve.cost(7.0), curve.key.exact(7.0));
     }
 
     #[test]
@@ -309,7 +379,7 @@ mod tests {
             for (i, entry) in curve.table.iter().enumerate().filter(|(_, e)| **e >= THRESHOLD) {
                 let th = curve.thresholds[usize::from(*entry - THRESHOLD)];
                 for t in around(th.t) {
-                    let bin_t = i as f64 / BINS as f64;
+                    let bin_t = edge_t(i);
                     if (bin_t - T_SLACK..=bin_t + 1.0 / BINS as f64 + T_SLACK).contains(&t) {
                         assert_eq!(curve.resolve(*entry, t), key.exact(t), "{key:?} bin {i} t={t}");
                     }
