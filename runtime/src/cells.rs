@@ -62,29 +62,34 @@ fn axis_range(origin: f64, r: f64, n: usize, lo: f64, hi: f64) -> Option<(usize,
 
 /// Returns the smallest cell whose centre is `>= lo`.
 fn first_at_or_above(origin: f64, r: f64, n: usize, lo: f64) -> Option<usize> {
-    let guess = ((lo - origin) / r - 0.5).ceil();
-    let mut i = guess.clamp(0.0, n as f64) as usize;
-    while i > 0 && centre(origin, r, i - 1) >= lo {
-        i -= 1;
-    }
-    while i < n && centre(origin, r, i) < lo {
-        i += 1;
-    }
+    let i = count_below(origin, r, n, guess(origin, r, n, lo), |c| c < lo);
     (i < n).then_some(i)
 }
 
 /// Returns the largest cell whose centre is `<= hi`.
 fn last_at_or_below(origin: f64, r: f64, n: usize, hi: f64) -> Option<usize> {
-    let guess = ((hi - origin) / r - 0.5).floor();
-    // `i` counts one past the candidate so that "none" is 0.
-    let mut i = (guess + 1.0).clamp(0.0, n as f64) as usize;
-    while i < n && centre(origin, r, i) <= hi {
-        i += 1;
-    }
-    while i > 0 && centre(origin, r, i - 1) > hi {
+    count_below(origin, r, n, guess(origin, r, n, hi), |c| c <= hi).checked_sub(1)
+}
+
+/// Returns the cell whose centre is nearest `v`, clamped to `0..=n` (truncation suffices:
+/// the count below corrects any guess).
+fn guess(origin: f64, r: f64, n: usize, v: f64) -> usize {
+    ((v - origin) / r).clamp(0.0, n as f64) as usize
+}
+
+/// Returns how many cells (out of `n`, in order) have a centre for which `below` holds,
+/// starting from a guess. Centres increase with the index, so `below` holds for a prefix.
+fn count_below(origin: f64, r: f64, n: usize, guess: usize, below: impl Fn(f64) -> bool) -> usize {
+    let mut i = guess.min(n);
+    // Step down while the cell before is not below, up while this one is. The guess is at
+    // most one cell off, so each loop runs once or not at all.
+    while i > 0 && !below(centre(origin, r, i - 1)) {
         i -= 1;
     }
-    i.checked_sub(1)
+    while i < n && below(centre(origin, r, i)) {
+        i += 1;
+    }
+    i
 }
 
 /// Iterates over the rectangle's rows of a row-major slice, each clipped to the rectangle's columns.
@@ -134,5 +139,30 @@ mod tests {
         assert_eq!(covered_cells(&s, [1.0, 1.0, 0.0, 2.0]), None);
         let clipped = covered_cells(&s, [-100.0, 4.9, 100.0, 100.0]).unwrap();
         assert_eq!((clipped.ix0, clipped.ix1, clipped.iy0, clipped.iy1), (0, 199, 198, 199));
+    }
+
+    /// An edge on, beside or between cell centres, or far off the grid.
+    fn edge() -> impl proptest::strategy::Strategy<Value = f64> {
+        use proptest::prelude::*;
+        let centre_of = (-3i32..45).prop_map(|k| -1.0 + (f64::from(k) + 0.5) * 0.05);
+        let beside =
+            (centre_of.clone(), -2i64..=2).prop_map(|(v, d)| f64::from_bits(v.to_bits().wrapping_add_signed(d)));
+        prop_oneof![4 => -1.5..1.5f64, 3 => centre_of, 3 => beside, 1 => Just(-1e300), 1 => Just(1e300)]
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn covered_cells_are_the_centres_inside_the_box(a in edge(), b in edge(), c in edge(), d in edge(), n in 1usize..40) {
+            let s = GridSpec { resolution: 0.05, width: n, height: 40 - n + 1, origin: [-1.0, -1.0] };
+            let bbox = [a.min(b), c.min(d), a.max(b), c.max(d)];
+            let inside = |i: usize, lo: f64, hi: f64| (lo..=hi).contains(&centre(-1.0, 0.05, i));
+            let xs: Vec<usize> = (0..s.width).filter(|i| inside(*i, bbox[0], bbox[2])).collect();
+            let ys: Vec<usize> = (0..s.height).filter(|i| inside(*i, bbox[1], bbox[3])).collect();
+            let expected = match (xs.first(), xs.last(), ys.first(), ys.last()) {
+                (Some(&ix0), Some(&ix1), Some(&iy0), Some(&iy1)) => Some(CellRect { ix0, ix1, iy0, iy1 }),
+                _ => None,
+            };
+            proptest::prop_assert_eq!(covered_cells(&s, bbox), expected);
+        }
     }
 }
