@@ -5,6 +5,10 @@
 //! A disk is the union of horizontal spans, one per row offset, so the dilation works on
 //! bit rows: each row's lethal bits are dilated sideways one cell at a time, and every
 //! row offset whose span has reached its half-width ORs them into its target row.
+//!
+//! The bits are stored word-major: word `j` of every row, then word `j + 1` of every row.
+//! A sideways dilation then combines whole columns of words lane by lane, and a row
+//! offset is a shift within each column, so both run as plain vectorised loops.
 
 /// Distance slack of the inflation test, in metres.
 pub const RADIUS_SLACK: f64 = 1e-9;
@@ -16,10 +20,16 @@ pub struct Inflation {
     key: Option<(f64, f64)>,
     /// Half-width in cells of the disk's span at each row offset `0..=k`.
     half_widths: Vec<usize>,
-    /// Lethal bits, dilated in place, one row of `words` words per grid row.
+    /// Lethal bits, dilated level by level, word-major.
     dilated: Vec<u64>,
-    /// Blocked bits.
+    /// The next level's bits (swapped with `dilated`).
+    spare: Vec<u64>,
+    /// One column of zero words.
+    zeros: Vec<u64>,
+    /// Blocked bits, word-major.
     blocked: Vec<u64>,
+    /// Words of one row, gathered for unpacking.
+    row: Vec<u64>,
 }
 
 impl Inflation {
@@ -35,23 +45,50 @@ impl Inflation {
 
     /// Marks `blocked` wherever a lethal cell (value 255 in `spat`) lies within the radius.
     pub fn inflate(&mut self, spat: &[u8], width: usize, radius: f64, resolution: f64, blocked: &mut [bool]) {
-        let words = width.div_ceil(64).max(1);
         let height = spat.len() / width.max(1);
+        if height == 0 {
+            return;
+        }
+        let shape = Shape {
+            width,
+            words: width.div_ceil(64).max(1),
+            height,
+        };
         self.kernel(radius, resolution);
-        pack_lethal(spat, width, words, &mut self.dilated);
-        self.blocked.clear();
-        self.blocked.resize(self.dilated.len(), 0);
+        pack_lethal(spat, shape, &mut self.dilated);
+        reset(&mut self.blocked, self.dilated.len());
+        reset(&mut self.spare, self.dilated.len());
+        reset(&mut self.zeros, height);
         let max_half = self.half_widths.first().copied().unwrap_or(0);
         for level in 0..=max_half {
             if level > 0 {
-                self.dilated.chunks_exact_mut(words).for_each(dilate_row);
+                dilate(&self.dilated, &mut self.spare, height, &self.zeros);
+                std::mem::swap(&mut self.dilated, &mut self.spare);
             }
             for (dy, _) in self.half_widths.iter().enumerate().filter(|(_, w)| **w == level) {
-                or_shifted(&mut self.blocked, &self.dilated, dy * words, height * words);
+                let columns = self
+                    .blocked
+                    .chunks_exact_mut(height)
+                    .zip(self.dilated.chunks_exact(height));
+                columns.for_each(|(dst, src)| or_shifted(dst, src, dy, height));
             }
         }
-        unpack(&self.blocked, width, words, blocked);
+        unpack(&self.blocked, shape, &mut self.row, blocked);
     }
+}
+
+/// Cells per row, words per row and rows of a bit grid.
+#[derive(Debug, Clone, Copy)]
+struct Shape {
+    width: usize,
+    words: usize,
+    height: usize,
+}
+
+/// Empties a buffer and zeroes `len` words (keeping its allocation).
+fn reset(bits: &mut Vec<u64>, len: usize) {
+    bits.clear();
+    bits.resize(len, 0);
 }
 
 /// Returns, for each row offset `dy = 0..=k`, the largest `dx` with the cell centre within the radius.
@@ -68,16 +105,38 @@ fn disk_half_widths(radius: f64, resolution: f64) -> impl Iterator<Item = usize>
     })
 }
 
-/// Packs `spat == 255` into bit rows.
-fn pack_lethal(spat: &[u8], width: usize, words: usize, bits: &mut Vec<u64>) {
-    bits.clear();
-    bits.resize(spat.len().div_ceil(width.max(1)) * words, 0);
-    for (row, out) in spat.chunks_exact(width.max(1)).zip(bits.chunks_exact_mut(words)) {
-        pack_row(row, out);
+/// Packs `spat == 255` into word-major bits.
+fn pack_lethal(spat: &[u8], shape: Shape, bits: &mut Vec<u64>) {
+    reset(bits, shape.words * shape.height);
+    for (y, row) in spat.chunks_exact(shape.width.max(1)).enumerate() {
+        for (j, cells) in row.chunks(64).enumerate() {
+            if let Some(word) = bits.get_mut(j * shape.height + y) {
+                *word = lethal64(cells);
+            }
+        }
     }
 }
 
+/// Returns up to 64 cells as a word, bit `k` set when cell `k` is 255.
+fn lethal64(cells: &[u8]) -> u64 {
+    let mut padded = [0u8; 64];
+    let full = match <&[u8; 64]>::try_from(cells) {
+        Ok(full) => full,
+        Err(_) => {
+            padded.iter_mut().zip(cells).for_each(|(p, c)| *p = *c);
+            &padded
+        }
+    };
+    let (chunks, _) = full.as_chunks::<16>();
+    let halves = chunks
+        .iter()
+        .enumerate()
+        .map(|(k, c)| u64::from(lethal16(c)) << (16 * k));
+    halves.fold(0, |word, half| word | half)
+}
+
 /// Sets bit `k` of a zeroed bit row where cell `k` is 255, sixteen cells at a time.
+#[cfg(test)]
 fn pack_row(row: &[u8], out: &mut [u64]) {
     let (chunks, rest) = row.as_chunks::<16>();
     for (k, chunk) in chunks.iter().enumerate() {
@@ -135,20 +194,22 @@ fn lethal_byte(x: u64) -> u8 {
     (lows.wrapping_mul(0x0102_0408_1020_4080) >> 56) as u8
 }
 
-/// Dilates one bit row by one cell to each side.
-fn dilate_row(row: &mut [u64]) {
-    let mut prev = 0u64;
-    for j in 0..row.len() {
-        let next = row.get(j + 1).copied().unwrap_or(0);
-        if let Some(w) = row.get_mut(j) {
-            let cur = *w;
-            *w = cur | (cur << 1) | (prev >> 63) | (cur >> 1) | (next << 63);
-            prev = cur;
-        }
+/// Dilates every bit row by one cell to each side: `dst` from `src`, column by column
+/// (`zeros`, a column of zero words, stands beyond the first and last columns).
+fn dilate(src: &[u64], dst: &mut [u64], height: usize, zeros: &[u64]) {
+    let columns = src.chunks_exact(height);
+    let prevs = std::iter::once(zeros).chain(columns.clone());
+    let nexts = columns.clone().skip(1).chain(std::iter::once(zeros));
+    let all = dst.chunks_exact_mut(height).zip(columns).zip(prevs).zip(nexts);
+    for (((out, cur), prev), next) in all {
+        let words = out.iter_mut().zip(cur).zip(prev).zip(next);
+        // Bit 63 of the word to the left is the cell just left of bit 0, and so on.
+        words.for_each(|(((o, c), p), n)| *o = c | (c << 1) | (c >> 1) | (p >> 63) | (n << 63));
     }
 }
 
-/// ORs `src` into `dst` shifted by `offset` words up and down (rows `iy + dy` and `iy - dy`).
+/// ORs `src` into `dst` shifted by `offset` words up and down (rows `iy + dy` and `iy - dy`
+/// of one column).
 fn or_shifted(dst: &mut [u64], src: &[u64], offset: usize, len: usize) {
     if offset >= len {
         return;
@@ -161,21 +222,33 @@ fn or_shifted(dst: &mut [u64], src: &[u64], offset: usize, len: usize) {
     }
 }
 
-/// Expands bit rows into one flag per cell.
-fn unpack(bits: &[u64], width: usize, words: usize, blocked: &mut [bool]) {
-    for (row, row_bits) in blocked.chunks_exact_mut(width.max(1)).zip(bits.chunks_exact(words)) {
-        let bytes = row_bits.iter().flat_map(|w| w.to_le_bytes());
-        let mut octets = row.chunks_exact_mut(8);
-        let mut bytes = bytes.peekable();
+/// Expands word-major bits into one flag per cell.
+fn unpack(bits: &[u64], shape: Shape, row_bits: &mut Vec<u64>, blocked: &mut [bool]) {
+    for (y, row) in blocked.chunks_exact_mut(shape.width.max(1)).enumerate() {
+        row_bits.clear();
+        row_bits.extend((0..shape.words).map(|j| bits.get(j * shape.height + y).copied().unwrap_or(0)));
+        unpack_row(row_bits, row);
+    }
+}
+
+/// Expands one bit row into one flag per cell.
+fn unpack_row(row_bits: &[u64], row: &mut [bool]) {
+    for (cells, word) in row.chunks_mut(64).zip(row_bits) {
+        let mut octets = cells.chunks_exact_mut(8);
+        let mut bytes = word.to_le_bytes().into_iter();
         for (octet, byte) in octets.by_ref().zip(bytes.by_ref()) {
-            octet.copy_from_slice(SPREAD.get(usize::from(byte)).unwrap_or(&[false; 8]));
+            octet.copy_from_slice(spread(byte));
         }
+        let rest = octets.into_remainder();
         if let Some(byte) = bytes.next() {
-            let rest = octets.into_remainder();
-            let flags = SPREAD.get(usize::from(byte)).unwrap_or(&[false; 8]);
-            rest.iter_mut().zip(flags).for_each(|(b, f)| *b = *f);
+            rest.iter_mut().zip(spread(byte)).for_each(|(b, f)| *b = *f);
         }
     }
+}
+
+/// Returns the flags of a byte's bits, bit 0 first.
+fn spread(byte: u8) -> &'static [bool; 8] {
+    SPREAD.get(usize::from(byte)).unwrap_or(&[false; 8])
 }
 
 /// The flags of every byte, bit 0 first.
@@ -226,6 +299,39 @@ mod tests {
         assert_eq!(widths, vec![7, 6, 6, 6, 5, 4, 3, 0]);
         let none: Vec<usize> = disk_half_widths(0.0, 0.05).collect();
         assert_eq!(none, vec![0]);
+    }
+
+    #[test]
+    fn inflation_matches_a_brute_force_disk_at_every_radius() {
+        let (w, h) = (130, 23);
+        let mut spat = vec![100u8; w * h];
+        let mut state = 7u64;
+        for cell in spat.iter_mut() {
+            state = state
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            if state >> 58 == 0 {
+                *cell = 255;
+            }
+        }
+        spat[w * h - 1] = 255;
+        spat[63] = 255;
+        let mut inflation = Inflation::default();
+        for radius in [0.0, 0.05, 0.12, 0.35, 0.6] {
+            let mut blocked = vec![false; w * h];
+            inflation.inflate(&spat, w, radius, 0.05, &mut blocked);
+            for (i, cell) in blocked.iter().enumerate() {
+                let (x, y) = ((i % w) as f64, (i / w) as f64);
+                let near = (0..w * h).filter(|j| spat[*j] == 255).any(|j| {
+                    let (u, v) = ((j % w) as f64, (j / w) as f64);
+                    ((x - u) * 0.05).hypot((y - v) * 0.05) <= radius + RADIUS_SLACK
+                });
+                assert_eq!(*cell, near, "radius {radius}, cell {i}");
+            }
+        }
+        let mut none: Vec<bool> = Vec::new();
+        inflation.inflate(&[], 0, 0.35, 0.05, &mut none);
+        inflation.inflate(&[], 5, 0.35, 0.05, &mut none);
     }
 
     #[test]
