@@ -71,25 +71,34 @@ fn last_at_or_below(origin: f64, r: f64, n: usize, hi: f64) -> Option<usize> {
     count_below(origin, r, n, guess(origin, r, n, hi), |c| c <= hi).checked_sub(1)
 }
 
-/// Returns the cell whose centre is nearest `v`, clamped to `0..=n` (truncation suffices:
-/// the count below corrects any guess).
+/// Returns how many centres lie below `v` to within rounding, `round((v - origin) / r)`,
+/// clamped to `0..=n`.
 fn guess(origin: f64, r: f64, n: usize, v: f64) -> usize {
-    ((v - origin) / r).clamp(0.0, n as f64) as usize
+    ((v - origin) / r + 0.5).clamp(0.0, n as f64) as usize
 }
 
 /// Returns how many cells (out of `n`, in order) have a centre for which `below` holds,
 /// starting from a guess. Centres increase with the index, so `below` holds for a prefix.
 fn count_below(origin: f64, r: f64, n: usize, guess: usize, below: impl Fn(f64) -> bool) -> usize {
-    let mut i = guess.min(n);
-    // Step down while the cell before is not below, up while this one is. The guess is at
-    // most one cell off, so each loop runs once or not at all.
-    while i > 0 && !below(centre(origin, r, i - 1)) {
-        i -= 1;
+    let holds = |i: usize| below(centre(origin, r, i));
+    let g = guess.min(n);
+    let before_holds = g == 0 || holds(g - 1);
+    let here_fails = g == n || !holds(g);
+    // The guess is right or one off; a search settles the rest (and absurd magnitudes).
+    let (mut lo, mut hi) = match (before_holds, here_fails) {
+        (true, true) => return g,
+        (true, false) => (g + 1, n),
+        (false, _) => (0, g - 1),
+    };
+    while lo < hi {
+        let mid = lo + (hi - lo) / 2;
+        if holds(mid) {
+            lo = mid + 1;
+        } else {
+            hi = mid;
+        }
     }
-    while i < n && below(centre(origin, r, i)) {
-        i += 1;
-    }
-    i
+    lo
 }
 
 /// Iterates over the rectangle's rows of a row-major slice, each clipped to the rectangle's columns.
@@ -106,6 +115,21 @@ pub fn rect_rows_mut<T>(data: &mut [T], width: usize, rect: CellRect) -> impl It
         .skip(rect.iy0)
         .take(rect.height())
         .filter_map(move |row| row.get_mut(rect.ix0..=rect.ix1))
+}
+
+/// Iterates mutably over the rectangle's rows of two row-major slices of the same grid at once.
+pub fn rect_row_pairs_mut<'a, T, U>(
+    a: &'a mut [T],
+    b: &'a mut [U],
+    width: usize,
+    rect: CellRect,
+) -> impl Iterator<Item = (&'a mut [T], &'a mut [U])> {
+    let rows = a.chunks_exact_mut(width.max(1)).zip(b.chunks_exact_mut(width.max(1)));
+    let columns = rect.ix0..=rect.ix1;
+    rows.skip(rect.iy0).take(rect.height()).filter_map(move |(ra, rb)| {
+        let (ra, rb) = (ra.get_mut(columns.clone())?, rb.get_mut(columns.clone())?);
+        Some((ra, rb))
+    })
 }
 
 #[cfg(test)]
@@ -139,6 +163,18 @@ mod tests {
         assert_eq!(covered_cells(&s, [1.0, 1.0, 0.0, 2.0]), None);
         let clipped = covered_cells(&s, [-100.0, 4.9, 100.0, 100.0]).unwrap();
         assert_eq!((clipped.ix0, clipped.ix1, clipped.iy0, clipped.iy1), (0, 199, 198, 199));
+    }
+
+    #[test]
+    fn a_bad_guess_still_counts_exactly() {
+        let below = |c: f64| c < 0.3;
+        // Centres -0.975, -0.925, ...: those below 0.3 are cells 0..=25.
+        for guess in [0, 1, 24, 25, 26, 27, 39, 40, 1000] {
+            assert_eq!(count_below(-1.0, 0.05, 40, guess, below), 26, "guess {guess}");
+        }
+        assert_eq!(count_below(-1.0, 0.05, 40, 7, |_| true), 40);
+        assert_eq!(count_below(-1.0, 0.05, 40, 7, |_| false), 0);
+        assert_eq!(count_below(-1.0, 0.05, 0, 7, |_| true), 0);
     }
 
     /// An edge on, beside or between cell centres, or far off the grid.
