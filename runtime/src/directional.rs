@@ -1,7 +1,7 @@
 //! The directional layer: the gradient across each side rule's (enlarged) box, along the
 //! lateral axis of the robot's heading.
 
-use crate::cells::{centre, rect_rows_mut, CellRect};
+use crate::cells::{centre, rect_row_pairs_mut, CellRect};
 use crate::curve::{Curve, BINS};
 use crate::gradient::degenerate_cost;
 use crate::grid::GridSpec;
@@ -86,7 +86,7 @@ pub fn paint(target: &mut Target<'_>, rect: CellRect, lateral: &Lateral, curve: 
     let width = target.spec.width;
     target.row.clear();
     target.row.resize(rect.width(), 0);
-    let rows = rect_rows_mut(target.dir, width, rect).zip(rect_rows_mut(target.mask, width, rect));
+    let rows = rect_row_pairs_mut(target.dir, target.mask, width, rect);
     for (k, (dir_row, mask_row)) in rows.enumerate() {
         let row_term = walk.row_term(rect.iy0 + k);
         curve.entries_along(walk.first_bin(row_term), walk.step, target.row);
@@ -171,7 +171,7 @@ fn fixed(bins: f64) -> i64 {
 
 fn paint_constant(target: &mut Target<'_>, rect: CellRect, cost: u8) {
     let width = target.spec.width;
-    let rows = rect_rows_mut(target.dir, width, rect).zip(rect_rows_mut(target.mask, width, rect));
+    let rows = rect_row_pairs_mut(target.dir, target.mask, width, rect);
     for (dir_row, mask_row) in rows {
         dir_row.iter_mut().for_each(|d| *d = (*d).max(cost));
         mask_row.fill(true);

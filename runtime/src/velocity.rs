@@ -7,7 +7,7 @@
 //! through `(c_min, slow)`, `(floor(mid), normal)` and `(c_max, fast)`, never above the
 //! platform's maximum speed.
 
-use crate::cells::{rect_rows_mut, CellRect};
+use crate::cells::{rect_row_pairs_mut, CellRect};
 use crate::gradient::floor_u8;
 use crate::grid::GridSpec;
 use crate::output::Layers;
@@ -35,7 +35,7 @@ pub fn speed_mps(speed: Speed, params: &Params) -> f64 {
 
 /// Writes a speed rule's value into a box; where another rule is already there the lower (slower) wins.
 pub fn paint(vel: &mut [u8], mask: &mut [bool], width: usize, rect: CellRect, cost: u8) {
-    for (vel_row, mask_row) in rect_rows_mut(vel, width, rect).zip(rect_rows_mut(mask, width, rect)) {
+    for (vel_row, mask_row) in rect_row_pairs_mut(vel, mask, width, rect) {
         for (v, m) in vel_row.iter_mut().zip(mask_row.iter_mut()) {
             *v = if *m { (*v).min(cost) } else { cost };
             *m = true;
