@@ -13,6 +13,7 @@ use crate::geometric;
 use crate::grid::{Grid, GridSpec};
 use crate::labels::{LabelIndex, LabelMemo};
 use crate::output::{Layers, ObjectReport, TickStats, TraversabilitySource};
+use crate::painted::Painted;
 use crate::planning::Inflation;
 use crate::program::{Enlarge, Mode, Params, Program, ProgramError};
 use crate::semantic;
@@ -123,6 +124,7 @@ pub struct Runtime {
     inflation: Inflation,
     matched: Vec<Matched>,
     row: Vec<u16>,
+    painted: Painted,
     layers: Layers,
     ticked: bool,
 }
@@ -147,6 +149,7 @@ impl Runtime {
             inflation: Inflation::default(),
             matched: Vec::new(),
             row: Vec::new(),
+            painted: Painted::default(),
             layers: empty_layers(),
             ticked: false,
         };
@@ -223,11 +226,7 @@ impl Runtime {
     fn reset(&mut self, spec: GridSpec) {
         let l = &mut self.layers;
         l.geo.reset(spec, geometric::FREE);
-        l.sem.reset(spec, semantic::NONE);
-        l.dir.reset(spec, 0);
-        l.dir_mask.reset(spec, false);
-        l.vel.reset(spec, 0);
-        l.vel_mask.reset(spec, false);
+        self.painted.clear(l, spec);
         l.fused.respec(spec, 0);
         l.spat.respec(spec, 0);
         l.kin.respec(spec, 0);
@@ -270,6 +269,7 @@ impl Runtime {
             if let Some(r) = rect {
                 let value = semantic::semantic_value(rule, traversable, self.params.mode);
                 semantic::paint_max(l.sem.as_mut_slice(), spec.width, r, value);
+                self.painted.semantic(r);
             }
             let facts = ReportFacts {
                 index,
@@ -325,6 +325,7 @@ impl Runtime {
             let Some(curve) = self.curves.get(index) else { continue };
             let lateral = Lateral::of_box(bbox, yaw);
             directional::paint(&mut target, rect, &lateral, curve, self.params.c_min, self.params.c_max);
+            self.painted.directional(rect);
         }
     }
 
@@ -339,6 +340,7 @@ impl Runtime {
             let Some(rect) = m.rect else { continue };
             let cost = velocity::speed_cost(op.speed, &self.params);
             velocity::paint(l.vel.as_mut_slice(), l.vel_mask.as_mut_slice(), width, rect, cost);
+            self.painted.velocity(rect);
         }
     }
 

@@ -18,6 +18,7 @@ pub mod grid;
 pub mod labels;
 mod load;
 pub mod output;
+mod painted;
 pub mod planning;
 pub mod program;
 pub mod semantic;
