@@ -1,8 +1,9 @@
 //! The geometric layer: 255 where a point lies strictly between `z_min` and `h_max`, else 100.
 //!
 //! A point's cell is the one [`GridSpec::cell_of`] names. On x86-64 the points are binned
-//! two at a time with SSE2 (the [`sse2`] module); elsewhere, and for the last few points,
-//! one at a time. Both give the same cells and counts, which a property test checks.
+//! four at a time with AVX2 where the CPU has it ([`avx2`]), else two at a time with SSE2
+//! ([`sse2`]); elsewhere, and for the last few points, one at a time. All give the same
+//! cells and counts, which a property test checks.
 
 use crate::grid::GridSpec;
 use crate::output::TickStats;
@@ -90,25 +91,45 @@ impl Binning {
         counts
     }
 
-    /// Marks the obstacle cells of `points` in `geo`, as fast as the target allows.
+    /// Marks the obstacle cells of `points` in `geo`, as fast as the CPU allows: AVX2 when
+    /// it has it, else SSE2 (every x86-64 CPU), else one point at a time.
     pub fn mark(&self, geo: &mut [u8], points: &[[f64; 3]]) -> Counts {
         #[cfg(target_arch = "x86_64")]
+        if let Some(wide) = avx2::Wide::new(self) {
+            return self.mark_wide(geo, points, |geo, quads, sink| wide.mark(geo, quads, sink));
+        }
+        #[cfg(target_arch = "x86_64")]
         if let Some(wide) = sse2::Wide::new(self) {
-            // The wide loop stores 255 for every point: an obstacle's into its own cell, any
-            // other's into a cell already marked. So the points up to the first obstacle
-            // go one at a time, and that obstacle's cell takes the other stores.
-            let Some(first) = points.iter().position(|p| self.bin(*p).1) else {
-                return self.mark_scalar(geo, points);
-            };
-            let (head, tail) = points.split_at(first + 1);
-            let counts = self.mark_scalar(geo, head);
-            let sink = head.last().map_or(0, |p| self.bin(*p).2);
-            let (quads, rest) = tail.as_chunks::<4>();
-            return counts.add(wide.mark(geo, quads, sink)).add(self.mark_scalar(geo, rest));
+            return self.mark_wide(geo, points, |geo, quads, sink| wide.mark(geo, quads, sink));
         }
         self.mark_scalar(geo, points)
     }
+
+    /// Marks `points` with a wide kernel, which bins four points per step and stores 255
+    /// for each: an obstacle's into its own cell, any other's into `sink`, a cell already
+    /// marked. So the points up to the first obstacle go one at a time, its cell is the
+    /// sink, and the kernel takes the rest but the last few.
+    pub fn mark_wide(
+        &self,
+        geo: &mut [u8],
+        points: &[[f64; 3]],
+        kernel: impl FnOnce(&mut [u8], &[[[f64; 3]; 4]], usize) -> Counts,
+    ) -> Counts {
+        let Some(first) = points.iter().position(|p| self.bin(*p).1) else {
+            return self.mark_scalar(geo, points);
+        };
+        let (head, tail) = points.split_at(first + 1);
+        let counts = self.mark_scalar(geo, head);
+        let sink = head.last().map_or(0, |p| self.bin(*p).2);
+        let (quads, rest) = tail.as_chunks::<4>();
+        counts.add(kernel(geo, quads, sink)).add(self.mark_scalar(geo, rest))
+    }
 }
+
+#[cfg(target_arch = "x86_64")]
+pub mod avx2;
+#[cfg(target_arch = "x86_64")]
+pub mod sse2;
 
 /// Marks obstacle cells of `geo` (already filled with [`FREE`]) and counts what was dropped.
 pub fn mark_points(
@@ -157,103 +178,6 @@ fn count_non_finite(points: &[[f64; 3]], spec: &GridSpec) -> (usize, usize) {
         let xy_on_grid = spec.cell_of(nalgebra::Point2::new(p[0], p[1])).is_some();
         (n + 1, on + usize::from(xy_on_grid))
     })
-}
-
-/// Binning with SSE2, which every x86-64 CPU has: two points per instruction.
-///
-/// The range tests are the scalar ones, lane by lane. The cell comes from truncating
-/// `f = (p - origin) / resolution` to a 32-bit integer, which is the floor wherever the
-/// range tests pass (`0 <= f < size`, sizes below `2^31`); elsewhere the conversion
-/// yields some value the masks discard.
-#[cfg(target_arch = "x86_64")]
-pub mod sse2 {
-    use super::{Binning, Counts};
-    use safe_arch::{
-        add_i64_m128i, add_m128d, bitand_m128d, bitand_m128i, bitandnot_m128i, bitor_m128i, cast_to_m128i_from_m128d,
-        cmp_le_mask_m128d, cmp_lt_mask_m128d, m128d, m128i, min_m128d, mul_m128d, mul_widen_u32_odd_m128i,
-        set_splat_i64_m128i, set_splat_m128d, sub_i64_m128i, sub_m128d, truncate_m128d_to_m128i, unpack_low_i32_m128i,
-        zeroed_m128d, zeroed_m128i,
-    };
-
-    /// A [`Binning`] with every constant splat into both lanes.
-    #[derive(Debug, Clone, Copy)]
-    pub struct Wide {
-        origin: [m128d; 2],
-        inv: m128d,
-        size: [m128d; 2],
-        band: [m128d; 2],
-        width: m128i,
-    }
-
-    /// Per-lane counters and the running sum.
-    struct Acc {
-        on_grid: m128i,
-        obstacles: m128i,
-        sum: m128d,
-    }
-
-    impl Wide {
-        /// Returns the wide binning, or `None` for a grid with a side of `2^31` cells or more.
-        pub fn new(b: &Binning) -> Option<Self> {
-            let fits = |v: f64| v < f64::from(i32::MAX);
-            (fits(b.size[0]) && fits(b.size[1])).then(|| Self {
-                origin: b.origin.map(set_splat_m128d),
-                inv: set_splat_m128d(b.inv),
-                size: b.size.map(set_splat_m128d),
-                band: b.band.map(set_splat_m128d),
-                width: set_splat_i64_m128i(b.width as i64),
-            })
-        }
-
-        /// Marks the obstacle cells of every point in `geo`, four per step; every other
-        /// point stores 255 into `sink`, which must already hold it.
-        pub fn mark(&self, geo: &mut [u8], quads: &[[[f64; 3]; 4]], sink: usize) -> Counts {
-            let mut acc = Acc {
-                on_grid: zeroed_m128i(),
-                obstacles: zeroed_m128i(),
-                sum: zeroed_m128d(),
-            };
-            let sink = set_splat_i64_m128i(sink as i64);
-            for [p0, p1, p2, p3] in quads {
-                self.pair(geo, p0, p1, sink, &mut acc);
-                self.pair(geo, p2, p3, sink, &mut acc);
-            }
-            let lanes = |v: m128i| <[i64; 2]>::from(v).iter().map(|n| *n as usize).sum();
-            let [s0, s1] = <[f64; 2]>::from(acc.sum);
-            Counts {
-                on_grid: lanes(acc.on_grid),
-                obstacles: lanes(acc.obstacles),
-                sum: s0 + s1,
-            }
-        }
-
-        /// Bins two points, marks their obstacle cells and counts them.
-        #[inline(always)]
-        fn pair(&self, geo: &mut [u8], p: &[f64; 3], q: &[f64; 3], sink: m128i, acc: &mut Acc) {
-            let [x, y, z] = [0, 1, 2].map(|k| m128d::from([p[k], q[k]]));
-            let fx = mul_m128d(sub_m128d(x, self.origin[0]), self.inv);
-            let fy = mul_m128d(sub_m128d(y, self.origin[1]), self.inv);
-            // minpd yields its second operand when either is NaN: a NaN `fx` passes the
-            // lower test here but fails `fx < width`, and a NaN `fy` fails both.
-            let above = cmp_le_mask_m128d(zeroed_m128d(), min_m128d(fx, fy));
-            let below = bitand_m128d(cmp_lt_mask_m128d(fx, self.size[0]), cmp_lt_mask_m128d(fy, self.size[1]));
-            let on = bitand_m128d(above, below);
-            let band = bitand_m128d(cmp_lt_mask_m128d(self.band[0], z), cmp_lt_mask_m128d(z, self.band[1]));
-            let obstacle = cast_to_m128i_from_m128d(bitand_m128d(on, band));
-            // `f` is finite wherever the point is, unless it overflows (then the exact count runs).
-            acc.sum = add_m128d(acc.sum, add_m128d(add_m128d(fx, fy), z));
-            acc.on_grid = sub_i64_m128i(acc.on_grid, cast_to_m128i_from_m128d(on));
-            acc.obstacles = sub_i64_m128i(acc.obstacles, obstacle);
-            let [ix, iy] = [fx, fy].map(|f| unpack_low_i32_m128i(truncate_m128d_to_m128i(f), zeroed_m128i()));
-            let cell = add_i64_m128i(mul_widen_u32_odd_m128i(iy, self.width), ix);
-            let cell = bitor_m128i(bitand_m128i(cell, obstacle), bitandnot_m128i(obstacle, sink));
-            for cell in <[i64; 2]>::from(cell) {
-                if let Some(c) = geo.get_mut(cell as usize) {
-                    *c = super::OBSTACLE;
-                }
-            }
-        }
-    }
 }
 
 #[cfg(test)]
@@ -340,13 +264,14 @@ mod tests {
             let binning = Binning::new(&spec, 0.05, 1.2);
             let mut scalar = vec![FREE; spec.len()];
             let counts = binning.mark_scalar(&mut scalar, &points);
-            let mut fast = vec![FREE; spec.len()];
-            let fast_counts = binning.mark(&mut fast, &points);
-            proptest::prop_assert_eq!(&fast, &scalar);
-            proptest::prop_assert_eq!((fast_counts.on_grid, fast_counts.obstacles), (counts.on_grid, counts.obstacles));
             let any_non_finite = points.iter().any(|p| p.iter().any(|v| !v.is_finite()));
-            if any_non_finite {
-                proptest::prop_assert!(!fast_counts.sum.is_finite() && !counts.sum.is_finite());
+            for (path, (fast, fast_counts)) in wide_paths(&binning, &spec, &points) {
+                proptest::prop_assert_eq!(&fast, &scalar, "{}", path);
+                let (on_grid, obstacles) = (fast_counts.on_grid, fast_counts.obstacles);
+                proptest::prop_assert_eq!((on_grid, obstacles), (counts.on_grid, counts.obstacles), "{}", path);
+                if any_non_finite {
+                    proptest::prop_assert!(!fast_counts.sum.is_finite() && !counts.sum.is_finite(), "{}", path);
+                }
             }
             let mut reference = vec![FREE; spec.len()];
             for p in &points {
@@ -357,6 +282,43 @@ mod tests {
             }
             proptest::prop_assert_eq!(&scalar, &reference);
         }
+    }
+
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn the_widest_kernel_this_cpu_has_is_tested() {
+        let spec = GridSpec {
+            resolution: 0.05,
+            width: 4,
+            height: 4,
+            origin: [0.0, 0.0],
+        };
+        let paths = wide_paths(&Binning::new(&spec, 0.05, 1.2), &spec, &[]);
+        let names: Vec<&str> = paths.iter().map(|(name, _)| *name).collect();
+        assert!(names.contains(&"sse2"));
+        assert_eq!(names.contains(&"avx2"), std::is_x86_feature_detected!("avx2"));
+    }
+
+    /// Marks the points by every path this CPU can run: the dispatch, and each wide kernel.
+    fn wide_paths(binning: &Binning, spec: &GridSpec, points: &[[f64; 3]]) -> Vec<(&'static str, (Vec<u8>, Counts))> {
+        let run = |f: &dyn Fn(&mut [u8]) -> Counts| {
+            let mut geo = vec![FREE; spec.len()];
+            let counts = f(&mut geo);
+            (geo, counts)
+        };
+        let mut paths = vec![("dispatch", run(&|geo| binning.mark(geo, points)))];
+        #[cfg(target_arch = "x86_64")]
+        {
+            if let Some(wide) = sse2::Wide::new(binning) {
+                let kernel = |geo: &mut [u8]| binning.mark_wide(geo, points, |g, q, s| wide.mark(g, q, s));
+                paths.push(("sse2", run(&kernel)));
+            }
+            if let Some(wide) = avx2::Wide::new(binning) {
+                let kernel = |geo: &mut [u8]| binning.mark_wide(geo, points, |g, q, s| wide.mark(g, q, s));
+                paths.push(("avx2", run(&kernel)));
+            }
+        }
+        paths
     }
 
     fn prop_oneof_origin() -> impl proptest::strategy::Strategy<Value = f64> {
