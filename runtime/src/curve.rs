@@ -23,8 +23,14 @@ pub const BINS: usize = 1 << 16;
 const BELOW: usize = BINS / 2;
 /// Entries of the table, a power of two.
 const TABLE_LEN: usize = 2 * BINS;
-/// Mask that keeps an index inside the table.
-const MASK: usize = TABLE_LEN - 1;
+/// Fraction bits of the fixed-point walk: 17 index bits and 47 below them fill a `u64`.
+const FRACTION_BITS: u32 = 47;
+/// One bin in the walk's fixed point.
+const FIXED_ONE: f64 = (1u64 << FRACTION_BITS) as f64;
+/// The end of the table in the walk's fixed point (`2^64`).
+const FIXED_END: f64 = TABLE_LEN as f64 * FIXED_ONE;
+/// Distance the walk keeps from the table's ends, 32 bins, far beyond any rounding.
+const FIXED_MARGIN: f64 = 32.0 * FIXED_ONE;
 /// Largest error in `t` the table tolerates (far above the rounding of a cell's `t`).
 const T_SLACK: f64 = 1e-9;
 /// Table entry meaning "evaluate exactly".
@@ -136,7 +142,7 @@ impl Curve {
             return self.key.exact(exact_t());
         }
         // Beyond the table the curve is clamped, as it is in the outermost entries.
-        let i = (bin + BELOW as f64).clamp(0.0, MASK as f64) as usize;
+        let i = (bin + BELOW as f64).clamp(0.0, (TABLE_LEN - 1) as f64) as usize;
         match self.table.get(i) {
             Some(&c) if c < EXACT => c as u8,
             Some(&c) => self.resolve(c, exact_t()),
@@ -151,40 +157,45 @@ impl Curve {
         self.key.exact(t)
     }
 
-    /// Writes the table entry of every cell of a row: the first at fixed-point bin `bin`
-    /// (32.32, 0 at `t = 0`), each next `step` further. An entry above 255 asks for
+    /// Writes the table entry of every cell of a row: the first at bin `bin` (`t * BINS`,
+    /// so 0 at `t = 0`), each next `step` bins further. An entry above 255 asks for
     /// [`Curve::resolve`].
+    ///
+    /// The walk runs in 17.47 fixed point over the whole table, so a cell's index is the
+    /// top 17 bits of an unsigned word: always inside the table, with no bounds check. It
+    /// drifts less than `2^-34` bins over 8192 cells, far inside the table's slack. A row
+    /// that would leave the table takes a checked path instead.
     #[inline]
-    pub fn entries_along(&self, bin: i64, step: i64, out: &mut [u16]) {
-        let start = bin.checked_add((BELOW as i64) << 32);
-        let last = (out.len() as i64 - 1).max(0).checked_mul(step);
-        let last = start.zip(last).and_then(|(s, d)| s.checked_add(d));
-        let inside = |b: Option<i64>| b.is_some_and(|b| (0..(TABLE_LEN as i64) << 32).contains(&b));
+    pub fn entries_along(&self, bin: f64, step: f64, out: &mut [u16]) {
+        let first = (bin + BELOW as f64) * FIXED_ONE;
+        let step = (step * FIXED_ONE).round();
+        let last = first + step * (out.len().saturating_sub(1) as f64);
+        let inside = |b: f64| (FIXED_MARGIN..FIXED_END - FIXED_MARGIN).contains(&b);
         let table = self
             .table
             .get(..TABLE_LEN)
             .and_then(|t| <&[u16; TABLE_LEN]>::try_from(t).ok());
-        match (table, start) {
-            // The walk is affine: both ends inside the table put every cell inside it.
-            (Some(table), Some(start)) if inside(Some(start)) && inside(last) => {
-                let mut b = start;
+        match table {
+            Some(table) if inside(first) && inside(last) => {
+                // Both ends are inside and the walk is affine, so every cell is.
+                let (mut b, step) = (first as u64, step as i64 as u64);
                 for e in out.iter_mut() {
-                    *e = table.get(((b >> 32) as usize) & MASK).copied().unwrap_or(EXACT);
+                    *e = table.get((b >> FRACTION_BITS) as usize).copied().unwrap_or(EXACT);
                     b = b.wrapping_add(step);
                 }
             }
-            _ => self.entries_checked(bin, step, out),
+            _ => self.entries_checked(bin, step / FIXED_ONE, out),
         }
     }
 
     /// Writes the entries of a row that may leave the table (those cells ask for the exact curve).
     #[cold]
     #[inline(never)]
-    fn entries_checked(&self, mut bin: i64, step: i64, out: &mut [u16]) {
-        for e in out.iter_mut() {
-            let i = usize::try_from((bin >> 32) + BELOW as i64).ok();
+    fn entries_checked(&self, bin: f64, step: f64, out: &mut [u16]) {
+        for (j, e) in out.iter_mut().enumerate() {
+            let at = (bin + step * j as f64 + BELOW as f64).floor();
+            let i = (at >= 0.0 && at < TABLE_LEN as f64).then_some(at as usize);
             *e = i.and_then(|i| self.table.get(i)).copied().unwrap_or(EXACT);
-            bin = bin.wrapping_add(step);
         }
     }
 
@@ -312,12 +323,13 @@ mod tests {
             c_min: 0.0,
             c_max: 255.0,
         });
-        let one = 1i64 << 32;
         let walks = [
-            (0, 1000 * one + 12345),
-            (-5 * one, 3 * one),
-            (70_000 * one, -7 * one / 3),
-            (-40_000 * one, 900 * one),
+            (0.0, 1000.0 + 12345.0 / 65536.0),
+            (-5.0, 3.0),
+            (70_000.0, -7.0 / 3.0),
+            (-40_000.0, 900.0),
+            (0.3, 1e-9),
+            (65_535.9, 0.25),
         ];
         for (bin, step) in walks {
             let mut fast = vec![0u16; 200];
@@ -326,9 +338,16 @@ mod tests {
             curve.entries_checked(bin, step, &mut checked);
             assert_eq!(fast, checked, "walk from {bin} by {step}");
         }
-        let mut saturated = vec![0u16; 3];
-        curve.entries_along(i64::MAX, i64::MAX, &mut saturated);
-        assert_eq!(saturated, vec![EXACT; 3]);
+        for (bin, step) in [
+            (f64::MAX, f64::MAX),
+            (f64::NAN, 1.0),
+            (1.0, f64::INFINITY),
+            (-1e300, 1e300),
+        ] {
+            let mut odd = vec![0u16; 3];
+            curve.entries_along(bin, step, &mut odd);
+            assert!(odd.iter().all(|e| *e == EXACT), "walk from {bin} by {step}: {odd:?}");
+        }
         assert_eq!(curve.cost(f64::NAN), curve.key.exact(f64::NAN));
         assert_eq!(curve.cost(-3.0), curve.key.exact(-3.0));
         assert_eq!(curve.cost(7.0), curve.key.exact(7.0));

@@ -76,8 +76,9 @@ pub struct Target<'a> {
 
 /// Writes one box's gradient (maximum over boxes) and sets its mask.
 ///
-/// Each row is painted in three passes: table entries along the row, the exact curve
-/// for the rare entries the table cannot decide, then a maximum into the layer.
+/// Each row is painted in two passes: table entries along the row, then a maximum into
+/// the layer (with the mask set), which skips and notes the rare entries the table
+/// cannot decide; those take the exact curve afterwards.
 pub fn paint(target: &mut Target<'_>, rect: CellRect, lateral: &Lateral, curve: &Curve, c_min: f64, c_max: f64) {
     if lateral.is_degenerate() {
         return paint_constant(target, rect, degenerate_cost(c_min, c_max));
@@ -90,13 +91,24 @@ pub fn paint(target: &mut Target<'_>, rect: CellRect, lateral: &Lateral, curve: 
     for (k, (dir_row, mask_row)) in rows.enumerate() {
         let row_term = walk.row_term(rect.iy0 + k);
         curve.entries_along(walk.first_bin(row_term), walk.step, target.row);
-        if target.row.iter().fold(0, |acc, e| acc | e) > u16::from(u8::MAX) {
-            resolve_row(target.row, curve, &walk, row_term);
+        if merge(dir_row, mask_row, target.row) > u16::from(u8::MAX) {
+            resolve_row(dir_row, target.row, curve, &walk, row_term);
         }
-        let cells = dir_row.iter_mut().zip(target.row.iter());
-        cells.for_each(|(d, e)| *d = (*d).max(low_byte(*e)));
-        mask_row.fill(true);
     }
+}
+
+/// Takes the maximum of each decided entry into the layer, sets the mask, and returns the
+/// OR of every entry (above 255 when some entry still needs the exact curve).
+#[inline]
+fn merge(dir_row: &mut [u8], mask_row: &mut [bool], row: &[u16]) -> u16 {
+    let mut any = 0;
+    for ((d, m), e) in dir_row.iter_mut().zip(mask_row.iter_mut()).zip(row) {
+        any |= *e;
+        let decided = if *e > u16::from(u8::MAX) { 0 } else { low_byte(*e) };
+        *d = (*d).max(decided);
+        *m = true;
+    }
+    any
 }
 
 /// The lateral coordinate along the rows of one box: exact per cell, walked per row.
@@ -106,17 +118,16 @@ struct RowWalk<'a> {
     ix0: usize,
     span: f64,
     bins_per_metre: f64,
-    /// Bins from one cell to the next along a row, 32.32 fixed point.
-    step: i64,
+    /// Bins from one cell to the next along a row.
+    step: f64,
 }
 
 impl<'a> RowWalk<'a> {
     fn new(spec: &'a GridSpec, rect: CellRect, lateral: &'a Lateral) -> Self {
         let span = lateral.u1 - lateral.u3;
         let bins_per_metre = BINS as f64 / span;
-        // The bin of a cell is affine along a row: walk it in 32.32 fixed point. Over a row
-        // of 8192 cells the walk drifts less than 2^-19 bins, far inside the table's slack.
-        let step = fixed(-(spec.resolution * lateral.lx) * bins_per_metre);
+        // The bin of a cell is affine along a row, so the table walks it (see `Curve::entries_along`).
+        let step = -(spec.resolution * lateral.lx) * bins_per_metre;
         Self {
             spec,
             lateral,
@@ -137,9 +148,9 @@ impl<'a> RowWalk<'a> {
         (centre(self.spec.origin[0], self.spec.resolution, ix) - self.lateral.cx) * self.lateral.lx
     }
 
-    /// Returns the fixed-point bin of the row's first cell.
-    fn first_bin(&self, row_term: f64) -> i64 {
-        fixed((self.lateral.u1 - (self.col_term(self.ix0) + row_term)) * self.bins_per_metre)
+    /// Returns the bin of the row's first cell.
+    fn first_bin(&self, row_term: f64) -> f64 {
+        (self.lateral.u1 - (self.col_term(self.ix0) + row_term)) * self.bins_per_metre
     }
 
     /// Returns the exact `t` of the `j`-th cell of a row.
@@ -148,13 +159,21 @@ impl<'a> RowWalk<'a> {
     }
 }
 
-/// Replaces every entry the table could not decide by the curve's cost at the cell's exact `t`.
+/// Takes into the layer the curve's cost at the exact `t` of every cell the table could not decide.
 #[cold]
 #[inline(never)]
-fn resolve_row(row: &mut [u16], curve: &Curve, walk: &RowWalk<'_>, row_term: f64) {
-    for (j, e) in row.iter_mut().enumerate() {
-        if *e > u16::from(u8::MAX) {
-            *e = u16::from(curve.resolve(*e, walk.t(j, row_term)));
+fn resolve_row(dir_row: &mut [u8], row: &[u16], curve: &Curve, walk: &RowWalk<'_>, row_term: f64) {
+    // Undecided entries are rare: look for them eight at a time.
+    let groups = dir_row.chunks_mut(8).zip(row.chunks(8)).enumerate();
+    let undecided = groups.filter(|(_, (_, es))| es.iter().fold(0, |acc, e| acc | e) > u16::from(u8::MAX));
+    for (g, (ds, es)) in undecided {
+        for (k, (d, e)) in ds
+            .iter_mut()
+            .zip(es)
+            .enumerate()
+            .filter(|(_, (_, e))| **e > u16::from(u8::MAX))
+        {
+            *d = (*d).max(curve.resolve(*e, walk.t(8 * g + k, row_term)));
         }
     }
 }
@@ -162,11 +181,6 @@ fn resolve_row(row: &mut [u16], curve: &Curve, walk: &RowWalk<'_>, row_term: f64
 /// Returns the cost an entry holds once resolved (always below 256).
 fn low_byte(entry: u16) -> u8 {
     entry.to_le_bytes()[0]
-}
-
-/// Converts bins to 32.32 fixed point (saturating; far out of range means "exact").
-fn fixed(bins: f64) -> i64 {
-    (bins * 4_294_967_296.0) as i64
 }
 
 fn paint_constant(target: &mut Target<'_>, rect: CellRect, cost: u8) {
