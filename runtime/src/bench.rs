@@ -212,6 +212,8 @@ pub struct BenchStats {
     pub objects: usize,
     /// Timed ticks.
     pub ticks: usize,
+    /// Whether each timed tick also computed the planning space.
+    pub plan: bool,
     /// Median tick time.
     pub median: Duration,
     /// 90th percentile (nearest rank).
@@ -227,9 +229,10 @@ pub struct BenchStats {
 impl fmt::Display for BenchStats {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let us = |d: Duration| d.as_secs_f64() * 1e6;
+        let what = if self.plan { "tick + planning space" } else { "tick" };
         writeln!(
             f,
-            "tick: {0} x {0} cells, {1} points, {2} objects, {3} ticks",
+            "{what}: {0} x {0} cells, {1} points, {2} objects, {3} ticks",
             self.cells, self.points, self.objects, self.ticks
         )?;
         write!(
@@ -267,20 +270,34 @@ impl fmt::Display for BenchError {
 
 impl std::error::Error for BenchError {}
 
-/// Times `iterations` ticks of one synthetic frame (seed 1) after a short warm-up.
-pub fn run_bench(cells: usize, points: usize, objects: usize, iterations: usize) -> Result<BenchStats, BenchError> {
+/// Times `iterations` ticks of one synthetic frame (seed 1) after a short warm-up, each
+/// followed by [`Runtime::plan`] when `plan` is set.
+pub fn run_bench(
+    cells: usize,
+    points: usize,
+    objects: usize,
+    iterations: usize,
+    plan: bool,
+) -> Result<BenchStats, BenchError> {
     if iterations == 0 {
         return Err(BenchError::NoTicks);
     }
     let (program, frame) = synthetic_frame(cells, points, objects, 1);
     let mut runtime = Runtime::new(program, RuntimeConfig::default()).map_err(BenchError::Runtime)?;
-    for _ in 0..WARMUP_TICKS.min(iterations) {
+    let step = |runtime: &mut Runtime| -> Result<(), BenchError> {
         runtime.tick(&frame).map_err(BenchError::Tick)?;
+        if plan {
+            runtime.plan();
+        }
+        Ok(())
+    };
+    for _ in 0..WARMUP_TICKS.min(iterations) {
+        step(&mut runtime)?;
     }
     let mut times = Vec::with_capacity(iterations);
     for _ in 0..iterations {
         let start = Instant::now();
-        runtime.tick(&frame).map_err(BenchError::Tick)?;
+        step(&mut runtime)?;
         times.push(start.elapsed());
     }
     times.sort_unstable();
@@ -293,6 +310,7 @@ pub fn run_bench(cells: usize, points: usize, objects: usize, iterations: usize)
         points,
         objects,
         ticks: iterations,
+        plan,
         median: rank(0.5),
         p90: rank(0.9),
         p99: rank(0.99),

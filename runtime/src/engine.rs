@@ -122,6 +122,8 @@ pub struct Runtime {
     memo: LabelMemo,
     curves: Vec<Curve>,
     inflation: Inflation,
+    /// The planning space's buffer while the layers hold none.
+    planning: Grid<bool>,
     matched: Vec<Matched>,
     row: Vec<u16>,
     painted: Painted,
@@ -147,6 +149,7 @@ impl Runtime {
             pose: Pose::default(),
             curves: Vec::new(),
             inflation: Inflation::default(),
+            planning: Grid::filled(empty_spec(), false),
             matched: Vec::new(),
             row: Vec::new(),
             painted: Painted::default(),
@@ -182,6 +185,28 @@ impl Runtime {
         self.ticked.then_some(&self.layers)
     }
 
+    /// Computes the planning space of the last successful tick (once per tick) and returns
+    /// the layers with it, or `None` before the first tick.
+    ///
+    /// A cell is blocked when its centre lies within the robot radius (plus 1e-9 m) of the
+    /// centre of a lethal (255) spatial cell, as Nav2's inflation layer marks it.
+    pub fn plan(&mut self) -> Option<&Layers> {
+        if !self.ticked {
+            return None;
+        }
+        if self.layers.blocked.is_none() {
+            let spec = *self.layers.spat.spec();
+            let (radius, r) = (self.params.robot_radius_m, spec.resolution);
+            let mut planning = std::mem::replace(&mut self.planning, Grid::filled(empty_spec(), false));
+            planning.respec(spec, false);
+            let spat = self.layers.spat.as_slice();
+            self.inflation
+                .inflate(spat, spec.width, radius, r, planning.as_mut_slice());
+            self.layers.blocked = Some(planning);
+        }
+        Some(&self.layers)
+    }
+
     /// Returns the speed limit at the robot's position in the last tick, or `None` before the first.
     pub fn speed_limit_at_robot(&self) -> Option<SpeedLimit> {
         let layers = self.layers()?;
@@ -207,7 +232,7 @@ impl Runtime {
         self.semantic(frame);
         self.directional(frame.robot.yaw, alpha_override);
         self.velocity();
-        self.fuse_and_plan();
+        self.fuse();
         self.ticked = true;
         Ok(&self.layers)
     }
@@ -230,7 +255,9 @@ impl Runtime {
         l.fused.respec(spec, 0);
         l.spat.respec(spec, 0);
         l.kin.respec(spec, 0);
-        l.blocked.respec(spec, false);
+        if let Some(planning) = l.blocked.take() {
+            self.planning = planning;
+        }
         l.stats = TickStats::default();
     }
 
@@ -344,16 +371,12 @@ impl Runtime {
         }
     }
 
-    /// Builds the spatial and kinematic costmaps and the planning space.
-    fn fuse_and_plan(&mut self) {
+    /// Builds the spatial and kinematic costmaps.
+    fn fuse(&mut self) {
         let l = &mut self.layers;
         let (fused, dir, mask) = (l.fused.as_slice(), l.dir.as_slice(), l.dir_mask.as_slice());
         spatial(fused, dir, mask, self.params.mode, l.spat.as_mut_slice());
         l.kin.as_mut_slice().copy_from_slice(l.vel.as_slice());
-        let spec = *l.spat.spec();
-        let (radius, r) = (self.params.robot_radius_m, spec.resolution);
-        self.inflation
-            .inflate(l.spat.as_slice(), spec.width, radius, r, l.blocked.as_mut_slice());
     }
 }
 
@@ -479,13 +502,18 @@ fn write_report(reports: &mut Vec<ObjectReport>, k: usize, object: &FrameObject,
     }
 }
 
-fn empty_layers() -> Layers {
-    let spec = GridSpec {
+/// A grid of no cells.
+fn empty_spec() -> GridSpec {
+    GridSpec {
         resolution: 0.05,
         width: 0,
         height: 0,
         origin: [0.0, 0.0],
-    };
+    }
+}
+
+fn empty_layers() -> Layers {
+    let spec = empty_spec();
     Layers {
         geo: Grid::filled(spec, geometric::FREE),
         sem: Grid::filled(spec, 0),
@@ -496,7 +524,7 @@ fn empty_layers() -> Layers {
         vel_mask: Grid::filled(spec, false),
         spat: Grid::filled(spec, 0),
         kin: Grid::filled(spec, 0),
-        blocked: Grid::filled(spec, false),
+        blocked: None,
         objects: Vec::new(),
         stats: TickStats::default(),
     }

@@ -77,8 +77,10 @@ pub struct Layers {
     pub spat: Grid<u8>,
     /// Kinematic behavioural costmap for the velocity limiter.
     pub kin: Grid<u8>,
-    /// Planning space: cells within the robot radius of a lethal spatial cell.
-    pub blocked: Grid<bool>,
+    /// Planning space: cells within the robot radius of a lethal spatial cell. It is the
+    /// planner's configuration, not one of the paper's layers, so a tick leaves it `None`
+    /// and [`crate::Runtime::plan`] computes it from the tick's spatial costmap on demand.
+    pub blocked: Option<Grid<bool>>,
     /// Objects matched to the program at this tick.
     pub objects: Vec<ObjectReport>,
     /// What the tick dropped.

@@ -165,12 +165,13 @@ fn unknown_labels_are_ignored_and_counted() {
 #[test]
 fn an_empty_frame_gives_free_space_in_the_default_window() {
     let mut rt = runtime();
-    let l = rt.tick(&Frame::default()).unwrap();
+    rt.tick(&Frame::default()).unwrap();
+    let l = rt.plan().unwrap();
     let spec = *l.geo.spec();
     assert_eq!((spec.width, spec.height, spec.resolution), (200, 200, 0.05));
     assert_eq!(spec.origin, [-5.0, -5.0]);
     assert!(l.spat.as_slice().iter().all(|v| *v == 100));
-    assert!(l.blocked.as_slice().iter().all(|b| !*b));
+    assert!(l.blocked.as_ref().unwrap().as_slice().iter().all(|b| !*b));
     assert_eq!(l.stats, runtime::TickStats::default());
     let empty_json: Frame = serde_json::from_str("{}").unwrap();
     assert_eq!(empty_json, Frame::default());

@@ -36,7 +36,7 @@ fn every_layer_is_written_with_the_marker_in_the_last_row() {
         let px = fx::pgm_pixels(&bytes, 40, 30);
         for iy in 0..30 {
             for ix in 0..40 {
-                let want = layer.grid(&layers).get(ix, iy).unwrap();
+                let want = layer.grid(&layers).unwrap().get(ix, iy).unwrap();
                 assert_eq!(fx::pixel_of_cell(px, 40, 30, ix, iy), want, "{layer} ({ix}, {iy})");
             }
         }

@@ -53,8 +53,26 @@ fn tick() -> (Runtime, Frame) {
 }
 
 #[test]
+fn exports_ask_for_the_planning_space_until_it_is_computed() {
+    let (mut rt, frame) = tick();
+    let dir = fx::out_dir("tick-unplanned");
+    let layers = rt.layers().unwrap();
+    assert!(layers.blocked.is_none());
+    let err = write_layers_with_params(layers, &frame, rt.program(), rt.params(), &dir).unwrap_err();
+    assert_eq!(
+        err.to_string(),
+        "layer `blocked` was not computed for this tick (the planning space needs `Runtime::plan`)"
+    );
+    rt.plan().unwrap();
+    let layers = rt.layers().unwrap();
+    assert!(layers.blocked.as_ref().is_some_and(|b| b.as_slice().iter().any(|c| *c)));
+    write_layers_with_params(layers, &frame, rt.program(), rt.params(), &dir).unwrap();
+}
+
+#[test]
 fn a_real_tick_exports_consistent_files() {
-    let (rt, frame) = tick();
+    let (mut rt, frame) = tick();
+    rt.plan().unwrap();
     let layers = rt.layers().unwrap();
     let dir = fx::out_dir("tick");
     write_layers_with_params(layers, &frame, rt.program(), rt.params(), &dir).unwrap();

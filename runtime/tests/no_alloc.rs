@@ -28,7 +28,7 @@ unsafe impl GlobalAlloc for Counting {
 static GLOBAL: Counting = Counting;
 
 #[test]
-fn ticks_after_the_first_do_not_allocate() {
+fn ticks_and_plans_after_the_first_do_not_allocate() {
     let (program, frame) = synthetic_frame(120, 5_000, 20, 7);
     let mut rolling = frame.clone();
     rolling.grid = GridSource::Rolling {
@@ -39,12 +39,22 @@ fn ticks_after_the_first_do_not_allocate() {
     moved.robot.yaw += 0.5;
     let mut rt = Runtime::new(program, RuntimeConfig::default()).unwrap();
     rt.tick(&frame).unwrap();
+    rt.plan().unwrap();
     rt.tick(&rolling).unwrap();
+    rt.plan().unwrap();
     let before = ALLOCATIONS.load(Ordering::SeqCst);
     for i in 0..20 {
         let f = [&frame, &rolling, &moved][i % 3];
         let l = rt.tick(f).unwrap();
         assert!(l.stats.points_obstacle > 0);
+        assert!(l.blocked.is_none(), "a tick leaves the planning space to plan");
+        if i % 2 == 0 {
+            let planned = rt.plan().unwrap();
+            assert!(planned
+                .blocked
+                .as_ref()
+                .is_some_and(|b| b.as_slice().iter().any(|c| *c)));
+        }
     }
     let after = ALLOCATIONS.load(Ordering::SeqCst);
     assert_eq!(after - before, 0, "allocations during 20 warm ticks");

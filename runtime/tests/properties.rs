@@ -125,7 +125,8 @@ proptest! {
     fn layers_equal_the_naive_reference(case in arb_case()) {
         let (program, frame) = build(&case);
         let mut rt = Runtime::new(program.clone(), RuntimeConfig::default()).unwrap();
-        let layers = rt.tick(&frame).unwrap();
+        rt.tick(&frame).unwrap();
+        let layers = rt.plan().unwrap();
         assert_matches_reference(layers, &reference(&program, &program.params, &frame));
     }
 

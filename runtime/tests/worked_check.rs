@@ -8,7 +8,8 @@ use runtime::{Runtime, RuntimeConfig};
 
 fn column_values(mode: Mode) -> (runtime::Layers, runtime::GridSpec) {
     let mut rt = Runtime::new(car_program(mode), RuntimeConfig::default()).unwrap();
-    let layers = rt.tick(&car_frame()).unwrap().clone();
+    rt.tick(&car_frame()).unwrap();
+    let layers = rt.plan().unwrap().clone();
     let spec = *layers.geo.spec();
     (layers, spec)
 }
@@ -113,7 +114,8 @@ fn every_layer_matches_the_reference_implementation() {
         let program = car_program(mode);
         let frame = car_frame();
         let mut rt = Runtime::new(program.clone(), RuntimeConfig::default()).unwrap();
-        let layers = rt.tick(&frame).unwrap();
+        rt.tick(&frame).unwrap();
+        let layers = rt.plan().unwrap();
         assert_matches_reference(layers, &reference(&program, &program.params, &frame));
     }
 }
@@ -123,7 +125,8 @@ fn planning_space_blocks_the_robot_radius_around_the_car() {
     let (l, spec) = column_values(Mode::Default);
     // 0.35 m = 7 cells left of the car's first column (x = 1.025) is blocked, 8 is not.
     let (ix, iy) = cell_at(&spec, 1.025, 0.025);
-    assert_eq!(l.blocked.get(ix - 7, iy), Some(true));
-    assert_eq!(l.blocked.get(ix - 8, iy), Some(false));
-    assert_eq!(l.blocked.get(ix, iy), Some(true));
+    let blocked = l.blocked.as_ref().unwrap();
+    assert_eq!(blocked.get(ix - 7, iy), Some(true));
+    assert_eq!(blocked.get(ix - 8, iy), Some(false));
+    assert_eq!(blocked.get(ix, iy), Some(true));
 }

@@ -90,6 +90,8 @@ fn run_tick(
     let mut rt = Runtime::new(program, config).map_err(|e| CliError::new(e.to_string()))?;
     rt.tick(&frame)
         .map_err(|e| CliError::new(format!("`{}`: {e}", frame_path.display())))?;
+    // The files and pictures include the planning space, which a tick leaves to `plan`.
+    rt.plan();
     Ok((rt, frame))
 }
 
@@ -156,8 +158,11 @@ pub fn bench(args: &BenchArgs) -> Result<ExitStatus, CliError> {
     if a.cells == 0 || a.iterations == 0 {
         return Err(CliError::new("`--cells` and `--iterations` must be at least 1"));
     }
-    let stats = runtime::bench::run_bench(a.cells, a.points, a.objects, a.iterations)
-        .map_err(|e| CliError::new(e.to_string()))?;
-    println!("{stats}");
+    // The tick (every layer and both fused maps), then with the planner's planning space.
+    for plan in [false, true] {
+        let stats = runtime::bench::run_bench(a.cells, a.points, a.objects, a.iterations, plan)
+            .map_err(|e| CliError::new(e.to_string()))?;
+        println!("{stats}");
+    }
     Ok(ExitStatus::Clean)
 }

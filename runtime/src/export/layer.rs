@@ -100,17 +100,17 @@ impl LayerName {
         }
     }
 
-    /// Returns the layer's grid geometry.
-    pub fn spec(self, layers: &Layers) -> &GridSpec {
-        match self.grid(layers) {
-            LayerGrid::Bytes(g) => g.spec(),
-            LayerGrid::Mask(g) => g.spec(),
+    /// Returns the layer's grid geometry, or `None` for a planning space not computed.
+    pub fn spec(self, layers: &Layers) -> Option<&GridSpec> {
+        match self.grid(layers)? {
+            LayerGrid::Bytes(g) => Some(g.spec()),
+            LayerGrid::Mask(g) => Some(g.spec()),
         }
     }
 
-    /// Returns the layer's grid.
-    pub fn grid(self, layers: &Layers) -> LayerGrid<'_> {
-        match self {
+    /// Returns the layer's grid, or `None` for the planning space before `Runtime::plan`.
+    pub fn grid(self, layers: &Layers) -> Option<LayerGrid<'_>> {
+        let grid = match self {
             Self::Geo => LayerGrid::Bytes(&layers.geo),
             Self::Sem => LayerGrid::Bytes(&layers.sem),
             Self::Fused => LayerGrid::Bytes(&layers.fused),
@@ -120,8 +120,9 @@ impl LayerName {
             Self::Kin => LayerGrid::Bytes(&layers.kin),
             Self::DirMask => LayerGrid::Mask(&layers.dir_mask),
             Self::VelMask => LayerGrid::Mask(&layers.vel_mask),
-            Self::Blocked => LayerGrid::Mask(&layers.blocked),
-        }
+            Self::Blocked => LayerGrid::Mask(layers.blocked.as_ref()?),
+        };
+        Some(grid)
     }
 
     /// Returns the mask that says where the layer's values mean something (`dir`, `vel`, `kin`).
@@ -133,12 +134,13 @@ impl LayerName {
         }
     }
 
-    /// Returns the cells as bytes, row-major bottom row first; masks become 0/1.
-    pub fn raw_bytes(self, layers: &Layers) -> Vec<u8> {
-        match self.grid(layers) {
+    /// Returns the cells as bytes, row-major bottom row first (masks become 0/1), or `None`
+    /// for a planning space not computed.
+    pub fn raw_bytes(self, layers: &Layers) -> Option<Vec<u8>> {
+        Some(match self.grid(layers)? {
             LayerGrid::Bytes(g) => g.as_slice().to_vec(),
             LayerGrid::Mask(g) => g.as_slice().iter().map(|&b| u8::from(b)).collect(),
-        }
+        })
     }
 }
 

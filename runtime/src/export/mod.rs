@@ -67,6 +67,8 @@ pub enum ExportError {
     BadGeometry(String),
     /// A layer's grid differs from the geometric layer's grid.
     MismatchedGrid(LayerName),
+    /// A layer computed on demand (the planning space) was not computed for this tick.
+    NotComputed(LayerName),
     /// The program's parameters cannot be encoded (e.g. a non-positive maximum speed).
     BadParams(String),
     /// The picture would be too large to render.
@@ -93,6 +95,10 @@ impl fmt::Display for ExportError {
             }
             Self::BadGeometry(m) => write!(f, "bad grid geometry: {m}"),
             Self::MismatchedGrid(l) => write!(f, "layer `{l}` has a different grid from the geometric layer"),
+            Self::NotComputed(l) => write!(
+                f,
+                "layer `{l}` was not computed for this tick (the planning space needs `Runtime::plan`)"
+            ),
             Self::BadParams(m) => write!(f, "cannot encode the program's parameters: {m}"),
             Self::ImageTooLarge { width, height } => {
                 write!(f, "a {width} x {height} px picture is too large to render")
@@ -140,7 +146,10 @@ pub fn checked_spec(layers: &Layers) -> Result<GridSpec, ExportError> {
             spec.origin
         )));
     }
-    match LayerName::ALL.iter().find(|l| l.spec(layers) != &spec) {
+    match LayerName::ALL
+        .iter()
+        .find(|l| l.spec(layers).is_some_and(|s| s != &spec))
+    {
         Some(l) => Err(ExportError::MismatchedGrid(*l)),
         None => Ok(spec),
     }
@@ -170,7 +179,8 @@ pub fn write_layers_with_params(
     std::fs::create_dir_all(dir).map_err(|e| io_error(dir, e))?;
     let mut written = Vec::new();
     for layer in LayerName::ALL {
-        let bytes = pgm::encode(&spec, &layer.raw_bytes(layers))?;
+        let raw = layer.raw_bytes(layers).ok_or(ExportError::NotComputed(layer))?;
+        let bytes = pgm::encode(&spec, &raw)?;
         let yaml = MapYaml::new(&spec, &format!("{layer}.pgm"), MapMode::Raw);
         written.extend(write_map(dir, layer.as_str(), &bytes, &yaml)?);
     }

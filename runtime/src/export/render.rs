@@ -8,7 +8,7 @@
 use super::colormap::{self, Rgb};
 use super::draw::Canvas;
 use super::font;
-use super::layer::{LayerKind, LayerName};
+use super::layer::{LayerGrid, LayerKind, LayerName};
 use super::{checked_spec, io_error, ExportError};
 use crate::frame::{Frame, Pose};
 use crate::grid::GridSpec;
@@ -132,9 +132,10 @@ pub fn render_image(
     path: Option<&[[f64; 2]]>,
 ) -> Result<Image, ExportError> {
     let spec = checked_spec(layers)?;
+    let grid = layer.grid(layers).ok_or(ExportError::NotComputed(layer))?;
     let layout = Layout::for_spec(&spec)?;
     let mut canvas = Canvas::new(layout.width, layout.height, colormap::PANEL);
-    draw_cells(&mut canvas, &layout, layer, layers);
+    draw_cells(&mut canvas, &layout, layer, grid, layers);
     if let Some(points) = path {
         draw_path(&mut canvas, &layout, points);
     }
@@ -166,8 +167,7 @@ pub fn write_png(image: &Image, out: &Path) -> Result<(), ExportError> {
 }
 
 /// Paints every cell as a block of its colour.
-fn draw_cells(canvas: &mut Canvas, layout: &Layout, layer: LayerName, layers: &Layers) {
-    let grid = layer.grid(layers);
+fn draw_cells(canvas: &mut Canvas, layout: &Layout, layer: LayerName, grid: LayerGrid<'_>, layers: &Layers) {
     let mask = layer.rule_mask(layers);
     let s = i64::from(layout.scale);
     let (w, h) = (layout.spec.width, layout.spec.height);

@@ -161,8 +161,8 @@ pub struct LayerSummaries {
     pub dir_mask: MaskStats,
     /// "Has a speed rule" mask.
     pub vel_mask: MaskStats,
-    /// Planning space.
-    pub blocked: MaskStats,
+    /// Planning space (`None` when it was not computed).
+    pub blocked: Option<MaskStats>,
 }
 
 /// Returns the summary of one tick; `params` are the program's parameters with the frame's overrides.
@@ -177,7 +177,7 @@ pub fn summary(layers: &Layers, frame: &Frame, program: &Program, params: &Param
             pose: frame.robot,
             cell: cell.map(|(ix, iy)| [ix, iy]),
             spat: cell.and_then(|(ix, iy)| layers.spat.get(ix, iy)),
-            blocked: cell.and_then(|(ix, iy)| layers.blocked.get(ix, iy)),
+            blocked: cell.and_then(|(ix, iy)| layers.blocked.as_ref()?.get(ix, iy)),
         },
         speed_limit: speed_limit_at_robot(layers, frame, program, params),
         layers: layer_summaries(layers, params),
@@ -228,13 +228,13 @@ fn layer_summaries(layers: &Layers, params: &Params) -> LayerSummaries {
         kin: cost(LayerName::Kin),
         dir_mask: mask_stats(&layers.dir_mask),
         vel_mask: mask_stats(&layers.vel_mask),
-        blocked: mask_stats(&layers.blocked),
+        blocked: layers.blocked.as_ref().map(mask_stats),
     }
 }
 
 /// Returns a layer's meaningful values: every cell, or the cells its rule mask covers.
 fn layers_values(layers: &Layers, layer: LayerName) -> Vec<u8> {
-    let bytes = layer.raw_bytes(layers);
+    let bytes = layer.raw_bytes(layers).unwrap_or_default();
     match (layer.kind(), layer.rule_mask(layers)) {
         (LayerKind::Cost | LayerKind::Speed, Some(mask)) => bytes
             .iter()

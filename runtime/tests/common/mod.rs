@@ -362,5 +362,8 @@ pub fn assert_matches_reference(layers: &Layers, reference: &Reference) {
     );
     check("spat", layers.spat.as_slice(), &reference.spat);
     check("kin", layers.kin.as_slice(), &reference.vel);
-    check("blocked", &bools(layers.blocked.as_slice()), &bools(&reference.blocked));
+    match &layers.blocked {
+        Some(blocked) => check("blocked", &bools(blocked.as_slice()), &bools(&reference.blocked)),
+        None => panic!("the planning space was not computed (call Runtime::plan)"),
+    }
 }

@@ -43,7 +43,7 @@ pub fn layers() -> Layers {
         vel_mask: Grid::filled(s, false),
         spat: Grid::filled(s, 100),
         kin: Grid::filled(s, 0),
-        blocked: Grid::filled(s, false),
+        blocked: Some(Grid::filled(s, false)),
         objects: objects(),
         stats: TickStats {
             points_total: 110,
@@ -66,7 +66,7 @@ pub fn layers() -> Layers {
     for g in [&mut l.geo, &mut l.fused, &mut l.spat] {
         *g.get_mut(0, 0).unwrap() = 255;
     }
-    *l.blocked.get_mut(0, 0).unwrap() = true;
+    *l.blocked.as_mut().unwrap().get_mut(0, 0).unwrap() = true;
     l
 }
 
@@ -92,7 +92,7 @@ fn paint(l: &mut Layers, ix: usize, iy: usize, x: f64, y: f64) {
         }
     }
     let near_car = inside([CAR[0] - 0.3, CAR[1] - 0.3, CAR[2] + 0.3, CAR[3] + 0.3], x, y);
-    *l.blocked.get_mut(ix, iy).unwrap() = near_car;
+    *l.blocked.as_mut().unwrap().get_mut(ix, iy).unwrap() = near_car;
     for (b, v) in [(GRASS, 0u8), (LANE, 255u8)] {
         if inside(b, x, y) {
             set(&mut l.vel, v);
