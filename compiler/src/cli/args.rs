@@ -259,7 +259,7 @@ pub struct BenchArgs {
 /// Benchmarks.
 #[derive(Debug, Subcommand)]
 pub enum BenchWhat {
-    /// Time runtime ticks on a synthetic frame.
+    /// Time runtime ticks on a synthetic frame, alone and with the planning space.
     Tick(BenchTickArgs),
 }
 
