@@ -134,29 +134,6 @@ impl Curve {
         &self.key
     }
 
-    /// Returns the floored cost at `t = bin / BINS`, where `bin` may differ from the exact
-    /// `t * BINS` by rounding only; `exact_t` gives the exact `t` when the table cannot.
-    #[inline]
-    pub fn cost_at_bin(&self, bin: f64, exact_t: impl FnOnce() -> f64) -> u8 {
-        if bin.is_nan() {
-            return self.key.exact(exact_t());
-        }
-        // Beyond the table the curve is clamped, as it is in the outermost entries.
-        let i = (bin + BELOW as f64).clamp(0.0, (TABLE_LEN - 1) as f64) as usize;
-        match self.table.get(i) {
-            Some(&c) if c < EXACT => c as u8,
-            Some(&c) => self.resolve(c, exact_t()),
-            None => self.resolve(EXACT, exact_t()),
-        }
-    }
-
-    /// Returns the exact floored cost at `t` (the table's fallback).
-    #[cold]
-    #[inline(never)]
-    pub fn exact(&self, t: f64) -> u8 {
-        self.key.exact(t)
-    }
-
     /// Writes the table entry of every cell of a row: the first at bin `bin` (`t * BINS`,
     /// so 0 at `t = 0`), each next `step` bins further. An entry above 255 asks for
     /// [`Curve::resolve`].
@@ -219,9 +196,19 @@ impl Curve {
         }
     }
 
-    /// Returns the floored cost at `t`.
+    /// Returns the floored cost at `t`, from the table where it decides.
     pub fn cost(&self, t: f64) -> u8 {
-        self.cost_at_bin(t * BINS as f64, || t)
+        let bin = t * BINS as f64;
+        if bin.is_nan() {
+            return self.key.exact(t);
+        }
+        // Beyond the table the curve is clamped, as it is in the outermost entries.
+        let i = (bin + BELOW as f64).clamp(0.0, (TABLE_LEN - 1) as f64) as usize;
+        match self.table.get(i) {
+            Some(&c) if c < EXACT => c as u8,
+            Some(&c) => self.resolve(c, t),
+            None => self.resolve(EXACT, t),
+        }
     }
 }
 

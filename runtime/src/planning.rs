@@ -135,23 +135,6 @@ fn lethal64(cells: &[u8]) -> u64 {
     halves.fold(0, |word, half| word | half)
 }
 
-/// Sets bit `k` of a zeroed bit row where cell `k` is 255, sixteen cells at a time.
-#[cfg(test)]
-fn pack_row(row: &[u8], out: &mut [u64]) {
-    let (chunks, rest) = row.as_chunks::<16>();
-    for (k, chunk) in chunks.iter().enumerate() {
-        if let Some(word) = out.get_mut(k / 4) {
-            *word |= u64::from(lethal16(chunk)) << (16 * (k % 4));
-        }
-    }
-    let done = row.len() - rest.len();
-    for (j, v) in rest.iter().enumerate() {
-        if let Some(word) = out.get_mut((done + j) / 64) {
-            *word |= u64::from(*v == 255) << ((done + j) % 64);
-        }
-    }
-}
-
 /// Returns sixteen bits, bit `k` set when cell `k` is 255 (SSE2: one compare, one mask).
 #[cfg(target_arch = "x86_64")]
 fn lethal16(cells: &[u8; 16]) -> u16 {
@@ -284,12 +267,9 @@ mod tests {
         let cells: Vec<u8> = (0..61).map(|k| if k % 3 == 0 { 255 } else { 100 }).collect();
         let expected = (0..61).filter(|k| k % 3 == 0).fold(0u64, |w, k| w | 1 << k);
         assert_eq!(pack_word(&cells), expected);
-        for width in [1, 15, 16, 17, 61, 64, 65, 200] {
-            let row: Vec<u8> = (0..width).map(|k| [255, 254, 0, 255, 100][k % 5]).collect();
-            let mut out = vec![0u64; width.div_ceil(64)];
-            pack_row(&row, &mut out);
-            let expected: Vec<u64> = row.chunks(64).map(pack_word).collect();
-            assert_eq!(out, expected, "width {width}");
+        for len in [0, 1, 15, 16, 17, 33, 61, 63, 64] {
+            let cells: Vec<u8> = (0..len).map(|k| [255, 254, 0, 255, 100][k % 5]).collect();
+            assert_eq!(lethal64(&cells), pack_word(&cells), "{len} cells");
         }
     }
 
