@@ -32,7 +32,7 @@ const FIXED_END: f64 = TABLE_LEN as f64 * FIXED_ONE;
 /// Distance the walk keeps from the table's ends, 32 bins, far beyond any rounding.
 const FIXED_MARGIN: f64 = 32.0 * FIXED_ONE;
 /// Largest error in `t` the table tolerates (far above the rounding of a cell's `t`).
-const T_SLACK: f64 = 1e-9;
+pub const T_SLACK: f64 = 1e-9;
 /// Table entry meaning "evaluate exactly".
 const EXACT: u16 = 0x100;
 /// First table entry that names a threshold (`entry - THRESHOLD` indexes them).
@@ -148,12 +148,14 @@ impl Curve {
         let step = (step * FIXED_ONE).round();
         let last = first + step * (out.len().saturating_sub(1) as f64);
         let inside = |b: f64| (FIXED_MARGIN..FIXED_END - FIXED_MARGIN).contains(&b);
+        // A step of a quarter of the table or more would not fit the fixed point's `i64`.
+        let short = step.abs() < FIXED_END / 4.0;
         let table = self
             .table
             .get(..TABLE_LEN)
             .and_then(|t| <&[u16; TABLE_LEN]>::try_from(t).ok());
         match table {
-            Some(table) if inside(first) && inside(last) => {
+            Some(table) if short && inside(first) && inside(last) => {
                 // Both ends are inside and the walk is affine, so every cell is.
                 let (mut b, step) = (first as u64, step as i64 as u64);
                 for e in out.iter_mut() {
@@ -170,10 +172,16 @@ impl Curve {
     #[inline(never)]
     fn entries_checked(&self, bin: f64, step: f64, out: &mut [u16]) {
         for (j, e) in out.iter_mut().enumerate() {
-            let at = (bin + step * j as f64 + BELOW as f64).floor();
-            let i = (at >= 0.0 && at < TABLE_LEN as f64).then_some(at as usize);
-            *e = i.and_then(|i| self.table.get(i)).copied().unwrap_or(EXACT);
+            *e = self.entry(bin + step * j as f64);
         }
+    }
+
+    /// Returns the table entry at bin `bin` (`t * BINS`), or [`EXACT`] beyond the table.
+    #[inline]
+    pub fn entry(&self, bin: f64) -> u16 {
+        let at = (bin + BELOW as f64).floor();
+        let i = (at >= 0.0 && at < TABLE_LEN as f64).then_some(at as usize);
+        i.and_then(|i| self.table.get(i)).copied().unwrap_or(EXACT)
     }
 
     /// Returns the cost of a cell whose entry the table could not decide, from its exact `t`:
@@ -315,6 +323,8 @@ mod tests {
             (-5.0, 3.0),
             (70_000.0, -7.0 / 3.0),
             (-40_000.0, 900.0),
+            (-0.3 * 65_536.0, 1.6 * 65_536.0),
+            (10.0, 40_000.0),
             (0.3, 1e-9),
             (65_535.9, 0.25),
         ];

@@ -2,7 +2,7 @@
 //! lateral axis of the robot's heading.
 
 use crate::cells::{centre, rect_row_pairs_mut, CellRect};
-use crate::curve::{Curve, BINS};
+use crate::curve::{Curve, BINS, T_SLACK};
 use crate::gradient::degenerate_cost;
 use crate::grid::GridSpec;
 
@@ -72,6 +72,8 @@ pub struct Target<'a> {
     pub spec: &'a GridSpec,
     /// Table entries of one row of cells, reused between rows, boxes and ticks.
     pub row: &'a mut Vec<u16>,
+    /// Each column's share of the lateral coordinate, for boxes far from the origin.
+    pub columns: &'a mut Vec<f64>,
 }
 
 /// Writes one box's gradient (maximum over boxes) and sets its mask.
@@ -87,10 +89,20 @@ pub fn paint(target: &mut Target<'_>, rect: CellRect, lateral: &Lateral, curve: 
     let width = target.spec.width;
     target.row.clear();
     target.row.resize(rect.width(), 0);
+    let walked = walk.walk_is_within_slack();
+    target.columns.clear();
+    if !walked {
+        target.columns.extend((rect.ix0..=rect.ix1).map(|ix| walk.col_term(ix)));
+    }
     let rows = rect_row_pairs_mut(target.dir, target.mask, width, rect);
     for (k, (dir_row, mask_row)) in rows.enumerate() {
         let row_term = walk.row_term(rect.iy0 + k);
-        curve.entries_along(walk.first_bin(row_term), walk.step, target.row);
+        if walked {
+            curve.entries_along(walk.first_bin(row_term), walk.step, target.row);
+        } else {
+            let cells = target.row.iter_mut().zip(target.columns.iter());
+            cells.for_each(|(e, col)| *e = curve.entry(walk.bin(*col, row_term)));
+        }
         if merge(dir_row, mask_row, target.row) > u16::from(u8::MAX) {
             resolve_row(dir_row, target.row, curve, &walk, row_term);
         }
@@ -148,9 +160,27 @@ impl<'a> RowWalk<'a> {
         (centre(self.spec.origin[0], self.spec.resolution, ix) - self.lateral.cx) * self.lateral.lx
     }
 
+    /// Returns the bin of a cell from its column's and row's shares of `s`.
+    fn bin(&self, col_term: f64, row_term: f64) -> f64 {
+        (self.lateral.u1 - (col_term + row_term)) * self.bins_per_metre
+    }
+
     /// Returns the bin of the row's first cell.
     fn first_bin(&self, row_term: f64) -> f64 {
-        (self.lateral.u1 - (self.col_term(self.ix0) + row_term)) * self.bins_per_metre
+        self.bin(self.col_term(self.ix0), row_term)
+    }
+
+    /// Returns whether walking a row's bins (from the first cell, a fixed step per cell)
+    /// stays within the table's slack of every cell's own `t`. A cell's centre carries the
+    /// rounding of its coordinate's magnitude, which a walk does not follow: far from the
+    /// origin (and for a narrow box) that exceeds the slack, and each cell is then binned
+    /// from its own centre.
+    fn walk_is_within_slack(&self) -> bool {
+        let (origin, r, n) = (self.spec.origin[0], self.spec.resolution, self.spec.width);
+        let magnitude = 2.0 * (origin.abs() + n as f64 * r).max(self.lateral.cx.abs());
+        // The centre, its difference from `cx` and the sum with the row term each round.
+        let error_s = (3.0 * magnitude + 2.0 * self.span.abs()) * f64::EPSILON;
+        error_s / self.span + 1e-15 <= T_SLACK / 4.0
     }
 
     /// Returns the exact `t` of the `j`-th cell of a row.
@@ -189,5 +219,93 @@ fn paint_constant(target: &mut Target<'_>, rect: CellRect, cost: u8) {
     for (dir_row, mask_row) in rows {
         dir_row.iter_mut().for_each(|d| *d = (*d).max(cost));
         mask_row.fill(true);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cells::covered_cells;
+    use crate::curve::CurveKey;
+    use crate::gradient::directional_cost;
+    use crate::program::{Mode, Side};
+    use proptest::prelude::*;
+
+    /// Paints one box on a fresh grid and returns the cells whose cost differs from
+    /// `directional_cost` at the cell's own `t`, as `(ix, iy, painted, expected)`.
+    fn mismatches(spec: GridSpec, bbox: [f64; 4], yaw: f64, key: CurveKey) -> Vec<(usize, usize, u8, u8)> {
+        let Some(rect) = covered_cells(&spec, bbox) else {
+            return Vec::new();
+        };
+        let lateral = Lateral::of_box(bbox, yaw);
+        let curve = Curve::new(key);
+        let (mut dir, mut mask) = (vec![0u8; spec.len()], vec![false; spec.len()]);
+        let (mut row, mut columns) = (Vec::new(), Vec::new());
+        let mut target = Target {
+            dir: &mut dir,
+            mask: &mut mask,
+            spec: &spec,
+            row: &mut row,
+            columns: &mut columns,
+        };
+        paint(&mut target, rect, &lateral, &curve, key.c_min, key.c_max);
+        let mut out = Vec::new();
+        for iy in rect.iy0..=rect.iy1 {
+            for ix in rect.ix0..=rect.ix1 {
+                let Some(c) = spec.cell_center(ix, iy) else { continue };
+                let expected = if lateral.is_degenerate() {
+                    degenerate_cost(key.c_min, key.c_max)
+                } else {
+                    directional_cost(key.side, key.mode, lateral.t(c.x, c.y), key.alpha, key.c_min, key.c_max)
+                };
+                let painted = dir.get(iy * spec.width + ix).copied().unwrap_or(0);
+                if painted != expected {
+                    out.push((ix, iy, painted, expected));
+                }
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn a_narrow_box_far_from_the_origin_gets_each_cells_own_cost() {
+        let spec = GridSpec {
+            resolution: 0.05,
+            width: 64,
+            height: 8,
+            origin: [5_000_017.35, 0.0],
+        };
+        let key = CurveKey {
+            side: Side::Left,
+            mode: Mode::Default,
+            alpha: 1.0,
+            c_min: 0.0,
+            c_max: 254.476_778_262_263_9,
+        };
+        let bbox = [5_000_017.788_768_61, 0.07, 5_000_017.897_942_173, 0.08];
+        assert_eq!(mismatches(spec, bbox, std::f64::consts::FRAC_PI_2, key), vec![]);
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+        #[test]
+        fn every_cell_gets_the_exact_curves_cost_near_and_far_from_the_origin(
+            origin in prop_oneof![Just(0.0), -50.0..50.0f64, 1e5..1e7f64, -1e7..-1e5f64],
+            (x0, y0, w, h) in (0.0..3.0f64, 0.0..1.5f64, 0.01..2.5f64, 0.01..1.2f64),
+            yaw in -4.0..4.0f64,
+            side in 0..3usize,
+            paper in any::<bool>(),
+            alpha in 0.3..5.0f64,
+            c_max in 50.0..255.0f64,
+        ) {
+            let spec = GridSpec { resolution: 0.05, width: 64, height: 32, origin: [origin, -origin / 3.0] };
+            let (bx, by) = (origin + x0, -origin / 3.0 + y0);
+            let bbox = [bx, by, bx + w, by + h];
+            let side = [Side::Left, Side::Right, Side::Middle][side];
+            let mode = if paper { Mode::Paper } else { Mode::Default };
+            let key = CurveKey { side, mode, alpha, c_min: 0.0, c_max };
+            prop_assert_eq!(mismatches(spec, bbox, yaw, key), vec![]);
+        }
     }
 }

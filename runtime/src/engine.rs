@@ -126,6 +126,7 @@ pub struct Runtime {
     planning: Grid<bool>,
     matched: Vec<Matched>,
     row: Vec<u16>,
+    columns: Vec<f64>,
     painted: Painted,
     layers: Layers,
     ticked: bool,
@@ -152,6 +153,7 @@ impl Runtime {
             planning: Grid::filled(empty_spec(), false),
             matched: Vec::new(),
             row: Vec::new(),
+            columns: Vec::new(),
             painted: Painted::default(),
             layers: empty_layers(),
             ticked: false,
@@ -324,11 +326,15 @@ impl Runtime {
     fn directional(&mut self, yaw: f64, alpha_override: Option<f64>) {
         let l = &mut self.layers;
         let spec = *l.dir.spec();
+        // Room for the widest box there can be, so no tick of this grid allocates here.
+        self.row.reserve(spec.width.saturating_sub(self.row.len()));
+        self.columns.reserve(spec.width.saturating_sub(self.columns.len()));
         let mut target = Target {
             dir: l.dir.as_mut_slice(),
             mask: l.dir_mask.as_mut_slice(),
             spec: &spec,
             row: &mut self.row,
+            columns: &mut self.columns,
         };
         for m in &self.matched {
             let Some(op) = self.program.objects.get(m.rule).and_then(|r| r.directional.as_ref()) else {
