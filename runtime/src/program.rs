@@ -15,6 +15,9 @@ use std::fmt;
 pub const PROGRAM_FORMAT: &str = "normnav-layer-program";
 /// The schema version this runtime executes.
 pub const PROGRAM_VERSION: u32 = 1;
+/// The largest robot radius a program may set, in metres: the planning space inflates
+/// every lethal cell by it, so its cost grows with its square.
+pub const MAX_ROBOT_RADIUS_M: f64 = 20.0;
 
 /// A compiled set of behavioural rules, ready to run.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -3,8 +3,8 @@
 use crate::gradient::boundary_costs;
 use crate::labels::normalize;
 use crate::program::{
-    DirectionalOp, ObjectRule, Params, Program, ProgramError, Speed, VelocityOp, Vocabulary, PROGRAM_FORMAT,
-    PROGRAM_VERSION,
+    DirectionalOp, ObjectRule, Params, Program, ProgramError, Speed, VelocityOp, Vocabulary, MAX_ROBOT_RADIUS_M,
+    PROGRAM_FORMAT, PROGRAM_VERSION,
 };
 
 /// Tolerance when comparing a stored cost with the one the parameters imply (floor or round).
@@ -90,6 +90,12 @@ fn check_ranges(p: &Params) -> Result<(), String> {
     })?;
     fail(p.robot_radius_m < 0.0, &|| {
         format!("`robot_radius` must not be negative, got {} m", p.robot_radius_m)
+    })?;
+    fail(p.robot_radius_m > MAX_ROBOT_RADIUS_M, &|| {
+        format!(
+            "`robot_radius` must be at most {MAX_ROBOT_RADIUS_M} m, got {} m",
+            p.robot_radius_m
+        )
     })
 }
 

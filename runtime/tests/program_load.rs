@@ -79,6 +79,9 @@ fn validation_rejects_broken_invariants() {
     p.params.alpha = 0.0;
     assert!(invalid(p).contains("alpha"));
     let mut p = sample();
+    p.params.robot_radius_m = 35.0;
+    assert!(invalid(p).contains("`robot_radius` must be at most 20 m"));
+    let mut p = sample();
     p.params.c_min = 200.0;
     p.params.c_max = 100.0;
     assert!(invalid(p).contains("c_min"));

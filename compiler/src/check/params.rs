@@ -352,6 +352,16 @@ fn ranges(p: &Params) -> Vec<Range> {
             format!("`robot_radius` must not be negative, found {} m", p.robot_radius_m),
             "the radius inflates lethal cells for the planner",
         ),
+        range(
+            &["robot_radius"],
+            p.robot_radius_m <= runtime::program::MAX_ROBOT_RADIUS_M,
+            format!(
+                "`robot_radius` must be at most {} m, found {} m",
+                runtime::program::MAX_ROBOT_RADIUS_M,
+                p.robot_radius_m
+            ),
+            "the radius inflates lethal cells for the planner; no robot is that wide",
+        ),
     ];
     for (name, v) in [
         ("speed.slow", p.speed_slow_mps),
