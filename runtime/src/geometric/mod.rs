@@ -259,13 +259,15 @@ mod tests {
             coords in proptest::collection::vec((coordinate(0.0, 40), coordinate(0.0, 40)), 64),
         ) {
             let spec = GridSpec { resolution: 0.05, width, height, origin: [origin, origin] };
-            // Shift the generated coordinates onto this grid's origin.
-            let points: Vec<[f64; 3]> = seeds.iter().zip(&coords).map(|(&(_, _, z), &(x, y))| [x + origin, y + origin, z]).collect();
+            // Shift the generated coordinates onto this grid's origin (not at 0, where adding
+            // would turn -0.0 into 0.0 and the edges are exact as generated).
+            let shift = |v: f64| if origin == 0.0 { v } else { v + origin };
+            let points: Vec<[f64; 3]> = seeds.iter().zip(&coords).map(|(&(_, _, z), &(x, y))| [shift(x), shift(y), z]).collect();
             let binning = Binning::new(&spec, 0.05, 1.2);
             let mut scalar = vec![FREE; spec.len()];
             let counts = binning.mark_scalar(&mut scalar, &points);
             let any_non_finite = points.iter().any(|p| p.iter().any(|v| !v.is_finite()));
-            for (path, (fast, fast_counts)) in wide_paths(&binning, &spec, &points) {
+            for (path, (fast, fast_counts)) in wide_paths(&binning, spec.len(), &points) {
                 proptest::prop_assert_eq!(&fast, &scalar, "{}", path);
                 let (on_grid, obstacles) = (fast_counts.on_grid, fast_counts.obstacles);
                 proptest::prop_assert_eq!((on_grid, obstacles), (counts.on_grid, counts.obstacles), "{}", path);
@@ -285,6 +287,32 @@ mod tests {
     }
 
     #[test]
+    fn a_layer_shorter_than_the_grid_gets_only_the_cells_it_has() {
+        let spec = GridSpec {
+            resolution: 0.05,
+            width: 10,
+            height: 10,
+            origin: [0.0, 0.0],
+        };
+        let points: Vec<[f64; 3]> = (0..40)
+            .map(|k| [0.0125 * f64::from(k), 0.0375 * f64::from(k), 0.5])
+            .collect();
+        let binning = Binning::new(&spec, 0.05, 1.2);
+        for len in [0, 1, 7, 33, 99] {
+            let mut scalar = vec![FREE; len];
+            let counts = binning.mark_scalar(&mut scalar, &points);
+            for (path, (fast, fast_counts)) in wide_paths(&binning, len, &points) {
+                assert_eq!(fast, scalar, "{path}, {len} cells");
+                assert_eq!(fast_counts.obstacles, counts.obstacles, "{path}, {len} cells");
+            }
+            assert_eq!(
+                counts.obstacles, 14,
+                "the points on the grid count, whether or not the layer has their cell"
+            );
+        }
+    }
+
+    #[test]
     #[cfg(target_arch = "x86_64")]
     fn the_widest_kernel_this_cpu_has_is_tested() {
         let spec = GridSpec {
@@ -293,16 +321,16 @@ mod tests {
             height: 4,
             origin: [0.0, 0.0],
         };
-        let paths = wide_paths(&Binning::new(&spec, 0.05, 1.2), &spec, &[]);
+        let paths = wide_paths(&Binning::new(&spec, 0.05, 1.2), spec.len(), &[]);
         let names: Vec<&str> = paths.iter().map(|(name, _)| *name).collect();
         assert!(names.contains(&"sse2"));
         assert_eq!(names.contains(&"avx2"), std::is_x86_feature_detected!("avx2"));
     }
 
     /// Marks the points by every path this CPU can run: the dispatch, and each wide kernel.
-    fn wide_paths(binning: &Binning, spec: &GridSpec, points: &[[f64; 3]]) -> Vec<(&'static str, (Vec<u8>, Counts))> {
+    fn wide_paths(binning: &Binning, cells: usize, points: &[[f64; 3]]) -> Vec<(&'static str, (Vec<u8>, Counts))> {
         let run = |f: &dyn Fn(&mut [u8]) -> Counts| {
-            let mut geo = vec![FREE; spec.len()];
+            let mut geo = vec![FREE; cells];
             let counts = f(&mut geo);
             (geo, counts)
         };
