@@ -9,36 +9,30 @@ use runtime::bench::synthetic_frame;
 use runtime::{Runtime, RuntimeConfig};
 use std::hint::black_box;
 
+/// Times a tick (followed by the planning space when `plan` is set) at each grid size.
+fn group(c: &mut Criterion, name: &str, sizes: &[usize], plan: bool) {
+    let mut group = c.benchmark_group(name);
+    for &cells in sizes {
+        let (program, frame) = synthetic_frame(cells, 20_000, 20, 1);
+        let mut runtime = Runtime::new(program, RuntimeConfig::default()).unwrap();
+        runtime.tick(&frame).unwrap();
+        let id = BenchmarkId::from_parameter(format!("{cells}x{cells}"));
+        group.bench_with_input(id, &frame, |b, frame| {
+            b.iter(|| {
+                let stats = runtime.tick(black_box(frame)).map(|l| l.stats).unwrap();
+                if plan {
+                    black_box(runtime.plan().map(|l| l.stats));
+                }
+                black_box(stats)
+            })
+        });
+    }
+    group.finish();
+}
+
 fn tick(c: &mut Criterion) {
-    let mut group = c.benchmark_group("tick");
-    for cells in [200, 400, 800] {
-        let (program, frame) = synthetic_frame(cells, 20_000, 20, 1);
-        let mut runtime = Runtime::new(program, RuntimeConfig::default()).unwrap();
-        runtime.tick(&frame).unwrap();
-        group.bench_with_input(
-            BenchmarkId::from_parameter(format!("{cells}x{cells}")),
-            &frame,
-            |b, frame| b.iter(|| black_box(runtime.tick(black_box(frame)).map(|l| l.stats).unwrap())),
-        );
-    }
-    group.finish();
-    let mut group = c.benchmark_group("tick+plan");
-    for cells in [200, 800] {
-        let (program, frame) = synthetic_frame(cells, 20_000, 20, 1);
-        let mut runtime = Runtime::new(program, RuntimeConfig::default()).unwrap();
-        runtime.tick(&frame).unwrap();
-        group.bench_with_input(
-            BenchmarkId::from_parameter(format!("{cells}x{cells}")),
-            &frame,
-            |b, frame| {
-                b.iter(|| {
-                    runtime.tick(black_box(frame)).unwrap();
-                    black_box(runtime.plan().map(|l| l.stats).unwrap())
-                })
-            },
-        );
-    }
-    group.finish();
+    group(c, "tick", &[200, 400, 800], false);
+    group(c, "tick+plan", &[200, 800], true);
 }
 
 criterion_group!(benches, tick);
