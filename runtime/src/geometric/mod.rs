@@ -36,8 +36,9 @@ pub struct Counts {
     pub on_grid: usize,
     /// Points marked as obstacles.
     pub obstacles: usize,
-    /// Sum of every coordinate: finite unless some coordinate is NaN or infinite (or the
-    /// sum overflows, which only sends the caller to the exact count).
+    /// Sum of every point's coordinates (the wide kernels add x and y in grid units): finite
+    /// unless some coordinate is NaN or infinite, or the sum overflows, which only sends the
+    /// caller to the exact count.
     pub sum: f64,
 }
 
