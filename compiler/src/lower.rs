@@ -1,25 +1,25 @@
 //! Lowering: a checked rule file to the runtime's layer program.
 //!
-//! Per object class (sorted by name) it writes the semantic operation (stated or
-//! inferred traversability), the directional operation (side, the boundary costs of
-//! the paper's table, alpha, mode and when the box is enlarged) and the velocity
-//! operation (speed class, layer value and target speed), each with the origin of
-//! the rule that set it and the offline rules an online one overrides. Only ordered
-//! maps are used, so identical input gives byte-identical output.
+//! Per object class (sorted by name) it writes the facts: the semantic operation
+//! (stated or inferred traversability), the side of the directional operation and the
+//! speed class of the velocity operation, each with the origin of the rule that set it
+//! and the offline rules an online one overrides. Costs and target speeds are not
+//! stored: the runtime derives them from the parameters (`runtime::gradient`,
+//! `runtime::velocity`), and `explain` calls the same functions. Only ordered maps are
+//! used, so identical input gives byte-identical output.
 
 use crate::check::fxhash::{map_with_capacity, FxHashMap};
 use crate::check::overrides::{effective, Effective};
-use crate::model::{Checked, CheckedRule, Context, FieldKind, FieldValue, Source, TargetRef};
+use crate::model::{Checked, CheckedRule, Context, Field, FieldValue, Source, TargetRef};
 use crate::ontology::{Class, Ontology};
-use runtime::gradient::{boundary_costs, floor_u8};
 use runtime::program::{
-    DirectionalOp, Enlarge, ObjectKind, ObjectRule, Origin, Params, RobotRule, SemanticOp, Side, Speed, VelocityOp,
-    Vocabulary, VocabularyEntry, PROGRAM_FORMAT, PROGRAM_VERSION,
+    DirectionalOp, Kind, ObjectRule, Origin, RobotRule, SemanticOp, VelocityOp, Vocabulary, VocabularyEntry,
+    PROGRAM_FORMAT, PROGRAM_VERSION,
 };
 use runtime::Program;
 use std::collections::BTreeMap;
 
-type EffectiveMap<'a> = FxHashMap<(Option<&'a str>, FieldKind), Effective>;
+type EffectiveMap<'a> = FxHashMap<(Option<&'a str>, Field), Effective>;
 
 /// Lowers a checked file to a layer program (call it only when the check found no error).
 pub fn lower(checked: &Checked, source: &Source, ctx: &Context) -> Program {
@@ -32,7 +32,6 @@ pub fn lower(checked: &Checked, source: &Source, ctx: &Context) -> Program {
     let lowerer = Lowerer {
         rules: &checked.rules,
         source,
-        params: &params,
         eff: &eff,
     };
     let objects = classes.iter().map(|(name, kind)| lowerer.object(name, *kind)).collect();
@@ -50,8 +49,8 @@ pub fn lower(checked: &Checked, source: &Source, ctx: &Context) -> Program {
 }
 
 /// Returns every class a rule names, sorted, with its kind (from its first rule).
-fn classes(rules: &[CheckedRule]) -> BTreeMap<&str, ObjectKind> {
-    let mut named: Vec<(&str, usize, ObjectKind)> = rules
+fn classes(rules: &[CheckedRule]) -> BTreeMap<&str, Kind> {
+    let mut named: Vec<(&str, usize, Kind)> = rules
         .iter()
         .enumerate()
         .filter_map(|(i, rule)| match &rule.target {
@@ -65,7 +64,7 @@ fn classes(rules: &[CheckedRule]) -> BTreeMap<&str, ObjectKind> {
 }
 
 /// Builds the vocabulary: one entry per class with its prompt and every label that names it.
-pub fn vocabulary(classes: &BTreeMap<&str, ObjectKind>, ontology: &Ontology) -> Vocabulary {
+pub fn vocabulary(classes: &BTreeMap<&str, Kind>, ontology: &Ontology) -> Vocabulary {
     let mut found: FxHashMap<&str, (Option<&Class>, Vec<String>)> = map_with_capacity(classes.len());
     for name in classes.keys() {
         found.insert(name, (None, Vec::new()));
@@ -103,56 +102,44 @@ pub fn vocabulary(classes: &BTreeMap<&str, ObjectKind>, ontology: &Ontology) -> 
 struct Lowerer<'a> {
     rules: &'a [CheckedRule],
     source: &'a Source,
-    params: &'a Params,
     eff: &'a EffectiveMap<'a>,
 }
 
 impl Lowerer<'_> {
-    fn object(&self, class: &str, kind: ObjectKind) -> ObjectRule {
-        let traversable = self.get(Some(class), FieldKind::Traversable);
-        let stated = traversable.as_ref().and_then(|(v, _)| match v {
-            FieldValue::Traversable(t) => Some(*t),
-            _ => None,
-        });
-        let semantic = match (stated, traversable) {
-            (Some(value), Some((_, origin))) => SemanticOp::Stated { value, origin },
+    fn object(&self, class: &str, kind: Kind) -> ObjectRule {
+        let traversable = self.get(Some(class), Field::Traversable);
+        let semantic = match traversable {
+            Some((FieldValue::Traversable(value), origin)) => SemanticOp::Stated {
+                value: value.as_bool(),
+                origin,
+            },
             _ => SemanticOp::Infer,
         };
         ObjectRule {
             class: class.to_string(),
             kind,
             semantic,
-            directional: self.directional(class, stated),
+            directional: self.directional(class),
             velocity: self.velocity(Some(class)),
         }
     }
 
-    fn directional(&self, class: &str, stated: Option<bool>) -> Option<DirectionalOp> {
-        let (FieldValue::Side(side), origin) = self.get(Some(class), FieldKind::Side)? else {
+    fn directional(&self, class: &str) -> Option<DirectionalOp> {
+        let (FieldValue::Side(side), origin) = self.get(Some(class), Field::Side)? else {
             return None;
         };
-        let enlarge = match stated {
-            Some(false) => Enlarge::Always,
-            Some(true) => Enlarge::Never,
-            None => Enlarge::IfNonTraversable,
-        };
-        Some(DirectionalOp::new(side, self.params, enlarge, origin))
+        Some(DirectionalOp { side, origin })
     }
 
     fn velocity(&self, class: Option<&str>) -> Option<VelocityOp> {
-        let (FieldValue::Speed(speed), origin) = self.get(class, FieldKind::Speed)? else {
+        let (FieldValue::Speed(speed), origin) = self.get(class, Field::Speed)? else {
             return None;
         };
-        Some(VelocityOp {
-            speed,
-            cost: velocity_cost(speed, self.params),
-            target_mps: target_speed(speed, self.params),
-            origin,
-        })
+        Some(VelocityOp { speed, origin })
     }
 
     /// Returns the effective value of a field with its origin.
-    fn get(&self, class: Option<&str>, field: FieldKind) -> Option<(FieldValue, Origin)> {
+    fn get(&self, class: Option<&str>, field: Field) -> Option<(FieldValue, Origin)> {
         let e = self.eff.get(&(class, field))?;
         let mut origin = self.origin(e.rule)?;
         origin.overrides = e.overrides.iter().filter_map(|i| self.origin(*i)).collect();
@@ -170,27 +157,4 @@ impl Lowerer<'_> {
             overrides: Vec::new(),
         })
     }
-}
-
-/// Returns the velocity-layer value of a speed class: `c_min`, `floor(mid)` or `c_max`.
-pub fn velocity_cost(speed: Speed, params: &Params) -> u8 {
-    match speed {
-        Speed::Slow => floor_u8(params.c_min),
-        Speed::Normal => floor_u8((params.c_min + params.c_max) / 2.0),
-        Speed::Fast => floor_u8(params.c_max),
-    }
-}
-
-/// Returns the target speed of a speed class in m/s.
-pub fn target_speed(speed: Speed, params: &Params) -> f64 {
-    match speed {
-        Speed::Slow => params.speed_slow_mps,
-        Speed::Normal => params.speed_normal_mps,
-        Speed::Fast => params.speed_fast_mps,
-    }
-}
-
-/// Returns the side's boundary costs `(c1, c2, c3)` for the parameters (the paper's table).
-pub fn side_costs(side: Side, params: &Params) -> (f64, f64, f64) {
-    boundary_costs(side, params.c_min, params.c_max)
 }

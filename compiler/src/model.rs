@@ -7,7 +7,8 @@
 
 use crate::ontology::Ontology;
 use grammar::{Diagnostic, Span};
-use runtime::program::{Mode, ObjectKind, Params, Scope, Side, Speed};
+pub use vocab::{Field, FieldValue};
+use vocab::{Kind, Mode, Params, Scope, Side, Speed, Traversable};
 
 /// A source file given to the compiler.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -69,7 +70,7 @@ pub enum TargetRef {
         /// Canonical class name (the written name, normalised, when unknown).
         name: String,
         /// Kind from the ontology (`SolidObstacle` for unknown classes: the safe default).
-        kind: ObjectKind,
+        kind: Kind,
         /// Whether the ontology knows the class.
         known: bool,
     },
@@ -106,7 +107,7 @@ pub struct CheckedRule {
     /// Speed, when given and well-typed.
     pub speed: Option<Spanned<Speed>>,
     /// Traversability, when given and well-typed.
-    pub traversable: Option<Spanned<bool>>,
+    pub traversable: Option<Spanned<Traversable>>,
     /// The sentence the rule came from.
     pub provenance: Option<String>,
 }
@@ -121,7 +122,7 @@ impl CheckedRule {
     }
 
     /// Returns the well-typed fields with their spans, in canonical order (side, speed, traversable).
-    pub fn fields(&self) -> impl Iterator<Item = (FieldValue, Span)> {
+    pub fn fields(&self) -> impl Iterator<Item = (FieldValue, Span)> + use<> {
         let side = self.side.map(|s| (FieldValue::Side(s.value), s.span));
         let speed = self.speed.map(|s| (FieldValue::Speed(s.value), s.span));
         let traversable = self.traversable.map(|s| (FieldValue::Traversable(s.value), s.span));
@@ -129,8 +130,8 @@ impl CheckedRule {
     }
 
     /// Returns the value and span of one field, when given and well-typed.
-    pub fn field(&self, kind: FieldKind) -> Option<(FieldValue, Span)> {
-        self.fields().find(|(v, _)| v.kind() == kind)
+    pub fn field(&self, field: Field) -> Option<(FieldValue, Span)> {
+        self.fields().find(|(v, _)| v.field() == field)
     }
 }
 
@@ -158,113 +159,13 @@ pub struct Checked {
     pub overrides: Vec<Override>,
 }
 
-/// A rule field: the three optional parts of the paper's tuple.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum FieldKind {
-    /// `side left|right|middle`.
-    Side,
-    /// `speed slow|normal|fast`.
-    Speed,
-    /// `traversable yes|no`.
-    Traversable,
-}
-
-impl FieldKind {
-    /// Every field, in canonical order.
-    pub const ALL: [FieldKind; 3] = [FieldKind::Side, FieldKind::Speed, FieldKind::Traversable];
-
-    /// Returns the field's keyword as written in a rule.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Side => "side",
-            Self::Speed => "speed",
-            Self::Traversable => "traversable",
-        }
-    }
-
-    /// Returns the field named by a keyword.
-    pub fn from_name(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|f| f.name() == name)
-    }
-
-    /// Returns the words the field accepts.
-    pub fn values(self) -> &'static [&'static str] {
-        match self {
-            Self::Side => &["left", "right", "middle"],
-            Self::Speed => &["slow", "normal", "fast"],
-            Self::Traversable => &["yes", "no"],
-        }
-    }
-
-    /// Returns the noun for one value of the field (`a side`, `a speed`, `a traversability`).
-    pub fn noun(self) -> &'static str {
-        match self {
-            Self::Side => "side",
-            Self::Speed => "speed",
-            Self::Traversable => "traversability",
-        }
-    }
-}
-
-/// A typed field value.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum FieldValue {
-    /// A side.
-    Side(Side),
-    /// A speed class.
-    Speed(Speed),
-    /// A traversability.
-    Traversable(bool),
-}
-
-impl FieldValue {
-    /// Parses a value word for a field.
-    pub fn parse(kind: FieldKind, word: &str) -> Option<Self> {
-        let value = match (kind, word) {
-            (FieldKind::Side, "left") => Self::Side(Side::Left),
-            (FieldKind::Side, "right") => Self::Side(Side::Right),
-            (FieldKind::Side, "middle") => Self::Side(Side::Middle),
-            (FieldKind::Speed, "slow") => Self::Speed(Speed::Slow),
-            (FieldKind::Speed, "normal") => Self::Speed(Speed::Normal),
-            (FieldKind::Speed, "fast") => Self::Speed(Speed::Fast),
-            (FieldKind::Traversable, "yes") => Self::Traversable(true),
-            (FieldKind::Traversable, "no") => Self::Traversable(false),
-            _ => return None,
-        };
-        Some(value)
-    }
-
-    /// Returns the field this value belongs to.
-    pub fn kind(self) -> FieldKind {
-        match self {
-            Self::Side(_) => FieldKind::Side,
-            Self::Speed(_) => FieldKind::Speed,
-            Self::Traversable(_) => FieldKind::Traversable,
-        }
-    }
-
-    /// Returns the value's word as written in a rule.
-    pub fn word(self) -> &'static str {
-        match self {
-            Self::Side(Side::Left) => "left",
-            Self::Side(Side::Right) => "right",
-            Self::Side(Side::Middle) => "middle",
-            Self::Speed(Speed::Slow) => "slow",
-            Self::Speed(Speed::Normal) => "normal",
-            Self::Speed(Speed::Fast) => "fast",
-            Self::Traversable(true) => "yes",
-            Self::Traversable(false) => "no",
-        }
-    }
-}
-
 /// An online field overriding offline ones on the same target and field.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Override {
     /// Class name, or `None` for the robot-wide rule.
     pub class: Option<String>,
     /// The overridden field.
-    pub field: FieldKind,
+    pub field: Field,
     /// Index in [`Checked::rules`] of the online rule whose value holds.
     pub online: usize,
     /// Indices in [`Checked::rules`] of the offline rules it overrides, in source order.

@@ -2,12 +2,13 @@
 //! that name them.
 //!
 //! The embedded default is `rules/ontology.yaml`; `--ontology FILE` loads another.
-//! Lookups are case-insensitive and fold runs of white space, hyphens and
-//! underscores to one space, so `Manhole-Cover` resolves to `manhole cover`.
+//! Lookups fold names as `vocab::fold` does (case ignored, `_`, `-` and runs of white
+//! space alike), the rule the runtime matches detector labels with, so `Manhole-Cover`
+//! resolves to `manhole cover` here and there.
 
-use runtime::program::ObjectKind;
 use serde::Deserialize;
 use std::collections::BTreeMap;
+use vocab::Kind;
 
 /// The ontology shipped with normc.
 pub const EMBEDDED_ONTOLOGY: &str = include_str!("../../rules/ontology.yaml");
@@ -19,7 +20,7 @@ pub struct Class {
     /// Canonical name, lower case, words separated by one space.
     pub name: String,
     /// Region, soft obstacle, solid obstacle or agent.
-    pub kind: ObjectKind,
+    pub kind: Kind,
     /// Grounded-SAM-2 prompt: lower case, dot-terminated.
     pub prompt: String,
     /// Other names of the class.
@@ -63,15 +64,7 @@ pub struct Ontology {
 
 /// Folds case, white space, hyphens and underscores: `Manhole-Cover` -> `manhole cover`.
 pub fn normalize(term: &str) -> String {
-    let lowered = term.to_lowercase();
-    let words = lowered.split(|c: char| c.is_whitespace() || c == '-' || c == '_');
-    words.filter(|w| !w.is_empty()).collect::<Vec<_>>().join(" ")
-}
-
-/// Returns whether a term is already in the form [`normalize`] gives (the common case, no allocation).
-fn is_normalized(term: &str) -> bool {
-    let clean = |c: char| !(c.is_uppercase() || c.is_whitespace() && c != ' ' || c == '-' || c == '_');
-    !term.starts_with(' ') && !term.ends_with(' ') && !term.contains("  ") && term.chars().all(clean)
+    vocab::fold(term)
 }
 
 /// Returns the regular English plurals of a (possibly multi-word) term.
@@ -185,7 +178,7 @@ impl Ontology {
 
     /// Resolves a name, synonym or plural to its class.
     pub fn resolve(&self, term: &str) -> Option<(&Class, Form)> {
-        let hit = if is_normalized(term) {
+        let hit = if vocab::is_folded(term) {
             self.index.get(term)
         } else {
             self.index.get(&normalize(term))
@@ -201,49 +194,11 @@ impl Ontology {
             .filter_map(|(k, (id, f))| self.classes.get(*id).map(|c| (k.as_str(), c, *f)))
     }
 
-    /// Returns the closest form to an unknown word, within an edit distance that grows with its length.
+    /// Returns the closest form to an unknown word (the toolchain's one fuzzy matcher).
     pub fn suggest(&self, term: &str) -> Option<(&str, &Class)> {
         let key = normalize(term);
-        let limit = (key.chars().count() / 3).clamp(1, 3);
-        self.forms()
-            .map(|(form, class, _)| (edit_distance(&key, form), form, class))
-            .filter(|(d, _, _)| *d <= limit)
-            .min_by_key(|(d, form, _)| (*d, form.len()))
-            .map(|(_, form, class)| (form, class))
+        vocab::suggest::closest_by(&key, self.forms(), |(form, _, _)| form).map(|(form, class, _)| (form, class))
     }
-}
-
-/// Returns the edit distance between two strings, by characters, counting an adjacent swap as one edit.
-pub fn edit_distance(a: &str, b: &str) -> usize {
-    let a: Vec<char> = a.chars().collect();
-    let b: Vec<char> = b.chars().collect();
-    let width = b.len() + 1;
-    let mut d: Vec<usize> = vec![0; (a.len() + 1) * width];
-    let at = |i: usize, j: usize| i * width + j;
-    for i in 0..=a.len() {
-        for j in 0..=b.len() {
-            let value = osa_cell(&a, &b, &d, i, j, width);
-            if let Some(cell) = d.get_mut(at(i, j)) {
-                *cell = value;
-            }
-        }
-    }
-    d.last().copied().unwrap_or(0)
-}
-
-/// Computes one cell of the optimal-string-alignment table from the cells before it.
-fn osa_cell(a: &[char], b: &[char], d: &[usize], i: usize, j: usize, width: usize) -> usize {
-    if i == 0 || j == 0 {
-        return i.max(j);
-    }
-    let get = |i: usize, j: usize| d.get(i * width + j).copied().unwrap_or(usize::MAX - 1);
-    let (ca, cb) = (a.get(i - 1), b.get(j - 1));
-    let cost = usize::from(ca != cb);
-    let mut best = (get(i - 1, j) + 1).min(get(i, j - 1) + 1).min(get(i - 1, j - 1) + cost);
-    if i > 1 && j > 1 && ca == b.get(j - 2) && a.get(i - 2) == cb {
-        best = best.min(get(i - 2, j - 2) + 1);
-    }
-    best
 }
 
 #[cfg(test)]
@@ -270,35 +225,9 @@ mod tests {
     }
 
     #[test]
-    fn normalized_fast_path_agrees_with_normalize() {
-        for t in [
-            "car",
-            "manhole cover",
-            "Car",
-            "manhole-cover",
-            " car",
-            "car  x",
-            "a_b",
-            "草坪",
-            "tab\tx",
-        ] {
-            assert_eq!(is_normalized(t), normalize(t) == t, "{t:?}");
-        }
-    }
-
-    #[test]
     fn suggests_by_edit_distance() {
         let o = Ontology::embedded();
         assert_eq!(o.suggest("curtian").map(|(_, c)| c.name.as_str()), Some("curtain"));
         assert_eq!(o.suggest("zzzzzzzz"), None);
-    }
-
-    #[test]
-    fn edit_distance_counts_characters() {
-        assert_eq!(edit_distance("kitten", "sitting"), 3);
-        assert_eq!(edit_distance("", "abc"), 3);
-        assert_eq!(edit_distance("草坪", "草地"), 1);
-        assert_eq!(edit_distance("cra", "car"), 1);
-        assert_eq!(edit_distance("abc", ""), 3);
     }
 }

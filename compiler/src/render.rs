@@ -19,16 +19,24 @@ use std::io::IsTerminal;
 /// Terminal width the human format wraps at, fixed so output is byte-stable.
 pub const HUMAN_WIDTH: usize = 100;
 
-/// How diagnostics are printed.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, clap::ValueEnum)]
-pub enum ErrorFormat {
-    /// Labelled source snippets with help, for people.
-    #[default]
-    Human,
-    /// One `file:line:col: severity[CODE]: message` line per diagnostic.
-    Plain,
-    /// One JSON object per diagnostic per line (JSON Lines).
-    Json,
+vocab::word_enum! {
+    /// How diagnostics are printed.
+    pub enum ErrorFormat: "error format" {
+        /// Labelled source snippets with help, for people.
+        Human = "human",
+        /// One `file:line:col: severity[CODE]: message` line per diagnostic.
+        Plain = "plain",
+        /// One JSON object per diagnostic per line (JSON Lines).
+        Json = "json",
+    }
+}
+
+// `word_enum!` declares the variants, so `#[default]` cannot mark one.
+#[allow(clippy::derivable_impls)]
+impl Default for ErrorFormat {
+    fn default() -> Self {
+        Self::Human
+    }
 }
 
 /// Renders every diagnostic in the chosen format; `color` adds ANSI styles to the human format only.

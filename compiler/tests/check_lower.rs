@@ -6,7 +6,9 @@ use compiler::ontology::Ontology;
 use grammar::ast::{Item, Rule, Target};
 use grammar::{File, Node, Span};
 use proptest::prelude::*;
-use runtime::program::{Enlarge, Mode, ObjectKind, Scope, SemanticOp, Side, Speed};
+use runtime::gradient::boundary_costs;
+use runtime::program::{Kind, Mode, Scope, SemanticOp, Side, Speed};
+use runtime::velocity::{speed_cost, speed_mps};
 use runtime::Program;
 
 fn ctx(options: Options) -> Context {
@@ -32,50 +34,47 @@ fn object<'a>(p: &'a Program, class: &str) -> &'a runtime::program::ObjectRule {
 
 #[test]
 fn boundary_costs_follow_the_table() {
+    // The program states the side; the costs come from the runtime's table with the program's parameters.
     let p = program("car: side left\nroad: side right\ncorridor: side middle\n");
     let costs = |c: &str| {
         let d = object(&p, c).directional.as_ref().unwrap();
-        (d.c1, d.c2, d.c3)
+        boundary_costs(d.side, p.params.c_min, p.params.c_max)
     };
     assert_eq!(costs("car"), (0.0, 127.5, 255.0));
     assert_eq!(costs("road"), (255.0, 127.5, 0.0));
     assert_eq!(costs("corridor"), (255.0, 0.0, 255.0));
     let p = program("param c_min = 10\nparam c_max = 200\ncar: side left\n");
     let d = object(&p, "car").directional.as_ref().unwrap();
-    assert_eq!((d.c1, d.c2, d.c3, d.alpha), (10.0, 105.0, 200.0, 3.0));
+    let (c1, c2, c3) = boundary_costs(d.side, p.params.c_min, p.params.c_max);
+    assert_eq!((c1, c2, c3, p.params.alpha), (10.0, 105.0, 200.0, 3.0));
 }
 
 #[test]
 fn velocity_costs_and_targets() {
     let p = program("car: speed slow\nroad: speed normal\nramp: speed fast\nrobot: speed normal\n");
-    let v = |c: &str| object(&p, c).velocity.clone().unwrap();
-    assert_eq!(
-        (v("car").speed, v("car").cost, v("car").target_mps),
-        (Speed::Slow, 0, 0.3)
-    );
-    assert_eq!((v("road").cost, v("road").target_mps), (127, 0.8));
-    assert_eq!((v("ramp").cost, v("ramp").target_mps), (255, 1.5));
-    let robot = p.robot.velocity.unwrap();
-    assert_eq!((robot.speed, robot.cost), (Speed::Normal, 127));
+    let v = |c: &str| object(&p, c).velocity.clone().unwrap().speed;
+    let numbers = |speed: Speed| (speed_cost(speed, &p.params), speed_mps(speed, &p.params));
+    assert_eq!((v("car"), numbers(v("car"))), (Speed::Slow, (0, 0.3)));
+    assert_eq!(numbers(v("road")), (127, 0.8));
+    assert_eq!(numbers(v("ramp")), (255, 1.5));
+    let robot = p.robot.velocity.clone().unwrap();
+    assert_eq!((robot.speed, numbers(robot.speed).0), (Speed::Normal, 127));
     let p = program("param c_min = 11\nparam c_max = 200\nparam speed.normal = 36 cm/s\nroad: speed normal\n");
-    let v = object(&p, "road").velocity.clone().unwrap();
-    assert_eq!(v.cost, 105);
-    assert!((v.target_mps - 0.36).abs() < 1e-12);
+    let speed = object(&p, "road").velocity.clone().unwrap().speed;
+    assert_eq!(speed_cost(speed, &p.params), 105);
+    assert_eq!(speed_mps(speed, &p.params), 0.36);
 }
 
 #[test]
-fn semantic_and_enlarge_follow_traversability() {
+fn semantic_follows_traversability() {
     let p = program("car: side left, traversable no\ncurtain: side left, traversable yes\nroad: side right\n");
     let car = object(&p, "car");
     assert!(matches!(car.semantic, SemanticOp::Stated { value: false, .. }));
-    assert_eq!(car.directional.as_ref().unwrap().enlarge, Enlarge::Always);
     let curtain = object(&p, "curtain");
     assert!(matches!(curtain.semantic, SemanticOp::Stated { value: true, .. }));
-    assert_eq!(curtain.directional.as_ref().unwrap().enlarge, Enlarge::Never);
     let road = object(&p, "road");
     assert_eq!(road.semantic, SemanticOp::Infer);
-    assert_eq!(road.directional.as_ref().unwrap().enlarge, Enlarge::IfNonTraversable);
-    assert!(road.velocity.is_none());
+    assert!(road.directional.is_some() && road.velocity.is_none());
 }
 
 #[test]
@@ -119,7 +118,7 @@ fn vocabulary_is_sorted_with_prompt_and_labels() {
     assert_eq!(names, ["car", "curtain", "grass"]);
     assert_eq!(p.vocabulary.prompt, "car. curtain. grass.");
     let car = p.vocabulary.classes.first().unwrap();
-    assert_eq!(car.kind, ObjectKind::SolidObstacle);
+    assert_eq!(car.kind, Kind::SolidObstacle);
     for label in ["car", "cars", "vehicle", "vehicles", "汽车"] {
         assert!(
             car.labels.contains(&label.to_string()),
@@ -143,7 +142,7 @@ fn unknown_classes_lower_as_solid_unless_strict() {
     let entry = p.vocabulary.classes.first().unwrap();
     assert_eq!(
         (entry.name.as_str(), entry.kind, entry.prompt.as_str()),
-        ("lamp thing", ObjectKind::SolidObstacle, "lamp thing.")
+        ("lamp thing", Kind::SolidObstacle, "lamp thing.")
     );
     assert_eq!(entry.labels, ["lamp thing"]);
     let strict = Options {
@@ -166,7 +165,6 @@ fn mode_option_overrides_the_file() {
     };
     let p = compile(&Source::new("t.norm", text), &ctx(opts)).program.unwrap();
     assert_eq!(p.params.mode, Mode::Default);
-    assert_eq!(object(&p, "car").directional.as_ref().unwrap().mode, Mode::Default);
     let opts = Options {
         strict: false,
         mode: Some(Mode::Paper),
@@ -174,7 +172,7 @@ fn mode_option_overrides_the_file() {
     let p = compile(&Source::new("t.norm", "car: side left\n"), &ctx(opts))
         .program
         .unwrap();
-    assert_eq!(object(&p, "car").directional.as_ref().unwrap().mode, Mode::Paper);
+    assert_eq!(p.params.mode, Mode::Paper);
 }
 
 #[test]

@@ -57,7 +57,7 @@ fn unknown_code_has_no_page_but_a_suggestion() {
     // Drop the last digit: one edit away from the real code.
     let typo = &code[..code.len() - 1];
     let suggestion = suggest_code(typo).unwrap();
-    assert_eq!(compiler::ontology::edit_distance(typo, suggestion), 1);
+    assert_eq!(vocab::suggest::distance(typo, suggestion), 1);
     assert_eq!(suggest_code(&code.to_ascii_lowercase()), Some(code));
     assert_eq!(suggest_code("not a code at all"), None);
 }

@@ -70,7 +70,7 @@ fn every_example_rule_file_explains_each_object() {
             );
             if let Some(op) = &object.directional {
                 let p = &program.params;
-                let at = |t| runtime::gradient::directional_cost(op.side, op.mode, t, op.alpha, p.c_min, p.c_max);
+                let at = |t| runtime::gradient::directional_cost(op.side, p.mode, t, p.alpha, p.c_min, p.c_max);
                 let edges = format!("left edge {}, centre {}, right edge {}", at(0.0), at(0.5), at(1.0));
                 assert!(out.contains(&edges), "{}: {edges}", path.display());
             }

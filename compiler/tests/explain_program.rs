@@ -6,9 +6,10 @@ use compiler::model::{Checked, CheckedRule, Compilation, ParamSetting, Source, S
 use grammar::{Diagnostic, Span};
 use runtime::gradient::directional_cost;
 use runtime::program::{
-    DirectionalOp, Enlarge, Mode, ObjectKind, ObjectRule, Origin, Params, Program, RobotRule, Scope, SemanticOp, Side,
-    Speed, VelocityOp, Vocabulary, PROGRAM_FORMAT, PROGRAM_VERSION,
+    DirectionalOp, Kind, Mode, ObjectRule, Origin, Params, Program, RobotRule, Scope, SemanticOp, Side, Speed,
+    VelocityOp, Vocabulary, PROGRAM_FORMAT, PROGRAM_VERSION,
 };
+use vocab::Traversable;
 
 /// Returns the span of 1-based line `n` of the source, without its newline.
 fn line_span(source: &Source, n: u32) -> Span {
@@ -31,14 +32,14 @@ fn line_text(source: &Source, n: u32) -> String {
 struct Fields {
     side: Option<Side>,
     speed: Option<Speed>,
-    traversable: Option<bool>,
+    traversable: Option<Traversable>,
 }
 
 fn spanned<T>(value: T, span: Span) -> Spanned<T> {
     Spanned { value, span }
 }
 
-fn rule(source: &Source, line: u32, scope: Scope, class: Option<(&str, ObjectKind)>, f: Fields) -> CheckedRule {
+fn rule(source: &Source, line: u32, scope: Scope, class: Option<(&str, Kind)>, f: Fields) -> CheckedRule {
     let span = line_span(source, line);
     let text = line_text(source, line);
     let provenance = text
@@ -90,23 +91,12 @@ fn setting(source: &Source, name: &str, line: u32) -> ParamSetting {
     }
 }
 
-fn directional(side: Side, params: &Params, enlarge: Enlarge, origin: Origin) -> DirectionalOp {
-    DirectionalOp::new(side, params, enlarge, origin)
+fn directional(side: Side, origin: Origin) -> DirectionalOp {
+    DirectionalOp { side, origin }
 }
 
-fn velocity(speed: Speed, params: &Params, origin: Origin) -> VelocityOp {
-    let mid = ((params.c_min + params.c_max) / 2.0).floor();
-    let (cost, target_mps) = match speed {
-        Speed::Slow => (params.c_min, params.speed_slow_mps),
-        Speed::Normal => (mid, params.speed_normal_mps),
-        Speed::Fast => (params.c_max, params.speed_fast_mps),
-    };
-    VelocityOp {
-        speed,
-        cost: cost as u8,
-        target_mps,
-        origin,
-    }
+fn velocity(speed: Speed, origin: Origin) -> VelocityOp {
+    VelocityOp { speed, origin }
 }
 
 fn program(params: Params, prompt: &str, objects: Vec<ObjectRule>, robot: RobotRule) -> Program {
@@ -137,7 +127,7 @@ robot: speed normal
 fn campus() -> (Source, Checked, Program) {
     let source = Source::new("campus.norm", CAMPUS);
     let p = Params::default();
-    let car = ("car", ObjectKind::SolidObstacle);
+    let car = ("car", Kind::SolidObstacle);
     let rules = vec![
         rule(
             &source,
@@ -164,9 +154,9 @@ fn campus() -> (Source, Checked, Program) {
             &source,
             5,
             Scope::Offline,
-            Some(("grass", ObjectKind::Region)),
+            Some(("grass", Kind::Region)),
             Fields {
-                traversable: Some(false),
+                traversable: Some(Traversable::No),
                 ..Fields::default()
             },
         ),
@@ -174,9 +164,9 @@ fn campus() -> (Source, Checked, Program) {
             &source,
             6,
             Scope::Offline,
-            Some(("curtain", ObjectKind::SoftObstacle)),
+            Some(("curtain", Kind::SoftObstacle)),
             Fields {
-                traversable: Some(true),
+                traversable: Some(Traversable::Yes),
                 ..Fields::default()
             },
         ),
@@ -184,7 +174,7 @@ fn campus() -> (Source, Checked, Program) {
             &source,
             7,
             Scope::Online,
-            Some(("pedestrian", ObjectKind::Agent)),
+            Some(("pedestrian", Kind::Agent)),
             Fields {
                 side: Some(Side::Right),
                 speed: Some(Speed::Slow),
@@ -207,14 +197,14 @@ fn campus() -> (Source, Checked, Program) {
     let objects = vec![
         ObjectRule {
             class: "car".into(),
-            kind: ObjectKind::SolidObstacle,
+            kind: Kind::SolidObstacle,
             semantic: SemanticOp::Infer,
-            directional: Some(directional(Side::Left, &p, Enlarge::IfNonTraversable, car_side)),
-            velocity: Some(velocity(Speed::Slow, &p, origin(&source, &car_on, Vec::new()))),
+            directional: Some(directional(Side::Left, car_side)),
+            velocity: Some(velocity(Speed::Slow, origin(&source, &car_on, Vec::new()))),
         },
         ObjectRule {
             class: "curtain".into(),
-            kind: ObjectKind::SoftObstacle,
+            kind: Kind::SoftObstacle,
             semantic: SemanticOp::Stated {
                 value: true,
                 origin: origin(&source, &curtain, Vec::new()),
@@ -224,7 +214,7 @@ fn campus() -> (Source, Checked, Program) {
         },
         ObjectRule {
             class: "grass".into(),
-            kind: ObjectKind::Region,
+            kind: Kind::Region,
             semantic: SemanticOp::Stated {
                 value: false,
                 origin: origin(&source, &grass, Vec::new()),
@@ -234,20 +224,15 @@ fn campus() -> (Source, Checked, Program) {
         },
         ObjectRule {
             class: "pedestrian".into(),
-            kind: ObjectKind::Agent,
+            kind: Kind::Agent,
             semantic: SemanticOp::Infer,
-            directional: Some(directional(
-                Side::Right,
-                &p,
-                Enlarge::IfNonTraversable,
-                origin(&source, &ped, Vec::new()),
-            )),
-            velocity: Some(velocity(Speed::Slow, &p, origin(&source, &ped, Vec::new()))),
+            directional: Some(directional(Side::Right, origin(&source, &ped, Vec::new()))),
+            velocity: Some(velocity(Speed::Slow, origin(&source, &ped, Vec::new()))),
         },
     ];
     let settings = vec![setting(&source, "alpha", 2)];
     let robot_rule = RobotRule {
-        velocity: Some(velocity(Speed::Normal, &p, origin(&source, &robot, Vec::new()))),
+        velocity: Some(velocity(Speed::Normal, origin(&source, &robot, Vec::new()))),
     };
     let program = program(p.clone(), "car. curtain. grass. person.", objects, robot_rule);
     (
@@ -285,7 +270,7 @@ fn paper() -> (Source, Checked, Program) {
         &source,
         5,
         Scope::Offline,
-        Some(("road", ObjectKind::Region)),
+        Some(("road", Kind::Region)),
         Fields {
             side: Some(Side::Middle),
             speed: Some(Speed::Fast),
@@ -296,10 +281,10 @@ fn paper() -> (Source, Checked, Program) {
         &source,
         6,
         Scope::Offline,
-        Some(("strip curtain", ObjectKind::SoftObstacle)),
+        Some(("strip curtain", Kind::SoftObstacle)),
         Fields {
             side: Some(Side::Left),
-            traversable: Some(true),
+            traversable: Some(Traversable::Yes),
             ..Fields::default()
         },
     );
@@ -307,38 +292,28 @@ fn paper() -> (Source, Checked, Program) {
         &source,
         7,
         Scope::Offline,
-        Some(("manhole cover", ObjectKind::Region)),
+        Some(("manhole cover", Kind::Region)),
         Fields {
-            traversable: Some(false),
+            traversable: Some(Traversable::No),
             ..Fields::default()
         },
     );
     let objects = vec![
         ObjectRule {
             class: "road".into(),
-            kind: ObjectKind::Region,
+            kind: Kind::Region,
             semantic: SemanticOp::Infer,
-            directional: Some(directional(
-                Side::Middle,
-                &p,
-                Enlarge::IfNonTraversable,
-                origin(&source, &road, Vec::new()),
-            )),
-            velocity: Some(velocity(Speed::Fast, &p, origin(&source, &road, Vec::new()))),
+            directional: Some(directional(Side::Middle, origin(&source, &road, Vec::new()))),
+            velocity: Some(velocity(Speed::Fast, origin(&source, &road, Vec::new()))),
         },
         ObjectRule {
             class: "strip curtain".into(),
-            kind: ObjectKind::SoftObstacle,
+            kind: Kind::SoftObstacle,
             semantic: SemanticOp::Stated {
                 value: true,
                 origin: origin(&source, &strip, Vec::new()),
             },
-            directional: Some(directional(
-                Side::Left,
-                &p,
-                Enlarge::Never,
-                origin(&source, &strip, Vec::new()),
-            )),
+            directional: Some(directional(Side::Left, origin(&source, &strip, Vec::new()))),
             velocity: None,
         },
     ];
@@ -399,16 +374,12 @@ fn edge_costs_come_from_the_runtime_curve() {
 fn changing_alpha_changes_the_profile() {
     let (source, checked, mut program) = campus();
     let before = explain_parts(&checked, &program, &source);
-    for object in &mut program.objects {
-        if let Some(d) = object.directional.as_mut() {
-            d.alpha = 1.0;
-        }
-    }
+    program.params.alpha = 1.0;
     let after = explain_parts(&checked, &program, &source);
     assert_ne!(before, after);
     // alpha = 1 is linear: a quarter of the way from the left edge costs a quarter of c_max.
     let op = program.objects[0].directional.as_ref().unwrap();
-    assert_eq!(profile::cost_at(op, &program.params, 0.25), 63);
+    assert_eq!(profile::cost_at(op.side, &program.params, 0.25), 63);
 }
 
 #[test]

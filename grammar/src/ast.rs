@@ -74,15 +74,7 @@ pub enum Item {
     Blank,
 }
 
-/// Whether a rule holds for the whole task or only in the current situation.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, PartialOrd, Ord)]
-#[serde(rename_all = "lowercase")]
-pub enum Scope {
-    /// Holds for the whole task (the default).
-    Offline,
-    /// Situational; overrides offline rules on the same object and field.
-    Online,
-}
+pub use vocab::{Dimension, Scope, Unit};
 
 /// What a rule is about.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
@@ -144,89 +136,6 @@ pub enum ParamValue {
     Word(String),
 }
 
-/// What a unit measures.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Dimension {
-    /// Metres, centimetres, millimetres.
-    Length,
-    /// Metres, kilometres or centimetres per time.
-    Speed,
-}
-
-/// A unit the language knows: `m`, `cm`, `mm`, `m/s`, `km/h`, `cm/s`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
-pub enum Unit {
-    /// `m`
-    Metre,
-    /// `cm`
-    Centimetre,
-    /// `mm`
-    Millimetre,
-    /// `m/s`
-    MetrePerSecond,
-    /// `km/h`
-    KilometrePerHour,
-    /// `cm/s`
-    CentimetrePerSecond,
-}
-
-impl Unit {
-    /// Every unit, lengths first.
-    pub const ALL: [Unit; 6] = [
-        Unit::Metre,
-        Unit::Centimetre,
-        Unit::Millimetre,
-        Unit::MetrePerSecond,
-        Unit::KilometrePerHour,
-        Unit::CentimetrePerSecond,
-    ];
-
-    /// Returns the unit written as `text` (exactly, as in the grammar), if any.
-    pub fn parse(text: &str) -> Option<Unit> {
-        Unit::ALL.into_iter().find(|u| u.as_str() == text)
-    }
-
-    /// Returns the unit as it is written.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Unit::Metre => "m",
-            Unit::Centimetre => "cm",
-            Unit::Millimetre => "mm",
-            Unit::MetrePerSecond => "m/s",
-            Unit::KilometrePerHour => "km/h",
-            Unit::CentimetrePerSecond => "cm/s",
-        }
-    }
-
-    /// Returns what the unit measures.
-    pub fn dimension(self) -> Dimension {
-        match self {
-            Unit::Metre | Unit::Centimetre | Unit::Millimetre => Dimension::Length,
-            _ => Dimension::Speed,
-        }
-    }
-
-    /// Returns `value` in SI units: metres for lengths, metres per second for speeds.
-    pub fn to_si(self, value: f64) -> f64 {
-        match self {
-            // 5.4 km/h is exactly 1.5 m/s this way; dividing by 3.6 gives 1.5000000000000002.
-            Unit::KilometrePerHour => value * 1000.0 / 3600.0,
-            _ => value / self.per_si(),
-        }
-    }
-
-    /// Returns how many of this unit make one metre (or one metre per second).
-    pub fn per_si(self) -> f64 {
-        match self {
-            Unit::Metre | Unit::MetrePerSecond => 1.0,
-            Unit::Centimetre | Unit::CentimetrePerSecond => 100.0,
-            Unit::Millimetre => 1000.0,
-            Unit::KilometrePerHour => 3.6,
-        }
-    }
-}
-
 impl ParamValue {
     /// Returns the unit of a number, when it has one the language knows.
     pub fn unit(&self) -> Option<Unit> {
@@ -251,16 +160,6 @@ impl Target {
         match self {
             Target::Robot => "robot",
             Target::Object(name) => name,
-        }
-    }
-}
-
-impl Scope {
-    /// Returns the keyword: `offline` or `online`.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Scope::Offline => "offline",
-            Scope::Online => "online",
         }
     }
 }

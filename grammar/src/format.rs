@@ -105,7 +105,7 @@ fn write_trailing(out: &mut String, comment: Option<&Node<String>>) {
 /// Appends a rule.
 fn write_rule(out: &mut String, rule: &Rule) {
     if let Some(scope) = &rule.scope {
-        out.push_str(scope.node.as_str());
+        out.push_str(scope.node.word());
         out.push(' ');
     }
     out.push_str(rule.target.node.as_str());

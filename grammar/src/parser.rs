@@ -6,11 +6,13 @@
 //! meaning is unambiguous (a trailing `;`, `side = left`, an unknown string escape)
 //! are reported and the item is kept, so later stages can still check it.
 
-use crate::ast::{Field, File, Item, Node, Param, ParamValue, Rule, Scope, Span, Target, Unit};
+use crate::ast::{Field as FieldNode, File, Item, Node, Param, ParamValue, Rule, Scope, Span, Target, Unit};
 use crate::diag::Diagnostic;
 use crate::lexer::{lex_line, unescape, Token, TokenKind};
 use nom::error::{ErrorKind, ParseError};
 use nom::IResult;
+use vocab::suggest::{closest, one_of};
+use vocab::Field;
 
 /// The result of parsing a rule file: the tree (items of bad lines left out) and every problem found.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -29,12 +31,6 @@ impl Parsed {
 }
 
 /// The field names the language documents, with the values each takes (used for help text only).
-const FIELD_VALUES: [(&str, &str); 3] = [
-    ("side", "`left`, `right` or `middle`"),
-    ("speed", "`slow`, `normal` or `fast`"),
-    ("traversable", "`yes` or `no`"),
-];
-
 /// The byte-order mark some editors put at the start of a file.
 const BOM: &str = "\u{feff}";
 
@@ -387,11 +383,7 @@ fn rule<'s, 'a>(t: Toks<'s, 'a>, cx: &mut Cx) -> PResult<'s, 'a, Rule> {
 
 /// Returns the scope a keyword stands for.
 fn scope_of(word: &str) -> Option<Scope> {
-    match word {
-        "offline" => Some(Scope::Offline),
-        "online" => Some(Scope::Online),
-        _ => None,
-    }
+    Scope::from_word(word)
 }
 
 /// Parses an optional scope keyword (a scope word followed by another word or by `:` alone).
@@ -439,7 +431,7 @@ fn join_words(words: &[Token<'_>]) -> String {
 /// Returns the diagnostic for a rule with no object name.
 fn missing_target(tok: &Token<'_>, scope: Option<&Node<Scope>>) -> Diagnostic {
     let message = match scope {
-        Some(s) => format!("expected an object name or `robot` after `{}`", s.node.as_str()),
+        Some(s) => format!("expected an object name or `robot` after `{}`", s.node.word()),
         None => format!("expected an object name or `robot`, found {}", describe(tok)),
     };
     let diag = Diagnostic::error("P016", message, tok.span, "expected an object name here");
@@ -453,7 +445,7 @@ fn missing_target(tok: &Token<'_>, scope: Option<&Node<Scope>>) -> Diagnostic {
 
 /// Returns the diagnostic for a second scope keyword.
 fn second_scope(tok: &Token<'_>, second: Scope, first_scope: Option<&Node<Scope>>) -> Diagnostic {
-    let label = format!("second scope `{}`", second.as_str());
+    let label = format!("second scope `{}`", second.word());
     let diag = Diagnostic::error("P016", "a rule has only one scope", tok.span, label);
     match first_scope {
         Some(s) => diag
@@ -520,7 +512,7 @@ fn missing_colon(tok: &Token<'_>, words: &[Token<'_>]) -> Diagnostic {
 }
 
 /// Parses the field list: one or more fields separated by `,`.
-fn fields<'s, 'a>(t: Toks<'s, 'a>, cx: &mut Cx) -> PResult<'s, 'a, Vec<Node<Field>>> {
+fn fields<'s, 'a>(t: Toks<'s, 'a>, cx: &mut Cx) -> PResult<'s, 'a, Vec<Node<FieldNode>>> {
     let mut fields = Vec::with_capacity(3);
     let mut t = t;
     let mut after: Option<Token<'a>> = None;
@@ -528,7 +520,7 @@ fn fields<'s, 'a>(t: Toks<'s, 'a>, cx: &mut Cx) -> PResult<'s, 'a, Vec<Node<Fiel
         let (rest, f) = field(t, after.as_ref(), cx)?;
         fields.push(f);
         t = rest;
-        match between_fields(t, fields.last().map_or(0, |f: &Node<Field>| f.span.end))? {
+        match between_fields(t, fields.last().map_or(0, |f: &Node<FieldNode>| f.span.end))? {
             (rest, Some(comma)) => {
                 t = rest;
                 after = Some(comma);
@@ -574,7 +566,7 @@ fn at_provenance(t: Toks<'_, '_>) -> bool {
 }
 
 /// Parses one field: a name then a value. `after` is the `,` before it, if any.
-fn field<'s, 'a>(t: Toks<'s, 'a>, after: Option<&Token<'a>>, cx: &mut Cx) -> PResult<'s, 'a, Node<Field>> {
+fn field<'s, 'a>(t: Toks<'s, 'a>, after: Option<&Token<'a>>, cx: &mut Cx) -> PResult<'s, 'a, Node<FieldNode>> {
     let name = first(t);
     if name.kind != TokenKind::Word || at_provenance(t) {
         return fail(missing_field(&name, after));
@@ -582,7 +574,7 @@ fn field<'s, 'a>(t: Toks<'s, 'a>, after: Option<&Token<'a>>, cx: &mut Cx) -> PRe
     let rest = t.get(1..).unwrap_or_default();
     let (rest, value) = field_value(rest, &name, cx)?;
     let span = name.span.join(value.span);
-    let field = Field {
+    let field = FieldNode {
         name: Node::new(name.text.to_string(), name.span),
         value: Node::new(value.text.to_string(), value.span),
     };
@@ -639,8 +631,8 @@ fn separator_in_field(sep: &Token<'_>, name: &Token<'_>, value: &Token<'_>) -> D
 }
 
 /// Returns the values a field takes, for help text.
-fn values_of(name: &str) -> Option<&'static str> {
-    FIELD_VALUES.iter().find(|(f, _)| *f == name).map(|(_, v)| *v)
+fn values_of(name: &str) -> Option<String> {
+    Field::from_word(name).map(|f| one_of(f.values()))
 }
 
 /// Returns the diagnostic for a field with no (or a non-word) value.
@@ -675,11 +667,7 @@ fn missing_value(tok: &Token<'_>, name: &Token<'_>) -> Diagnostic {
 
 /// Returns an example value of a documented field.
 fn example_value(name: &str) -> &'static str {
-    match name {
-        "speed" => "slow",
-        "traversable" => "no",
-        _ => "left",
-    }
+    Field::from_word(name).map_or(Field::Side.example(), Field::example)
 }
 
 /// Parses an optional provenance: `from` then a string literal.
@@ -898,7 +886,7 @@ fn unknown_unit(text: &str, span: Span) -> Diagnostic {
     }
 }
 
-/// Returns the known unit closest to `text` by edit distance (or by a common spelling), if close enough.
+/// Returns the known unit closest to `text` (by a common spelling, or the fuzzy matcher), if close enough.
 fn closest_unit(text: &str) -> Option<Unit> {
     let lower = text.to_lowercase();
     let spelled = match lower.as_str() {
@@ -907,36 +895,7 @@ fn closest_unit(text: &str) -> Option<Unit> {
         "kph" | "kmh" | "km/hr" => Some(Unit::KilometrePerHour),
         _ => None,
     };
-    spelled.or_else(|| {
-        Unit::ALL
-            .into_iter()
-            .map(|u| (edit_distance(&lower, u.as_str()), u))
-            .filter(|(d, _)| *d <= 1)
-            .min_by_key(|(d, _)| *d)
-            .map(|(_, u)| u)
-    })
-}
-
-/// Returns the Levenshtein distance between two strings, by characters.
-pub(crate) fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut diag = row.first().copied().unwrap_or(0);
-        if let Some(first) = row.first_mut() {
-            *first = i + 1;
-        }
-        for (j, cb) in b.iter().enumerate() {
-            let above = row.get(j + 1).copied().unwrap_or(0);
-            let left = row.get(j).copied().unwrap_or(0);
-            let best = (diag + usize::from(ca != *cb)).min(above + 1).min(left + 1);
-            diag = above;
-            if let Some(cell) = row.get_mut(j + 1) {
-                *cell = best;
-            }
-        }
-    }
-    row.last().copied().unwrap_or(0)
+    spelled.or_else(|| closest(&lower, Unit::WORDS.iter().copied()).and_then(Unit::parse))
 }
 
 /// Parses a word value; a unit on its own is reported (it needs a number).

@@ -5,9 +5,9 @@
 //! rules), 20,000 points; then 400 x 400 and 800 x 800 with the same objects and points.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use runtime::bench::synthetic_frame;
 use runtime::{Runtime, RuntimeConfig};
 use std::hint::black_box;
+use testkit::synthetic_frame;
 
 /// Times a tick (followed by the planning space when `plan` is set) at each grid size.
 fn group(c: &mut Criterion, name: &str, sizes: &[usize], plan: bool) {

@@ -1,46 +1,28 @@
-//! A tabulated directional gradient that gives exactly `gradient::directional_cost`, fast.
+//! The floored directional gradient of one rule as a step function of `t`, exactly
+//! `gradient::directional_cost` but without a `powf` per cell.
 //!
-//! The unit interval of `t` is cut into [`BINS`] bins, and the table reaches half as far
-//! again on either side (where the curve is clamped), so that every `t` a cell can have
-//! indexes the table through a mask, with no bounds check. Every piece of the curve is
-//! monotone inside a bin (its kinks, at 0, 0.5 and 1, are bin edges), so the floored
-//! cost over a bin lies between the floors at its two edges. A bin whose edges floor
-//! to the same cost, even after widening the values by the most that any rounding of a
-//! cell's `t` could move them, stores that cost. A cell then costs one table read.
+//! On `[0, 1]` every curve of the conventions is monotone on `[0, 0.5]` and on
+//! `[0.5, 1]`, so its floor is a staircase of at most a few hundred steps. [`Curve::new`]
+//! finds each step's start by bisection on the exact function, to the last bit of `t`.
+//! A cell takes the cost of the step its `t` falls in; a cell within [`T_BAND`] of a
+//! step's edge, where the rounding of `powf` could put the exact function on either
+//! side, evaluates the exact function instead. So every cell equals `directional_cost`
+//! at its own `t`.
 //!
-//! The other bins (about one in a hundred) hold a step from one cost to the next. Where
-//! the step is single and steep, the bin names a threshold: the exact `t` where the
-//! floored curve steps, found by bisection on the exact function. A cell in such a bin
-//! compares its exact `t` with the threshold, and only a cell within [`T_BAND`] of it,
-//! or in a bin without a threshold, evaluates the exact function.
+//! Finding the step is the cost of a cell, so the curve also keeps an index: [`BINS`]
+//! equal bins of `t` over `[0, 1]`, each holding its step's cost when no step edge (nor
+//! the band around one) falls inside it. About 97 cells in 100 read their cost there in
+//! one load; the others search the steps.
 
-use crate::gradient::{directional_cost, directional_value, floor_u8};
+use crate::gradient::directional_cost;
 use crate::program::{Mode, Side};
 
-/// Number of bins over `[0, 1]` (a power of two, so `0.5` and every `i / BINS` are exact).
-pub const BINS: usize = 1 << 16;
-/// Bins of the table below `t = 0` (and above `t = 1`): `t` from -0.5 to 1.5.
-const BELOW: usize = BINS / 2;
-/// Entries of the table, a power of two.
-const TABLE_LEN: usize = 2 * BINS;
-/// Fraction bits of the fixed-point walk: 17 index bits and 47 below them fill a `u64`.
-const FRACTION_BITS: u32 = 47;
-/// One bin in the walk's fixed point.
-const FIXED_ONE: f64 = (1u64 << FRACTION_BITS) as f64;
-/// The end of the table in the walk's fixed point (`2^64`).
-const FIXED_END: f64 = TABLE_LEN as f64 * FIXED_ONE;
-/// Distance the walk keeps from the table's ends, 32 bins, far beyond any rounding.
-const FIXED_MARGIN: f64 = 32.0 * FIXED_ONE;
-/// Largest error in `t` the table tolerates (far above the rounding of a cell's `t`).
-pub const T_SLACK: f64 = 1e-9;
-/// Table entry meaning "evaluate exactly".
-const EXACT: u16 = 0x100;
-/// First table entry that names a threshold (`entry - THRESHOLD` indexes them).
-const THRESHOLD: u16 = EXACT + 1;
-/// Half-width in `t` of the band around a threshold where cells take the exact function.
+/// Half-width in `t` of the band around a step's edge where cells take the exact function.
 pub const T_BAND: f64 = 1e-9;
-/// Least distance of the real cost from the crossed integer just outside the band.
-const VALUE_MARGIN: f64 = 1e-10;
+/// Bins of the index over `[0, 1]` (one more holds `t = 1` and beyond).
+pub const BINS: usize = 16384;
+/// An index entry whose bin holds a step edge: the cell searches the steps.
+const SEARCH: u16 = 0x100;
 
 /// What determines a curve.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -58,218 +40,119 @@ pub struct CurveKey {
 }
 
 impl CurveKey {
-    /// Returns the exact floored cost at `t`.
+    /// Returns the exact floored cost at `t` (clamped to `[0, 1]`).
     pub fn exact(&self, t: f64) -> u8 {
         directional_cost(self.side, self.mode, t, self.alpha, self.c_min, self.c_max)
     }
-
-    /// Returns the real-valued cost at `t`.
-    fn value(&self, t: f64) -> f64 {
-        directional_value(self.side, self.mode, t, self.alpha, self.c_min, self.c_max)
-    }
-
-    /// Returns how far the value can move when `t` moves by [`T_SLACK`].
-    fn value_slack(&self) -> f64 {
-        let range = (self.c_max - self.c_min).abs();
-        // Each piece is `range * u^alpha` with `u` moving twice as fast as `t`.
-        let moved = if self.alpha >= 1.0 {
-            range * self.alpha * 2.0 * T_SLACK
-        } else {
-            range * (2.0 * T_SLACK).powf(self.alpha)
-        };
-        moved + 1e-9
-    }
-}
-
-/// Where the floored curve steps inside one bin.
-#[derive(Debug, Clone, Copy, PartialEq)]
-struct Threshold {
-    /// The smallest `t` of the bin with the cost `after`.
-    t: f64,
-    /// Cost below `t`.
-    before: u8,
-    /// Cost from `t` on.
-    after: u8,
 }
 
 /// A tabulated curve.
 #[derive(Debug, Clone)]
 pub struct Curve {
     key: CurveKey,
-    /// Cost per bin, [`EXACT`], or [`THRESHOLD`] plus the index of the bin's threshold.
-    table: Vec<u16>,
-    thresholds: Vec<Threshold>,
+    /// Where each step starts, increasing: `-inf` first (the clamp below 0), `+inf` last
+    /// (a bound past the last step, the clamp above 1).
+    starts: Vec<f64>,
+    /// Each step's cost (one fewer than `starts`).
+    costs: Vec<u8>,
+    /// Per bin of `t`, the cost when the whole bin lies in one step away from its edges,
+    /// else [`SEARCH`] (always for bin 0, which also takes every `t` below 0 and NaN).
+    bins: Box<[u16; BINS + 1]>,
 }
 
 impl Curve {
-    /// Tabulates the curve of a key.
+    /// Finds every step of the floored curve by bisection on the exact function.
     pub fn new(key: CurveKey) -> Self {
-        let slack = key.value_slack();
-        let edges: Vec<f64> = (0..=TABLE_LEN).map(|i| key.value(edge_t(i))).collect();
-        let mut table: Vec<u16> = edges.windows(2).map(|w| tabulate_bin(w, slack)).collect();
-        // Farther than the slack beyond 0 or 1 the curve is clamped: exactly its end costs.
-        let clamped = |i: usize| edge_t(i + 1) < -T_SLACK || edge_t(i) > 1.0 + T_SLACK;
-        for (i, entry) in table.iter_mut().enumerate().filter(|(i, _)| clamped(*i)) {
-            *entry = u16::from(key.exact(edge_t(i)));
+        let mut starts = vec![f64::NEG_INFINITY];
+        let mut costs = vec![key.exact(0.0)];
+        for (lo, hi) in [(0.0, 0.5), (0.5, 1.0)] {
+            let mut at = lo;
+            while let Some(&before) = costs.last() {
+                if key.exact(hi) == before {
+                    break;
+                }
+                let start = first_change(&key, at, hi, before);
+                starts.push(start);
+                costs.push(key.exact(start));
+                at = start;
+            }
         }
-        let mut thresholds = Vec::new();
-        for (i, entry) in table.iter_mut().enumerate().filter(|(_, e)| **e == EXACT) {
-            let Some(th) = threshold_of(&key, i, slack) else {
-                continue;
-            };
-            let Some(named) = u16::try_from(thresholds.len())
-                .ok()
-                .and_then(|k| THRESHOLD.checked_add(k))
-            else {
-                break;
-            };
-            *entry = named;
-            thresholds.push(th);
+        starts.push(f64::INFINITY);
+        let bins = index(&starts, &costs);
+        Self {
+            key,
+            starts,
+            costs,
+            bins,
         }
-        Self { key, table, thresholds }
     }
 
-    /// Returns the curve's key.
+    /// Returns the key the curve was built for.
     pub fn key(&self) -> &CurveKey {
         &self.key
     }
 
-    /// Writes the table entry of every cell of a row: the first at bin `bin` (`t * BINS`,
-    /// so 0 at `t = 0`), each next `step` bins further. An entry above 255 asks for
-    /// [`Curve::resolve`].
-    ///
-    /// The walk runs in 17.47 fixed point over the whole table, so a cell's index is the
-    /// top 17 bits of an unsigned word: always inside the table, with no bounds check. It
-    /// drifts less than `2^-34` bins over 8192 cells, far inside the table's slack. A row
-    /// that would leave the table takes a checked path instead.
+    /// Returns the number of steps (at most about `2 * (c_max - c_min) + 1`).
+    pub fn steps(&self) -> usize {
+        self.costs.len()
+    }
+
+    /// Returns the cost at `t` when its bin of the index lies in one step, else `None`;
+    /// the caller then asks [`Curve::cost`] at its exact `t`. `t` may be off by a few
+    /// ulps: the bins keep [`T_BAND`] from every edge.
     #[inline]
-    pub fn entries_along(&self, bin: f64, step: f64, out: &mut [u16]) {
-        let first = (bin + BELOW as f64) * FIXED_ONE;
-        let step = (step * FIXED_ONE).round();
-        let last = first + step * (out.len().saturating_sub(1) as f64);
-        let inside = |b: f64| (FIXED_MARGIN..FIXED_END - FIXED_MARGIN).contains(&b);
-        // A step of a quarter of the table or more would not fit the fixed point's `i64`.
-        let short = step.abs() < FIXED_END / 4.0;
-        let table = self
-            .table
-            .get(..TABLE_LEN)
-            .and_then(|t| <&[u16; TABLE_LEN]>::try_from(t).ok());
-        match table {
-            Some(table) if short && inside(first) && inside(last) => {
-                // Both ends are inside and the walk is affine, so every cell is.
-                let (mut b, step) = (first as u64, step as i64 as u64);
-                for e in out.iter_mut() {
-                    *e = table.get((b >> FRACTION_BITS) as usize).copied().unwrap_or(EXACT);
-                    b = b.wrapping_add(step);
-                }
-            }
-            _ => self.entries_checked(bin, step / FIXED_ONE, out),
-        }
+    pub fn indexed_cost(&self, t: f64) -> Option<u8> {
+        self.binned_cost(t * BINS as f64)
     }
 
-    /// Writes the entries of a row that may leave the table (those cells ask for the exact curve).
-    #[cold]
-    #[inline(never)]
-    fn entries_checked(&self, bin: f64, step: f64, out: &mut [u16]) {
-        for (j, e) in out.iter_mut().enumerate() {
-            *e = self.entry(bin + step * j as f64);
-        }
-    }
-
-    /// Returns the table entry at bin `bin` (`t * BINS`), or [`EXACT`] beyond the table.
+    /// Like [`Curve::indexed_cost`], given `t * BINS` (which a caller may compute in one
+    /// multiplication with its own scale).
     #[inline]
-    pub fn entry(&self, bin: f64) -> u16 {
-        let at = (bin + BELOW as f64).floor();
-        let i = (at >= 0.0 && at < TABLE_LEN as f64).then_some(at as usize);
-        i.and_then(|i| self.table.get(i)).copied().unwrap_or(EXACT)
+    pub fn binned_cost(&self, t_in_bins: f64) -> Option<u8> {
+        // The conversion saturates: NaN and every `t <= 0` give bin 0, which is always
+        // searched, and every `t >= 1` (infinity too) gives bin BINS, the cost at 1.
+        let bin = (t_in_bins as u32).min(BINS as u32) as usize;
+        u8::try_from(self.bins[bin]).ok()
     }
 
-    /// Returns the cost of a cell whose entry the table could not decide, from its exact `t`:
-    /// by the entry's threshold when `t` is clear of it, else by the exact function.
-    #[cold]
-    #[inline(never)]
-    pub fn resolve(&self, entry: u16, t: f64) -> u8 {
-        let named = entry
-            .checked_sub(THRESHOLD)
-            .and_then(|k| self.thresholds.get(usize::from(k)));
-        match named {
-            Some(th) if (t - th.t).abs() > T_BAND => {
-                if t < th.t {
-                    th.before
-                } else {
-                    th.after
-                }
-            }
-            _ => self.key.exact(t),
-        }
-    }
-
-    /// Returns the floored cost at `t`, from the table where it decides.
+    /// Returns the cost at `t`, exactly `directional_cost`: its step's cost, or the exact
+    /// function within [`T_BAND`] of a step's edge.
     pub fn cost(&self, t: f64) -> u8 {
-        let bin = t * BINS as f64;
-        if bin.is_nan() {
-            return self.key.exact(t);
-        }
-        // Beyond the table the curve is clamped, as it is in the outermost entries.
-        let i = (bin + BELOW as f64).clamp(0.0, (TABLE_LEN - 1) as f64) as usize;
-        match self.table.get(i) {
-            Some(&c) if c < EXACT => c as u8,
-            Some(&c) => self.resolve(c, t),
-            None => self.resolve(EXACT, t),
+        // `starts` begins with -inf and ends with +inf, so a finite `t` lies in some step.
+        let i = self.starts.partition_point(|s| *s <= t).clamp(1, self.costs.len()) - 1;
+        let clear = t - self.starts[i] >= T_BAND && self.starts[i + 1] - t >= T_BAND;
+        if clear {
+            self.costs[i]
+        } else {
+            self.key.exact(t)
         }
     }
 }
 
-/// Returns the `t` of the lower edge of table entry `i`.
-fn edge_t(i: usize) -> f64 {
-    (i as f64 - BELOW as f64) / BINS as f64
+/// Builds the index: a bin holds its step's cost when no step edge lies within [`T_BAND`]
+/// of it, else [`SEARCH`]; bin 0 is always searched.
+fn index(starts: &[f64], costs: &[u8]) -> Box<[u16; BINS + 1]> {
+    let step_of = |t: f64| starts.partition_point(|s| *s <= t).clamp(1, costs.len()) - 1;
+    let mut bins = Box::new([SEARCH; BINS + 1]);
+    for (b, entry) in bins.iter_mut().enumerate().skip(1) {
+        *entry = {
+            let lo = b as f64 / BINS as f64;
+            let hi = ((b + 1) as f64 / BINS as f64).min(1.0);
+            let (first, last) = (step_of(lo - T_BAND), step_of(hi + T_BAND));
+            if first == last {
+                u16::from(costs[first])
+            } else {
+                SEARCH
+            }
+        };
+    }
+    bins
 }
 
-/// Returns a bin's cost, or [`EXACT`] when its edges (widened by `slack`) floor differently.
-fn tabulate_bin(edges: &[f64], slack: f64) -> u16 {
-    let (lo, hi) = match edges {
-        [a, b] => (a.min(*b), a.max(*b)),
-        _ => return EXACT,
-    };
-    let (f_lo, f_hi) = (floor_u8(lo - slack), floor_u8(hi + slack));
-    if f_lo == f_hi && lo.is_finite() && hi.is_finite() {
-        u16::from(f_lo)
-    } else {
-        EXACT
-    }
-}
-
-/// Returns the threshold of bin `i` when the floored curve takes exactly two costs over the
-/// bin (widened by the slack) and steps steeply enough that the band around the step
-/// holds every cell whose rounding could fall either way.
-fn threshold_of(key: &CurveKey, i: usize, slack: f64) -> Option<Threshold> {
-    let (a, b) = (edge_t(i) - T_SLACK, edge_t(i + 1) + T_SLACK);
-    // The clamps at 0 and 1 and the kink at 0.5 break monotony: those bins stay exact.
-    if [0.0, 0.5, 1.0].iter().any(|k| (a..=b).contains(k)) {
-        return None;
-    }
-    let (va, vb) = (key.value(a), key.value(b));
-    let (lo, hi) = (va.min(vb), va.max(vb));
-    if floor_u8(hi + slack).checked_sub(floor_u8(lo - slack)) != Some(1) {
-        return None;
-    }
-    let (before, after) = (key.exact(a), key.exact(b));
-    if before.abs_diff(after) != 1 {
-        return None;
-    }
-    let t = bisect(key, a, b, before);
-    let k = f64::from(before.max(after));
-    let (v_minus, v_plus) = (key.value(t - T_BAND), key.value(t + T_BAND));
-    let (high, low) = if after > before {
-        (v_plus, v_minus)
-    } else {
-        (v_minus, v_plus)
-    };
-    (high >= k + VALUE_MARGIN && low <= k - VALUE_MARGIN).then_some(Threshold { t, before, after })
-}
-
-/// Returns the smallest `t` in `(a, b]` whose exact cost differs from `before` (the cost at `a`).
-fn bisect(key: &CurveKey, mut a: f64, mut b: f64, before: u8) -> f64 {
+/// Returns the smallest `t` in `(lo, hi]` where the exact cost differs from `before`,
+/// given that it differs at `hi` (bisection down to adjacent doubles).
+fn first_change(key: &CurveKey, lo: f64, hi: f64, before: u8) -> f64 {
+    let (mut a, mut b) = (lo, hi);
     loop {
         let mid = a + (b - a) / 2.0;
         if mid <= a || mid >= b {
@@ -287,119 +170,76 @@ fn bisect(key: &CurveKey, mut a: f64, mut b: f64, before: u8) -> f64 {
 mod tests {
     use super::*;
 
-    #[test]
-    fn table_matches_the_exact_curve_everywhere() {
+    fn keys() -> Vec<CurveKey> {
+        let mut out = Vec::new();
         for side in [Side::Left, Side::Right, Side::Middle] {
             for mode in [Mode::Default, Mode::Paper] {
-                for alpha in [0.4, 1.0, 3.0, 7.5] {
-                    let key = CurveKey {
+                for (alpha, c_min, c_max) in [
+                    (3.0, 0.0, 255.0),
+                    (1.0, 0.0, 255.0),
+                    (0.4, 10.0, 200.0),
+                    (5.0, 0.0, 2.5),
+                ] {
+                    out.push(CurveKey {
                         side,
                         mode,
                         alpha,
-                        c_min: 0.0,
-                        c_max: 255.0,
-                    };
-                    let curve = Curve::new(key);
-                    for k in -12_000..=32_000 {
-                        let t = f64::from(k) / 20_000.0;
-                        assert_eq!(curve.cost(t), key.exact(t), "{side:?} {mode:?} {alpha} t={t}");
-                    }
+                        c_min,
+                        c_max,
+                    });
                 }
             }
         }
+        out
     }
 
     #[test]
-    fn rows_read_the_same_entries_inside_and_beyond_the_table() {
-        let curve = Curve::new(CurveKey {
-            side: Side::Middle,
-            mode: Mode::Default,
-            alpha: 2.0,
-            c_min: 0.0,
-            c_max: 255.0,
-        });
-        let walks = [
-            (0.0, 1000.0 + 12345.0 / 65536.0),
-            (-5.0, 3.0),
-            (70_000.0, -7.0 / 3.0),
-            (-40_000.0, 900.0),
-            (-0.3 * 65_536.0, 1.6 * 65_536.0),
-            (10.0, 40_000.0),
-            (0.3, 1e-9),
-            (65_535.9, 0.25),
-        ];
-        for (bin, step) in walks {
-            let mut fast = vec![0u16; 200];
-            curve.entries_along(bin, step, &mut fast);
-            let mut checked = vec![0u16; 200];
-            curve.entries_checked(bin, step, &mut checked);
-            assert_eq!(fast, checked, "walk from {bin} by {step}");
-        }
-        for (bin, step) in [
-            (f64::MAX, f64::MAX),
-            (f64::NAN, 1.0),
-            (1.0, f64::INFINITY),
-            (-1e300, 1e300),
-        ] {
-            let mut odd = vec![0u16; 3];
-            curve.entries_along(bin, step, &mut odd);
-            assert!(odd.iter().all(|e| *e == EXACT), "walk from {bin} by {step}: {odd:?}");
-        }
-        assert_eq!(curve.cost(f64::NAN), curve.key.exact(f64::NAN));
-        assert_eq!(curve.cost(-3.0), curve.key.exact(-3.0));
-        assert_eq!(curve.cost(7.0), curve.key.exact(7.0));
-    }
-
-    #[test]
-    fn few_bins_need_the_exact_curve() {
-        let curve = Curve::new(CurveKey {
-            side: Side::Left,
-            mode: Mode::Default,
-            alpha: 3.0,
-            c_min: 0.0,
-            c_max: 255.0,
-        });
-        let exact = curve.table.iter().filter(|c| **c == EXACT).count();
-        assert!(exact < 10, "{exact} bins without a threshold");
-        assert!(curve.thresholds.len() > 250, "{} thresholds", curve.thresholds.len());
-    }
-
-    /// Every `t` a cell can have near a threshold: a few ulps, the band's edges, the bin's.
-    fn around(t: f64) -> Vec<f64> {
-        let ulps = (-4i64..=4).map(move |k| f64::from_bits(t.to_bits().wrapping_add_signed(k)));
-        let offsets = [
-            -2e-9, -1.0001e-9, -1e-9, -0.9999e-9, 0.9999e-9, 1e-9, 1.0001e-9, 2e-9, -1e-6, 1e-6,
-        ];
-        ulps.chain(offsets.iter().map(move |d| t + d)).collect()
-    }
-
-    #[test]
-    fn thresholds_agree_with_the_exact_curve_at_and_around_their_step() {
-        let keys = [
-            (Side::Left, Mode::Default, 3.0, 0.0, 255.0),
-            (Side::Right, Mode::Paper, 0.4, 0.0, 255.0),
-            (Side::Middle, Mode::Default, 7.5, 0.3, 250.7),
-            (Side::Middle, Mode::Paper, 1.0, 12.0, 40.0),
-            (Side::Left, Mode::Paper, 2.0, 0.999_999_9, 255.0),
-        ];
-        for (side, mode, alpha, c_min, c_max) in keys {
-            let key = CurveKey {
-                side,
-                mode,
-                alpha,
-                c_min,
-                c_max,
-            };
+    fn the_staircase_matches_the_exact_curve_everywhere() {
+        for key in keys() {
             let curve = Curve::new(key);
-            assert!(!curve.thresholds.is_empty(), "{key:?}");
-            for (i, entry) in curve.table.iter().enumerate().filter(|(_, e)| **e >= THRESHOLD) {
-                let th = curve.thresholds[usize::from(*entry - THRESHOLD)];
-                for t in around(th.t) {
-                    let bin_t = edge_t(i);
-                    if (bin_t - T_SLACK..=bin_t + 1.0 / BINS as f64 + T_SLACK).contains(&t) {
-                        assert_eq!(curve.resolve(*entry, t), key.exact(t), "{key:?} bin {i} t={t}");
-                    }
+            for k in -2000..=12000 {
+                let t = f64::from(k) / 10000.0;
+                assert_eq!(curve.cost(t), key.exact(t), "{key:?} at t = {t}");
+            }
+            assert_eq!(curve.cost(f64::NAN), key.exact(f64::NAN));
+            assert_eq!(curve.indexed_cost(f64::NAN), None);
+            for k in 0..=BINS {
+                let t = (k as f64 + 0.5) / BINS as f64;
+                if let Some(cost) = curve.indexed_cost(t) {
+                    assert_eq!(cost, key.exact(t), "{key:?}: bin {k}");
                 }
+            }
+            assert_eq!(curve.cost(f64::INFINITY), key.exact(1.0));
+            assert_eq!(curve.cost(f64::NEG_INFINITY), key.exact(0.0));
+        }
+    }
+
+    #[test]
+    fn few_bins_of_the_index_need_a_search() {
+        for key in keys() {
+            let searched = Curve::new(key).bins.iter().filter(|e| **e == SEARCH).count();
+            assert!(
+                searched <= BINS / 25,
+                "{key:?}: {searched} of {BINS} bins need a search"
+            );
+        }
+    }
+
+    #[test]
+    fn every_step_edge_is_exact_to_the_bit() {
+        for key in keys() {
+            let curve = Curve::new(key);
+            assert!(curve.steps() <= 2 * 256 + 1);
+            for &start in &curve.starts[1..curve.starts.len() - 1] {
+                let below = f64::from_bits(start.to_bits() - 1);
+                assert_eq!(curve.cost(start), key.exact(start));
+                assert_eq!(curve.cost(below), key.exact(below));
+                assert_ne!(
+                    key.exact(below),
+                    key.exact(start),
+                    "{key:?}: a step must change the cost"
+                );
+                assert_eq!(curve.indexed_cost(start), None, "{key:?}: an edge's bin is searched");
             }
         }
     }

@@ -2,7 +2,7 @@
 //! lateral axis of the robot's heading.
 
 use crate::cells::{centre, rect_row_pairs_mut, CellRect};
-use crate::curve::{Curve, BINS, T_SLACK};
+use crate::curve::{Curve, BINS};
 use crate::gradient::degenerate_cost;
 use crate::grid::GridSpec;
 
@@ -70,147 +70,42 @@ pub struct Target<'a> {
     pub mask: &'a mut [bool],
     /// The grid.
     pub spec: &'a GridSpec,
-    /// Table entries of one row of cells, reused between rows, boxes and ticks.
-    pub row: &'a mut Vec<u16>,
-    /// Each column's share of the lateral coordinate, for boxes far from the origin.
+    /// Each column's share of the lateral coordinate, reused between boxes and ticks.
     pub columns: &'a mut Vec<f64>,
 }
 
 /// Writes one box's gradient (maximum over boxes) and sets its mask.
 ///
-/// Each row is painted in two passes: table entries along the row, then a maximum into
-/// the layer (with the mask set), which skips and notes the rare entries the table
-/// cannot decide; those take the exact curve afterwards.
+/// A cell's lateral coordinate `s` is its column's share plus its row's. The curve's
+/// index needs `t` only to a few ulps, so it gets `(u1 - s) / (u1 - u3)` from one
+/// subtraction and one multiplication per cell; a cell whose bin holds a step's edge asks
+/// the curve at its exact `t`, computed as the conventions write it.
 pub fn paint(target: &mut Target<'_>, rect: CellRect, lateral: &Lateral, curve: &Curve, c_min: f64, c_max: f64) {
     if lateral.is_degenerate() {
         return paint_constant(target, rect, degenerate_cost(c_min, c_max));
     }
-    let walk = RowWalk::new(target.spec, rect, lateral);
-    let width = target.spec.width;
-    target.row.clear();
-    target.row.resize(rect.width(), 0);
-    let walked = walk.walk_is_within_slack();
+    let spec = target.spec;
+    let (origin, r) = (spec.origin, spec.resolution);
     target.columns.clear();
-    if !walked {
-        target.columns.extend((rect.ix0..=rect.ix1).map(|ix| walk.col_term(ix)));
-    }
-    let rows = rect_row_pairs_mut(target.dir, target.mask, width, rect);
+    let columns = (rect.ix0..=rect.ix1).map(|ix| (centre(origin[0], r, ix) - lateral.cx) * lateral.lx);
+    target.columns.extend(columns);
+    let span = lateral.u1 - lateral.u3;
+    let bins_per_metre = BINS as f64 / span;
+    let rows = rect_row_pairs_mut(target.dir, target.mask, spec.width, rect);
     for (k, (dir_row, mask_row)) in rows.enumerate() {
-        let row_term = walk.row_term(rect.iy0 + k);
-        if walked {
-            curve.entries_along(walk.first_bin(row_term), walk.step, target.row);
-        } else {
-            let cells = target.row.iter_mut().zip(target.columns.iter());
-            cells.for_each(|(e, col)| *e = curve.entry(walk.bin(*col, row_term)));
-        }
-        if merge(dir_row, mask_row, target.row) > u16::from(u8::MAX) {
-            resolve_row(dir_row, target.row, curve, &walk, row_term);
-        }
-    }
-}
-
-/// Takes the maximum of each decided entry into the layer, sets the mask, and returns the
-/// OR of every entry (above 255 when some entry still needs the exact curve).
-#[inline]
-fn merge(dir_row: &mut [u8], mask_row: &mut [bool], row: &[u16]) -> u16 {
-    let mut any = 0;
-    for ((d, m), e) in dir_row.iter_mut().zip(mask_row.iter_mut()).zip(row) {
-        any |= *e;
-        let decided = if *e > u16::from(u8::MAX) { 0 } else { low_byte(*e) };
-        *d = (*d).max(decided);
-        *m = true;
-    }
-    any
-}
-
-/// The lateral coordinate along the rows of one box: exact per cell, walked per row.
-struct RowWalk<'a> {
-    spec: &'a GridSpec,
-    lateral: &'a Lateral,
-    ix0: usize,
-    span: f64,
-    bins_per_metre: f64,
-    /// Bins from one cell to the next along a row.
-    step: f64,
-}
-
-impl<'a> RowWalk<'a> {
-    fn new(spec: &'a GridSpec, rect: CellRect, lateral: &'a Lateral) -> Self {
-        let span = lateral.u1 - lateral.u3;
-        let bins_per_metre = BINS as f64 / span;
-        // The bin of a cell is affine along a row, so the table walks it (see `Curve::entries_along`).
-        let step = -(spec.resolution * lateral.lx) * bins_per_metre;
-        Self {
-            spec,
-            lateral,
-            ix0: rect.ix0,
-            span,
-            bins_per_metre,
-            step,
+        let row_term = (centre(origin[1], r, rect.iy0 + k) - lateral.cy) * lateral.ly;
+        // The index only needs `t` to a few ulps, so the row's part is subtracted once.
+        let u1_after_row = lateral.u1 - row_term;
+        let cells = dir_row.iter_mut().zip(mask_row.iter_mut()).zip(target.columns.iter());
+        for ((d, m), column_term) in cells {
+            let cost = match curve.binned_cost((u1_after_row - column_term) * bins_per_metre) {
+                Some(cost) => cost,
+                None => curve.cost((lateral.u1 - (column_term + row_term)) / span),
+            };
+            *d = (*d).max(cost);
+            *m = true;
         }
     }
-
-    /// Returns the row's share of `s`, `(y - cy) * ly`.
-    fn row_term(&self, iy: usize) -> f64 {
-        (centre(self.spec.origin[1], self.spec.resolution, iy) - self.lateral.cy) * self.lateral.ly
-    }
-
-    /// Returns the column's share of `s`, `(x - cx) * lx`.
-    fn col_term(&self, ix: usize) -> f64 {
-        (centre(self.spec.origin[0], self.spec.resolution, ix) - self.lateral.cx) * self.lateral.lx
-    }
-
-    /// Returns the bin of a cell from its column's and row's shares of `s`.
-    fn bin(&self, col_term: f64, row_term: f64) -> f64 {
-        (self.lateral.u1 - (col_term + row_term)) * self.bins_per_metre
-    }
-
-    /// Returns the bin of the row's first cell.
-    fn first_bin(&self, row_term: f64) -> f64 {
-        self.bin(self.col_term(self.ix0), row_term)
-    }
-
-    /// Returns whether walking a row's bins (from the first cell, a fixed step per cell)
-    /// stays within the table's slack of every cell's own `t`. A cell's centre carries the
-    /// rounding of its coordinate's magnitude, which a walk does not follow: far from the
-    /// origin (and for a narrow box) that exceeds the slack, and each cell is then binned
-    /// from its own centre.
-    fn walk_is_within_slack(&self) -> bool {
-        let (origin, r, n) = (self.spec.origin[0], self.spec.resolution, self.spec.width);
-        let magnitude = 2.0 * (origin.abs() + n as f64 * r).max(self.lateral.cx.abs());
-        // The centre, its difference from `cx` and the sum with the row term each round.
-        let error_s = (3.0 * magnitude + 2.0 * self.span.abs()) * f64::EPSILON;
-        error_s / self.span + 1e-15 <= T_SLACK / 4.0
-    }
-
-    /// Returns the exact `t` of the `j`-th cell of a row.
-    fn t(&self, j: usize, row_term: f64) -> f64 {
-        (self.lateral.u1 - (self.col_term(self.ix0 + j) + row_term)) / self.span
-    }
-}
-
-/// Takes into the layer the curve's cost at the exact `t` of every cell the table could not decide.
-#[cold]
-#[inline(never)]
-fn resolve_row(dir_row: &mut [u8], row: &[u16], curve: &Curve, walk: &RowWalk<'_>, row_term: f64) {
-    // Undecided entries are rare: look for them eight at a time.
-    let groups = dir_row.chunks_mut(8).zip(row.chunks(8)).enumerate();
-    let undecided = groups.filter(|(_, (_, es))| es.iter().fold(0, |acc, e| acc | e) > u16::from(u8::MAX));
-    for (g, (ds, es)) in undecided {
-        for (k, (d, e)) in ds
-            .iter_mut()
-            .zip(es)
-            .enumerate()
-            .filter(|(_, (_, e))| **e > u16::from(u8::MAX))
-        {
-            *d = (*d).max(curve.resolve(*e, walk.t(8 * g + k, row_term)));
-        }
-    }
-}
-
-/// Returns the cost an entry holds once resolved (always below 256).
-fn low_byte(entry: u16) -> u8 {
-    entry.to_le_bytes()[0]
 }
 
 fn paint_constant(target: &mut Target<'_>, rect: CellRect, cost: u8) {
@@ -240,12 +135,11 @@ mod tests {
         let lateral = Lateral::of_box(bbox, yaw);
         let curve = Curve::new(key);
         let (mut dir, mut mask) = (vec![0u8; spec.len()], vec![false; spec.len()]);
-        let (mut row, mut columns) = (Vec::new(), Vec::new());
+        let mut columns = Vec::new();
         let mut target = Target {
             dir: &mut dir,
             mask: &mut mask,
             spec: &spec,
-            row: &mut row,
             columns: &mut columns,
         };
         paint(&mut target, rect, &lateral, &curve, key.c_min, key.c_max);

@@ -1,7 +1,8 @@
 //! The runtime: a layer program executed against frames, tick after tick, into reused buffers.
 //!
-//! Parameters of a tick are the program's, overridden by the frame's `params`, then by
-//! the runtime configuration's `params`, then by its `mode` (the operator's flags win).
+//! Parameters of a tick are the program's, overridden by the frame's `params` (perception
+//! parameters only), then by the runtime configuration's `params` (the operator's flags win).
+//! Both sets of overrides were checked against the parameter table when they were made.
 //! Every check of a frame happens before any layer is written, so a failed tick leaves
 //! the previous tick's layers untouched.
 
@@ -11,11 +12,11 @@ use crate::directional::{self, Lateral, Target};
 use crate::frame::{Frame, FrameObject, ParamOverrides, Pose, RollingWindow};
 use crate::geometric;
 use crate::grid::{Grid, GridSpec};
-use crate::labels::{LabelIndex, LabelMemo};
+use crate::labels::LabelIndex;
 use crate::output::{Layers, ObjectReport, TickStats, TraversabilitySource};
 use crate::painted::Painted;
 use crate::planning::Inflation;
-use crate::program::{Enlarge, Mode, Params, Program, ProgramError};
+use crate::program::{Mode, Params, Program, ProgramError, Side};
 use crate::semantic;
 use crate::velocity::{self, SpeedLimit};
 use crate::window;
@@ -25,9 +26,7 @@ use std::fmt;
 /// How a runtime is set up beyond its program.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct RuntimeConfig {
-    /// Overrides the program's mode (`--mode paper`).
-    pub mode: Option<Mode>,
-    /// Overrides program and frame parameters.
+    /// Overrides program and frame parameters for this run (`--set`, `--mode`).
     pub params: ParamOverrides,
     /// When set, every frame that asks for a rolling window (or gives no grid) gets this one.
     pub rolling_window: Option<RollingWindow>,
@@ -119,13 +118,12 @@ pub struct Runtime {
     params: Params,
     pose: Pose,
     labels: LabelIndex,
-    memo: LabelMemo,
     curves: Vec<Curve>,
+    binning: geometric::Binning,
     inflation: Inflation,
     /// The planning space's buffer while the layers hold none.
     planning: Grid<bool>,
     matched: Vec<Matched>,
-    row: Vec<u16>,
     columns: Vec<f64>,
     painted: Painted,
     layers: Layers,
@@ -143,16 +141,15 @@ impl Runtime {
         }
         let mut runtime = Runtime {
             labels: LabelIndex::new(&program),
-            memo: LabelMemo::default(),
             program,
             config,
             params,
             pose: Pose::default(),
             curves: Vec::new(),
+            binning: geometric::Binning::default(),
             inflation: Inflation::default(),
             planning: Grid::filled(empty_spec(), false),
             matched: Vec::new(),
-            row: Vec::new(),
             columns: Vec::new(),
             painted: Painted::default(),
             layers: empty_layers(),
@@ -226,13 +223,12 @@ impl Runtime {
         let params = effective_params(&self.program.params, &frame.params, &self.config);
         params.validate().map_err(|e| TickError::Params(e.to_string()))?;
         let spec = check_frame(frame, self.config.rolling_window.as_ref())?;
-        let alpha_override = self.config.params.alpha.or(frame.params.alpha);
         self.params = params;
         self.pose = frame.robot;
         self.reset(spec);
         self.geometric(frame);
         self.semantic(frame);
-        self.directional(frame.robot.yaw, alpha_override);
+        self.directional(frame.robot.yaw);
         self.velocity();
         self.fuse();
         self.ticked = true;
@@ -242,9 +238,7 @@ impl Runtime {
     /// Tabulates the gradient of every side rule with the current parameters.
     fn prepare_curves(&mut self) {
         let ops = self.program.objects.iter().filter_map(|o| o.directional.as_ref());
-        let keys: Vec<CurveKey> = ops
-            .map(|op| curve_key(op, &self.params, self.config.params.alpha))
-            .collect();
+        let keys: Vec<CurveKey> = ops.map(|op| curve_key(op.side, &self.params)).collect();
         for key in keys {
             curve_index(&mut self.curves, key);
         }
@@ -266,15 +260,9 @@ impl Runtime {
     fn geometric(&mut self, frame: &Frame) {
         let l = &mut self.layers;
         let spec = *l.geo.spec();
-        let p = &self.params;
-        geometric::mark_points(
-            l.geo.as_mut_slice(),
-            &spec,
-            &frame.points,
-            p.z_min_m,
-            p.h_max_m,
-            &mut l.stats,
-        );
+        let band = (self.params.z_min_m, self.params.h_max_m);
+        self.binning
+            .mark(l.geo.as_mut_slice(), &spec, &frame.points, band, &mut l.stats);
     }
 
     /// Matches objects, decides their traversability and writes the semantic layer and `I`.
@@ -284,7 +272,7 @@ impl Runtime {
         let spec = *l.geo.spec();
         let mut reported = 0;
         for (index, object) in frame.objects.iter().enumerate() {
-            let Some(rule_index) = self.memo.rule_of(&self.labels, index, &object.label) else {
+            let Some(rule_index) = self.labels.rule_of(&object.label) else {
                 l.stats.objects_unknown_label += 1;
                 continue;
             };
@@ -323,29 +311,23 @@ impl Runtime {
     }
 
     /// Writes the gradient of every matched object with a side rule.
-    fn directional(&mut self, yaw: f64, alpha_override: Option<f64>) {
+    fn directional(&mut self, yaw: f64) {
         let l = &mut self.layers;
         let spec = *l.dir.spec();
         // Room for the widest box there can be, so no tick of this grid allocates here.
-        self.row.reserve(spec.width.saturating_sub(self.row.len()));
         self.columns.reserve(spec.width.saturating_sub(self.columns.len()));
         let mut target = Target {
             dir: l.dir.as_mut_slice(),
             mask: l.dir_mask.as_mut_slice(),
             spec: &spec,
-            row: &mut self.row,
             columns: &mut self.columns,
         };
         for m in &self.matched {
             let Some(op) = self.program.objects.get(m.rule).and_then(|r| r.directional.as_ref()) else {
                 continue;
             };
-            let enlarge = match op.enlarge {
-                Enlarge::Always => true,
-                Enlarge::Never => false,
-                Enlarge::IfNonTraversable => !m.traversable,
-            };
-            let bbox = if enlarge {
+            // A non-traversable box (stated, inferred or by kind) gets the gradient around it.
+            let bbox = if !m.traversable {
                 directional::enlarged(m.bbox, self.params.margin_m)
             } else {
                 m.bbox
@@ -353,7 +335,7 @@ impl Runtime {
             let Some(rect) = covered_cells(&spec, bbox) else {
                 continue;
             };
-            let key = curve_key(op, &self.params, alpha_override);
+            let key = curve_key(op.side, &self.params);
             let index = curve_index(&mut self.curves, key);
             let Some(curve) = self.curves.get(index) else { continue };
             let lateral = Lateral::of_box(bbox, yaw);
@@ -388,11 +370,7 @@ impl Runtime {
 
 /// Returns the program's parameters with the frame's, then the configuration's overrides.
 fn effective_params(base: &Params, frame: &ParamOverrides, config: &RuntimeConfig) -> Params {
-    let mut p = config.params.apply(&frame.apply(base));
-    if let Some(mode) = config.mode {
-        p.mode = mode;
-    }
-    p
+    config.params.apply(&frame.apply(base))
 }
 
 /// Checks pose, grid and boxes of a frame and returns its grid.
@@ -428,12 +406,12 @@ fn check_box(index: usize, object: &FrameObject) -> Result<(), TickError> {
     Ok(())
 }
 
-/// Returns the curve key of a side rule: its own alpha unless one is overridden.
-fn curve_key(op: &crate::program::DirectionalOp, params: &Params, alpha_override: Option<f64>) -> CurveKey {
+/// Returns the curve key of a side with the tick's parameters.
+fn curve_key(side: Side, params: &Params) -> CurveKey {
     CurveKey {
-        side: op.side,
+        side,
         mode: params.mode,
-        alpha: alpha_override.unwrap_or(op.alpha),
+        alpha: params.alpha,
         c_min: params.c_min,
         c_max: params.c_max,
     }

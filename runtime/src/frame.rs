@@ -5,8 +5,9 @@
 //!   "objects": [{"label": "car", "box": [xmin, ymin, xmax, ymax], "score": 0.9}]}`.
 
 use crate::grid::GridSpec;
-use crate::program::Params;
 use serde::{Deserialize, Serialize};
+pub use vocab::params::Overrider;
+pub use vocab::{ParamOverrides, ParamValue};
 
 /// The robot pose in the grid frame.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -89,39 +90,47 @@ pub struct FrameObject {
     pub score: Option<f64>,
 }
 
-/// Parameter overrides for one run; every field is optional.
-#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ParamOverrides {
-    /// See [`Params::alpha`].
-    pub alpha: Option<f64>,
-    /// See [`Params::margin_m`].
-    pub margin_m: Option<f64>,
-    /// See [`Params::tau`].
-    pub tau: Option<f64>,
-    /// See [`Params::z_min_m`].
-    pub z_min_m: Option<f64>,
-    /// See [`Params::h_max_m`].
-    pub h_max_m: Option<f64>,
-    /// See [`Params::robot_radius_m`].
-    pub robot_radius_m: Option<f64>,
-    /// See [`Params::mode`].
-    pub mode: Option<crate::program::Mode>,
+/// Reads a frame's `params`: a map from parameter names (`margin_m` or `margin`) to
+/// numbers, each checked against the parameter table as the compiler checks it. A frame
+/// may override only what the table lets a frame override (never the mode).
+fn frame_params<'de, D: serde::Deserializer<'de>>(deserializer: D) -> Result<ParamOverrides, D::Error> {
+    let map = std::collections::BTreeMap::<String, serde_json::Value>::deserialize(deserializer)?;
+    let mut overrides = ParamOverrides::default();
+    for (name, value) in map {
+        let value = match (value.as_f64(), value.as_str()) {
+            (Some(v), _) => ParamValue::Number(v),
+            (None, Some(word)) => match vocab::params::lookup(&name).and_then(|s| s.parse_word(word)) {
+                Some(v) => v,
+                None => {
+                    return Err(serde::de::Error::custom(format!(
+                        "`params.{name}`: `{word}` is not a number"
+                    )))
+                }
+            },
+            (None, None) => {
+                return Err(serde::de::Error::custom(format!(
+                    "`params.{name}` must be a number, found {value}"
+                )))
+            }
+        };
+        overrides
+            .set(&name, value, Overrider::Frame)
+            .map_err(|e| serde::de::Error::custom(format!("`params`: {e}")))?;
+    }
+    Ok(overrides)
 }
 
-impl ParamOverrides {
-    /// Returns the parameters with these overrides applied.
-    pub fn apply(&self, base: &Params) -> Params {
-        let mut p = base.clone();
-        p.alpha = self.alpha.unwrap_or(p.alpha);
-        p.margin_m = self.margin_m.unwrap_or(p.margin_m);
-        p.tau = self.tau.unwrap_or(p.tau);
-        p.z_min_m = self.z_min_m.unwrap_or(p.z_min_m);
-        p.h_max_m = self.h_max_m.unwrap_or(p.h_max_m);
-        p.robot_radius_m = self.robot_radius_m.unwrap_or(p.robot_radius_m);
-        p.mode = self.mode.unwrap_or(p.mode);
-        p
+/// Writes a frame's `params` as a map from program fields to values.
+fn write_frame_params<S: serde::Serializer>(overrides: &ParamOverrides, serializer: S) -> Result<S::Ok, S::Error> {
+    use serde::ser::SerializeMap;
+    let mut map = serializer.serialize_map(None)?;
+    for (spec, value) in overrides.iter() {
+        match value {
+            ParamValue::Number(v) => map.serialize_entry(spec.field, &v)?,
+            ParamValue::Mode(m) => map.serialize_entry(spec.field, &m)?,
+        }
     }
+    map.end()
 }
 
 /// Everything the runtime needs for one tick.
@@ -140,11 +149,12 @@ pub struct Frame {
     /// Grounded objects.
     #[serde(default)]
     pub objects: Vec<FrameObject>,
-    /// Parameter overrides for this frame.
-    #[serde(default, skip_serializing_if = "is_default")]
+    /// Parameter overrides for this frame (perception parameters only; see the parameter table).
+    #[serde(
+        default,
+        deserialize_with = "frame_params",
+        serialize_with = "write_frame_params",
+        skip_serializing_if = "ParamOverrides::is_empty"
+    )]
     pub params: ParamOverrides,
-}
-
-fn is_default(p: &ParamOverrides) -> bool {
-    *p == ParamOverrides::default()
 }

@@ -44,20 +44,72 @@ impl GridSpec {
 
     /// Returns the cell holding a point, or `None` outside the grid or for non-finite input.
     pub fn cell_of(&self, point_in_grid: Point2<f64>) -> Option<(usize, usize)> {
-        // Multiplying by the inverse resolution is how the geometric layer bins points too.
-        let inv = 1.0 / self.resolution;
-        let fx = (point_in_grid.x - self.origin[0]) * inv;
-        let fy = (point_in_grid.y - self.origin[1]) * inv;
-        if !(fx.is_finite() && fy.is_finite()) || fx < 0.0 || fy < 0.0 {
-            return None;
+        self.locator().cell_of(point_in_grid.x, point_in_grid.y)
+    }
+
+    /// Returns a locator of points for this grid, which holds the inverse resolution so
+    /// that locating many points divides once.
+    pub fn locator(&self) -> Locator {
+        Locator {
+            origin: self.origin,
+            inverse_resolution: 1.0 / self.resolution,
+            size: [self.width as f64, self.height as f64],
+            width: self.width,
         }
-        let (ix, iy) = (fx.floor() as usize, fy.floor() as usize);
-        (ix < self.width && iy < self.height).then_some((ix, iy))
     }
 
     /// Returns the flat index of a cell, or `None` outside the grid.
     pub fn index(&self, ix: usize, iy: usize) -> Option<usize> {
         (ix < self.width && iy < self.height).then(|| iy * self.width + ix)
+    }
+}
+
+/// Finds the cell of a point: the one [`GridSpec::cell_of`] names.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Locator {
+    origin: [f64; 2],
+    inverse_resolution: f64,
+    size: [f64; 2],
+    width: usize,
+}
+
+impl Locator {
+    /// Returns the cell `(ix, iy)` holding a point, or `None` outside the grid or for NaN.
+    #[inline]
+    pub fn cell_of(&self, x: f64, y: f64) -> Option<(usize, usize)> {
+        let (fx, fy) = self.scaled(x, y);
+        self.contains(fx, fy).then_some((fx as usize, fy as usize))
+    }
+
+    /// Returns the flat row-major index of the cell holding a point, or `None` outside the grid.
+    #[inline]
+    pub fn index_of(&self, x: f64, y: f64) -> Option<usize> {
+        let (fx, fy) = self.scaled(x, y);
+        self.contains(fx, fy).then(|| self.flat(fx, fy))
+    }
+
+    /// Returns a point in cell units from the grid's corner: multiplying by the inverse
+    /// resolution is the definition of a point's cell.
+    #[inline]
+    pub fn scaled(&self, x: f64, y: f64) -> (f64, f64) {
+        (
+            (x - self.origin[0]) * self.inverse_resolution,
+            (y - self.origin[1]) * self.inverse_resolution,
+        )
+    }
+
+    /// Returns whether a scaled point lies on the grid (never for NaN).
+    #[inline]
+    pub fn contains(&self, fx: f64, fy: f64) -> bool {
+        (fx >= 0.0) & (fy >= 0.0) & (fx < self.size[0]) & (fy < self.size[1])
+    }
+
+    /// Returns the flat index of a scaled point on the grid (some index for a point off it).
+    ///
+    /// On the grid both coordinates lie in `[0, size)`, where truncating is flooring.
+    #[inline]
+    pub fn flat(&self, fx: f64, fy: f64) -> usize {
+        (fy as u32 as usize) * self.width + (fx as u32 as usize)
     }
 }
 

@@ -4,13 +4,10 @@
 //!
 //! This crate never depends on the compiler: a robot binary links the runtime alone.
 
-pub mod bench;
 pub mod cells;
 pub mod curve;
 pub mod directional;
 pub mod engine;
-#[cfg(feature = "export")]
-pub mod export;
 pub mod frame;
 pub mod geometric;
 pub mod gradient;

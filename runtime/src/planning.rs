@@ -16,8 +16,8 @@ pub const RADIUS_SLACK: f64 = 1e-9;
 /// Reusable state of the planning-space inflation.
 #[derive(Debug, Clone, Default)]
 pub struct Inflation {
-    /// `(radius, resolution)` the kernel was built for.
-    key: Option<(f64, f64)>,
+    /// `(radius, resolution, bound)` the kernel was built for.
+    key: Option<(f64, f64, usize)>,
     /// Half-width in cells of the disk's span at each row offset `0..=k`.
     half_widths: Vec<usize>,
     /// Lethal bits, dilated level by level, word-major.
@@ -33,12 +33,17 @@ pub struct Inflation {
 }
 
 impl Inflation {
-    /// Returns the kernel's half-widths per row offset (rebuilt only when radius or resolution change).
-    pub fn kernel(&mut self, radius: f64, resolution: f64) -> &[usize] {
-        if self.key != Some((radius, resolution)) {
+    /// Returns the kernel's half-widths per row offset, at most `cells` wide and tall
+    /// (rebuilt only when radius, resolution or bound change).
+    ///
+    /// An offset of `cells` or more cannot reach from one cell of a grid `cells` wide to
+    /// another, so a radius many cells wide (a tiny resolution) costs no more than one as
+    /// wide as the grid.
+    pub fn kernel(&mut self, radius: f64, resolution: f64, cells: usize) -> &[usize] {
+        if self.key != Some((radius, resolution, cells)) {
             self.half_widths.clear();
-            self.half_widths.extend(disk_half_widths(radius, resolution));
-            self.key = Some((radius, resolution));
+            self.half_widths.extend(disk_half_widths(radius, resolution, cells));
+            self.key = Some((radius, resolution, cells));
         }
         &self.half_widths
     }
@@ -54,7 +59,7 @@ impl Inflation {
             words: width.div_ceil(64).max(1),
             height,
         };
-        self.kernel(radius, resolution);
+        self.kernel(radius, resolution, width.max(height));
         pack_lethal(spat, shape, &mut self.dilated);
         reset(&mut self.blocked, self.dilated.len());
         reset(&mut self.spare, self.dilated.len());
@@ -91,11 +96,12 @@ fn reset(bits: &mut Vec<u64>, len: usize) {
     bits.resize(len, 0);
 }
 
-/// Returns, for each row offset `dy = 0..=k`, the largest `dx` with the cell centre within the radius.
-fn disk_half_widths(radius: f64, resolution: f64) -> impl Iterator<Item = usize> {
+/// Returns, for each row offset `dy = 0..=k`, the largest `dx` with the cell centre within
+/// the radius, both at most `cells`.
+fn disk_half_widths(radius: f64, resolution: f64, cells: usize) -> impl Iterator<Item = usize> {
     let limit = radius + RADIUS_SLACK;
     let within = move |dx: usize, dy: usize| (dx as f64 * resolution).hypot(dy as f64 * resolution) <= limit;
-    let reach = (limit / resolution).floor().clamp(0.0, 1e6) as usize + 1;
+    let reach = ((limit / resolution).floor().clamp(0.0, 1e9) as usize + 1).min(cells);
     (0..=reach).take_while(move |dy| within(0, *dy)).map(move |dy| {
         let mut dx = 0;
         while dx < reach && within(dx + 1, dy) {
@@ -119,62 +125,8 @@ fn pack_lethal(spat: &[u8], shape: Shape, bits: &mut Vec<u64>) {
 
 /// Returns up to 64 cells as a word, bit `k` set when cell `k` is 255.
 fn lethal64(cells: &[u8]) -> u64 {
-    let mut padded = [0u8; 64];
-    let full = match <&[u8; 64]>::try_from(cells) {
-        Ok(full) => full,
-        Err(_) => {
-            padded.iter_mut().zip(cells).for_each(|(p, c)| *p = *c);
-            &padded
-        }
-    };
-    let (chunks, _) = full.as_chunks::<16>();
-    let halves = chunks
-        .iter()
-        .enumerate()
-        .map(|(k, c)| u64::from(lethal16(c)) << (16 * k));
-    halves.fold(0, |word, half| word | half)
-}
-
-/// Returns sixteen bits, bit `k` set when cell `k` is 255 (SSE2: one compare, one mask).
-#[cfg(target_arch = "x86_64")]
-fn lethal16(cells: &[u8; 16]) -> u16 {
-    use safe_arch::{cmp_eq_mask_i8_m128i, m128i, move_mask_i8_m128i, set_splat_i8_m128i};
-    let lethal = cmp_eq_mask_i8_m128i(m128i::from(*cells), set_splat_i8_m128i(-1));
-    move_mask_i8_m128i(lethal) as u16
-}
-
-/// Returns sixteen bits, bit `k` set when cell `k` is 255.
-#[cfg(not(target_arch = "x86_64"))]
-fn lethal16(cells: &[u8; 16]) -> u16 {
-    let (lo, hi) = cells.split_at(8);
-    u16::from(pack_word(lo) as u8) | (u16::from(pack_word(hi) as u8) << 8)
-}
-
-/// Packs up to 64 cells into a word, bit `k` set when cell `k` is 255.
-#[cfg(any(test, not(target_arch = "x86_64")))]
-fn pack_word(cells: &[u8]) -> u64 {
-    let mut word = 0u64;
-    let mut octets = cells.chunks_exact(8);
-    for (j, octet) in octets.by_ref().enumerate() {
-        let mut bytes = [0u8; 8];
-        bytes.copy_from_slice(octet);
-        word |= u64::from(lethal_byte(u64::from_le_bytes(bytes))) << (8 * j);
-    }
-    let done = cells.len() - octets.remainder().len();
-    for (k, v) in octets.remainder().iter().enumerate() {
-        word |= u64::from(*v == 255) << (done + k);
-    }
-    word
-}
-
-/// Returns a byte whose bit `j` says whether byte `j` of `x` is 255.
-#[cfg(any(test, not(target_arch = "x86_64")))]
-fn lethal_byte(x: u64) -> u8 {
-    let mut t = x & (x >> 4);
-    t &= t >> 2;
-    t &= t >> 1;
-    let lows = t & 0x0101_0101_0101_0101;
-    (lows.wrapping_mul(0x0102_0408_1020_4080) >> 56) as u8
+    let bits = cells.iter().enumerate().map(|(k, c)| u64::from(*c == 255) << k);
+    bits.fold(0, |word, bit| word | bit)
 }
 
 /// Dilates every bit row by one cell to each side: `dst` from `src`, column by column
@@ -217,39 +169,10 @@ fn unpack(bits: &[u64], shape: Shape, row_bits: &mut Vec<u64>, blocked: &mut [bo
 /// Expands one bit row into one flag per cell.
 fn unpack_row(row_bits: &[u64], row: &mut [bool]) {
     for (cells, word) in row.chunks_mut(64).zip(row_bits) {
-        let mut octets = cells.chunks_exact_mut(8);
-        let mut bytes = word.to_le_bytes().into_iter();
-        for (octet, byte) in octets.by_ref().zip(bytes.by_ref()) {
-            octet.copy_from_slice(spread(byte));
-        }
-        let rest = octets.into_remainder();
-        if let Some(byte) = bytes.next() {
-            rest.iter_mut().zip(spread(byte)).for_each(|(b, f)| *b = *f);
+        for (k, cell) in cells.iter_mut().enumerate() {
+            *cell = (word >> k) & 1 == 1;
         }
     }
-}
-
-/// Returns the flags of a byte's bits, bit 0 first.
-fn spread(byte: u8) -> &'static [bool; 8] {
-    SPREAD.get(usize::from(byte)).unwrap_or(&[false; 8])
-}
-
-/// The flags of every byte, bit 0 first.
-static SPREAD: [[bool; 8]; 256] = spread_table();
-
-const fn spread_table() -> [[bool; 8]; 256] {
-    let mut table = [[false; 8]; 256];
-    let mut byte = 0;
-    while byte < 256 {
-        let mut k = 0;
-        while k < 8 {
-            // Evaluated at compile time: an out-of-range index would fail the build, not a tick.
-            table[byte][k] = (byte >> k) & 1 == 1;
-            k += 1;
-        }
-        byte += 1;
-    }
-    table
 }
 
 #[cfg(test)]
@@ -257,27 +180,22 @@ mod tests {
     use super::*;
 
     #[test]
-    fn bit_tricks_pack_and_spread_every_byte() {
-        for byte in 0..=255u8 {
-            let cells: Vec<u8> = (0..8).map(|k| if byte >> k & 1 == 1 { 255 } else { 254 }).collect();
-            assert_eq!(pack_word(&cells), u64::from(byte));
-            let flags: Vec<bool> = (0..8).map(|k| byte >> k & 1 == 1).collect();
-            assert_eq!(SPREAD[usize::from(byte)].to_vec(), flags);
-        }
-        let cells: Vec<u8> = (0..61).map(|k| if k % 3 == 0 { 255 } else { 100 }).collect();
-        let expected = (0..61).filter(|k| k % 3 == 0).fold(0u64, |w, k| w | 1 << k);
-        assert_eq!(pack_word(&cells), expected);
+    fn packing_and_unpacking_round_trip_at_every_length() {
         for len in [0, 1, 15, 16, 17, 33, 61, 63, 64] {
             let cells: Vec<u8> = (0..len).map(|k| [255, 254, 0, 255, 100][k % 5]).collect();
-            assert_eq!(lethal64(&cells), pack_word(&cells), "{len} cells");
+            let word = lethal64(&cells);
+            let mut flags = vec![false; len];
+            unpack_row(&[word], &mut flags);
+            let expected: Vec<bool> = cells.iter().map(|c| *c == 255).collect();
+            assert_eq!(flags, expected, "{len} cells");
         }
     }
 
     #[test]
     fn kernel_of_the_scout_radius() {
-        let widths: Vec<usize> = disk_half_widths(0.35, 0.05).collect();
+        let widths: Vec<usize> = disk_half_widths(0.35, 0.05, 200).collect();
         assert_eq!(widths, vec![7, 6, 6, 6, 5, 4, 3, 0]);
-        let none: Vec<usize> = disk_half_widths(0.0, 0.05).collect();
+        let none: Vec<usize> = disk_half_widths(0.0, 0.05, 200).collect();
         assert_eq!(none, vec![0]);
     }
 

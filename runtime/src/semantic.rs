@@ -3,7 +3,7 @@
 
 use crate::cells::{rect_rows, rect_rows_mut, CellRect};
 use crate::output::TraversabilitySource;
-use crate::program::{Mode, ObjectKind, ObjectRule, SemanticOp};
+use crate::program::{Kind, Mode, ObjectRule, SemanticOp};
 
 /// `C_sem` where geometry stands.
 pub const NONE: u8 = 0;
@@ -14,28 +14,10 @@ pub const LETHAL: u8 = 2;
 
 /// Returns the mean geometric cost over a rectangle of cells.
 pub fn mean_geo(geo: &[u8], width: usize, rect: CellRect) -> f64 {
-    let sum: u64 = rect_rows(geo, width, rect).map(sum_bytes).sum();
+    let sum: u64 = rect_rows(geo, width, rect)
+        .map(|row| row.iter().map(|v| u64::from(*v)).sum::<u64>())
+        .sum();
     sum as f64 / rect.len() as f64
-}
-
-/// Returns the sum of a row of bytes, sixteen at a time.
-fn sum_bytes(row: &[u8]) -> u64 {
-    let (chunks, rest) = row.as_chunks::<16>();
-    chunks.iter().map(sum16).sum::<u64>() + rest.iter().map(|v| u64::from(*v)).sum::<u64>()
-}
-
-/// Returns the sum of sixteen bytes (SSE2: one sum of absolute differences against zero).
-#[cfg(target_arch = "x86_64")]
-fn sum16(bytes: &[u8; 16]) -> u64 {
-    use safe_arch::{m128i, sum_of_u8_abs_diff_m128i, zeroed_m128i};
-    let halves: [u64; 2] = sum_of_u8_abs_diff_m128i(m128i::from(*bytes), zeroed_m128i()).into();
-    halves[0] + halves[1]
-}
-
-/// Returns the sum of sixteen bytes.
-#[cfg(not(target_arch = "x86_64"))]
-fn sum16(bytes: &[u8; 16]) -> u64 {
-    bytes.iter().map(|v| u64::from(*v)).sum()
 }
 
 /// Returns whether an object is traversable at this tick, and how that was decided.
@@ -60,7 +42,7 @@ pub fn semantic_value(rule: &ObjectRule, traversable: bool, mode: Mode) -> u8 {
     let stated_yes = matches!(rule.semantic, SemanticOp::Stated { value: true, .. });
     match mode {
         Mode::Paper => FREE,
-        Mode::Default if stated_yes && rule.kind == ObjectKind::SoftObstacle => FREE,
+        Mode::Default if stated_yes && rule.kind == Kind::SoftObstacle => FREE,
         Mode::Default => NONE,
     }
 }
@@ -79,24 +61,5 @@ pub fn fuse(geo: &[u8], sem: &[u8], fused: &mut [u8]) {
         let free = u8::from(*s == FREE).wrapping_neg();
         let lethal = u8::from(*s >= LETHAL).wrapping_neg();
         *i = (*g & keep) | (100 & free) | lethal;
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn byte_sums_match_a_plain_sum_at_every_length() {
-        let bytes: Vec<u8> = (0..100u32).map(|k| (k * 37 % 256) as u8).collect();
-        for len in 0..bytes.len() {
-            let row = &bytes[..len];
-            assert_eq!(
-                sum_bytes(row),
-                row.iter().map(|v| u64::from(*v)).sum::<u64>(),
-                "length {len}"
-            );
-        }
-        assert_eq!(sum_bytes(&[255; 33]), 255 * 33);
     }
 }

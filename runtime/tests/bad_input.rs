@@ -3,7 +3,7 @@
 mod common;
 
 use common::*;
-use runtime::frame::{Frame, FrameObject, GridSource, ParamOverrides, Pose};
+use runtime::frame::{Frame, FrameObject, GridSource, Overrider, ParamOverrides, ParamValue, Pose};
 use runtime::program::Mode;
 use runtime::{GridSpec, Runtime, RuntimeConfig, TickError};
 
@@ -215,24 +215,43 @@ fn unusable_grids_and_poses_are_errors() {
 
 #[test]
 fn invalid_parameter_overrides_are_errors() {
+    let mut frame_params = ParamOverrides::default();
+    let err = frame_params
+        .set("alpha", ParamValue::Number(-1.0), Overrider::Frame)
+        .unwrap_err();
+    assert!(err.to_string().contains("alpha"), "{err}");
+    // Each override is in range, but together with the program's h_max they break a relation.
+    frame_params
+        .set("z_min", ParamValue::Number(2.0), Overrider::Frame)
+        .unwrap();
     let mut rt = runtime();
     let frame = Frame {
-        params: ParamOverrides {
-            alpha: Some(-1.0),
-            ..Default::default()
-        },
+        params: frame_params.clone(),
         ..Frame::default()
     };
     let err = rt.tick(&frame).unwrap_err();
     assert!(matches!(err, TickError::Params(_)));
-    assert!(err.to_string().contains("alpha"), "{err}");
+    assert!(err.to_string().contains("z_min"), "{err}");
     let config = RuntimeConfig {
-        params: ParamOverrides {
-            z_min_m: Some(2.0),
-            ..Default::default()
-        },
+        params: frame_params,
         ..Default::default()
     };
     let err = Runtime::new(car_program(Mode::Default), config).unwrap_err();
     assert!(err.to_string().contains("z_min"), "{err}");
+}
+
+#[test]
+fn a_frame_may_not_change_the_mode_or_set_an_out_of_range_value() {
+    for (text, expected) in [
+        (r#"{"params": {"mode": "paper"}}"#, "a frame may not set `mode`"),
+        (r#"{"params": {"tau": 1e9}}"#, "`tau` must be between 0 and 255"),
+        (r#"{"params": {"tau": -1}}"#, "`tau` must be between 0 and 255"),
+        (r#"{"params": {"c_max": 10}}"#, "a frame may not set `c_max`"),
+        (r#"{"params": {"tua": 1}}"#, "did you mean `tau`?"),
+    ] {
+        let err = serde_json::from_str::<Frame>(text).unwrap_err().to_string();
+        assert!(err.contains(expected), "{text}: {err}");
+    }
+    let ok: Frame = serde_json::from_str(r#"{"params": {"margin_m": 0.3, "tau": 140}}"#).unwrap();
+    assert_eq!(ok.params.get("margin"), Some(ParamValue::Number(0.3)));
 }

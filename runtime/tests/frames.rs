@@ -3,7 +3,7 @@
 mod common;
 
 use common::*;
-use runtime::frame::{Frame, GridSource, RollingWindow};
+use runtime::frame::{Frame, GridSource, Overrider, ParamOverrides, ParamValue, RollingWindow};
 use runtime::program::Mode;
 use runtime::{Runtime, RuntimeConfig};
 
@@ -124,8 +124,12 @@ fn the_mode_comes_from_the_program_unless_the_config_overrides_it() {
     let frame = car_frame();
     let (ix, iy) = cell_at(&grid_10m(), 1.525, 0.775);
     let spat_of = |program_mode: Mode, config_mode: Option<Mode>| {
+        let mut params = ParamOverrides::default();
+        if let Some(mode) = config_mode {
+            params.set("mode", ParamValue::Mode(mode), Overrider::Run).unwrap();
+        }
         let config = RuntimeConfig {
-            mode: config_mode,
+            params,
             ..Default::default()
         };
         let mut rt = Runtime::new(car_program(program_mode), config).unwrap();
@@ -141,7 +145,10 @@ fn the_mode_comes_from_the_program_unless_the_config_overrides_it() {
 #[test]
 fn frame_overrides_change_the_margin() {
     let mut frame = car_frame();
-    frame.params.margin_m = Some(0.5);
+    frame
+        .params
+        .set("margin_m", ParamValue::Number(0.5), Overrider::Frame)
+        .unwrap();
     let mut rt = Runtime::new(car_program(Mode::Default), RuntimeConfig::default()).unwrap();
     let covered = rt
         .tick(&frame)

@@ -1,10 +1,10 @@
 //! After the first tick, ticks of same-size frames allocate nothing.
 
-use runtime::bench::synthetic_frame;
 use runtime::frame::GridSource;
 use runtime::{Runtime, RuntimeConfig};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
+use testkit::synthetic_frame;
 
 struct Counting;
 

@@ -3,23 +3,16 @@
 mod common;
 
 use common::*;
-use runtime::program::{Mode, ObjectKind, Params, Side, Speed};
+use runtime::program::{Kind, Params, Side, Speed};
 use runtime::{Program, ProgramError, Runtime, RuntimeConfig, RuntimeError};
 
 fn sample() -> Program {
     let params = Params::default();
-    let car = rule(
-        "car",
-        ObjectKind::SolidObstacle,
-        None,
-        Some(Side::Left),
-        Some(Speed::Slow),
-        &params,
-    );
-    let curtain = rule("curtain", ObjectKind::SoftObstacle, Some(true), None, None, &params);
+    let car = rule("car", Kind::SolidObstacle, None, Some(Side::Left), Some(Speed::Slow));
+    let curtain = rule("curtain", Kind::SoftObstacle, Some(true), None, None);
     let classes = vec![
-        entry("car", ObjectKind::SolidObstacle, &["car", "cars"]),
-        entry("curtain", ObjectKind::SoftObstacle, &[]),
+        entry("car", Kind::SolidObstacle, &["car", "cars"]),
+        entry("curtain", Kind::SoftObstacle, &[]),
     ];
     program(params, classes, vec![car, curtain])
 }
@@ -39,14 +32,26 @@ fn json_and_yaml_round_trip() {
 #[test]
 fn another_version_is_reported_before_its_unknown_fields() {
     let mut value: serde_json::Value = serde_json::from_str(&sample().to_json_pretty().unwrap()).unwrap();
-    value["version"] = 2.into();
+    value["version"] = 3.into();
     value["params"]["new_knob"] = 1.into();
-    value["layers_v2"] = serde_json::json!({"anything": true});
+    value["layers_v3"] = serde_json::json!({"anything": true});
     let err = Program::from_json(&value.to_string()).unwrap_err();
-    assert_eq!(err, ProgramError::Version(2));
-    assert!(err.to_string().contains("version 2 is not supported"), "{err}");
+    assert_eq!(err, ProgramError::Version(3));
+    assert!(err.to_string().contains("version 3 is not supported"), "{err}");
     let yaml = serde_yaml::to_string(&value).unwrap();
-    assert_eq!(Program::from_yaml(&yaml).unwrap_err(), ProgramError::Version(2));
+    assert_eq!(Program::from_yaml(&yaml).unwrap_err(), ProgramError::Version(3));
+}
+
+#[test]
+fn a_version_1_program_says_to_recompile() {
+    // The shape of version 1: derived costs and speeds beside the facts.
+    let v1 = r#"{"format": "normnav-layer-program", "version": 1, "params": {}, "vocabulary": {},
+                 "objects": [{"class": "car", "directional": {"side": "left", "c1": 0, "c2": 127.5, "c3": 255}}]}"#;
+    let err = Program::from_json(v1).unwrap_err();
+    assert_eq!(err, ProgramError::Version(1));
+    let message = err.to_string();
+    assert!(message.contains("version 1 is not supported"), "{message}");
+    assert!(message.contains("recompile the rules with this normc"), "{message}");
 }
 
 #[test]
@@ -80,7 +85,7 @@ fn validation_rejects_broken_invariants() {
     assert!(invalid(p).contains("alpha"));
     let mut p = sample();
     p.params.robot_radius_m = 35.0;
-    assert!(invalid(p).contains("`robot_radius` must be at most 20 m"));
+    assert!(invalid(p).contains("`robot_radius` must be between 0 and 20 m"));
     let mut p = sample();
     p.params.c_min = 200.0;
     p.params.c_max = 100.0;
@@ -90,7 +95,10 @@ fn validation_rejects_broken_invariants() {
     assert!(invalid(p).contains("c_max"));
     let mut p = sample();
     p.params.speed_slow_mps = -0.3;
-    assert!(invalid(p).contains("speeds"));
+    assert!(invalid(p).contains("`speed.slow` must be greater than 0"));
+    let mut p = sample();
+    p.params.speed_slow_mps = 1.0;
+    assert!(invalid(p).contains("`speed.slow` must be at most `speed.normal`"));
     let mut p = sample();
     p.params.tau = f64::NAN;
     assert!(invalid(p).contains("tau"));
@@ -101,13 +109,7 @@ fn validation_rejects_broken_invariants() {
     p.vocabulary.classes[1].labels.push("Cars".into());
     assert!(invalid(p).contains("`cars`"));
     let mut p = sample();
-    p.objects[0].directional.as_mut().unwrap().mode = Mode::Paper;
-    assert!(invalid(p).contains("mode"));
-    let mut p = sample();
-    p.objects[0].velocity.as_mut().unwrap().cost = 200;
-    assert!(invalid(p).contains("velocity cost"));
-    let mut p = sample();
-    p.objects[0].kind = ObjectKind::Agent;
+    p.objects[0].kind = Kind::Agent;
     assert!(invalid(p).contains("kind"));
     let mut p = sample();
     p.version = 7;

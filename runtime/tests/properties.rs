@@ -5,15 +5,10 @@ mod common;
 use common::*;
 use proptest::prelude::*;
 use runtime::frame::{Frame, FrameObject, GridSource, Pose};
-use runtime::program::{Mode, ObjectKind, Params, SemanticOp, Side, Speed};
+use runtime::program::{Kind, Mode, Params, SemanticOp, Side, Speed};
 use runtime::{GridSpec, Runtime, RuntimeConfig};
 
-const KINDS: [ObjectKind; 4] = [
-    ObjectKind::SolidObstacle,
-    ObjectKind::SoftObstacle,
-    ObjectKind::Region,
-    ObjectKind::Agent,
-];
+const KINDS: [Kind; 4] = [Kind::SolidObstacle, Kind::SoftObstacle, Kind::Region, Kind::Agent];
 const SIDES: [Side; 3] = [Side::Left, Side::Right, Side::Middle];
 const SPEEDS: [Speed; 3] = [Speed::Slow, Speed::Normal, Speed::Fast];
 
@@ -83,7 +78,7 @@ fn build(case: &Case) -> (runtime::Program, Frame) {
     for (i, (kind, stated, side, speed)) in case.rules.iter().enumerate() {
         let kind = KINDS[*kind];
         // The compiler only lets soft obstacles and regions be stated traversable.
-        let stated = stated.filter(|v| !*v || matches!(kind, ObjectKind::SoftObstacle | ObjectKind::Region));
+        let stated = stated.filter(|v| !*v || matches!(kind, Kind::SoftObstacle | Kind::Region));
         let name = format!("class{i}");
         classes.push(entry(&name, kind, &[&format!("label {i}")]));
         rules.push(rule(
@@ -92,7 +87,6 @@ fn build(case: &Case) -> (runtime::Program, Frame) {
             stated,
             side.map(|s| SIDES[s]),
             speed.map(|s| SPEEDS[s]),
-            &params,
         ));
     }
     let objects = case
@@ -156,7 +150,7 @@ proptest! {
         let soft_yes: Vec<[f64; 4]> = frame.objects.iter().filter(|o| {
             let class = o.label.split_whitespace().last().unwrap();
             let r = &program.objects[class.parse::<usize>().unwrap()];
-            r.kind == ObjectKind::SoftObstacle && matches!(r.semantic, SemanticOp::Stated { value: true, .. })
+            r.kind == Kind::SoftObstacle && matches!(r.semantic, SemanticOp::Stated { value: true, .. })
         }).map(|o| o.bbox).collect();
         for iy in 0..spec.height {
             for ix in 0..spec.width {
@@ -228,8 +222,8 @@ fn single_box(
         mode,
         ..Params::default()
     };
-    let r = rule("lane", ObjectKind::Region, None, Some(side), None, &params);
-    let p = program(params, vec![entry("lane", ObjectKind::Region, &[])], vec![r]);
+    let r = rule("lane", Kind::Region, None, Some(side), None);
+    let p = program(params, vec![entry("lane", Kind::Region, &[])], vec![r]);
     let frame = Frame {
         grid: GridSource::Fixed(small_grid()),
         robot: Pose { x: 0.0, y: 0.0, yaw },

@@ -5,21 +5,21 @@ mod common;
 use common::*;
 use nalgebra::Point2;
 use runtime::frame::{Frame, FrameObject, GridSource};
-use runtime::program::{ObjectKind, Params, RobotRule, Speed};
+use runtime::program::{Kind, Params, RobotRule, Speed};
 use runtime::velocity::{lookahead, speed_for_value, speed_limit_at, SpeedSource};
 use runtime::{Runtime, RuntimeConfig};
 
 fn two_zones(robot: Option<Speed>) -> (runtime::Program, Frame) {
     let params = Params::default();
-    let car = rule("car", ObjectKind::SolidObstacle, None, None, Some(Speed::Slow), &params);
-    let crossing = rule("crosswalk", ObjectKind::Region, None, None, Some(Speed::Fast), &params);
+    let car = rule("car", Kind::SolidObstacle, None, None, Some(Speed::Slow));
+    let crossing = rule("crosswalk", Kind::Region, None, None, Some(Speed::Fast));
     let classes = vec![
-        entry("car", ObjectKind::SolidObstacle, &[]),
-        entry("crosswalk", ObjectKind::Region, &[]),
+        entry("car", Kind::SolidObstacle, &[]),
+        entry("crosswalk", Kind::Region, &[]),
     ];
     let mut p = program(params.clone(), classes, vec![car, crossing]);
     p.robot = RobotRule {
-        velocity: robot.map(|s| speed_op(s, &params)),
+        velocity: robot.map(speed_op),
     };
     let frame = Frame {
         grid: GridSource::Fixed(grid_10m()),

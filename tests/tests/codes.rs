@@ -18,7 +18,7 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
 fn emitted_codes() -> Vec<(String, PathBuf)> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let mut files = Vec::new();
-    for dir in ["grammar/src", "compiler/src"] {
+    for dir in ["grammar/src", "compiler/src", "compiler/nl/src", "compiler/cli/src"] {
         rust_files(&root.join(dir), &mut files);
     }
     let mut codes = Vec::new();

@@ -93,9 +93,16 @@ fn a_program_of_another_version_is_refused_clearly() {
     let json = program
         .to_json_pretty()
         .expect("json")
-        .replacen("\"version\": 1", "\"version\": 2", 1);
-    let err = Program::from_json(&json).expect_err("version 2 is refused");
-    assert!(err.to_string().contains("version 2"), "{err}");
+        .replacen("\"version\": 2", "\"version\": 3", 1);
+    let err = Program::from_json(&json).expect_err("version 3 is refused");
+    assert!(err.to_string().contains("version 3"), "{err}");
+    // A version 1 program (derived costs beside the facts) says to recompile.
+    let old = program
+        .to_json_pretty()
+        .expect("json")
+        .replacen("\"version\": 2", "\"version\": 1", 1);
+    let err = Program::from_json(&old).expect_err("version 1 is refused");
+    assert!(err.to_string().contains("recompile the rules with this normc"), "{err}");
 }
 
 fn worked_check_frame() -> Frame {

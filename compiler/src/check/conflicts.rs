@@ -5,12 +5,12 @@
 //! duplicate-rule lint (L303) reports it.
 
 use super::fxhash::{map_with_capacity, FxHashMap};
-use crate::model::{CheckedRule, FieldKind, FieldValue};
+use crate::model::{CheckedRule, Field, FieldValue};
 use grammar::{Diagnostic, Span};
 use runtime::program::Scope;
 
 /// A key naming one field of one target in one scope (`None` is the robot).
-pub type FieldKey<'a> = (Option<&'a str>, FieldKind, Scope);
+pub type FieldKey<'a> = (Option<&'a str>, Field, Scope);
 
 /// One field of one rule, with the value first given for its (target, field, scope).
 #[derive(Debug, Clone, Copy)]
@@ -31,7 +31,7 @@ pub fn first_values(rules: &[CheckedRule]) -> Vec<FieldUse<'_>> {
     let mut out = Vec::with_capacity(rules.len());
     for rule in rules {
         for (value, span) in rule.fields() {
-            let key = (rule.class(), value.kind(), rule.scope);
+            let key = (rule.class(), value.field(), rule.scope);
             let earlier = first.get(&key).copied();
             if earlier.is_none() {
                 first.insert(key, (value, span));
@@ -60,7 +60,7 @@ pub fn check_conflicts(rules: &[CheckedRule], diags: &mut Vec<Diagnostic>) {
 }
 
 fn conflict(rule: &CheckedRule, value: FieldValue, span: Span, first: FieldValue, first_span: Span) -> Diagnostic {
-    let field = value.kind().name();
+    let field = value.field().word();
     let target = rule
         .class()
         .map_or_else(|| "the robot".to_string(), |c| format!("`{c}`"));

@@ -3,11 +3,11 @@
 //! Codes: E101 unknown field, E102 wrong value, E103 field given twice, E104 rule
 //! with no field, E105 robot-wide rule with `side` or `traversable`.
 
-use super::suggest::{closest, one_of};
-use crate::model::{FieldKind, FieldValue, Spanned};
-use grammar::ast::{Field, Rule};
+use crate::model::{Field, FieldValue, Spanned};
+use grammar::ast::{Field as FieldNode, Rule};
 use grammar::{Diagnostic, Node, Span};
-use runtime::program::{Side, Speed};
+use vocab::suggest::{closest, one_of};
+use vocab::{Side, Speed, Traversable};
 
 /// The well-typed fields of one rule.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -17,7 +17,7 @@ pub struct TypedFields {
     /// Speed, when given and well-typed.
     pub speed: Option<Spanned<Speed>>,
     /// Traversability, when given and well-typed.
-    pub traversable: Option<Spanned<bool>>,
+    pub traversable: Option<Spanned<Traversable>>,
 }
 
 impl TypedFields {
@@ -38,18 +38,17 @@ pub fn type_fields(rule: &Rule, robot: bool, diags: &mut Vec<Diagnostic>) -> Typ
     }
     let mut seen: [Option<Span>; 3] = [None; 3];
     for field in &rule.fields {
-        let Some(kind) = FieldKind::from_name(&field.node.name.node) else {
+        let Some(kind) = Field::from_word(&field.node.name.node) else {
             diags.push(unknown_field(&field.node));
             continue;
         };
-        let slot = seen.get_mut(kind as usize);
-        if let Some(Some(first)) = slot.as_deref() {
+        // `Field::ALL` holds every field, so each has a slot.
+        let slot = &mut seen[Field::ALL.iter().position(|f| *f == kind).unwrap_or(0)];
+        if let Some(first) = slot {
             diags.push(given_twice(kind, field.span, *first));
             continue;
         }
-        if let Some(s) = slot {
-            *s = Some(field.span);
-        }
+        *slot = Some(field.span);
         if let Some(value) = type_field(kind, field, robot, diags) {
             typed.set(value, field.span);
         }
@@ -57,8 +56,8 @@ pub fn type_fields(rule: &Rule, robot: bool, diags: &mut Vec<Diagnostic>) -> Typ
     typed
 }
 
-fn type_field(kind: FieldKind, field: &Node<Field>, robot: bool, diags: &mut Vec<Diagnostic>) -> Option<FieldValue> {
-    if robot && kind != FieldKind::Speed {
+fn type_field(kind: Field, field: &Node<FieldNode>, robot: bool, diags: &mut Vec<Diagnostic>) -> Option<FieldValue> {
+    if robot && kind != Field::Speed {
         diags.push(robot_field(kind, field.span));
         return None;
     }
@@ -71,8 +70,8 @@ fn type_field(kind: FieldKind, field: &Node<Field>, robot: bool, diags: &mut Vec
 }
 
 /// Returns the field a value word belongs to, if any.
-pub fn field_of_value(word: &str) -> Option<FieldKind> {
-    FieldKind::ALL.into_iter().find(|f| f.values().contains(&word))
+pub fn field_of_value(word: &str) -> Option<Field> {
+    Field::ALL.iter().copied().find(|f| f.values().contains(&word))
 }
 
 fn no_field(target: Span) -> Diagnostic {
@@ -85,7 +84,7 @@ fn no_field(target: Span) -> Diagnostic {
     .with_help("give at least one of `side`, `speed` or `traversable`, e.g. `car: side left`")
 }
 
-fn unknown_field(field: &Field) -> Diagnostic {
+fn unknown_field(field: &FieldNode) -> Diagnostic {
     let name = &field.name.node;
     let diag = Diagnostic::error(
         "E101",
@@ -93,20 +92,19 @@ fn unknown_field(field: &Field) -> Diagnostic {
         field.name.span,
         "not a field",
     );
-    let names: Vec<&str> = FieldKind::ALL.iter().map(|f| f.name()).collect();
-    if let Some(best) = closest(name, &names) {
+    if let Some(best) = closest(name, Field::WORDS.iter().copied()) {
         return diag.with_help(format!("did you mean `{best}`?"));
     }
     if let Some(kind) = field_of_value(name) {
-        return diag.with_help(format!("`{name}` is a {}: write `{} {name}`", kind.noun(), kind.name()));
+        return diag.with_help(format!("`{name}` is a {}: write `{} {name}`", kind.noun(), kind.word()));
     }
     diag.with_help("a rule's fields are `side`, `speed` and `traversable`")
 }
 
-fn given_twice(kind: FieldKind, again: Span, first: Span) -> Diagnostic {
+fn given_twice(kind: Field, again: Span, first: Span) -> Diagnostic {
     Diagnostic::error(
         "E103",
-        format!("field `{}` given twice in one rule", kind.name()),
+        format!("field `{}` given twice in one rule", kind.word()),
         again,
         "given again here",
     )
@@ -114,21 +112,21 @@ fn given_twice(kind: FieldKind, again: Span, first: Span) -> Diagnostic {
     .with_help("a rule gives each field at most once; remove one of them")
 }
 
-fn robot_field(kind: FieldKind, span: Span) -> Diagnostic {
+fn robot_field(kind: Field, span: Span) -> Diagnostic {
     Diagnostic::error(
         "E105",
-        format!("a robot-wide rule cannot have `{}`", kind.name()),
+        format!("a robot-wide rule cannot have `{}`", kind.word()),
         span,
         "only `speed` applies to the robot itself",
     )
     .with_help(format!(
         "robot-wide rules take only `speed`; to say `{}` about an object, name it: `road: {} ...`",
-        kind.name(),
-        kind.name()
+        kind.word(),
+        kind.word()
     ))
 }
 
-fn wrong_value(kind: FieldKind, value: &Node<String>) -> Diagnostic {
+fn wrong_value(kind: Field, value: &Node<String>) -> Diagnostic {
     let word = &value.node;
     let message = format!("expected {}, found `{word}`", one_of(kind.values()));
     let diag = Diagnostic::error("E102", message, value.span, format!("not a {}", kind.noun()));
@@ -136,10 +134,10 @@ fn wrong_value(kind: FieldKind, value: &Node<String>) -> Diagnostic {
         return diag.with_help(format!(
             "`{word}` is a {}: write `{} {word}`",
             other.noun(),
-            other.name()
+            other.word()
         ));
     }
-    match closest(word, kind.values()) {
+    match closest(word, kind.values().iter().copied()) {
         Some(best) => diag.with_help(format!("did you mean `{best}`?")),
         None => diag,
     }
@@ -161,7 +159,7 @@ mod tests {
             .map(|(i, (n, v))| {
                 let s = 10 * i;
                 node(
-                    Field {
+                    FieldNode {
                         name: node(n.to_string(), s, s + 4),
                         value: node(v.to_string(), s + 5, s + 9),
                     },
@@ -191,7 +189,7 @@ mod tests {
         assert!(c.is_empty());
         assert_eq!(t.side.map(|s| s.value), Some(Side::Left));
         assert_eq!(t.speed.map(|s| s.value), Some(Speed::Slow));
-        assert_eq!(t.traversable.map(|s| s.value), Some(false));
+        assert_eq!(t.traversable.map(|s| s.value), Some(Traversable::No));
     }
 
     #[test]

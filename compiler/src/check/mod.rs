@@ -14,7 +14,6 @@ pub mod overrides;
 pub mod params;
 pub mod resolve;
 pub mod safety;
-pub mod suggest;
 
 use crate::model::{Checked, CheckedRule, Context, Source, TargetRef};
 use grammar::ast::{Item, Rule};

@@ -6,7 +6,7 @@
 //! holds (a later different value is a conflict, E120; the same value a duplicate, L303).
 
 use super::fxhash::{map_with_capacity, FxHashMap};
-use crate::model::{CheckedRule, FieldKind, FieldValue, Override};
+use crate::model::{CheckedRule, Field, FieldValue, Override};
 use grammar::Span;
 use runtime::program::Scope;
 use std::collections::hash_map::Entry;
@@ -48,11 +48,11 @@ impl Effective {
 }
 
 /// Returns the effective value of every (target, field) (`None` is the robot).
-pub fn effective(rules: &[CheckedRule]) -> FxHashMap<(Option<&str>, FieldKind), Effective> {
-    let mut map: FxHashMap<(Option<&str>, FieldKind), Effective> = map_with_capacity(2 * rules.len());
+pub fn effective(rules: &[CheckedRule]) -> FxHashMap<(Option<&str>, Field), Effective> {
+    let mut map: FxHashMap<(Option<&str>, Field), Effective> = map_with_capacity(2 * rules.len());
     for (i, rule) in rules.iter().enumerate() {
         for (value, span) in rule.fields() {
-            match map.entry((rule.class(), value.kind())) {
+            match map.entry((rule.class(), value.field())) {
                 Entry::Occupied(mut held) => held.get_mut().fold(value, span, i, rule.scope),
                 Entry::Vacant(slot) => {
                     let online = rule.scope == Scope::Online;

@@ -1,220 +1,147 @@
-//! Parameter checks: names, units, value kinds and ranges.
+//! Parameter checks: names, units, value kinds and ranges, all read from the parameter
+//! table (`vocab::params`).
 //!
 //! Codes: E110 unknown parameter, E111 parameter given twice, E112 wrong or unknown
 //! unit, E113 number where a word is needed or the other way round, E114 value out
-//! of range, E115 unknown mode. Lengths are converted to metres and speeds to metres
-//! per second; a parameter with an error keeps its default so one mistake does not
-//! cascade.
+//! of range (the table's ranges and relations), E115 unknown mode. Lengths are
+//! converted to metres and speeds to metres per second; a parameter with an error keeps
+//! its default so one mistake does not cascade.
 
-use super::suggest::{closest, one_of};
 use crate::model::ParamSetting;
 use grammar::ast::{Item, Param, ParamValue};
 use grammar::{Diagnostic, File, Span};
-use runtime::program::{Mode, Params};
 use std::collections::HashMap;
-
-/// What a parameter measures, which decides its units.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Quantity {
-    /// A plain number (alpha, tau, costs).
-    Unitless,
-    /// A length: m, cm, mm.
-    Length,
-    /// A speed: m/s, km/h, cm/s.
-    Speed,
-    /// A word (`mode`).
-    Word,
-}
-
-impl Quantity {
-    /// Returns the units of the quantity.
-    pub fn units(self) -> &'static [&'static str] {
-        match self {
-            Self::Length => &["m", "cm", "mm"],
-            Self::Speed => &["m/s", "km/h", "cm/s"],
-            Self::Unitless | Self::Word => &[],
-        }
-    }
-
-    /// Returns the SI unit the value is assumed to be in when written without one.
-    pub fn si_unit(self) -> Option<&'static str> {
-        match self {
-            Self::Length => Some("m"),
-            Self::Speed => Some("m/s"),
-            Self::Unitless | Self::Word => None,
-        }
-    }
-
-    fn noun(self) -> &'static str {
-        match self {
-            Self::Length => "a length",
-            Self::Speed => "a speed",
-            Self::Unitless => "a plain number",
-            Self::Word => "a word",
-        }
-    }
-}
-
-/// Every parameter name with what it measures.
-pub const PARAMS: &[(&str, Quantity)] = &[
-    ("alpha", Quantity::Unitless),
-    ("margin", Quantity::Length),
-    ("tau", Quantity::Unitless),
-    ("c_min", Quantity::Unitless),
-    ("c_max", Quantity::Unitless),
-    ("speed.slow", Quantity::Speed),
-    ("speed.normal", Quantity::Speed),
-    ("speed.fast", Quantity::Speed),
-    ("max_speed", Quantity::Speed),
-    ("z_min", Quantity::Length),
-    ("h_max", Quantity::Length),
-    ("robot_radius", Quantity::Length),
-    ("mode", Quantity::Word),
-];
+use vocab::params::{self, ParamSpec, ParamValue as Value, Quantity};
+use vocab::suggest::{closest, one_of};
+use vocab::{Params, Unit};
 
 /// Returns what a parameter measures, or `None` for an unknown name.
 pub fn quantity(name: &str) -> Option<Quantity> {
-    PARAMS.iter().find(|(n, _)| *n == name).map(|(_, q)| *q)
-}
-
-/// Returns a unit's quantity and the number its values are divided by to get SI units.
-pub fn unit(unit: &str) -> Option<(Quantity, f64)> {
-    let unit = grammar::ast::Unit::parse(unit)?;
-    let quantity = match unit.dimension() {
-        grammar::ast::Dimension::Length => Quantity::Length,
-        grammar::ast::Dimension::Speed => Quantity::Speed,
-    };
-    Some((quantity, unit.per_si()))
-}
-
-/// Converts a value to SI: divides by the unit's divisor and rounds to 12 significant digits,
-/// so that decimal input stays decimal (`5.4 km/h` is 1.5 m/s, `35 cm` is 0.35 m).
-pub fn to_si(value: f64, divisor: f64) -> f64 {
-    if divisor == 1.0 {
-        return value;
-    }
-    let exact = value / divisor;
-    format!("{exact:.11e}").parse().unwrap_or(exact)
-}
-
-/// A typed parameter value.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Value {
-    Number(f64),
-    Mode(Mode),
+    params::PARAMS.iter().find(|p| p.name == name).map(|p| p.quantity)
 }
 
 /// Checks every `param` line; returns the effective parameters and the settings in source order.
 pub fn check_params(file: &File, diags: &mut Vec<Diagnostic>) -> (Params, Vec<ParamSetting>) {
-    let mut params = Params::default();
+    let mut values = Params::default();
     let mut settings: Vec<ParamSetting> = Vec::new();
     let mut seen: HashMap<&str, Span> = HashMap::new();
     for item in &file.items {
         let Item::Param(param) = &item.node else { continue };
-        let Some((name, q)) = PARAMS.iter().find(|(n, _)| *n == param.name.node) else {
+        let Some(spec) = params::PARAMS.iter().find(|p| p.name == param.name.node) else {
             diags.push(unknown_param(param));
             continue;
         };
-        if let Some(first) = seen.get(name) {
-            diags.push(given_twice(name, param.name.span, *first));
+        if let Some(first) = seen.get(spec.name) {
+            diags.push(given_twice(spec.name, param.name.span, *first));
             continue;
         }
-        seen.insert(name, param.name.span);
-        if let Some(value) = type_value(name, *q, param, diags) {
-            set(&mut params, name, value);
-            let setting = ParamSetting {
-                name: name.to_string(),
+        seen.insert(spec.name, param.name.span);
+        if let Some(value) = type_value(spec, param, diags) {
+            // `type_value` gives a value of the parameter's own kind.
+            spec.set(&mut values, value);
+            settings.push(ParamSetting {
+                name: spec.name.to_string(),
                 span: item.span,
                 value_span: param.value.span,
-            };
-            settings.push(setting);
+            });
         }
     }
-    check_ranges(&params, &settings, diags);
-    (params, settings)
+    check_ranges(&values, &settings, diags);
+    (values, settings)
 }
 
-fn type_value(name: &str, q: Quantity, param: &Param, diags: &mut Vec<Diagnostic>) -> Option<Value> {
-    let span = param.value.span;
-    let result = match (&param.value.node, q) {
-        (ParamValue::Word(w), Quantity::Word) => mode(w).map(Value::Mode).ok_or_else(|| unknown_mode(w, span)),
+fn type_value(spec: &ParamSpec, param: &Param, diags: &mut Vec<Diagnostic>) -> Option<Value> {
+    let (name, span) = (spec.name, param.value.span);
+    let result = match (&param.value.node, spec.quantity) {
+        (ParamValue::Word(w), Quantity::Word) => spec.parse_word(w).ok_or_else(|| unknown_word(spec, w, span)),
         (ParamValue::Number { text, .. }, Quantity::Word) => Err(Diagnostic::error(
             "E113",
             format!("`{name}` takes a word, found the number `{text}`"),
             span,
             "expected a word",
         )
-        .with_help("write `param mode = default` or `param mode = paper`")),
+        .with_help(word_help(spec))),
         (ParamValue::Word(w), _) => Err(Diagnostic::error(
             "E113",
             format!("`{name}` takes a number, found the word `{w}`"),
             span,
             "expected a number",
         )
-        .with_help(number_help(name, q))),
-        (ParamValue::Number { value, unit, .. }, _) => convert(name, q, *value, unit.as_ref()).map(Value::Number),
+        .with_help(number_help(spec))),
+        (ParamValue::Number { value, unit, .. }, _) => convert(spec, *value, unit.as_ref()).map(Value::Number),
     };
     result.map_err(|d| diags.push(d)).ok()
 }
 
-fn number_help(name: &str, q: Quantity) -> String {
-    let default = numeric(&Params::default(), name).unwrap_or(1.0);
-    match q.si_unit() {
+fn word_help(spec: &ParamSpec) -> String {
+    let examples: Vec<String> = spec
+        .words()
+        .iter()
+        .map(|w| format!("`param {} = {w}`", spec.name))
+        .collect();
+    format!("write {}", examples.join(" or "))
+}
+
+fn number_help(spec: &ParamSpec) -> String {
+    let (name, default) = (spec.name, spec.default_value());
+    match spec.quantity.si_unit() {
         Some(u) => format!("write a number with a unit, e.g. `param {name} = {default} {u}` (the default)"),
         None => format!("write a number, e.g. `param {name} = {default}` (the default)"),
     }
 }
 
-fn mode(word: &str) -> Option<Mode> {
-    match word {
-        "default" => Some(Mode::Default),
-        "paper" => Some(Mode::Paper),
-        _ => None,
-    }
-}
-
-fn unknown_mode(word: &str, span: Span) -> Diagnostic {
+fn unknown_word(spec: &ParamSpec, word: &str, span: Span) -> Diagnostic {
     let diag = Diagnostic::error(
         "E115",
-        format!("unknown mode `{word}`: expected `default` or `paper`"),
+        format!("unknown {} `{word}`: expected {}", spec.name, one_of(spec.words())),
         span,
-        "not a mode",
+        format!("not a {}", spec.name),
     );
-    match closest(word, &["default", "paper"]) {
+    match closest(word, spec.words().iter().copied()) {
         Some(best) => diag.with_help(format!("did you mean `{best}`?")),
-        None => diag.with_help("`default` follows the costmap conventions, `paper` the paper's equations literally"),
+        None => diag.with_help(spec.help),
     }
 }
 
 /// Converts a number with an optional unit to SI, reporting a unit of the wrong kind.
-fn convert(name: &str, q: Quantity, value: f64, written: Option<&grammar::Node<String>>) -> Result<f64, Diagnostic> {
+fn convert(spec: &ParamSpec, value: f64, written: Option<&grammar::Node<String>>) -> Result<f64, Diagnostic> {
     let Some(u) = written else { return Ok(value) };
-    let units = q.units();
-    match unit(&u.node) {
-        Some((uq, divisor)) if uq == q => Ok(to_si(value, divisor)),
-        Some((uq, _)) if q == Quantity::Unitless => Err(unit_error(
-            format!("`{name}` has no unit, found {} unit `{}`", uq.noun(), u.node),
+    let name = spec.name;
+    let dimension = spec.quantity.dimension();
+    match (Unit::parse(&u.node), dimension) {
+        (Some(unit), Some(d)) if unit.dimension() == d => Ok(unit.to_si(value)),
+        (Some(unit), None) => Err(unit_error(
+            format!(
+                "`{name}` has no unit, found {} unit `{}`",
+                unit.dimension().noun(),
+                u.node
+            ),
             u.span,
             format!("write `param {name} = {value}`"),
         )),
-        Some((uq, _)) => Err(unit_error(
-            format!("`{name}` is {}, found {} unit `{}`", q.noun(), uq.noun(), u.node),
+        (Some(unit), Some(d)) => Err(unit_error(
+            format!(
+                "`{name}` is {}, found {} unit `{}`",
+                spec.quantity.noun(),
+                unit.dimension().noun(),
+                u.node
+            ),
             u.span,
-            format!("write {}", one_of(units)),
+            format!("write {}", one_of(&units_of(d))),
         )),
-        None => Err(unit_error(
+        (None, _) => Err(unit_error(
             format!("unknown unit `{}`", u.node),
             u.span,
-            unknown_unit_help(name, units),
+            match dimension {
+                Some(d) => format!("`{name}` takes {}", one_of(&units_of(d))),
+                None => format!("`{name}` has no unit"),
+            },
         )),
     }
 }
 
-fn unknown_unit_help(name: &str, units: &[&str]) -> String {
-    if units.is_empty() {
-        return format!("`{name}` has no unit");
-    }
-    format!("`{name}` takes {}", one_of(units))
+fn units_of(dimension: vocab::Dimension) -> Vec<&'static str> {
+    dimension.units().map(Unit::word).collect()
 }
 
 fn unit_error(message: String, span: Span, help: String) -> Diagnostic {
@@ -223,16 +150,18 @@ fn unit_error(message: String, span: Span, help: String) -> Diagnostic {
 
 fn unknown_param(param: &Param) -> Diagnostic {
     let name = &param.name.node;
-    let names: Vec<&str> = PARAMS.iter().map(|(n, _)| *n).collect();
     let diag = Diagnostic::error(
         "E110",
         format!("unknown parameter `{name}`"),
         param.name.span,
         "not a parameter",
     );
-    match closest(name, &names) {
+    match closest(name, params::names()) {
         Some(best) => diag.with_help(format!("did you mean `{best}`?")),
-        None => diag.with_help(format!("the parameters are {}", one_of(&names))),
+        None => diag.with_help(format!(
+            "the parameters are {}",
+            one_of(&params::names().collect::<Vec<_>>())
+        )),
     }
 }
 
@@ -247,181 +176,16 @@ fn given_twice(name: &str, again: Span, first: Span) -> Diagnostic {
     .with_help("each parameter is set at most once; remove one of them")
 }
 
-fn set(params: &mut Params, name: &str, value: Value) {
-    let Value::Number(v) = value else {
-        if let Value::Mode(m) = value {
-            params.mode = m;
-        }
-        return;
-    };
-    if let Some(slot) = slot_mut(params, name) {
-        *slot = v;
-    }
-}
-
-/// Returns the numeric field of a parameter.
-fn slot_mut<'a>(params: &'a mut Params, name: &str) -> Option<&'a mut f64> {
-    let slot = match name {
-        "alpha" => &mut params.alpha,
-        "margin" => &mut params.margin_m,
-        "tau" => &mut params.tau,
-        "c_min" => &mut params.c_min,
-        "c_max" => &mut params.c_max,
-        "speed.slow" => &mut params.speed_slow_mps,
-        "speed.normal" => &mut params.speed_normal_mps,
-        "speed.fast" => &mut params.speed_fast_mps,
-        "max_speed" => &mut params.max_speed_mps,
-        "z_min" => &mut params.z_min_m,
-        "h_max" => &mut params.h_max_m,
-        "robot_radius" => &mut params.robot_radius_m,
-        _ => return None,
-    };
-    Some(slot)
-}
-
-/// Returns the effective numeric value of a parameter.
-pub fn numeric(params: &Params, name: &str) -> Option<f64> {
-    let mut copy = params.clone();
-    slot_mut(&mut copy, name).map(|v| *v)
-}
-
-/// One range rule: the parameters involved (the first set one gets the primary label), and whether it holds.
-struct Range {
-    names: &'static [&'static str],
-    holds: bool,
-    message: String,
-    help: &'static str,
-}
-
-fn ranges(p: &Params) -> Vec<Range> {
-    let mut out = vec![
-        range(
-            &["alpha"],
-            p.alpha > 0.0,
-            format!("`alpha` must be greater than 0, found {}", p.alpha),
-            "alpha is the gradient exponent: 1 is linear, the default 3 gives a wide cheap band",
-        ),
-        range(
-            &["margin"],
-            p.margin_m >= 0.0,
-            format!("`margin` must not be negative, found {} m", p.margin_m),
-            "the margin enlarges non-traversable boxes; 0 disables it",
-        ),
-        range(
-            &["tau"],
-            (0.0..=255.0).contains(&p.tau),
-            format!("`tau` must be between 0 and 255, found {}", p.tau),
-            "tau is compared with the mean geometric cost, which lies between 100 and 255",
-        ),
-        range(
-            &["c_min"],
-            p.c_min >= 0.0,
-            format!("`c_min` must not be negative, found {}", p.c_min),
-            "behavioural costs are 8-bit: 0..=255",
-        ),
-        range(
-            &["c_max"],
-            p.c_max <= 255.0,
-            format!("`c_max` must be at most 255, found {}", p.c_max),
-            "behavioural costs are 8-bit: 0..=255",
-        ),
-        range(
-            &["c_min", "c_max"],
-            p.c_min < p.c_max,
-            format!("`c_min` must be less than `c_max`, found {} and {}", p.c_min, p.c_max),
-            "the gradient runs from c_min on the preferred side to c_max on the other",
-        ),
-        range(
-            &["max_speed"],
-            p.max_speed_mps > 0.0,
-            format!("`max_speed` must be greater than 0 m/s, found {} m/s", p.max_speed_mps),
-            "max_speed is the platform's maximum translational speed",
-        ),
-        range(
-            &["z_min", "h_max"],
-            p.z_min_m < p.h_max_m,
-            format!(
-                "`z_min` must be below `h_max`, found {} m and {} m",
-                p.z_min_m, p.h_max_m
-            ),
-            "points between z_min and h_max count as obstacles",
-        ),
-        range(
-            &["robot_radius"],
-            p.robot_radius_m >= 0.0,
-            format!("`robot_radius` must not be negative, found {} m", p.robot_radius_m),
-            "the radius inflates lethal cells for the planner",
-        ),
-        range(
-            &["robot_radius"],
-            p.robot_radius_m <= runtime::program::MAX_ROBOT_RADIUS_M,
-            format!(
-                "`robot_radius` must be at most {} m, found {} m",
-                runtime::program::MAX_ROBOT_RADIUS_M,
-                p.robot_radius_m
-            ),
-            "the radius inflates lethal cells for the planner; no robot is that wide",
-        ),
-    ];
-    for (name, v) in [
-        ("speed.slow", p.speed_slow_mps),
-        ("speed.normal", p.speed_normal_mps),
-        ("speed.fast", p.speed_fast_mps),
-    ] {
-        out.push(speed_range(name, v, p.max_speed_mps));
-    }
-    out
-}
-
-fn range(names: &'static [&'static str], holds: bool, message: String, help: &'static str) -> Range {
-    Range {
-        names,
-        holds,
-        message,
-        help,
-    }
-}
-
-fn speed_range(name: &'static str, v: f64, max: f64) -> Range {
-    let (alone, names): (&'static [&'static str], &'static [&'static str]) = match name {
-        "speed.slow" => (&["speed.slow"], &["speed.slow", "max_speed"]),
-        "speed.normal" => (&["speed.normal"], &["speed.normal", "max_speed"]),
-        _ => (&["speed.fast"], &["speed.fast", "max_speed"]),
-    };
-    if v <= 0.0 {
-        return range(
-            alone,
-            false,
-            format!("`{name}` must be greater than 0 m/s, found {v} m/s"),
-            "a speed class needs a positive target speed",
-        );
-    }
-    range(
-        names,
-        v <= max,
-        format!("`{name}` ({v} m/s) is above the platform's maximum `max_speed` ({max} m/s)"),
-        "lower the speed, or raise `max_speed` if the platform allows it",
-    )
-}
-
-fn check_ranges(params: &Params, settings: &[ParamSetting], diags: &mut Vec<Diagnostic>) {
-    for s in settings {
-        if numeric(params, &s.name).is_some_and(|v| !v.is_finite()) {
-            diags.push(Diagnostic::error(
-                "E114",
-                format!("`{}` must be a finite number", s.name),
-                s.value_span,
-                "out of range",
-            ));
-        }
-    }
-    for r in ranges(params).into_iter().filter(|r| !r.holds) {
-        let mut spans = r
-            .names
+/// Reports every broken range and relation of the table (E114), at the first parameter
+/// involved that the file sets; a violation of defaults alone cannot happen.
+fn check_ranges(values: &Params, settings: &[ParamSetting], diags: &mut Vec<Diagnostic>) {
+    for violation in values.violations() {
+        let mut spans = violation
+            .params
             .iter()
             .filter_map(|n| settings.iter().find(|s| s.name == *n).map(|s| (n, s.value_span)));
         let Some((_, primary)) = spans.next() else { continue };
-        let mut diag = Diagnostic::error("E114", r.message, primary, "out of range").with_help(r.help);
+        let mut diag = Diagnostic::error("E114", violation.message, primary, "out of range").with_help(violation.help);
         for (n, span) in spans {
             diag = diag.with_label(span, format!("`{n}` set here"));
         }
@@ -433,6 +197,7 @@ fn check_ranges(params: &Params, settings: &[ParamSetting], diags: &mut Vec<Diag
 mod tests {
     use super::*;
     use grammar::ast::Node;
+    use vocab::Mode;
 
     fn n<T>(t: T) -> Node<T> {
         Node::new(t, Span::new(0, 1))
@@ -470,23 +235,11 @@ mod tests {
             param("h_max", num(1.0, None)),
         ]);
         assert!(c.is_empty(), "{c:?}");
-        assert!((p.margin_m - 0.5).abs() < 1e-12);
-        assert!((p.z_min_m - 0.03).abs() < 1e-12);
-        assert!((p.speed_fast_mps - 1.0).abs() < 1e-12);
-        assert!((p.speed_slow_mps - 0.2).abs() < 1e-12);
-        assert!((p.h_max_m - 1.0).abs() < 1e-12);
-    }
-
-    #[test]
-    fn conversions_keep_decimal_values_exact() {
-        assert_eq!(to_si(5.4, 3.6), 1.5);
-        assert_eq!(to_si(2.88, 3.6), 0.8);
-        assert_eq!(to_si(35.0, 100.0), 0.35);
-        assert_eq!(to_si(5.0, 100.0), 0.05);
-        assert_eq!(to_si(1.0, 1000.0), 0.001);
-        assert_eq!(to_si(0.1, 1.0), 0.1);
-        assert_eq!(to_si(-30.0, 100.0), -0.3);
-        assert!(to_si(f64::INFINITY, 100.0).is_infinite());
+        assert_eq!(p.margin_m, 0.5);
+        assert_eq!(p.z_min_m, 0.03);
+        assert_eq!(p.speed_fast_mps, 1.0);
+        assert_eq!(p.speed_slow_mps, 0.2);
+        assert_eq!(p.h_max_m, 1.0);
     }
 
     #[test]
@@ -514,6 +267,8 @@ mod tests {
             ("alpha", 0.0),
             ("margin", -1.0),
             ("tau", 256.0),
+            ("tau", -1.0),
+            ("tau", 1e9),
             ("c_min", -1.0),
             ("c_max", 300.0),
             ("robot_radius", -0.1),
@@ -535,6 +290,15 @@ mod tests {
                 .is_empty()
         );
         assert!(run(vec![param("alpha", num(f64::INFINITY, None))]).1.contains(&"E114"));
+    }
+
+    #[test]
+    fn the_speed_classes_must_be_ordered() {
+        let (_, c) = run(vec![
+            param("speed.slow", num(1.0, Some("m/s"))),
+            param("speed.normal", num(0.5, Some("m/s"))),
+        ]);
+        assert_eq!(c, ["E114"]);
     }
 
     #[test]

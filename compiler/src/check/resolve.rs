@@ -8,7 +8,7 @@ use super::fxhash::{map_with_capacity, FxHashMap};
 use crate::model::TargetRef;
 use crate::ontology::{normalize, Class, Ontology};
 use grammar::ast::Target;
-use runtime::program::ObjectKind;
+use vocab::Kind;
 
 /// Returns the class with this canonical name by an indexed lookup (`Ontology::class` scans every class).
 pub fn canonical_class<'a>(ontology: &'a Ontology, name: &str) -> Option<&'a Class> {
@@ -55,7 +55,7 @@ impl<'a> Resolver<'a> {
             },
             None => TargetRef::Class {
                 name: normal.unwrap_or_else(|| written.clone()),
-                kind: ObjectKind::SolidObstacle,
+                kind: Kind::SolidObstacle,
                 known: false,
             },
         }
@@ -85,7 +85,7 @@ pub fn resolve_target(target: &Target, ontology: &Ontology) -> TargetRef {
             },
             None => TargetRef::Class {
                 name: normalize(name),
-                kind: ObjectKind::SolidObstacle,
+                kind: Kind::SolidObstacle,
                 known: false,
             },
         },
@@ -104,13 +104,13 @@ mod tests {
     fn synonyms_and_plurals_resolve_to_the_class() {
         let car = TargetRef::Class {
             name: "car".into(),
-            kind: ObjectKind::SolidObstacle,
+            kind: Kind::SolidObstacle,
             known: true,
         };
         assert_eq!(resolve("vehicles"), car);
         assert_eq!(resolve("Car"), car);
         assert!(
-            matches!(resolve("curtains"), TargetRef::Class { ref name, kind: ObjectKind::SoftObstacle, .. } if name == "curtain")
+            matches!(resolve("curtains"), TargetRef::Class { ref name, kind: Kind::SoftObstacle, .. } if name == "curtain")
         );
     }
 
@@ -165,7 +165,7 @@ mod tests {
             t,
             TargetRef::Class {
                 name: "lamp thing".into(),
-                kind: ObjectKind::SolidObstacle,
+                kind: Kind::SolidObstacle,
                 known: false
             }
         );

@@ -7,38 +7,28 @@
 
 use crate::model::{CheckedRule, Context, TargetRef};
 use grammar::Diagnostic;
-use runtime::program::ObjectKind;
+use vocab::Kind;
 
 /// Reports `traversable yes` on never-traversable, solid and unknown classes.
 pub fn check_safety(rules: &[CheckedRule], ctx: &Context, diags: &mut Vec<Diagnostic>) {
     for rule in rules {
-        let Some(t) = rule.traversable.filter(|t| t.value) else {
+        let Some(t) = rule.traversable.filter(|t| t.value.as_bool()) else {
             continue;
         };
         let TargetRef::Class { name, kind, known } = &rule.target else {
             continue;
         };
         let never = super::resolve::canonical_class(&ctx.ontology, name).is_some_and(|c| c.never_traversable);
-        if never || !known || *kind == ObjectKind::SolidObstacle {
+        if never || !known || *kind == Kind::SolidObstacle {
             diags.push(unsafe_traversable(name, *kind, *known, t.span));
         }
     }
 }
 
-/// Returns the kind's name in prose.
-pub fn kind_name(kind: ObjectKind) -> &'static str {
-    match kind {
-        ObjectKind::Region => "region",
-        ObjectKind::SoftObstacle => "soft obstacle",
-        ObjectKind::SolidObstacle => "solid obstacle",
-        ObjectKind::Agent => "agent",
-    }
-}
-
-fn unsafe_traversable(name: &str, kind: ObjectKind, known: bool, span: grammar::Span) -> Diagnostic {
+fn unsafe_traversable(name: &str, kind: Kind, known: bool, span: grammar::Span) -> Diagnostic {
     let (message, help) = if known {
         (
-            format!("`{name}` ({}) can never be traversable", kind_name(kind)),
+            format!("`{name}` ({}) can never be traversable", kind.phrase()),
             format!(
                 "the robot must not drive through a {name}; `traversable yes` lifts LiDAR obstacles only for soft \
                  obstacles such as `curtain`"

@@ -1,7 +1,6 @@
 //! `normc explain CODE` and `normc explain --list`: the code pages, for a terminal.
 
 use crate::codes;
-use crate::ontology::edit_distance;
 use std::fmt::Write as _;
 
 /// Returns the page of a code (case-insensitive) rendered for a terminal, or `None` for an unknown code.
@@ -27,14 +26,12 @@ pub fn list_codes() -> String {
     out
 }
 
-/// Returns the documented code closest to an unknown one (edit distance 2 at most), for a did-you-mean.
+/// Returns the documented code closest to an unknown one, for a did-you-mean.
 pub fn suggest_code(code: &str) -> Option<&'static str> {
     let wanted = code.trim().to_ascii_uppercase();
     codes::all()
-        .map(|c| (edit_distance(&wanted, c), c))
-        .filter(|(d, _)| *d <= 2)
-        .min_by_key(|(d, _)| *d)
-        .map(|(_, c)| c)
+        .find(|c| *c == wanted)
+        .or_else(|| vocab::suggest::closest(&wanted, codes::all()))
 }
 
 /// Returns the heading of a code family.

@@ -3,14 +3,12 @@
 //! [`explain_code`] and [`list_codes`] print the pages of `compiler/docs/codes`;
 //! [`explain_program`] tells, per object, which lines set which field, what each layer
 //! writes with its numbers (the gradient across the box from the runtime's own curve),
-//! what overrides what, and the parameters in force; [`explain_sentences`] adds the
-//! sentence -> rule step for instruction files.
+//! what overrides what, and the parameters in force. The natural-language crate adds the
+//! sentence -> rule step for instruction files (`nl::explain`).
 
 mod code;
 pub mod profile;
 mod program;
-mod sentences;
 
 pub use code::{explain_code, list_codes, suggest_code};
 pub use program::{explain_parts, explain_program};
-pub use sentences::explain_sentences;

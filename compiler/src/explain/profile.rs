@@ -1,7 +1,7 @@
 //! The directional cost across a box, sampled from the runtime's gradient (never re-implemented).
 
 use runtime::gradient::directional_cost;
-use runtime::program::{DirectionalOp, Params};
+use runtime::program::{Params, Side};
 
 /// Cost of free space in the fused map: directional costs below it draw the planner.
 pub const FREE_COST: u8 = 100;
@@ -9,18 +9,18 @@ pub const FREE_COST: u8 = 100;
 /// Block characters of the sparkline, lowest first.
 const BLOCKS: [char; 8] = ['▁', '▂', '▃', '▄', '▅', '▆', '▇', '█'];
 
-/// Returns the floored cost at `t` (0 at the left edge, 1 at the right edge) for a directional operation.
-pub fn cost_at(op: &DirectionalOp, params: &Params, t: f64) -> u8 {
-    directional_cost(op.side, op.mode, t, op.alpha, params.c_min, params.c_max)
+/// Returns the floored cost at `t` (0 at the left edge, 1 at the right edge) for a side.
+pub fn cost_at(side: Side, params: &Params, t: f64) -> u8 {
+    directional_cost(side, params.mode, t, params.alpha, params.c_min, params.c_max)
 }
 
 /// Returns `n + 1` evenly spaced samples `(t, cost)` from the left edge (t = 0) to the right edge (t = 1).
-pub fn samples(op: &DirectionalOp, params: &Params, n: u32) -> Vec<(f64, u8)> {
+pub fn samples(side: Side, params: &Params, n: u32) -> Vec<(f64, u8)> {
     let n = n.max(1);
     (0..=n)
         .map(|i| {
             let t = f64::from(i) / f64::from(n);
-            (t, cost_at(op, params, t))
+            (t, cost_at(side, params, t))
         })
         .collect()
 }
@@ -34,10 +34,10 @@ pub fn sparkline(costs: impl IntoIterator<Item = u8>) -> String {
 }
 
 /// Returns the ranges of `t` (from `steps + 1` samples) whose cost is below free space, as `(from, to)` pairs.
-pub fn cheap_ranges(op: &DirectionalOp, params: &Params, steps: u32) -> Vec<(f64, f64)> {
+pub fn cheap_ranges(side: Side, params: &Params, steps: u32) -> Vec<(f64, f64)> {
     let mut ranges: Vec<(f64, f64)> = Vec::new();
     let mut open: Option<(f64, f64)> = None;
-    for (t, cost) in samples(op, params, steps) {
+    for (t, cost) in samples(side, params, steps) {
         match (cost < FREE_COST, open.as_mut()) {
             (true, Some(range)) => range.1 = t,
             (true, None) => open = Some((t, t)),
@@ -52,37 +52,25 @@ pub fn cheap_ranges(op: &DirectionalOp, params: &Params, steps: u32) -> Vec<(f64
 #[cfg(test)]
 mod tests {
     use super::*;
-    use runtime::program::{Enlarge, Mode, Origin, Scope, Side};
+    use runtime::program::Mode;
 
-    fn op(side: Side, mode: Mode, alpha: f64) -> DirectionalOp {
-        DirectionalOp {
-            side,
-            c1: 0.0,
-            c2: 127.5,
-            c3: 255.0,
-            alpha,
+    fn params(mode: Mode, alpha: f64) -> Params {
+        Params {
             mode,
-            enlarge: Enlarge::IfNonTraversable,
-            origin: Origin {
-                scope: Scope::Offline,
-                file: "t.norm".into(),
-                line: 1,
-                rule: "car: side left".into(),
-                sentence: None,
-                overrides: Vec::new(),
-            },
+            alpha,
+            ..Params::default()
         }
     }
 
     #[test]
     fn samples_follow_the_runtime_curve() {
-        let p = Params::default();
-        let s = samples(&op(Side::Left, Mode::Default, 3.0), &p, 10);
+        let p = params(Mode::Default, 3.0);
+        let s = samples(Side::Left, &p, 10);
         assert_eq!(s.len(), 11);
         assert_eq!(s.first(), Some(&(0.0, 0)));
         assert_eq!(s.get(5), Some(&(0.5, 127)));
         assert_eq!(s.last(), Some(&(1.0, 255)));
-        let right = samples(&op(Side::Right, Mode::Default, 3.0), &p, 10);
+        let right = samples(Side::Right, &p, 10);
         assert_eq!(right.first().map(|x| x.1), Some(255));
         assert_eq!(right.last().map(|x| x.1), Some(0));
     }
@@ -94,10 +82,10 @@ mod tests {
 
     #[test]
     fn cheap_ranges_find_the_preferred_side() {
-        let p = Params::default();
-        let left = cheap_ranges(&op(Side::Left, Mode::Default, 1.0), &p, 100);
+        let p = params(Mode::Default, 1.0);
+        let left = cheap_ranges(Side::Left, &p, 100);
         assert_eq!(left, vec![(0.0, 0.39)]);
-        let middle = cheap_ranges(&op(Side::Middle, Mode::Default, 1.0), &p, 100);
+        let middle = cheap_ranges(Side::Middle, &p, 100);
         assert_eq!(middle, vec![(0.31, 0.69)]);
     }
 }

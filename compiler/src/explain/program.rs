@@ -6,12 +6,14 @@
 
 use super::profile::{cheap_ranges, cost_at, samples, sparkline, FREE_COST};
 use crate::model::{Checked, CheckedRule, Compilation, Source, TargetRef};
+use runtime::gradient::boundary_costs;
 use runtime::program::{
-    DirectionalOp, Enlarge, Mode, ObjectKind, ObjectRule, Origin, Params, Program, RobotRule, Scope, SemanticOp, Side,
-    Speed, VelocityOp,
+    DirectionalOp, Kind, Mode, ObjectRule, Origin, Params, Program, RobotRule, Scope, SemanticOp, Speed, VelocityOp,
 };
-use runtime::velocity::{default_limit, speed_for_value};
+use runtime::velocity::{default_limit, speed_cost, speed_for_value, speed_mps};
 use std::fmt::Write as _;
+use vocab::params::{ParamValue, PARAMS};
+use vocab::Field;
 
 /// Samples shown as numbers across the box (t = 0, 0.1, ..., 1).
 const PROFILE_STEPS: u32 = 10;
@@ -63,7 +65,7 @@ fn header(out: &mut String, checked: &Checked, program: &Program, source: &Sourc
         plural(checked.rules.len()),
         plural(objects),
         plural(robot),
-        mode_word(program.params.mode)
+        program.params.mode.word()
     );
     if !program.vocabulary.prompt.is_empty() {
         let _ = writeln!(out, "grounding prompt: \"{}\"", program.vocabulary.prompt);
@@ -81,12 +83,12 @@ fn object_section(out: &mut String, object: &ObjectRule, checked: &Checked, para
     let _ = writeln!(out, "\n{} ({})", object.class, kind_words(object.kind));
     rule_list(out, &rules, source);
     let _ = writeln!(out, "  fields:");
-    for field in [Field::Side, Field::Speed, Field::Traversable] {
+    for &field in Field::ALL {
         field_lines(out, field, effective(object, field), &rules, source);
     }
     semantic_lines(out, object, params);
     match &object.directional {
-        Some(op) => directional_lines(out, op, params),
+        Some(op) => directional_lines(out, op, &object.semantic, params),
         None => {
             let _ = writeln!(out, "  directional layer (C_dir): none (no side rule)");
         }
@@ -110,7 +112,7 @@ fn rule_lines(out: &mut String, rules: &[&CheckedRule], source: &Source) {
         let _ = writeln!(
             out,
             "    {at:<width$}  {:<7}  {}",
-            scope_word(rule.scope),
+            rule.scope.word(),
             rule.text.trim(),
             width = at_width(source)
         );
@@ -130,30 +132,12 @@ fn at_width(source: &Source) -> usize {
     source.name.chars().count() + 4
 }
 
-/// A field of a rule.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum Field {
-    Side,
-    Speed,
-    Traversable,
-}
-
-impl Field {
-    fn name(self) -> &'static str {
-        match self {
-            Self::Side => "side",
-            Self::Speed => "speed",
-            Self::Traversable => "traversable",
-        }
-    }
-
-    /// Returns the value a rule gives this field, as written in the language.
-    fn value(self, rule: &CheckedRule) -> Option<&'static str> {
-        match self {
-            Self::Side => rule.side.map(|s| side_word(s.value)),
-            Self::Speed => rule.speed.map(|s| speed_word(s.value)),
-            Self::Traversable => rule.traversable.map(|t| if t.value { "yes" } else { "no" }),
-        }
+/// Returns the value a rule gives a field, as written in the language.
+fn field_value(field: Field, rule: &CheckedRule) -> Option<&'static str> {
+    match field {
+        Field::Side => rule.side.map(|s| s.value.word()),
+        Field::Speed => rule.speed.map(|s| s.value.word()),
+        Field::Traversable => rule.traversable.map(|t| t.value.word()),
     }
 }
 
@@ -163,10 +147,10 @@ type Effective<'a> = Option<(&'a Origin, &'static str)>;
 /// Returns the rule that sets a field of an object in the program, with the value it sets.
 fn effective(object: &ObjectRule, field: Field) -> Effective<'_> {
     match field {
-        Field::Side => object.directional.as_ref().map(|d| (&d.origin, side_word(d.side))),
-        Field::Speed => object.velocity.as_ref().map(|v| (&v.origin, speed_word(v.speed))),
+        Field::Side => object.directional.as_ref().map(|d| (&d.origin, d.side.word())),
+        Field::Speed => object.velocity.as_ref().map(|v| (&v.origin, v.speed.word())),
         Field::Traversable => match &object.semantic {
-            SemanticOp::Stated { value, origin } => Some((origin, if *value { "yes" } else { "no" })),
+            SemanticOp::Stated { value, origin } => Some((origin, vocab::Traversable::from_bool(*value).word())),
             SemanticOp::Infer => None,
         },
     }
@@ -179,31 +163,31 @@ fn field_lines(out: &mut String, field: Field, effective: Effective, rules: &[&C
             let _ = writeln!(
                 out,
                 "    {:<12} {value:<7} set by {}",
-                field.name(),
+                field.word(),
                 origin_words(origin)
             );
         }
         None => {
-            let _ = writeln!(out, "    {:<12} {:<7} not stated", field.name(), "-");
+            let _ = writeln!(out, "    {:<12} {:<7} not stated", field.word(), "-");
         }
     }
     let winner_line = effective.map(|(o, _)| o.line);
     for loser in rules
         .iter()
-        .filter(|r| field.value(r).is_some() && Some(r.line) != winner_line)
+        .filter(|r| field_value(field, r).is_some() && Some(r.line) != winner_line)
     {
-        let lost = field.value(loser).unwrap_or("-");
+        let lost = field_value(field, loser).unwrap_or("-");
         let at = format!("{}:{}", source.name, loser.line);
         let why = match (loser.scope, effective.map(|(o, _)| o.scope)) {
             (Scope::Offline, Some(Scope::Online)) => "inactive while the online rule holds",
             _ => "not used",
         };
-        let scope = scope_word(loser.scope);
+        let scope = loser.scope.word();
         let _ = writeln!(
             out,
             "    {:<20} overrides {at} ({scope} `{} {lost}`): {why}",
             "",
-            field.name()
+            field.word()
         );
     }
 }
@@ -228,12 +212,12 @@ fn semantic_lines(out: &mut String, object: &ObjectRule, params: &Params) {
     }
 }
 
-fn stated_traversable(kind: ObjectKind, mode: Mode) -> &'static str {
+fn stated_traversable(kind: Kind, mode: Mode) -> &'static str {
     match (mode, kind) {
-        (Mode::Paper, _) | (Mode::Default, ObjectKind::SoftObstacle) => {
+        (Mode::Paper, _) | (Mode::Default, Kind::SoftObstacle) => {
             "C_sem = 1 inside the box: the fused map is 100 (free) there even where LiDAR sees an obstacle"
         }
-        (Mode::Default, ObjectKind::Region) => {
+        (Mode::Default, Kind::Region) => {
             "C_sem = 0: semantic avoidance is lifted, but LiDAR obstacles inside the region stand"
         }
         (Mode::Default, _) => "C_sem = 0 inside the box: geometry stands (only soft obstacles are forced free)",
@@ -254,27 +238,28 @@ fn inferred(params: &Params) -> Vec<String> {
     ]
 }
 
-fn directional_lines(out: &mut String, op: &DirectionalOp, params: &Params) {
+fn directional_lines(out: &mut String, op: &DirectionalOp, semantic: &SemanticOp, params: &Params) {
     let _ = writeln!(
         out,
         "  directional layer (C_dir): keep {}, set by {}",
-        side_word(op.side),
+        op.side.word(),
         origin_words(&op.origin)
     );
+    let (c1, c2, c3) = boundary_costs(op.side, params.c_min, params.c_max);
     let _ = writeln!(
         out,
         "    c1 = {}, c2 = {}, c3 = {}, alpha = {}, mode {}",
-        num(op.c1),
-        num(op.c2),
-        num(op.c3),
-        num(op.alpha),
-        mode_word(op.mode)
+        num(c1),
+        num(c2),
+        num(c3),
+        num(params.alpha),
+        params.mode.word()
     );
-    for line in enlarge_words(op.enlarge, params.margin_m) {
+    for line in enlarge_words(semantic, params.margin_m) {
         let _ = writeln!(out, "    {line}");
     }
     profile_lines(out, op, params);
-    if op.mode == Mode::Paper {
+    if params.mode == Mode::Paper {
         let _ = writeln!(
             out,
             "    paper mode: C_spat takes C_dir only where C_dir > 0; cells where it floors to 0 keep the fused value"
@@ -282,30 +267,31 @@ fn directional_lines(out: &mut String, op: &DirectionalOp, params: &Params) {
     }
 }
 
-fn enlarge_words(enlarge: Enlarge, margin: f64) -> Vec<String> {
+/// Says when the box is enlarged: whenever the object is non-traversable at the tick.
+fn enlarge_words(semantic: &SemanticOp, margin: f64) -> Vec<String> {
     let m = num(margin);
-    match enlarge {
-        Enlarge::Always => vec![
+    match semantic {
+        SemanticOp::Stated { value: false, .. } => vec![
             format!("box: enlarged by margin = {m} m on every side (stated non-traversable)"),
             format!(
                 "  the object's own box stays lethal (255) in C_spat: the gradient shows in the {m} m strip around it"
             ),
         ],
-        Enlarge::IfNonTraversable => vec![
+        SemanticOp::Infer => vec![
             format!("box: enlarged by margin = {m} m on every side when the object is non-traversable at run time"),
             format!(
                 "  then its own box stays lethal (255) in C_spat and the gradient shows in the {m} m strip around it;"
             ),
             "  when traversable, the gradient covers the box itself".to_string(),
         ],
-        Enlarge::Never => {
+        SemanticOp::Stated { value: true, .. } => {
             vec!["box: not enlarged (stated traversable): the gradient covers the box itself".to_string()]
         }
     }
 }
 
 fn profile_lines(out: &mut String, op: &DirectionalOp, params: &Params) {
-    let at = |t| cost_at(op, params, t);
+    let at = |t| cost_at(op.side, params, t);
     let _ = writeln!(
         out,
         "    cost across the box as the robot sees it: left edge {}, centre {}, right edge {}",
@@ -313,21 +299,21 @@ fn profile_lines(out: &mut String, op: &DirectionalOp, params: &Params) {
         at(0.5),
         at(1.0)
     );
-    let profile = samples(op, params, PROFILE_STEPS);
+    let profile = samples(op.side, params, PROFILE_STEPS);
     let ts: String = profile.iter().map(|(t, _)| format!("{t:>5.1}")).collect();
     let costs: String = profile.iter().map(|(_, c)| format!("{c:>5}")).collect();
     let _ = writeln!(out, "      t   {ts}\n      cost{costs}");
-    let spark = sparkline(samples(op, params, SPARK_STEPS).into_iter().map(|(_, c)| c));
+    let spark = sparkline(samples(op.side, params, SPARK_STEPS).into_iter().map(|(_, c)| c));
     let _ = writeln!(out, "      left {spark} right");
     let _ = writeln!(out, "    {}", cheap_words(op, params));
 }
 
 fn cheap_words(op: &DirectionalOp, params: &Params) -> String {
-    let ranges = cheap_ranges(op, params, CHEAP_STEPS);
+    let ranges = cheap_ranges(op.side, params, CHEAP_STEPS);
     if ranges.is_empty() {
         return format!("no part of the box costs less than free space ({FREE_COST})");
     }
-    let cheap = samples(op, params, CHEAP_STEPS)
+    let cheap = samples(op.side, params, CHEAP_STEPS)
         .iter()
         .filter(|(_, c)| *c < FREE_COST)
         .count();
@@ -343,10 +329,11 @@ fn velocity_lines(out: &mut String, op: &VelocityOp, params: &Params) {
     let _ = writeln!(
         out,
         "  velocity layer (C_vel): speed {}, set by {}",
-        speed_word(op.speed),
+        op.speed.word(),
         origin_words(&op.origin)
     );
-    let (cost, meaning, target) = (op.cost, speed_meaning(op.speed), num(op.target_mps));
+    let cost = speed_cost(op.speed, params);
+    let (meaning, target) = (speed_meaning(op.speed), num(speed_mps(op.speed, params)));
     let _ = writeln!(
         out,
         "    C_vel = {cost} inside the box ({meaning}); target {target} m/s"
@@ -376,12 +363,13 @@ fn speed_meaning(speed: Speed) -> &'static str {
 
 /// Returns the limiter's speed for an object's velocity value, from the runtime's own limiter.
 fn allowed_words(op: &VelocityOp, params: &Params) -> String {
-    let allowed = speed_for_value(op.cost, params);
-    if op.target_mps > allowed {
+    let allowed = speed_for_value(speed_cost(op.speed, params), params);
+    let target = speed_mps(op.speed, params);
+    if target > allowed {
         format!(
             "{} m/s, the platform's maximum (the target {} m/s is above it)",
             num(allowed),
-            num(op.target_mps)
+            num(target)
         )
     } else {
         format!("{} m/s", num(allowed))
@@ -415,7 +403,11 @@ fn robot_section(out: &mut String, robot: &RobotRule, checked: &Checked, params:
     let limit = default_limit(params, robot);
     match &robot.velocity {
         Some(op) => {
-            let (speed, by, target) = (speed_word(op.speed), origin_words(&op.origin), num(op.target_mps));
+            let (speed, by, target) = (
+                op.speed.word(),
+                origin_words(&op.origin),
+                num(speed_mps(op.speed, params)),
+            );
             let _ = writeln!(out, "  default speed {speed}, set by {by}: target {target} m/s");
             let _ = writeln!(
                 out,
@@ -443,7 +435,7 @@ fn robot_rules(checked: &Checked) -> Vec<&CheckedRule> {
 }
 
 fn robot_effective(robot: &RobotRule) -> Effective<'_> {
-    robot.velocity.as_ref().map(|v| (&v.origin, speed_word(v.speed)))
+    robot.velocity.as_ref().map(|v| (&v.origin, v.speed.word()))
 }
 
 fn overrides_section(out: &mut String, checked: &Checked, program: &Program, source: &Source) {
@@ -455,7 +447,7 @@ fn overrides_section(out: &mut String, checked: &Checked, program: &Program, sou
             .iter()
             .filter(|r| r.class() == Some(&object.class))
             .collect();
-        for field in [Field::Side, Field::Speed, Field::Traversable] {
+        for &field in Field::ALL {
             any |= override_line(out, &object.class, field, effective(object, field), &rules, source);
         }
     }
@@ -482,9 +474,7 @@ fn override_line(
         .iter()
         .filter(|r| r.scope == Scope::Offline)
         .filter_map(|r| {
-            field
-                .value(r)
-                .map(|v| format!("offline {}:{} (`{} {v}`)", source.name, r.line, field.name()))
+            field_value(field, r).map(|v| format!("offline {}:{} (`{} {v}`)", source.name, r.line, field.word()))
         })
         .collect();
     if losers.is_empty() {
@@ -495,10 +485,10 @@ fn override_line(
         "  {}, field `{}`: online {}:{} (`{} {won}`) overrides {}\n    the offline rule is inactive \
          while the online rule holds",
         target,
-        field.name(),
+        field.word(),
         origin.file,
         origin.line,
-        field.name(),
+        field.word(),
         losers.join(" and ")
     );
     true
@@ -506,8 +496,13 @@ fn override_line(
 
 fn params_section(out: &mut String, checked: &Checked, params: &Params, source: &Source) {
     let _ = writeln!(out, "\nparameters");
-    for (name, value) in param_values(params) {
-        let set = checked.settings.iter().find(|s| s.name == name);
+    for spec in PARAMS {
+        let value = match (spec.get(params), spec.quantity.si_unit()) {
+            (ParamValue::Number(v), Some(unit)) => format!("{} {unit}", num(v)),
+            (ParamValue::Number(v), None) => num(v),
+            (ParamValue::Mode(m), _) => m.word().to_string(),
+        };
+        let set = checked.settings.iter().find(|s| s.name == spec.name);
         let how = match set {
             Some(s) => {
                 let (line, _) = source.line_col(s.span.start);
@@ -515,35 +510,14 @@ fn params_section(out: &mut String, checked: &Checked, params: &Params, source: 
             }
             None => "default".to_string(),
         };
-        let _ = writeln!(out, "  {name:<13} {value:<10} {how}");
+        let _ = writeln!(out, "  {:<13} {value:<10} {how}", spec.name);
     }
-}
-
-/// Returns every parameter with its value and SI unit, in the order the language documents them.
-fn param_values(p: &Params) -> Vec<(&'static str, String)> {
-    let metres = |v: f64| format!("{} m", num(v));
-    let speed = |v: f64| format!("{} m/s", num(v));
-    vec![
-        ("alpha", num(p.alpha)),
-        ("margin", metres(p.margin_m)),
-        ("tau", num(p.tau)),
-        ("c_min", num(p.c_min)),
-        ("c_max", num(p.c_max)),
-        ("speed.slow", speed(p.speed_slow_mps)),
-        ("speed.normal", speed(p.speed_normal_mps)),
-        ("speed.fast", speed(p.speed_fast_mps)),
-        ("max_speed", speed(p.max_speed_mps)),
-        ("z_min", metres(p.z_min_m)),
-        ("h_max", metres(p.h_max_m)),
-        ("robot_radius", metres(p.robot_radius_m)),
-        ("mode", mode_word(p.mode).to_string()),
-    ]
 }
 
 // ---------------------------------------------------------------- words
 
 fn origin_words(origin: &Origin) -> String {
-    format!("{}:{} ({})", origin.file, origin.line, scope_word(origin.scope))
+    format!("{}:{} ({})", origin.file, origin.line, origin.scope.word())
 }
 
 /// Formats a number with at most three decimals and no trailing zeros (`3`, `127.5`, `1.667`).
@@ -565,41 +539,9 @@ fn plural(n: usize) -> &'static str {
     }
 }
 
-fn scope_word(scope: Scope) -> &'static str {
-    match scope {
-        Scope::Offline => "offline",
-        Scope::Online => "online",
-    }
-}
-
-fn mode_word(mode: Mode) -> &'static str {
-    match mode {
-        Mode::Default => "default",
-        Mode::Paper => "paper",
-    }
-}
-
-fn side_word(side: Side) -> &'static str {
-    match side {
-        Side::Left => "left",
-        Side::Right => "right",
-        Side::Middle => "middle",
-    }
-}
-
-fn speed_word(speed: Speed) -> &'static str {
-    match speed {
-        Speed::Slow => "slow",
-        Speed::Normal => "normal",
-        Speed::Fast => "fast",
-    }
-}
-
-fn kind_words(kind: ObjectKind) -> &'static str {
+fn kind_words(kind: Kind) -> &'static str {
     match kind {
-        ObjectKind::Region => "region",
-        ObjectKind::SoftObstacle => "soft obstacle: LiDAR sees it, the robot can pass it",
-        ObjectKind::SolidObstacle => "solid obstacle",
-        ObjectKind::Agent => "agent",
+        Kind::SoftObstacle => "soft obstacle: LiDAR sees it, the robot can pass it",
+        other => other.phrase(),
     }
 }

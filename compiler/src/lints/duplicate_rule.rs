@@ -26,7 +26,7 @@ fn run(input: &LintInput) -> Vec<Diagnostic> {
             continue;
         };
         let (rule, span) = (u.rule, u.span);
-        let field = format!("{} {}", first.kind().name(), first.word());
+        let field = format!("{} {}", first.field().word(), first.word());
         let message = format!(
             "duplicate rule: `{field}` for {} is already given in the {} scope",
             target_name(rule.class()),

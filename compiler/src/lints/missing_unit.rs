@@ -7,9 +7,10 @@
 //! Example: `param margin = 1` -> "`margin` has no unit: assumed metres".
 
 use super::{Lint, LintInput};
-use crate::check::params::{quantity, Quantity};
+use crate::check::params::quantity;
 use grammar::ast::{Item, ParamValue};
 use grammar::Diagnostic;
+use vocab::params::Quantity;
 
 /// The lint's registry entry.
 pub const LINT: Lint = Lint {

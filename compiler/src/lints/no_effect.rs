@@ -13,7 +13,7 @@
 //! right` for `road` has no effect: the offline rules already say so".
 
 use super::{target_name, Lint, LintInput};
-use crate::model::FieldKind;
+use crate::model::Field;
 use grammar::Diagnostic;
 
 /// The lint's registry entry.
@@ -43,7 +43,7 @@ fn restated_online(input: &LintInput) -> Vec<Diagnostic> {
         if offline != online {
             continue;
         }
-        let field = format!("{} {}", o.field.name(), online.word());
+        let field = format!("{} {}", o.field.word(), online.word());
         let message = format!(
             "online `{field}` for {} has no effect: the offline rules already say so",
             target_name(o.class.as_deref())
@@ -59,7 +59,7 @@ fn restated_online(input: &LintInput) -> Vec<Diagnostic> {
 fn unused_directional_params(input: &LintInput) -> Vec<Diagnostic> {
     let checked = input.checked;
     // Any field written as `side`, well-typed or not: an ill-typed one is already an error.
-    let side = FieldKind::Side.name();
+    let side = Field::Side.word();
     if input
         .file
         .rules()

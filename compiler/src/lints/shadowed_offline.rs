@@ -32,14 +32,14 @@ fn run(input: &LintInput) -> Vec<Diagnostic> {
             }
             let message = format!(
                 "offline `{} {}` for {} is overridden by an online rule",
-                o.field.name(),
+                o.field.word(),
                 value.word(),
                 target_name(o.class.as_deref())
             );
             let diag = Diagnostic::warning("L304", message, span, "inactive while the online rule holds")
                 .with_label(
                     online_span,
-                    format!("overridden by `{} {}`", o.field.name(), online.word()),
+                    format!("overridden by `{} {}`", o.field.word(), online.word()),
                 )
                 .with_help("`normc explain` shows what overrides what; drop one rule if this is not intended");
             out.push(diag);

@@ -13,7 +13,7 @@
 use super::{Lint, LintInput};
 use crate::model::TargetRef;
 use grammar::Diagnostic;
-use runtime::program::ObjectKind;
+use vocab::Kind;
 
 /// The lint's registry entry.
 pub const LINT: Lint = Lint {
@@ -26,12 +26,12 @@ pub const LINT: Lint = Lint {
 fn run(input: &LintInput) -> Vec<Diagnostic> {
     let mut out = Vec::new();
     for rule in &input.checked.rules {
-        let Some(t) = rule.traversable.filter(|t| t.value) else {
+        let Some(t) = rule.traversable.filter(|t| t.value.as_bool()) else {
             continue;
         };
         let TargetRef::Class {
             name,
-            kind: ObjectKind::Region,
+            kind: Kind::Region,
             ..
         } = &rule.target
         else {

@@ -20,7 +20,7 @@ pub fn origin() -> Origin {
     }
 }
 
-pub fn entry(name: &str, kind: ObjectKind, labels: &[&str]) -> VocabularyEntry {
+pub fn entry(name: &str, kind: Kind, labels: &[&str]) -> VocabularyEntry {
     VocabularyEntry {
         name: name.into(),
         kind,
@@ -29,52 +29,32 @@ pub fn entry(name: &str, kind: ObjectKind, labels: &[&str]) -> VocabularyEntry {
     }
 }
 
-pub fn side_op(side: Side, params: &Params, enlarge: Enlarge) -> DirectionalOp {
-    DirectionalOp::new(side, params, enlarge, origin())
+pub fn side_op(side: Side) -> DirectionalOp {
+    DirectionalOp { side, origin: origin() }
 }
 
-pub fn speed_op(speed: Speed, params: &Params) -> VelocityOp {
-    let cost = runtime::velocity::speed_cost(speed, params);
+pub fn speed_op(speed: Speed) -> VelocityOp {
     VelocityOp {
         speed,
-        cost,
-        target_mps: runtime::velocity::speed_mps(speed, params),
         origin: origin(),
     }
 }
 
-/// A rule as the compiler lowers it: enlarge follows the semantic op.
-pub fn rule(
-    class: &str,
-    kind: ObjectKind,
-    stated: Option<bool>,
-    side: Option<Side>,
-    speed: Option<Speed>,
-    params: &Params,
-) -> ObjectRule {
-    let (semantic, enlarge) = match stated {
-        None => (SemanticOp::Infer, Enlarge::IfNonTraversable),
-        Some(true) => (
-            SemanticOp::Stated {
-                value: true,
-                origin: origin(),
-            },
-            Enlarge::Never,
-        ),
-        Some(false) => (
-            SemanticOp::Stated {
-                value: false,
-                origin: origin(),
-            },
-            Enlarge::Always,
-        ),
+/// A rule as the compiler lowers it.
+pub fn rule(class: &str, kind: Kind, stated: Option<bool>, side: Option<Side>, speed: Option<Speed>) -> ObjectRule {
+    let semantic = match stated {
+        None => SemanticOp::Infer,
+        Some(value) => SemanticOp::Stated {
+            value,
+            origin: origin(),
+        },
     };
     ObjectRule {
         class: class.into(),
         kind,
         semantic,
-        directional: side.map(|s| side_op(s, params, enlarge)),
-        velocity: speed.map(|s| speed_op(s, params)),
+        directional: side.map(side_op),
+        velocity: speed.map(speed_op),
     }
 }
 
@@ -97,10 +77,10 @@ pub fn car_program(mode: Mode) -> Program {
         mode,
         ..Params::default()
     };
-    let car = rule("car", ObjectKind::SolidObstacle, None, Some(Side::Left), None, &params);
+    let car = rule("car", Kind::SolidObstacle, None, Some(Side::Left), None);
     program(
         params,
-        vec![entry("car", ObjectKind::SolidObstacle, &["car", "cars"])],
+        vec![entry("car", Kind::SolidObstacle, &["car", "cars"])],
         vec![car],
     )
 }
@@ -170,8 +150,13 @@ fn inside(c: (f64, f64), b: [f64; 4]) -> bool {
     c.0 >= b[0] && c.0 <= b[2] && c.1 >= b[1] && c.1 <= b[3]
 }
 
+/// Labels match ignoring case, with `_`, `-` and runs of white space alike (the spec's rule).
 fn fold(s: &str) -> String {
-    s.split_whitespace().collect::<Vec<_>>().join(" ").to_lowercase()
+    s.replace(['_', '-'], " ")
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ")
+        .to_lowercase()
 }
 
 /// The reference implementation (params as given; the frame's grid must be fixed).
@@ -218,8 +203,7 @@ pub fn reference(program: &Program, params: &Params, frame: &Frame) -> Reference
         let v = if !trav {
             2
         } else if params.mode == Mode::Paper
-            || (matches!(rule.semantic, SemanticOp::Stated { value: true, .. })
-                && rule.kind == ObjectKind::SoftObstacle)
+            || (matches!(rule.semantic, SemanticOp::Stated { value: true, .. }) && rule.kind == Kind::SoftObstacle)
         {
             1
         } else {
@@ -237,12 +221,7 @@ pub fn reference(program: &Program, params: &Params, frame: &Frame) -> Reference
     let yaw = frame.robot.yaw;
     for (rule, bbox, trav) in &matched {
         let Some(op) = &rule.directional else { continue };
-        let enlarge = match op.enlarge {
-            Enlarge::Always => true,
-            Enlarge::Never => false,
-            Enlarge::IfNonTraversable => !trav,
-        };
-        let d = if enlarge { params.margin_m } else { 0.0 };
+        let d = if *trav { 0.0 } else { params.margin_m };
         let b = [bbox[0] - d, bbox[1] - d, bbox[2] + d, bbox[3] + d];
         let c = ((b[0] + b[2]) / 2.0, (b[1] + b[3]) / 2.0);
         let left = (-yaw.sin(), yaw.cos());
@@ -258,7 +237,7 @@ pub fn reference(program: &Program, params: &Params, frame: &Frame) -> Reference
             let cost = if u1 - u3 < 1e-9 {
                 degenerate_cost(params.c_min, params.c_max)
             } else {
-                let alpha = op.alpha;
+                let alpha = params.alpha;
                 directional_cost(
                     op.side,
                     params.mode,

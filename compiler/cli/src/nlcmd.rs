@@ -1,0 +1,113 @@
+//! The natural-language verbs: instruction files through the offline parser or an LLM.
+
+use crate::args::{Cli, Emit, FileArgs, ParseArgs};
+use crate::io::{read_source, write_output, CliError, ExitStatus};
+use crate::lang::{context, is_natural_language, report, serialise, Outcome};
+use compiler::model::{Context, Source};
+use nl::llm::{LlmArgs, LlmBackend};
+use nl::offline::OfflineParser;
+use nl::pipeline::{self, Output};
+use nl::{emit, Backend};
+
+/// Returns the back end the flags ask for: an LLM when `--llm` (or a replay/cache flag) is given, else the offline parser.
+fn backend(cli: &Cli, args: &LlmArgs, ctx: &Context) -> Result<Box<dyn Backend>, ExitStatus> {
+    if !args.wants_llm() {
+        return Ok(Box::new(OfflineParser::new(&ctx.ontology)));
+    }
+    match LlmBackend::from_args(args) {
+        Ok(b) => Ok(Box::new(b)),
+        Err(diagnostic) => {
+            report(cli, std::slice::from_ref(&diagnostic), &Source::new("normc", ""));
+            Err(ExitStatus::Usage)
+        }
+    }
+}
+
+/// Runs the pipeline on an instruction file and prints its diagnostics.
+fn run(cli: &Cli, args: &FileArgs, ctx: &Context, source: &Source) -> Result<(Output, ExitStatus), ExitStatus> {
+    let mut backend = backend(cli, &args.llm, ctx)?;
+    let output = pipeline::run(source, backend.as_mut(), ctx);
+    let status = report(cli, &output.diagnostics, source);
+    Ok((output, status))
+}
+
+/// Compiles an instruction file into a program.
+pub fn compile_instructions(cli: &Cli, args: &FileArgs, ctx: &Context, source: Source) -> Outcome {
+    match run(cli, args, ctx, &source) {
+        Ok((output, status)) => Outcome {
+            program: output.program().cloned(),
+            diagnostics: output.diagnostics.clone(),
+            status,
+        },
+        Err(status) => Outcome {
+            program: None,
+            diagnostics: Vec::new(),
+            status,
+        },
+    }
+}
+
+/// `normc compile --emit dsl|tuples`: the front end's view of an instruction file.
+pub fn emit_front_end(
+    cli: &Cli,
+    args: &FileArgs,
+    what: Emit,
+    output: Option<&std::path::Path>,
+) -> Result<ExitStatus, CliError> {
+    if !is_natural_language(&args.file, args.input) {
+        return Err(
+            CliError::new(format!("`--emit {}` is for instruction files", emit_name(what))).with_help(
+                "for a `.norm` file use `--emit json` or `--emit yaml`, or `normc fmt` for its canonical form",
+            ),
+        );
+    }
+    let ctx = context(cli, args.mode)?;
+    let source = read_source(&args.file)?;
+    let (out, status) = match run(cli, args, &ctx, &source) {
+        Ok(x) => x,
+        Err(status) => return Ok(status),
+    };
+    let text = match what {
+        Emit::Tuples => emit::tuples(&out.results),
+        Emit::Dsl => out.dsl.text.clone(),
+        Emit::Json | Emit::Yaml => match out.program() {
+            Some(p) => serialise(p, what)?,
+            None => return Ok(ExitStatus::Failure),
+        },
+    };
+    write_output(output, &text)?;
+    Ok(status)
+}
+
+fn emit_name(what: Emit) -> &'static str {
+    match what {
+        Emit::Json => "json",
+        Emit::Yaml => "yaml",
+        Emit::Dsl => "dsl",
+        Emit::Tuples => "tuples",
+    }
+}
+
+/// `normc parse FILE --emit tuples|dsl|json|yaml`.
+pub fn parse(cli: &Cli, args: &ParseArgs) -> Result<ExitStatus, CliError> {
+    let file = FileArgs {
+        input: Some(crate::args::InputKind::Nl),
+        ..args.file.clone()
+    };
+    emit_front_end(cli, &file, args.emit, args.output.as_deref())
+}
+
+/// `normc explain rules.txt`: sentence -> rule -> layers.
+pub fn explain_instructions(cli: &Cli, args: &FileArgs) -> Result<ExitStatus, CliError> {
+    let ctx = context(cli, args.mode)?;
+    let source = read_source(&args.file)?;
+    let (out, status) = match run(cli, args, &ctx, &source) {
+        Ok(x) => x,
+        Err(status) => return Ok(status),
+    };
+    print!(
+        "{}",
+        nl::explain::explain_sentences(&source, &out.results, &out.compilation)
+    );
+    Ok(status)
+}

@@ -1,0 +1,130 @@
+//! The LLM back end: instructions go to an OpenAI-compatible chat API and the answers
+//! (JSON tuples or rule-language text) go through the same parser and checker as a
+//! hand-written file, with the checker's findings sent back for repair rounds.
+//!
+//! Construct it with [`LlmBackend::from_args`] (flags, config file, environment) or
+//! [`LlmBackend::new`] with an [`LlmConfig`]; it implements [`crate::Backend`].
+
+pub mod answer;
+pub mod cache;
+pub mod check;
+pub mod client;
+pub mod codes;
+pub mod config;
+pub mod gbnf;
+pub mod prompt;
+pub mod render;
+pub mod request;
+mod session;
+
+pub use config::{LlmArgs, LlmConfig, Mode, Preset, RetryPolicy};
+
+use crate::{Backend, Instruction, SentenceResult, Tuple};
+use client::Http;
+use compiler::model::Context;
+use grammar::Diagnostic;
+use std::time::Duration;
+
+/// How one instruction went, for accuracy measurements and `explain`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Trace {
+    /// The instruction.
+    pub sentence: String,
+    /// Tuples of the first answer, before any repair round (empty when refused or unusable).
+    pub first: Vec<Tuple>,
+    /// Whether the first answer was accepted as it was.
+    pub first_accepted: bool,
+    /// Repair rounds used.
+    pub repair_rounds: u32,
+    /// HTTP requests or cache/replay look-ups made.
+    pub requests: u32,
+    /// Waits between retries.
+    pub waits: Vec<Duration>,
+    /// Every answer text the model gave, in order.
+    pub answers: Vec<String>,
+}
+
+/// The LLM back end.
+pub struct LlmBackend {
+    config: LlmConfig,
+    http: Option<Http>,
+    sleep: Box<dyn FnMut(Duration)>,
+    traces: Vec<Trace>,
+    fatal: Option<Diagnostic>,
+}
+
+impl std::fmt::Debug for LlmBackend {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("LlmBackend")
+            .field("config", &self.config)
+            .finish_non_exhaustive()
+    }
+}
+
+impl LlmBackend {
+    /// Resolves the flags and creates the back end.
+    pub fn from_args(args: &LlmArgs) -> Result<LlmBackend, Diagnostic> {
+        LlmBackend::new(LlmConfig::resolve(args)?)
+    }
+
+    /// Creates the back end; fails when a hosted preset has no key or the client cannot be built.
+    pub fn new(config: LlmConfig) -> Result<LlmBackend, Diagnostic> {
+        let http = match config.mode {
+            Mode::Online => Some(online_client(&config)?),
+            Mode::Offline | Mode::Replay(_) => None,
+        };
+        Ok(LlmBackend {
+            config,
+            http,
+            sleep: Box::new(std::thread::sleep),
+            traces: Vec::new(),
+            fatal: None,
+        })
+    }
+
+    /// Replaces how the back end waits between retries (tests record the waits instead).
+    pub fn with_sleeper(mut self, sleep: impl FnMut(Duration) + 'static) -> LlmBackend {
+        self.sleep = Box::new(sleep);
+        self
+    }
+
+    /// Returns the configuration.
+    pub fn config(&self) -> &LlmConfig {
+        &self.config
+    }
+
+    /// Returns one trace per instruction parsed so far.
+    pub fn traces(&self) -> &[Trace] {
+        &self.traces
+    }
+}
+
+fn online_client(config: &LlmConfig) -> Result<Http, Diagnostic> {
+    if config.api_key.is_none() && config.preset.needs_key() {
+        let usual = config.preset.key_variable().unwrap_or("NORMC_API_KEY");
+        let message = format!("the `{}` preset needs an API key and none is set", config.preset.name());
+        return Err(codes::global(codes::NO_KEY, message).with_help(format!(
+            "set NORMC_API_KEY or {usual}; keys are read from the environment only"
+        )));
+    }
+    Http::new(config)
+        .map_err(|e| codes::global(codes::CONFIG, "cannot create the HTTP client").with_help(scrub_secret(config, &e)))
+}
+
+fn scrub_secret(config: &LlmConfig, text: &str) -> String {
+    match &config.api_key {
+        Some(key) if !key.secret().is_empty() => text.replace(key.secret(), "[redacted]"),
+        _ => text.to_string(),
+    }
+}
+
+impl Backend for LlmBackend {
+    fn name(&self) -> String {
+        format!("llm ({})", self.config.model)
+    }
+
+    fn parse(&mut self, instructions: &[Instruction], ctx: &Context) -> Vec<SentenceResult> {
+        let mut session = session::Session::new(self, ctx);
+        instructions.iter().map(|i| session.parse_one(i)).collect()
+    }
+}

@@ -1,0 +1,128 @@
+//! Turning the model's rules into rule-language text, and checked rules back into tuples.
+
+use super::answer::RawRule;
+use crate::Tuple;
+use compiler::model::{CheckedRule, TargetRef};
+use compiler::ontology::{normalize, Ontology};
+use vocab::{Field, Scope, Side, Speed, Traversable};
+
+pub use crate::emit::rule_body;
+
+/// Returns a whole rule line with scope and the sentence as provenance (the NL front end's emitter).
+pub fn rule_line(tuple: &Tuple, sentence: &str) -> String {
+    crate::emit::rule_line(tuple, Some(sentence))
+}
+
+/// Resolves the object a model named through the ontology, as the checker would,
+/// after dropping articles: `the Vehicles` -> `car`. Unknown names stay, normalised.
+pub fn resolve_object(ontology: &Ontology, written: &str) -> Option<String> {
+    let name = normalize(written);
+    let bare = ["the ", "a ", "an ", "any ", "all "]
+        .iter()
+        .find_map(|a| name.strip_prefix(a))
+        .unwrap_or(&name)
+        .to_string();
+    if name.is_empty() || bare == "robot" || bare == "null" {
+        return None;
+    }
+    let known = ontology.resolve(&name).or_else(|| ontology.resolve(&bare));
+    Some(known.map_or(bare, |(class, _)| class.name.clone()))
+}
+
+/// Returns the rule body of a raw rule as the model wrote it (object resolved, values
+/// trimmed and lower-cased), so the checker types it: `car: side left`.
+pub fn raw_rule_body(rule: &RawRule, ontology: &Ontology) -> String {
+    let target = rule.object.as_deref().and_then(|o| resolve_object(ontology, o));
+    let lower = |v: &Option<String>| v.as_ref().map(|s| s.trim().to_lowercase());
+    let fields: Vec<String> = [
+        (Field::Side, lower(&rule.side)),
+        (Field::Speed, lower(&rule.speed)),
+        (Field::Traversable, lower(&rule.traversable)),
+    ]
+    .into_iter()
+    .filter_map(|(field, value)| value.map(|v| format!("{} {v}", field.word())))
+    .collect();
+    format!("{}: {}", target.as_deref().unwrap_or("robot"), fields.join(", "))
+}
+
+/// Returns a whole rule line of a raw rule, with scope and the sentence as provenance.
+pub fn raw_rule_line(rule: &RawRule, ontology: &Ontology, scope: Scope, sentence: &str) -> String {
+    format!(
+        "{} {} from {}",
+        scope.word(),
+        raw_rule_body(rule, ontology),
+        crate::emit::quote(sentence)
+    )
+}
+
+/// Returns the tuple a raw rule reads as, before any check: the object resolved, each
+/// value typed when it is one of its field's words and dropped otherwise (for traces of
+/// what the model first said).
+pub fn tuple_as_given(rule: &RawRule, ontology: &Ontology, scope: Scope) -> Tuple {
+    let word = |v: &Option<String>| v.as_ref().map(|s| s.trim().to_lowercase());
+    Tuple {
+        object: rule.object.as_deref().and_then(|o| resolve_object(ontology, o)),
+        side: word(&rule.side).and_then(|w| Side::from_word(&w)),
+        speed: word(&rule.speed).and_then(|w| Speed::from_word(&w)),
+        traversable: word(&rule.traversable).and_then(|w| Traversable::from_word(&w)),
+        scope,
+    }
+}
+
+/// Returns the tuple of a checked rule, in the instruction's scope.
+pub fn tuple_of_checked(rule: &CheckedRule, scope: Scope) -> Tuple {
+    let object = match &rule.target {
+        TargetRef::Robot => None,
+        TargetRef::Class { name, .. } => Some(name.clone()),
+    };
+    Tuple {
+        object,
+        side: rule.side.map(|s| s.value),
+        speed: rule.speed.map(|s| s.value),
+        traversable: rule.traversable.map(|t| t.value),
+        scope,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn renders_rules_with_provenance() {
+        let t = Tuple {
+            object: Some("manhole cover".into()),
+            side: Some(Side::Left),
+            speed: None,
+            traversable: Some(Traversable::No),
+            scope: Scope::Online,
+        };
+        assert_eq!(
+            rule_line(&t, "avoid the \"cover\""),
+            "online manhole cover: side left, traversable no from \"avoid the \\\"cover\\\"\""
+        );
+    }
+
+    #[test]
+    fn raw_rules_render_as_written_for_the_checker() {
+        let o = Ontology::embedded();
+        let raw = RawRule {
+            object: Some("The Vehicles".into()),
+            side: Some(" LEFT ".into()),
+            speed: Some("fastest".into()),
+            traversable: None,
+            scope: None,
+        };
+        assert_eq!(raw_rule_body(&raw, &o), "car: side left, speed fastest");
+        let given = tuple_as_given(&raw, &o, Scope::Offline);
+        assert_eq!((given.side, given.speed), (Some(Side::Left), None));
+    }
+
+    #[test]
+    fn resolves_objects_through_the_ontology() {
+        let o = Ontology::embedded();
+        assert_eq!(resolve_object(&o, "The Vehicles").as_deref(), Some("car"));
+        assert_eq!(resolve_object(&o, "fountain").as_deref(), Some("fountain"));
+        assert_eq!(resolve_object(&o, "robot"), None);
+    }
+}

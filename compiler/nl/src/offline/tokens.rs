@@ -1,0 +1,238 @@
+//! Tokenising one instruction: words, punctuation and Chinese phrasings, lower-cased,
+//! with contractions expanded, verbs lemmatised and long misspelt words corrected.
+
+use super::lexicon::{is_cjk, Cjk, Lexicon, SepWord};
+
+/// One word (or clause-separating punctuation mark) of an instruction.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Token {
+    /// The word, lower-cased and normalised (after spelling correction).
+    pub norm: String,
+    /// The verb lemma of `norm`, or `norm` itself.
+    pub lemma: String,
+    /// First byte in the sentence.
+    pub start: usize,
+    /// One past the last byte in the sentence.
+    pub end: usize,
+    /// The separator, when the token is punctuation.
+    pub punct: Option<SepWord>,
+    /// The word as read, when spelling correction changed it.
+    pub corrected_from: Option<String>,
+}
+
+/// Splits a sentence into tokens.
+pub(crate) fn tokenize(sentence: &str, lex: &Lexicon) -> Vec<Token> {
+    let mut tokens = Vec::new();
+    let mut chars = sentence.char_indices().peekable();
+    while let Some(&(start, c)) = chars.peek() {
+        if is_word_char(c) {
+            let end = take_while(&mut chars, |c| is_word_char(c) || is_apostrophe(c));
+            push_word(&mut tokens, sentence.get(start..end).unwrap_or(""), start, end, lex);
+        } else if is_cjk(c) {
+            let end = take_while(&mut chars, is_cjk);
+            push_chinese(&mut tokens, sentence.get(start..end).unwrap_or(""), start, lex);
+        } else {
+            chars.next();
+            if let Some(sep) = punctuation(c, sentence, start) {
+                tokens.push(punct_token(sep, start, start + c.len_utf8()));
+            }
+        }
+    }
+    tokens
+}
+
+fn take_while(chars: &mut std::iter::Peekable<std::str::CharIndices<'_>>, keep: impl Fn(char) -> bool) -> usize {
+    let mut end = 0;
+    while let Some(&(i, c)) = chars.peek() {
+        if !keep(c) {
+            break;
+        }
+        end = i + c.len_utf8();
+        chars.next();
+    }
+    end
+}
+
+fn is_word_char(c: char) -> bool {
+    c.is_alphanumeric() && !is_cjk(c)
+}
+
+fn is_apostrophe(c: char) -> bool {
+    c == '\'' || c == '\u{2019}'
+}
+
+/// Returns the separator a punctuation mark stands for; a hyphen separates only between spaces.
+fn punctuation(c: char, sentence: &str, at: usize) -> Option<SepWord> {
+    match c {
+        ',' | '，' | '、' => Some(SepWord::Comma),
+        ';' | '；' => Some(SepWord::Semicolon),
+        ':' | '：' => Some(SepWord::Colon),
+        '.' | '。' | '!' | '！' | '?' | '？' => Some(SepWord::Stop),
+        '—' | '–' => Some(SepWord::Dash),
+        '&' => Some(SepWord::And),
+        '/' => Some(SepWord::Or),
+        '-' => spaced(sentence, at).then_some(SepWord::Dash),
+        _ => None,
+    }
+}
+
+fn spaced(sentence: &str, at: usize) -> bool {
+    let before = sentence.get(..at).and_then(|s| s.chars().next_back());
+    let after = sentence.get(at + 1..).and_then(|s| s.chars().next());
+    before.is_none_or(char::is_whitespace) && after.is_none_or(char::is_whitespace)
+}
+
+fn punct_token(sep: SepWord, start: usize, end: usize) -> Token {
+    Token {
+        norm: String::new(),
+        lemma: String::new(),
+        start,
+        end,
+        punct: Some(sep),
+        corrected_from: None,
+    }
+}
+
+fn push_word(tokens: &mut Vec<Token>, raw: &str, start: usize, end: usize, lex: &Lexicon) {
+    let lower = raw.to_lowercase().replace('\u{2019}', "'");
+    for piece in expand(&lower) {
+        tokens.push(word_token(piece, start, end, lex));
+    }
+}
+
+fn word_token(word: String, start: usize, end: usize, lex: &Lexicon) -> Token {
+    let lemma = lex.lemma(&word);
+    let mut token = Token {
+        norm: word,
+        lemma,
+        start,
+        end,
+        punct: None,
+        corrected_from: None,
+    };
+    if !lex.knows(&token.norm) && !lex.knows(&token.lemma) {
+        if let Some(fixed) = lex.correct(&token.norm) {
+            token.lemma = lex.lemma(&fixed);
+            token.corrected_from = Some(std::mem::replace(&mut token.norm, fixed));
+        }
+    }
+    token
+}
+
+/// Expands contractions: `don't` -> `do not`, `robot's` -> `robot 's`.
+fn expand(word: &str) -> Vec<String> {
+    let owned = |parts: &[&str]| parts.iter().map(|p| (*p).to_string()).collect();
+    match word {
+        "dont" => return owned(&["do", "not"]),
+        "doesnt" => return owned(&["does", "not"]),
+        "cant" | "cannot" | "can't" => return owned(&["can", "not"]),
+        "won't" | "wont" => return owned(&["will", "not"]),
+        "shouldnt" => return owned(&["should", "not"]),
+        "mustnt" => return owned(&["must", "not"]),
+        "isnt" => return owned(&["is", "not"]),
+        "arent" => return owned(&["are", "not"]),
+        "let's" | "lets" => return owned(&["let", "us"]),
+        "i'm" => return owned(&["i", "am"]),
+        _ => {}
+    }
+    for (suffix, replacement) in [
+        ("n't", "not"),
+        ("'s", "'s"),
+        ("'re", "are"),
+        ("'ll", "will"),
+        ("'ve", "have"),
+        ("'d", "would"),
+    ] {
+        if let Some(stem) = word.strip_suffix(suffix).filter(|s| !s.is_empty()) {
+            return vec![stem.replace('\'', ""), replacement.to_string()];
+        }
+    }
+    vec![word.replace('\'', "")]
+}
+
+/// Segments a run of Chinese characters by longest match and pushes the words it stands for.
+fn push_chinese(tokens: &mut Vec<Token>, run: &str, offset: usize, lex: &Lexicon) {
+    let chars: Vec<(usize, char)> = run.char_indices().collect();
+    let mut i = 0;
+    while i < chars.len() {
+        let (n, entry) = longest_chinese(&chars, i, run, lex);
+        let start = chars.get(i).map_or(0, |(b, _)| *b);
+        let end = chars.get(i + n).map_or(run.len(), |(b, _)| *b);
+        let text = run.get(start..end).unwrap_or("");
+        let (s, e) = (offset + start, offset + end);
+        match entry {
+            Some(Cjk::Words(words)) => {
+                for w in words.split_whitespace() {
+                    tokens.push(plain_token(w, s, e, lex));
+                }
+            }
+            Some(Cjk::Form) | None => tokens.push(plain_token(text, s, e, lex)),
+        }
+        i += n.max(1);
+    }
+}
+
+fn longest_chinese<'l>(chars: &[(usize, char)], i: usize, run: &str, lex: &'l Lexicon) -> (usize, Option<&'l Cjk>) {
+    let most = lex.max_cjk().min(chars.len() - i);
+    for n in (1..=most).rev() {
+        let start = chars.get(i).map_or(0, |(b, _)| *b);
+        let end = chars.get(i + n).map_or(run.len(), |(b, _)| *b);
+        if let Some(entry) = run.get(start..end).and_then(|t| lex.chinese(t)) {
+            return (n, Some(entry));
+        }
+    }
+    (1, None)
+}
+
+fn plain_token(word: &str, start: usize, end: usize, lex: &Lexicon) -> Token {
+    Token {
+        norm: word.to_string(),
+        lemma: lex.lemma(word),
+        start,
+        end,
+        punct: None,
+        corrected_from: None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use compiler::ontology::Ontology;
+
+    fn words(s: &str) -> Vec<String> {
+        let lex = Lexicon::new(&Ontology::embedded());
+        tokenize(s, &lex)
+            .into_iter()
+            .map(|t| if t.punct.is_some() { "|".into() } else { t.norm })
+            .collect()
+    }
+
+    #[test]
+    fn expands_contractions_and_splits_hyphens() {
+        assert_eq!(
+            words("Don't step on the Manhole-Cover!"),
+            ["do", "not", "step", "on", "the", "manhole", "cover", "|"]
+        );
+        assert_eq!(words("the robot's left"), ["the", "robot", "'s", "left"]);
+    }
+
+    #[test]
+    fn segments_chinese_by_longest_match() {
+        assert_eq!(words("不要踩草坪"), ["do", "not", "step", "on", "草坪"]);
+        assert_eq!(
+            words("请靠右行驶 on the road"),
+            ["please", "keep", "right", "on", "the", "road"]
+        );
+    }
+
+    #[test]
+    fn corrects_long_misspellings_and_keeps_spans() {
+        let lex = Lexicon::new(&Ontology::embedded());
+        let tokens = tokenize("go thru the curtian", &lex);
+        let last = tokens.last().unwrap();
+        assert_eq!(last.norm, "curtain");
+        assert_eq!(last.corrected_from.as_deref(), Some("curtian"));
+        assert_eq!((last.start, last.end), (12, 19));
+    }
+}

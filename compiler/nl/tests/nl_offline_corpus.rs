@@ -1,0 +1,105 @@
+//! Exact-match accuracy of the offline parser on the corpus (asserted) and on the
+//! held-out paraphrases (reported), through the full pipeline so that the checker's
+//! refusals (S201) count. Per-sentence rules and codes are snapshotted.
+
+use compiler::model::{Context, Options};
+use compiler::ontology::Ontology;
+use nl::corpus::{self, CorpusEntry, Report};
+use nl::{emit, OfflineParser, SentenceResult};
+use serde::Serialize;
+use std::path::PathBuf;
+
+fn ctx() -> Context {
+    Context {
+        ontology: Ontology::embedded(),
+        options: Options::default(),
+    }
+}
+
+fn corpus_file(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../tests/corpus")
+        .join(name)
+}
+
+#[derive(Serialize)]
+struct Row {
+    sentence: String,
+    category: String,
+    rules: Vec<String>,
+    codes: Vec<&'static str>,
+}
+
+fn rows(entries: &[CorpusEntry], results: &[SentenceResult]) -> Vec<Row> {
+    entries
+        .iter()
+        .zip(results)
+        .map(|(e, r)| Row {
+            sentence: e.sentence.clone(),
+            category: e.category.clone(),
+            rules: r.rules.iter().map(|t| emit::rule_line(t, None)).collect(),
+            codes: r.diagnostics.iter().map(|d| d.code).collect(),
+        })
+        .collect()
+}
+
+fn print_report(name: &str, report: &Report) {
+    println!("{name}:\n{}", report.table());
+    for f in &report.failures {
+        let got = f.got.as_ref().map(|r| {
+            let rules: Vec<String> = r.rules.iter().map(|t| emit::rule_line(t, None)).collect();
+            let codes: Vec<&str> = r.diagnostics.iter().map(|d| d.code).collect();
+            format!("{rules:?} {codes:?}")
+        });
+        println!(
+            "  MISS [{}] {:?}\n    expected {:?}\n    got      {:?}",
+            f.category, f.sentence, f.expected, got
+        );
+    }
+}
+
+fn run(name: &str) -> (Vec<CorpusEntry>, Vec<SentenceResult>, Report) {
+    let entries = corpus::load(corpus_file(name)).expect("corpus loads");
+    let mut parser = OfflineParser::default();
+    let (results, report) = corpus::evaluate(&entries, &mut parser, &ctx());
+    assert_eq!(results.len(), entries.len(), "one result per corpus entry");
+    assert_eq!(report.overall().total, entries.len());
+    (entries, results, report)
+}
+
+#[test]
+fn corpus_accuracy_is_at_least_95_percent() {
+    let (entries, results, report) = run("instructions.yaml");
+    print_report("corpus", &report);
+    assert!(entries.len() >= 160, "the corpus has {} entries", entries.len());
+    insta::assert_yaml_snapshot!("corpus_tuples", rows(&entries, &results));
+    assert!(
+        report.accuracy() >= 0.95,
+        "exact-match accuracy {:.1}% is below 95%",
+        100.0 * report.accuracy()
+    );
+}
+
+#[test]
+fn heldout_accuracy_is_reported() {
+    let (entries, results, report) = run("heldout.yaml");
+    print_report("held-out", &report);
+    assert!(entries.len() >= 30);
+    insta::assert_yaml_snapshot!("heldout_tuples", rows(&entries, &results));
+}
+
+#[test]
+fn second_heldout_batch_accuracy_is_reported() {
+    let (entries, results, report) = run("heldout-2.yaml");
+    print_report("held-out (second batch)", &report);
+    assert!(entries.len() >= 30);
+    insta::assert_yaml_snapshot!("heldout2_tuples", rows(&entries, &results));
+}
+
+#[test]
+fn third_heldout_batch_accuracy_is_reported() {
+    let (entries, results, report) = run("heldout-3.yaml");
+    print_report("held-out (third batch)", &report);
+    assert!(entries.len() >= 30);
+    insta::assert_yaml_snapshot!("heldout3_tuples", rows(&entries, &results));
+}
