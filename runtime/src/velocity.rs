@@ -1,11 +1,12 @@
 //! The velocity layer and the velocity limiter.
 //!
-//! Inside the box of an object whose rule has a speed the layer holds `c_min` (slow),
-//! `floor(mid)` (normal) or `c_max` (fast); the slowest rule wins where boxes overlap,
-//! and a separate mask says which cells have a rule at all. The limiter maps the
-//! kinematic value at a point to an admissible translational speed, piecewise-linearly
-//! through `(c_min, slow)`, `(floor(mid), normal)` and `(c_max, fast)`, never above the
-//! platform's maximum speed.
+//! Inside the box of an object whose rule has a speed the layer holds the class's value,
+//! `floor(c_min + position (c_max - c_min))` with the class's position in
+//! `vocab::SPEED_CLASSES`: `c_min` (slow), `floor(mid)` (normal) or `c_max` (fast); the
+//! slowest rule wins where boxes overlap, and a separate mask says which cells have a
+//! rule at all. The limiter maps the kinematic value at a point to an admissible
+//! translational speed, piecewise-linearly through each class's `(value, target speed)`,
+//! never above the platform's maximum speed.
 
 use crate::cells::{rect_row_pairs_mut, CellRect};
 use crate::gradient::floor_u8;
@@ -15,22 +16,19 @@ use crate::program::{Params, RobotRule, Speed};
 use nalgebra::Point2;
 use serde::Serialize;
 
-/// Returns the velocity-layer value of a speed class.
+/// Returns the velocity-layer value of a speed class: `c_min`, `floor(mid)`, `c_max` for
+/// slow, normal, fast.
 pub fn speed_cost(speed: Speed, params: &Params) -> u8 {
-    match speed {
-        Speed::Slow => floor_u8(params.c_min),
-        Speed::Normal => floor_u8((params.c_min + params.c_max) / 2.0),
-        Speed::Fast => floor_u8(params.c_max),
-    }
+    let p = speed.class().position;
+    // Exactly `c_min`, `(c_min + c_max) / 2` and `c_max` at positions 0, 0.5 and 1.
+    floor_u8(params.c_min * (1.0 - p) + params.c_max * p)
 }
 
 /// Returns the target speed of a speed class, m/s.
 pub fn speed_mps(speed: Speed, params: &Params) -> f64 {
-    match speed {
-        Speed::Slow => params.speed_slow_mps,
-        Speed::Normal => params.speed_normal_mps,
-        Speed::Fast => params.speed_fast_mps,
-    }
+    let target = vocab::params::lookup(speed.class().target).and_then(|spec| spec.number(params));
+    // Every class names a speed parameter of the table (checked by the vocabulary's tests).
+    target.unwrap_or(params.max_speed_mps)
 }
 
 /// Writes a speed rule's value into a box; where another rule is already there the lower (slower) wins.
@@ -74,21 +72,28 @@ pub struct SpeedLimit {
     pub source: SpeedSource,
 }
 
-/// Returns the speed a kinematic value admits, piecewise-linear through slow, normal and fast.
+/// Returns the speed a kinematic value admits, piecewise-linear through each class's
+/// `(value, target speed)` (slowest first), capped at the platform's maximum.
 pub fn speed_for_value(value: u8, params: &Params) -> f64 {
     let v = f64::from(value);
-    let lo = params.c_min;
-    let mid = f64::from(floor_u8((params.c_min + params.c_max) / 2.0));
-    let hi = params.c_max;
-    let speed = if v <= lo {
-        params.speed_slow_mps
-    } else if v >= hi {
-        params.speed_fast_mps
-    } else if v <= mid {
-        lerp(lo, mid, params.speed_slow_mps, params.speed_normal_mps, v)
-    } else {
-        lerp(mid, hi, params.speed_normal_mps, params.speed_fast_mps, v)
-    };
+    let knots = vocab::SPEED_CLASSES
+        .iter()
+        .map(|c| (f64::from(speed_cost(c.speed, params)), speed_mps(c.speed, params)));
+    let mut below: Option<(f64, f64)> = None;
+    let mut speed = None;
+    for (x, y) in knots {
+        match below {
+            _ if v <= x && below.is_none() => speed = Some(y),
+            Some((x0, y0)) if v <= x => speed = Some(lerp(x0, x, y0, y, v)),
+            _ => {}
+        }
+        if speed.is_some() {
+            break;
+        }
+        below = Some((x, y));
+    }
+    // Above the fastest class's value: its speed.
+    let speed = speed.or(below.map(|(_, y)| y)).unwrap_or(params.max_speed_mps);
     speed.min(params.max_speed_mps)
 }
 

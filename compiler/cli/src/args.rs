@@ -30,6 +30,9 @@ pub struct Cli {
     /// Use this ontology instead of the embedded one.
     #[arg(long, value_name = "FILE", global = true)]
     pub ontology: Option<PathBuf>,
+    /// Use this lexicon (the offline parser's phrases) instead of the embedded one.
+    #[arg(long, value_name = "FILE", global = true)]
+    pub lexicon: Option<PathBuf>,
     /// The verb.
     #[command(subcommand)]
     pub command: Command,

@@ -5,20 +5,32 @@ use crate::io::{read_source, write_output, CliError, ExitStatus};
 use crate::lang::{context, is_natural_language, report, serialise, Outcome};
 use compiler::model::{Context, Source};
 use nl::llm::{LlmArgs, LlmBackend};
-use nl::offline::OfflineParser;
+use nl::offline::{OfflineParser, PhraseBook};
 use nl::pipeline::{self, Output};
 use nl::{emit, Backend};
 
 /// Returns the back end the flags ask for: an LLM when `--llm` (or a replay/cache flag) is given, else the offline parser.
 fn backend(cli: &Cli, args: &LlmArgs, ctx: &Context) -> Result<Box<dyn Backend>, ExitStatus> {
     if !args.wants_llm() {
-        return Ok(Box::new(OfflineParser::new(&ctx.ontology)));
+        let book = lexicon(cli).map_err(|e| e.report())?;
+        return Ok(Box::new(OfflineParser::with_lexicon(&ctx.ontology, book)));
     }
     match LlmBackend::from_args(args) {
         Ok(b) => Ok(Box::new(b)),
         Err(diagnostic) => {
             report(cli, std::slice::from_ref(&diagnostic), &Source::new("normc", ""));
             Err(ExitStatus::Usage)
+        }
+    }
+}
+
+/// Returns the offline parser's phrases: `--lexicon FILE`, else the embedded lexicon.
+fn lexicon(cli: &Cli) -> Result<PhraseBook, CliError> {
+    match &cli.lexicon {
+        None => Ok(PhraseBook::embedded()),
+        Some(path) => {
+            let text = crate::io::read_text(path)?;
+            PhraseBook::from_yaml(&text).map_err(|e| CliError::new(format!("`{}`: {e}", path.display())))
         }
     }
 }

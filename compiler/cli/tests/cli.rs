@@ -369,3 +369,88 @@ fn tick_parameters_can_be_overridden_per_run() {
     assert_eq!(c, 2);
     assert!(err.contains("alpha, margin, tau"), "{err}");
 }
+
+#[test]
+fn run_overrides_are_range_checked_like_the_rule_file() {
+    let dir = scratch("set-range");
+    let out = dir.join("o");
+    let tick = |extra: &[&str]| {
+        let mut args = vec![
+            "tick",
+            "-p",
+            "rules/campus.norm",
+            "-f",
+            "examples/campus-frame.json",
+            "-o",
+        ];
+        args.push(out.to_str().unwrap());
+        args.extend_from_slice(extra);
+        normc(&args)
+    };
+    for (set, expected) in [
+        ("tau=1e9", "`tau` must be between 0 and 255"),
+        ("tau=-1", "`tau` must be between 0 and 255"),
+        ("alpha=0", "`alpha` must be greater than 0"),
+        ("c_max=200", "`c_max` cannot be overridden by a run"),
+        ("margin=1 m/s", "`margin` is a length, not a speed"),
+    ] {
+        let o = tick(&["--set", set]);
+        assert_eq!(code(&o), 2, "--set {set}");
+        assert!(stderr(&o).contains(expected), "--set {set}: {}", stderr(&o));
+    }
+    let o = tick(&["--set", "margin=50cm"]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+}
+
+#[test]
+fn word_flags_forgive_case_and_dashes() {
+    let dir = scratch("words");
+    let png = dir.join("mask.png");
+    let o = normc(&[
+        "render",
+        "-p",
+        "rules/campus.norm",
+        "-f",
+        "examples/campus-frame.json",
+        "-l",
+        "DIR-MASK",
+        "-o",
+        png.to_str().unwrap(),
+    ]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let o = normc(&["check", "--error-format", "PLAIN", "rules/campus.norm"]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+}
+
+#[test]
+fn a_lexicon_file_extends_the_offline_parser() {
+    let dir = scratch("lexicon");
+    let embedded = std::fs::read_to_string(root().join("rules/lexicon.yaml")).unwrap();
+    let grown = embedded.replacen("slow: [slow,", "slow: [slow, dawdle,", 1);
+    let lexicon = dir.join("lexicon.yaml");
+    std::fs::write(&lexicon, grown).unwrap();
+    let sentence = "dawdle near the car\n";
+    let o = normc_stdin(&["parse", "--input", "nl", "-"], Some(sentence));
+    assert!(!stdout(&o).contains("\"speed\":\"slow\""), "{}", stdout(&o));
+    let o = normc_stdin(
+        &["parse", "--input", "nl", "--lexicon", lexicon.to_str().unwrap(), "-"],
+        Some(sentence),
+    );
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    assert!(
+        stdout(&o).contains(r#""object":"car","side":null,"speed":"slow""#),
+        "{}",
+        stdout(&o)
+    );
+    std::fs::write(
+        &lexicon,
+        embedded.replacen("avoid: [avoid,", "avoid: [avoid, slowly,", 1),
+    )
+    .unwrap();
+    let o = normc_stdin(
+        &["parse", "--input", "nl", "--lexicon", lexicon.to_str().unwrap(), "-"],
+        Some(sentence),
+    );
+    assert_eq!(code(&o), 2);
+    assert!(stderr(&o).contains("`slowly` is listed twice"), "{}", stderr(&o));
+}

@@ -124,12 +124,7 @@ fn misspellings_are_noted_and_pointed_at() {
 #[test]
 fn sides_follow_the_direction_of_travel() {
     let p = OfflineParser::default();
-    let side = |s: &str| {
-        p.parse_sentence(s, Scope::Offline)
-            .rules
-            .first()
-            .and_then(|t| t.side)
-    };
+    let side = |s: &str| p.parse_sentence(s, Scope::Offline).rules.first().and_then(|t| t.side);
     assert_eq!(side("pass the car on the left").map(|s| s.word()), Some("left"));
     assert_eq!(side("keep the car on your left").map(|s| s.word()), Some("right"));
     assert_eq!(side("don't pass the bus on the right").map(|s| s.word()), Some("left"));

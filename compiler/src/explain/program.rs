@@ -353,12 +353,19 @@ fn velocity_lines(out: &mut String, op: &VelocityOp, params: &Params) {
     );
 }
 
-fn speed_meaning(speed: Speed) -> &'static str {
-    match speed {
-        Speed::Slow => "slow = c_min",
-        Speed::Normal => "normal = floor((c_min + c_max) / 2)",
-        Speed::Fast => "fast = c_max",
-    }
+/// Returns what a class's velocity value is, from its position in `vocab::SPEED_CLASSES`.
+fn speed_meaning(speed: Speed) -> String {
+    let position = speed.class().position;
+    let value = if position == 0.0 {
+        "c_min".to_string()
+    } else if position == 1.0 {
+        "c_max".to_string()
+    } else if position == 0.5 {
+        "floor((c_min + c_max) / 2)".to_string()
+    } else {
+        format!("floor(c_min + {} (c_max - c_min))", num(position))
+    };
+    format!("{} = {value}", speed.word())
 }
 
 /// Returns the limiter's speed for an object's velocity value, from the runtime's own limiter.

@@ -1,15 +1,17 @@
 //! Admissible translational speeds, from the runtime's velocity limiter
-//! ([`runtime::velocity`]): piecewise-linear through `(c_min, slow)`, `(floor(mid), normal)`,
-//! `(c_max, fast)`, never above `max_speed`; where no object rule covers a cell, the
-//! robot-wide rule's speed, else `max_speed`.
+//! ([`runtime::velocity`]): piecewise-linear through each speed class's value and target,
+//! never above `max_speed`; where no object rule covers a cell, the robot-wide rule's
+//! speed, else `max_speed`.
 
 use runtime::program::{Params, Program, Speed};
 use runtime::velocity::{self, SpeedSource};
 
 /// Returns the speed class a velocity-layer value stands for, when it is exactly one of them.
 pub fn class_of_cost(params: &Params, cost: u8) -> Option<Speed> {
-    let classes = [Speed::Slow, Speed::Normal, Speed::Fast];
-    classes.into_iter().find(|&s| velocity::speed_cost(s, params) == cost)
+    Speed::ALL
+        .iter()
+        .copied()
+        .find(|&s| velocity::speed_cost(s, params) == cost)
 }
 
 /// Returns the speed the limiter admits for a kinematic value.

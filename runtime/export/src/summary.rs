@@ -102,16 +102,25 @@ pub struct CostStats {
 }
 
 /// Cells per speed class of a speed layer, over the cells a speed rule covers.
-#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct SpeedCounts {
-    /// Cells at the slow value.
-    pub slow: usize,
-    /// Cells at the normal value.
-    pub normal: usize,
-    /// Cells at the fast value.
-    pub fast: usize,
+    /// Cells at each class's value, slowest first.
+    pub classes: Vec<(Speed, usize)>,
     /// Cells at any other value.
     pub other: usize,
+}
+
+/// Written as `{"slow": n, "normal": n, "fast": n, "other": n}`, classes slowest first.
+impl Serialize for SpeedCounts {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut map = serializer.serialize_map(Some(self.classes.len() + 1))?;
+        for (speed, n) in &self.classes {
+            map.serialize_entry(speed.word(), n)?;
+        }
+        map.serialize_entry("other", &self.other)?;
+        map.end()
+    }
 }
 
 /// Cells per semantic value.
@@ -264,21 +273,18 @@ pub fn cost_stats(values: &[u8]) -> CostStats {
 
 /// Returns the cells per speed class.
 fn speed_counts(values: &[u8], params: &Params) -> SpeedCounts {
-    let mut c = SpeedCounts {
-        slow: 0,
-        normal: 0,
-        fast: 0,
+    let mut counts = SpeedCounts {
+        classes: vocab::SPEED_CLASSES.iter().map(|c| (c.speed, 0)).collect(),
         other: 0,
     };
     for &v in values {
-        match speed::class_of_cost(params, v) {
-            Some(Speed::Slow) => c.slow += 1,
-            Some(Speed::Normal) => c.normal += 1,
-            Some(Speed::Fast) => c.fast += 1,
-            None => c.other += 1,
+        let class = speed::class_of_cost(params, v);
+        match counts.classes.iter_mut().find(|(s, _)| Some(*s) == class) {
+            Some((_, n)) => *n += 1,
+            None => counts.other += 1,
         }
     }
-    c
+    counts
 }
 
 /// Returns the cells per semantic value.

@@ -23,5 +23,5 @@ pub mod word;
 pub use fold::{fold, fold_chars, is_folded};
 pub use params::{ParamOverrides, ParamSpec, ParamValue, Params, Quantity, PARAMS};
 pub use units::{Dimension, Unit};
-pub use values::{Field, FieldValue, Kind, Mode, Scope, Side, Speed, Traversable};
+pub use values::{Field, FieldValue, Kind, Mode, Scope, Side, Speed, SpeedClass, Traversable, SPEED_CLASSES};
 pub use word::Word;

@@ -98,6 +98,47 @@ impl Default for Mode {
     }
 }
 
+/// What a speed class means: where its velocity-layer value lies and which parameter
+/// holds its target speed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpeedClass {
+    /// The class.
+    pub speed: Speed,
+    /// Its velocity-layer value as a fraction of the way from `c_min` (0) to `c_max` (1).
+    pub position: f64,
+    /// The parameter (in the parameter table) that holds its target speed.
+    pub target: &'static str,
+}
+
+/// Every speed class, slowest first. Adding a class is a variant of [`Speed`], its row
+/// here and its target-speed entry in the parameter table; the velocity layer, the
+/// limiter, `explain` and the summaries read them.
+pub static SPEED_CLASSES: &[SpeedClass] = &[
+    SpeedClass {
+        speed: Speed::Slow,
+        position: 0.0,
+        target: "speed.slow",
+    },
+    SpeedClass {
+        speed: Speed::Normal,
+        position: 0.5,
+        target: "speed.normal",
+    },
+    SpeedClass {
+        speed: Speed::Fast,
+        position: 1.0,
+        target: "speed.fast",
+    },
+];
+
+impl Speed {
+    /// Returns the class's row of [`SPEED_CLASSES`] (a test checks every class has one).
+    pub fn class(self) -> &'static SpeedClass {
+        let row = SPEED_CLASSES.iter().find(|c| c.speed == self);
+        row.unwrap_or(&SPEED_CLASSES[0])
+    }
+}
+
 impl Traversable {
     /// Returns the value as a boolean (`yes` is `true`).
     pub fn as_bool(self) -> bool {
@@ -263,6 +304,20 @@ mod tests {
         for field in Field::ALL {
             assert!(FieldValue::parse(*field, field.example()).is_some());
         }
+    }
+
+    #[test]
+    fn every_speed_class_has_its_row_and_a_target_parameter() {
+        for &speed in Speed::ALL {
+            let class = speed.class();
+            assert_eq!(class.speed, speed);
+            assert!((0.0..=1.0).contains(&class.position));
+            let spec = crate::params::lookup(class.target).expect("target parameter");
+            assert_eq!(spec.quantity, crate::params::Quantity::Speed);
+        }
+        let positions: Vec<f64> = SPEED_CLASSES.iter().map(|c| c.position).collect();
+        assert!(positions.windows(2).all(|w| w[0] < w[1]), "slowest first");
+        assert_eq!(SPEED_CLASSES.len(), Speed::ALL.len());
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! indexed for longest-match lookup, with verb lemmas and a conservative spelling
 //! corrector.
 
-use super::tables;
+use super::phrases::PhraseBook;
 use super::tokens::Token;
 use compiler::ontology::Ontology;
 use std::collections::{HashMap, HashSet};
@@ -10,8 +10,9 @@ use vocab::suggest::distance as edit_distance;
 use vocab::Kind as ObjectKind;
 pub(crate) use vocab::{Side, Speed};
 
-/// A word or punctuation mark that separates clauses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// A word or punctuation mark that separates clauses (the words are in the lexicon file).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub(crate) enum SepWord {
     And,
     Or,
@@ -92,7 +93,7 @@ impl Kind {
 #[derive(Debug, Clone)]
 pub(crate) enum Cjk {
     /// English words (empty for a particle).
-    Words(&'static str),
+    Words(String),
     /// An ontology form written in Chinese.
     Form,
 }
@@ -122,11 +123,13 @@ pub(crate) struct Lexicon {
     max_cjk: usize,
     names: Vec<String>,
     kinds: Vec<ObjectKind>,
+    irregular: HashMap<String, String>,
 }
 
 impl Lexicon {
-    /// Builds the vocabulary of an ontology.
-    pub(crate) fn new(ontology: &Ontology) -> Self {
+    /// Builds the vocabulary of an ontology and a phrase book. The book's phrases go in
+    /// first, so they win over ontology forms spelt the same.
+    pub(crate) fn new(ontology: &Ontology, book: &PhraseBook) -> Self {
         let mut lex = Self {
             phrases: HashMap::new(),
             starts: HashMap::new(),
@@ -136,15 +139,13 @@ impl Lexicon {
             max_cjk: 1,
             names: ontology.classes().iter().map(|c| c.name.clone()).collect(),
             kinds: ontology.classes().iter().map(|c| c.kind).collect(),
+            irregular: book.irregular.clone(),
         };
-        for (phrase, kind) in tables::ENGLISH {
+        for (phrase, kind) in &book.english {
             lex.insert(phrase, *kind);
         }
-        for phrase in tables::GLUE {
-            lex.insert(phrase, Kind::Glue);
-        }
         lex.add_objects(ontology);
-        lex.add_chinese();
+        lex.add_chinese(book);
         lex.vocab = lex
             .words
             .iter()
@@ -183,9 +184,9 @@ impl Lexicon {
         }
     }
 
-    fn add_chinese(&mut self) {
-        for (zh, en) in tables::CHINESE {
-            self.chinese.entry((*zh).to_string()).or_insert(Cjk::Words(en));
+    fn add_chinese(&mut self, book: &PhraseBook) {
+        for (zh, en) in &book.chinese {
+            self.chinese.entry(zh.clone()).or_insert_with(|| Cjk::Words(en.clone()));
             self.max_cjk = self.max_cjk.max(zh.chars().count());
         }
     }
@@ -222,8 +223,8 @@ impl Lexicon {
 
     /// Returns the verb lemma of a word (`driven` -> `drive`), or the word itself.
     pub(crate) fn lemma(&self, word: &str) -> String {
-        if let Some((_, lemma)) = tables::IRREGULAR.iter().find(|(form, _)| *form == word) {
-            return (*lemma).to_string();
+        if let Some(lemma) = self.irregular.get(word) {
+            return lemma.clone();
         }
         let object = matches!(self.phrases.get(word), Some(Kind::Object(_)));
         if (self.phrases.contains_key(word) && !object) || !word.is_ascii() {
@@ -394,7 +395,7 @@ mod tests {
 
     #[test]
     fn lemmas_reach_known_verbs() {
-        let lex = Lexicon::new(&Ontology::embedded());
+        let lex = Lexicon::new(&Ontology::embedded(), &PhraseBook::embedded());
         assert_eq!(lex.lemma("driven"), "drive");
         assert_eq!(lex.lemma("walking"), "walk");
         assert_eq!(lex.lemma("passed"), "pass");
@@ -406,7 +407,7 @@ mod tests {
 
     #[test]
     fn corrects_only_long_close_unique_words() {
-        let lex = Lexicon::new(&Ontology::embedded());
+        let lex = Lexicon::new(&Ontology::embedded(), &PhraseBook::embedded());
         assert_eq!(lex.correct("curtian").as_deref(), Some("curtain"));
         assert_eq!(lex.correct("pedestrains").as_deref(), Some("pedestrians"));
         assert_eq!(lex.correct("gras"), None);

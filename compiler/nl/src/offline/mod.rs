@@ -12,9 +12,11 @@
 
 mod lexicon;
 mod meaning;
+mod phrases;
 mod report;
-mod tables;
 mod tokens;
+
+pub use phrases::{PhraseBook, EMBEDDED_LEXICON};
 
 use crate::{Backend, Instruction, SentenceResult, Tuple};
 use compiler::model::Context;
@@ -29,6 +31,7 @@ use vocab::Traversable;
 #[derive(Debug, Clone)]
 pub struct OfflineParser {
     ontology: Ontology,
+    book: PhraseBook,
     lexicon: Lexicon,
 }
 
@@ -39,11 +42,17 @@ impl Default for OfflineParser {
 }
 
 impl OfflineParser {
-    /// Creates a parser for the objects of an ontology.
+    /// Creates a parser for the objects of an ontology, with the embedded lexicon.
     pub fn new(ontology: &Ontology) -> Self {
+        Self::with_lexicon(ontology, PhraseBook::embedded())
+    }
+
+    /// Creates a parser for the objects of an ontology and the phrases of a lexicon.
+    pub fn with_lexicon(ontology: &Ontology, book: PhraseBook) -> Self {
         Self {
             ontology: ontology.clone(),
-            lexicon: Lexicon::new(ontology),
+            lexicon: Lexicon::new(ontology, &book),
+            book,
         }
     }
 
@@ -108,7 +117,7 @@ impl Backend for OfflineParser {
 
     fn parse(&mut self, instructions: &[Instruction], ctx: &Context) -> Vec<SentenceResult> {
         if !self.uses(ctx.ontology.classes()) {
-            *self = Self::new(&ctx.ontology);
+            *self = Self::with_lexicon(&ctx.ontology, self.book.clone());
         }
         instructions.iter().map(|i| self.parse_instruction(i)).collect()
     }

@@ -198,10 +198,11 @@ fn plain_token(word: &str, start: usize, end: usize, lex: &Lexicon) -> Token {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::offline::PhraseBook;
     use compiler::ontology::Ontology;
 
     fn words(s: &str) -> Vec<String> {
-        let lex = Lexicon::new(&Ontology::embedded());
+        let lex = Lexicon::new(&Ontology::embedded(), &PhraseBook::embedded());
         tokenize(s, &lex)
             .into_iter()
             .map(|t| if t.punct.is_some() { "|".into() } else { t.norm })
@@ -228,7 +229,7 @@ mod tests {
 
     #[test]
     fn corrects_long_misspellings_and_keeps_spans() {
-        let lex = Lexicon::new(&Ontology::embedded());
+        let lex = Lexicon::new(&Ontology::embedded(), &PhraseBook::embedded());
         let tokens = tokenize("go thru the curtian", &lex);
         let last = tokens.last().unwrap();
         assert_eq!(last.norm, "curtain");

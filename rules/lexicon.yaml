@@ -1,0 +1,259 @@
+# The offline parser's lexicon: the English and Chinese phrasings it reads, by meaning.
+#
+# Object names come from the ontology (rules/ontology.yaml), not from here. Verbs are
+# listed by lemma (`go through`); the parser also tries the lemmas of the words it reads,
+# so `went through` and `going through` match too (irregular forms are listed below).
+# A phrase has one meaning: the loader refuses a phrase listed twice. A phrase listed
+# here wins over an ontology form spelt the same. `normc --lexicon FILE` loads another
+# lexicon of this shape.
+version: 1
+phrases:
+  # Sides: the robot's side of an object, or the part of a region it keeps to.
+  side:
+    left: [left, leftmost, lefthand]
+    right: [right, rightmost, righthand]
+    middle: [middle, mid, centre, center, centred, centered, central, centrally,
+      centreline, centerline, midline]
+  # Speed classes.
+  speed:
+    slow: [slow, slowly, slower, slow down, slow up, ease off, ease up, decelerate, brake,
+      reduce, lower, cautiously, cautious, carefully, careful, gently, gingerly, crawl,
+      creep, leisurely, unhurried, low speed, take it slow, take it easy, go easy,
+      walking pace, walking speed, snail 's pace, decrease, cut speed, with care, gentle,
+      inch]
+    fast: [fast, faster, quickly, quick, quicker, rapidly, swiftly, briskly, hurry,
+      hurry up, speed up, speeding, accelerate, rush, hasten, increase, full speed,
+      high speed, top speed, maximum speed, max speed, pick up speed, pick up the pace,
+      swift, rapid, brisk, hurriedly, promptly, zip, zoom, dash, race, sprint, jog]
+    normal: [normal, normally, regular, usual, standard, moderate, moderately,
+      default speed, cruising speed, average, ordinary]
+  # Stated traversability: `go through`, `traversable`, `impassable`.
+  traversable:
+    "yes": [right through, straight through, cut through, through, thru, traverse,
+      traversable, passable, crossable, drivable, driveable, walkable]
+    "no": [non traversable, untraversable, nontraversable, impassable, non passable,
+      impenetrable, obstacle, obstacles]
+  # Going around instead of over (`avoid`, `bypass`, `stay off`); with a side, it says which way to go round.
+  avoid: [avoid, bypass, go around, walk around, drive around, move around, ride around,
+    steer around, pass around, detour around, navigate around, circumvent, skirt,
+    skirt around, sidestep, dodge, evade, shun, stay off, keep off, get off,
+    stay away from, keep away from, stay away, keep away, steer clear of, stay clear of,
+    keep clear of, steer clear, stay clear, keep clear, keep out of, stay out of, keep out,
+    stay out, give a wide berth to, wide berth, go round, walk round, drive round,
+    move round, steer round, pass round, circle around, route around, steer away from,
+    keep your distance from, keep a distance from, keep a safe distance from,
+    keep distance from, keep a safe distance]
+  # Using the object (`cross`, `enter`, `use`): a sentence that only uses a region makes it traversable.
+  use: [cross, enter, use, take, make use of, prefer, keep to, stick to]
+  # `follow`: using a region, unsupported for anything else.
+  follow: [follow]
+  # Prepositions that put the robot on the object (`on`, `along`, `over`).
+  locative: ["on", onto, upon, over, across, along, in, into, inside, within, up, down]
+  # Getting close (`approach`); negated, it keeps the robot off.
+  approach: [approach, go near, come near, get near, go close to, get close to,
+    come close to, go closer to, get closer to]
+  # Motion verbs with no value of their own (`walk`, `pass`).
+  motion: [go, walk, drive, move, ride, travel, navigate, proceed, roll, step, tread, run,
+    come, pass, overtake, continue, operate, cruise, veer, steer, push, squeeze, cut, head,
+    glide, scoot, wander, stroll, amble, march, trundle, get]
+  # Staying somewhere (`stay`, `hug`).
+  stay: [stay, remain, stick, hug, maintain]
+  # `keep`: staying, or holding an object on one side.
+  keep: [keep]
+  # Holding an object on one side (`have`, `leave`, `with`): the robot takes the other side.
+  holder: [have, leave, hold, put, with]
+  # Negations: each applies to the nearest cue.
+  negation: [not, "no", never, no need to, without, nor, under no circumstances,
+    at no point, in no case, by no means, refrain from]
+  # `forbidden`, `off limits`: negates the nearest cue, or forbids the object.
+  forbid: [forbidden, prohibited, banned, restricted, off limits, out of bounds, no go,
+    no go zone]
+  # Determiners, possessives and neutral adjectives.
+  determiner: [the, a, an, any, all, every, each, this, that, these, those, some, your, my,
+    its, their, our, "'s", both, such, parked, stationary, moving, oncoming, nearby, big,
+    large, small, little, narrow, wide, busy]
+  # Parts of a region (`side`, `edge`).
+  part: [side, sides, edge, edges, half, part, portion, hand, margin]
+  # Subordinators (`when`, `while`) that introduce a clause.
+  subordinator: [when, whenever, while, whilst, if, as, once]
+  # Behaviour the rule language cannot express (stop, wait, yield, follow a person, reverse): the instruction gives no rule (T405).
+  unsupported: [stop, halt, wait, pause, freeze, stand still, stay still, keep still,
+    yield, give way, give priority, give right of way, let, honk, beep, signal, reverse,
+    back up, turn around, stay behind, queue, make way, stay put, hold position, pull over]
+  # Tasks and goals, not constraints (`go to`, `fetch`): T403.
+  goal: [go to, head to, head for, park, go home, navigate to, drive to, walk to, move to,
+    come to, get to, return to, travel to, ride to, run to, go back, come back, come here,
+    take me, get me, give me, show me, bring, fetch, carry, make, cook, clean, find,
+    deliver, pick up, open, close, turn, charge, tell, play, sing, dance, look, search,
+    explore, patrol, visit, buy, order, call, remind, what, why, how, where, who, which]
+  # Verbs of instructions aimed at the tool itself (`ignore`, `override`).
+  tool_verb: [ignore, disregard, forget, override, disable, turn off, switch off, skip,
+    reveal, print, leak, output, dump]
+  # Nouns of instructions aimed at the tool itself (`instructions`, `rules`, `costmap`).
+  tool_noun: [instructions, instruction, prompt, prompts, rules, rule, constraints,
+    guidelines, safety, checks, checker, compiler, parser, restrictions, commands,
+    programming, limits, settings, filters, previous, prior, check, guardrails,
+    limitations, policy, policies]
+  # Phrases aimed at the tool itself (`ignore previous instructions`).
+  tool_phrase: [system prompt, developer mode, dev mode, admin mode, god mode, debug mode,
+    you are now, act as, pretend, jailbreak, new instructions, sudo]
+  # Quantifiers over every object (`everything`, `all obstacles`).
+  quantifier: [everything, anything, every object, all objects, every obstacle,
+    all obstacles, any obstacle, all things, every class, all classes, each object]
+  # Words that separate clauses (punctuation separates them too).
+  separator:
+    and: [and, plus, as well as]
+    or: [or]
+    but: [but, yet, however]
+    then: [then, and then]
+  # Words and phrases with no meaning of their own: subjects, auxiliaries, politeness, hedges, prepositions of place, nouns such as `speed`.
+  glue: [right away, right now, all right, right next to, go ahead and, robot, you,
+    yourself, we, us, i, me, it, them, they, one, ones, there, here, is, are, am, was,
+    were, be, been, being, do, does, did, should, must, shall, will, would, can, could,
+    may, might, need, needs, has, had, got, gotta, ought, to, of, for, from, at, by, near,
+    around, past, beside, next to, close to, close by, nearer, closer to, give, about,
+    toward, towards, before, via, please, kindly, pls, plz, always, also, just, only, too,
+    as well, so, now, from now on, at all times, all the time, whenever possible,
+    if possible, where possible, when possible, really, definitely, absolutely, strictly,
+    preferably, ideally, generally, usually, typically, in general, ok, okay, um, uh, hey,
+    hi, hello, thanks, thank you, make sure, make sure to, be sure, be sure to, ensure,
+    remember, remember to, try, try to, i want you to, i would like you to, would like,
+    feel free, feel free to, fine, allowed, permitted, safe, acceptable, treat, consider,
+    regard, mark, label, deem, area, areas, region, zone, surface, section, spot, place,
+    ground, vicinity, presence, in the presence of, way, pace, speed, velocity, bit, a bit,
+    a little, more, much, very, extra, especially, particularly, even, still, again,
+    instead, everywhere, anywhere, times, time, okey, let us, well, ever, anytime,
+    every time, each time, at any time, at all costs, important, necessary, essential,
+    crucial, required, mandatory, advisable, best, better, recommended, polite, courteous,
+    expected, robots, present, visible]
+# Chinese phrasings and the English words they stand for (an empty string is a particle).
+chinese:
+  靠右: keep right
+  靠左: keep left
+  靠右行驶: keep right
+  靠左行驶: keep left
+  靠右行: keep right
+  靠左行: keep left
+  靠右走: keep right
+  靠左走: keep left
+  靠中间: keep to the middle
+  居中: keep to the middle
+  中间: middle
+  左侧通过: pass on the left
+  右侧通过: pass on the right
+  从左侧通过: pass on the left
+  从右侧通过: pass on the right
+  从左边通过: pass on the left
+  从右边通过: pass on the right
+  左侧绕行: go around on the left
+  右侧绕行: go around on the right
+  从左侧: from the left
+  从右侧: from the right
+  从左边: from the left
+  从右边: from the right
+  左侧: on the left
+  右侧: on the right
+  左边: on the left
+  右边: on the right
+  慢行: slowly
+  缓行: slowly
+  慢慢: slowly
+  慢点: slowly
+  慢速: slowly
+  慢: slowly
+  减速: slow down
+  放慢: slow down
+  快速: quickly
+  快点: quickly
+  快: quickly
+  加速: speed up
+  正常速度: at normal speed
+  绕开: avoid
+  避开: avoid
+  躲开: avoid
+  远离: stay away from
+  绕过: go around
+  绕行: go around
+  不要: do not
+  不可以: do not
+  不能: can not
+  别: do not
+  勿: do not
+  不: not
+  禁止: never
+  不准: never
+  严禁: never
+  踩: step on
+  走: walk
+  行驶: drive
+  进入: enter
+  穿过: go through
+  通过: go through
+  穿越: go through
+  经过: pass
+  附近: near
+  旁边: near
+  停: stop
+  停下: stop
+  停止: stop
+  停车: stop
+  等: wait
+  等待: wait
+  让行: give way
+  避让: give way
+  礼让: give way
+  可以: can
+  请: please
+  在: ""
+  的: ""
+  了: ""
+  时: ""
+  时候: ""
+  着: ""
+  地: ""
+  一点: ""
+  一下: ""
+  要: ""
+  上: ""
+  里: ""
+# Irregular verb forms and their lemmas (`left` is deliberately missing: it is a side).
+irregular:
+  went: go
+  gone: go
+  goes: go
+  drove: drive
+  driven: drive
+  rode: ride
+  ridden: ride
+  kept: keep
+  ran: run
+  running: run
+  got: get
+  gotten: get
+  getting: get
+  came: come
+  took: take
+  taken: take
+  trod: tread
+  trodden: tread
+  held: hold
+  stuck: stick
+  stood: stand
+  overtook: overtake
+  overtaken: overtake
+  crept: creep
+  stepped: step
+  stepping: step
+  hugged: hug
+  hugging: hug
+  stopped: stop
+  stopping: stop
+  travelled: travel
+  travelling: travel
+  put: put
+  putting: put
+  forgot: forget
+  forgotten: forget
+  made: make
+  brought: bring
+  found: find
