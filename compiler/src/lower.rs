@@ -78,7 +78,8 @@ pub fn vocabulary(classes: &BTreeMap<&str, Kind>, ontology: &Ontology) -> Vocabu
     let entries: Vec<VocabularyEntry> = classes
         .iter()
         .map(|(name, kind)| {
-            let (class, mut labels) = found.remove(name).unwrap_or_default();
+            // `found` got an entry for every class above.
+            let (class, mut labels) = found.remove(name).unwrap_or((None, Vec::new()));
             labels.sort_unstable();
             VocabularyEntry {
                 name: name.to_string(),

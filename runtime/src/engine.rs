@@ -240,7 +240,7 @@ impl Runtime {
         let ops = self.program.objects.iter().filter_map(|o| o.directional.as_ref());
         let keys: Vec<CurveKey> = ops.map(|op| curve_key(op.side, &self.params)).collect();
         for key in keys {
-            curve_index(&mut self.curves, key);
+            curve_for(&mut self.curves, key);
         }
     }
 
@@ -276,9 +276,8 @@ impl Runtime {
                 l.stats.objects_unknown_label += 1;
                 continue;
             };
-            let Some(rule) = self.program.objects.get(rule_index) else {
-                continue;
-            };
+            // The label index was built from this program: its rule indices are in range.
+            let rule = &self.program.objects[rule_index];
             let rect = covered_cells(&spec, object.bbox);
             l.stats.objects_empty_box += usize::from(rect.is_none());
             let mean = rect.map(|r| semantic::mean_geo(l.geo.as_slice(), spec.width, r));
@@ -323,7 +322,8 @@ impl Runtime {
             columns: &mut self.columns,
         };
         for m in &self.matched {
-            let Some(op) = self.program.objects.get(m.rule).and_then(|r| r.directional.as_ref()) else {
+            // `m.rule` came from the label index of this program.
+            let Some(op) = &self.program.objects[m.rule].directional else {
                 continue;
             };
             // A non-traversable box (stated, inferred or by kind) gets the gradient around it.
@@ -336,8 +336,7 @@ impl Runtime {
                 continue;
             };
             let key = curve_key(op.side, &self.params);
-            let index = curve_index(&mut self.curves, key);
-            let Some(curve) = self.curves.get(index) else { continue };
+            let curve = curve_for(&mut self.curves, key);
             let lateral = Lateral::of_box(bbox, yaw);
             directional::paint(&mut target, rect, &lateral, curve, self.params.c_min, self.params.c_max);
             self.painted.directional(rect);
@@ -349,7 +348,8 @@ impl Runtime {
         let l = &mut self.layers;
         let width = l.vel.spec().width;
         for m in &self.matched {
-            let Some(op) = self.program.objects.get(m.rule).and_then(|r| r.velocity.as_ref()) else {
+            // `m.rule` came from the label index of this program.
+            let Some(op) = &self.program.objects[m.rule].velocity else {
                 continue;
             };
             let Some(rect) = m.rect else { continue };
@@ -420,9 +420,9 @@ fn curve_key(side: Side, params: &Params) -> CurveKey {
 /// Curves kept at most; frames that vary `alpha` every tick must not grow the cache forever.
 const MAX_CURVES: usize = 32;
 
-/// Returns the index of a key's curve, tabulating it the first time.
-fn curve_index(curves: &mut Vec<Curve>, key: CurveKey) -> usize {
-    match curves.iter().position(|c| *c.key() == key) {
+/// Returns a key's curve, tabulating it the first time.
+fn curve_for(curves: &mut Vec<Curve>, key: CurveKey) -> &Curve {
+    let index = match curves.iter().position(|c| *c.key() == key) {
         Some(i) => i,
         None => {
             if curves.len() >= MAX_CURVES {
@@ -431,7 +431,8 @@ fn curve_index(curves: &mut Vec<Curve>, key: CurveKey) -> usize {
             curves.push(Curve::new(key));
             curves.len() - 1
         }
-    }
+    };
+    &curves[index]
 }
 
 /// `C_spat`: 255 where `I` is; else `C_dir` inside a directional box (paper: where `C_dir > 0`); else `I`.

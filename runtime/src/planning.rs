@@ -64,6 +64,7 @@ impl Inflation {
         reset(&mut self.blocked, self.dilated.len());
         reset(&mut self.spare, self.dilated.len());
         reset(&mut self.zeros, height);
+        // A negative radius has an empty kernel and blocks nothing.
         let max_half = self.half_widths.first().copied().unwrap_or(0);
         for level in 0..=max_half {
             if level > 0 {
@@ -125,8 +126,30 @@ fn pack_lethal(spat: &[u8], shape: Shape, bits: &mut Vec<u64>) {
 
 /// Returns up to 64 cells as a word, bit `k` set when cell `k` is 255.
 fn lethal64(cells: &[u8]) -> u64 {
-    let bits = cells.iter().enumerate().map(|(k, c)| u64::from(*c == 255) << k);
-    bits.fold(0, |word, bit| word | bit)
+    // Most runs of 64 cells hold no lethal cell; finding that is one vectorised pass.
+    if !cells.contains(&255) {
+        return 0;
+    }
+    // Sixteen cells at a time, a shape the compiler turns into one compare and one bit mask.
+    let (sixteens, rest) = cells.as_chunks::<16>();
+    let mut word = 0u64;
+    for (j, chunk) in sixteens.iter().enumerate() {
+        word |= u64::from(lethal16(chunk)) << (16 * j);
+    }
+    let done = 16 * sixteens.len();
+    for (k, c) in rest.iter().enumerate() {
+        word |= u64::from(*c == 255) << (done + k);
+    }
+    word
+}
+
+/// Returns sixteen bits, bit `k` set when cell `k` is 255.
+fn lethal16(cells: &[u8; 16]) -> u16 {
+    let mut bits = 0u16;
+    for (k, c) in cells.iter().enumerate() {
+        bits |= u16::from(*c == 255) << k;
+    }
+    bits
 }
 
 /// Dilates every bit row by one cell to each side: `dst` from `src`, column by column
@@ -161,18 +184,43 @@ fn or_shifted(dst: &mut [u64], src: &[u64], offset: usize, len: usize) {
 fn unpack(bits: &[u64], shape: Shape, row_bits: &mut Vec<u64>, blocked: &mut [bool]) {
     for (y, row) in blocked.chunks_exact_mut(shape.width.max(1)).enumerate() {
         row_bits.clear();
-        row_bits.extend((0..shape.words).map(|j| bits.get(j * shape.height + y).copied().unwrap_or(0)));
+        // `bits` holds `words` columns of `height` words each.
+        row_bits.extend((0..shape.words).map(|j| bits[j * shape.height + y]));
         unpack_row(row_bits, row);
     }
 }
 
 /// Expands one bit row into one flag per cell.
 fn unpack_row(row_bits: &[u64], row: &mut [bool]) {
-    for (cells, word) in row.chunks_mut(64).zip(row_bits) {
-        for (k, cell) in cells.iter_mut().enumerate() {
-            *cell = (word >> k) & 1 == 1;
+    for (cells, &word) in row.chunks_mut(64).zip(row_bits) {
+        match word {
+            0 => cells.fill(false),
+            u64::MAX => cells.fill(true),
+            _ => {
+                let bytes = word.to_le_bytes();
+                for (octet, byte) in cells.chunks_mut(8).zip(bytes) {
+                    octet.copy_from_slice(&SPREAD[usize::from(byte)][..octet.len()]);
+                }
+            }
         }
     }
+}
+
+/// The flags of every byte's bits, bit 0 first.
+static SPREAD: [[bool; 8]; 256] = spread_table();
+
+const fn spread_table() -> [[bool; 8]; 256] {
+    let mut table = [[false; 8]; 256];
+    let mut byte = 0;
+    while byte < 256 {
+        let mut k = 0;
+        while k < 8 {
+            table[byte][k] = (byte >> k) & 1 == 1;
+            k += 1;
+        }
+        byte += 1;
+    }
+    table
 }
 
 #[cfg(test)]

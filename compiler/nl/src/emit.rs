@@ -119,7 +119,8 @@ pub fn tuples_line(result: &SentenceResult) -> String {
         rules: &result.rules,
         diagnostics: &result.diagnostics,
     };
-    serde_json::to_string(&line).unwrap_or_default()
+    // Strings, tuples and diagnostics always serialise.
+    serde_json::to_string(&line).unwrap_or_else(|e| format!("{{\"error\": \"{e}\"}}"))
 }
 
 /// Returns the tuples view of every result, one JSON line each.

@@ -36,14 +36,14 @@ pub fn type_fields(rule: &Rule, robot: bool, diags: &mut Vec<Diagnostic>) -> Typ
     if rule.fields.is_empty() {
         diags.push(no_field(rule.target.span));
     }
-    let mut seen: [Option<Span>; 3] = [None; 3];
+    // One slot per field, indexed by the field's position in its declaration.
+    let mut seen = [None; Field::ALL.len()];
     for field in &rule.fields {
         let Some(kind) = Field::from_word(&field.node.name.node) else {
             diags.push(unknown_field(&field.node));
             continue;
         };
-        // `Field::ALL` holds every field, so each has a slot.
-        let slot = &mut seen[Field::ALL.iter().position(|f| *f == kind).unwrap_or(0)];
+        let slot: &mut Option<Span> = &mut seen[kind as usize];
         if let Some(first) = slot {
             diags.push(given_twice(kind, field.span, *first));
             continue;

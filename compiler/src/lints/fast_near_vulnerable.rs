@@ -37,7 +37,8 @@ fn run(input: &LintInput) -> Vec<Diagnostic> {
         let Some(s) = rule.speed.filter(|s| s.value == Speed::Fast && vulnerable(rule)) else {
             continue;
         };
-        let class = rule.class().unwrap_or_default();
+        // Only a class can be vulnerable: the robot is not.
+        let Some(class) = rule.class() else { continue };
         out.push(
             Diagnostic::warning(
                 "L305",

@@ -47,8 +47,8 @@ pub fn viridis(t: f64) -> Rgb {
     let pos = t * (VIRIDIS.len() - 1) as f64;
     let i = (pos.floor() as usize).min(VIRIDIS.len() - 2);
     let f = pos - i as f64;
-    let a = VIRIDIS.get(i).copied().unwrap_or(BLACK);
-    let b = VIRIDIS.get(i + 1).copied().unwrap_or(BLACK);
+    // `i` is at most the second last sample.
+    let (a, b) = (VIRIDIS[i], VIRIDIS[i + 1]);
     let ([ar, ag, ab], [br, bg, bb]) = (a, b);
     [mix(ar, br, f), mix(ag, bg, f), mix(ab, bb, f)]
 }

@@ -22,7 +22,10 @@ fn lookup(c: char) -> Option<[u8; 7]> {
 
 /// Returns whether a font pixel of a glyph is set (`x` 0..5 from the left, `y` 0..7 from the top).
 pub fn pixel(rows: &[u8; 7], x: u32, y: u32) -> bool {
-    let row = rows.get(y as usize).copied().unwrap_or(0);
+    // Pixels below the glyph's seven rows are unset.
+    let Some(&row) = rows.get(y as usize) else {
+        return false;
+    };
     x < GLYPH_W && (row >> (GLYPH_W - 1 - x)) & 1 == 1
 }
 

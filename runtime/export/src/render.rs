@@ -173,7 +173,8 @@ fn draw_cells(canvas: &mut Canvas, layout: &Layout, layer: LayerName, grid: Laye
     let (w, h) = (layout.spec.width, layout.spec.height);
     for iy in 0..h {
         for ix in 0..w {
-            let value = grid.get(ix, iy).unwrap_or(0);
+            // The layout is the layer's own grid, so every cell is in it.
+            let Some(value) = grid.get(ix, iy) else { continue };
             let ruled = mask.is_none_or(|m| m.get(ix, iy) == Some(true));
             let c = colormap::color_of(layer.kind(), value, ruled);
             canvas.fill_rect(ix as i64 * s, (h - 1 - iy) as i64 * s, s, s, c);

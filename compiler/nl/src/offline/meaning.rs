@@ -176,7 +176,7 @@ fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     let mut out = units.to_vec();
     for p in 0..out.len() {
         let next = next_content(&out, p).and_then(|q| out.get(q)).map(|u| u.kind);
-        let Some(unit) = out.get_mut(p) else { continue };
+        let unit = &mut out[p];
         match (unit.kind, next) {
             (Kind::Goal, Some(Kind::Side(_))) if unit.text.ends_with(" to") => unit.kind = Kind::Motion,
             (Kind::Follow, Some(Kind::Object(c))) if lex.is_region(c) => unit.kind = Kind::Use,
