@@ -1,4 +1,4 @@
-//! The parser's vocabulary: the ontology's object forms plus the phrase tables,
+//! The parser's vocabulary: the ontology's object forms plus the lexicon's phrases,
 //! indexed for longest-match lookup, with verb lemmas and a conservative spelling
 //! corrector.
 
