@@ -63,8 +63,16 @@ fn classes(rules: &[CheckedRule]) -> BTreeMap<&str, Kind> {
     named.into_iter().map(|(name, _, kind)| (name, kind)).collect()
 }
 
-/// Builds the vocabulary: one entry per class with its prompt and every label that names it.
-pub fn vocabulary(classes: &BTreeMap<&str, Kind>, ontology: &Ontology) -> Vocabulary {
+/// Builds the vocabulary: every class of the ontology and every class a rule names, each
+/// with its kind, its prompt and every label that names it. A detector may report any of
+/// them: a solid obstacle or agent no rule names is still lethal, a region or soft obstacle
+/// no rule names has no effect, and both are reported as known classes, not unknown labels. The prompt asks for the named classes and for
+/// people (`vocab::people`), whatever the rules say.
+pub fn vocabulary(named: &BTreeMap<&str, Kind>, ontology: &Ontology) -> Vocabulary {
+    let mut classes: BTreeMap<&str, (Kind, bool)> = named.iter().map(|(n, k)| (*n, (*k, true))).collect();
+    for class in ontology.classes() {
+        classes.entry(class.name.as_str()).or_insert((class.kind, false));
+    }
     let mut found: FxHashMap<&str, (Option<&Class>, Vec<String>)> = map_with_capacity(classes.len());
     for name in classes.keys() {
         found.insert(name, (None, Vec::new()));
@@ -77,7 +85,7 @@ pub fn vocabulary(classes: &BTreeMap<&str, Kind>, ontology: &Ontology) -> Vocabu
     }
     let entries: Vec<VocabularyEntry> = classes
         .iter()
-        .map(|(name, kind)| {
+        .map(|(name, (kind, named))| {
             // `found` got an entry for every class above.
             let (class, mut labels) = found.remove(name).unwrap_or((None, Vec::new()));
             labels.sort_unstable();
@@ -90,14 +98,30 @@ pub fn vocabulary(classes: &BTreeMap<&str, Kind>, ontology: &Ontology) -> Vocabu
                 } else {
                     labels
                 },
+                named: *named,
             }
         })
         .collect();
-    let prompt = entries.iter().map(|e| e.prompt.as_str()).collect::<Vec<_>>().join(" ");
     Vocabulary {
-        prompt,
+        prompt: grounding_prompt(&entries),
         classes: entries,
     }
+}
+
+/// Returns the prompts of the named classes, then those of the people always asked for.
+fn grounding_prompt(entries: &[VocabularyEntry]) -> String {
+    let mut prompts: Vec<&str> = entries.iter().filter(|e| e.named).map(|e| e.prompt.as_str()).collect();
+    let people = vocab::people::PEOPLE.iter().filter(|p| p.always_prompted);
+    for person in people {
+        let prompt = entries
+            .iter()
+            .find(|e| e.name == person.name)
+            .map_or(person.prompt, |e| e.prompt.as_str());
+        if !prompts.contains(&prompt) {
+            prompts.push(prompt);
+        }
+    }
+    prompts.join(" ")
 }
 
 struct Lowerer<'a> {

@@ -117,7 +117,60 @@ impl Ontology {
         for class in file.classes {
             ontology.add(class)?;
         }
+        ontology.keep_people_floor()?;
         Ok(ontology)
+    }
+
+    /// Holds the people floor (`vocab::people`): its classes are agents and its names mean
+    /// them in every ontology. An ontology that re-kinds one or lends one of their names to
+    /// another class is refused; a floor class or name it lacks is added.
+    fn keep_people_floor(&mut self) -> Result<(), String> {
+        for person in vocab::people::PEOPLE {
+            let id = match self.classes.iter().position(|c| c.name == person.name) {
+                Some(id) => id,
+                None => self.add_floor_class(person)?,
+            };
+            // `id` indexes a class of this ontology (found or just added).
+            let class = &self.classes[id];
+            if class.kind != Kind::Agent {
+                return Err(format!(
+                    "class `{}` must be an agent (people are agents in every ontology), not {}",
+                    person.name,
+                    class.kind.noun()
+                ));
+            }
+            for name in person.names {
+                match self.index.get(*name) {
+                    Some((other, _)) if *other != id => {
+                        let other = self.classes.get(*other).map_or("?", |c| c.name.as_str());
+                        return Err(format!(
+                            "`{name}` names the class `{other}`, but it always means the agent `{}`",
+                            person.name
+                        ));
+                    }
+                    Some(_) => {}
+                    None => {
+                        self.index.insert((*name).to_string(), (id, Form::Synonym));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Adds a class of the people floor that the ontology lacks.
+    fn add_floor_class(&mut self, person: &vocab::people::Person) -> Result<usize, String> {
+        let class = Class {
+            name: person.name.to_string(),
+            kind: Kind::Agent,
+            prompt: person.prompt.to_string(),
+            synonyms: Vec::new(),
+            plurals: Vec::new(),
+            never_traversable: true,
+            vulnerable: true,
+        };
+        self.add(class)?;
+        Ok(self.classes.len() - 1)
     }
 
     fn add(&mut self, mut class: Class) -> Result<(), String> {
@@ -222,6 +275,27 @@ mod tests {
         assert_eq!(o.resolve("people").map(|(c, _)| c.name.as_str()), Some("pedestrian"));
         assert_eq!(o.resolve("buses").map(|(c, _)| c.name.as_str()), Some("bus"));
         assert_eq!(o.resolve("草坪").map(|(c, _)| c.name.as_str()), Some("grass"));
+    }
+
+    #[test]
+    fn people_are_agents_in_every_ontology() {
+        let evil = EMBEDDED_ONTOLOGY.replacen(
+            "  - name: pedestrian\n    kind: agent",
+            "  - name: pedestrian\n    kind: soft_obstacle",
+            1,
+        );
+        let err = Ontology::from_yaml(&evil).unwrap_err();
+        assert!(err.contains("`pedestrian` must be an agent"), "{err}");
+        let lent = EMBEDDED_ONTOLOGY.replacen("synonyms: [drape, drapes,", "synonyms: [person, drapes,", 1);
+        let err = Ontology::from_yaml(&lent).unwrap_err();
+        assert!(err.contains("`person`"), "{err}");
+        let bare = "version: 1\nclasses:\n  - name: car\n    kind: solid_obstacle\n    prompt: \"car.\"\n";
+        let o = Ontology::from_yaml(bare).unwrap();
+        for name in ["person", "kids", "cyclist", "pedestrians"] {
+            let (class, _) = o.resolve(name).unwrap_or_else(|| panic!("{name}"));
+            assert_eq!(class.kind, Kind::Agent, "{name}");
+            assert!(class.never_traversable && class.vulnerable);
+        }
     }
 
     #[test]

@@ -114,10 +114,25 @@ fn conflicts_need_the_same_scope() {
 #[test]
 fn vocabulary_is_sorted_with_prompt_and_labels() {
     let p = program("grass: traversable no\nvehicles: side left\ncurtain: traversable yes\n");
-    let names: Vec<_> = p.vocabulary.classes.iter().map(|c| c.name.as_str()).collect();
+    let all: Vec<_> = p.vocabulary.classes.iter().map(|c| c.name.as_str()).collect();
+    let mut sorted_all = all.clone();
+    sorted_all.sort();
+    assert_eq!(all, sorted_all, "classes are sorted by name");
+    let names: Vec<_> = p
+        .vocabulary
+        .classes
+        .iter()
+        .filter(|c| c.named)
+        .map(|c| c.name.as_str())
+        .collect();
     assert_eq!(names, ["car", "curtain", "grass"]);
-    assert_eq!(p.vocabulary.prompt, "car. curtain. grass.");
-    let car = p.vocabulary.classes.first().unwrap();
+    // Every class of the ontology is known, named by a rule or not: a detector may report it.
+    assert!(["pedestrian", "wall", "road", "strip curtain"]
+        .iter()
+        .all(|c| all.contains(c)));
+    // The prompt asks for what the rules name, and always for people.
+    assert_eq!(p.vocabulary.prompt, "car. curtain. grass. person.");
+    let car = p.vocabulary.classes.iter().find(|c| c.name == "car").unwrap();
     assert_eq!(car.kind, Kind::SolidObstacle);
     for label in ["car", "cars", "vehicle", "vehicles", "汽车"] {
         assert!(
@@ -139,7 +154,9 @@ fn unknown_classes_lower_as_solid_unless_strict() {
     let codes: Vec<_> = c.diagnostics.iter().map(|d| (d.code, d.severity)).collect();
     assert_eq!(codes, [("L301", grammar::Severity::Warning)]);
     let p = c.program.unwrap();
-    let entry = p.vocabulary.classes.first().unwrap();
+    let named: Vec<_> = p.vocabulary.classes.iter().filter(|e| e.named).collect();
+    assert_eq!(named.len(), 1, "one class is named by a rule");
+    let entry = named[0];
     assert_eq!(
         (entry.name.as_str(), entry.kind, entry.prompt.as_str()),
         ("lamp thing", Kind::SolidObstacle, "lamp thing.")

@@ -13,7 +13,7 @@ use crate::frame::{Frame, FrameObject, ParamOverrides, Pose, RollingWindow};
 use crate::geometric;
 use crate::grid::{Grid, GridSpec};
 use crate::labels::LabelIndex;
-use crate::output::{Layers, ObjectReport, TickStats, TraversabilitySource};
+use crate::output::{IgnoredObject, IgnoredReason, Layers, ObjectReport, TickStats, TraversabilitySource};
 use crate::painted::Painted;
 use crate::planning::Inflation;
 use crate::program::{Mode, Params, Program, ProgramError, Side};
@@ -28,6 +28,10 @@ use std::fmt;
 pub struct RuntimeConfig {
     /// Overrides program and frame parameters for this run (`--set`, `--mode`).
     pub params: ParamOverrides,
+    /// Runs the `paper` mode when the program or the overrides ask for it. The paper's
+    /// equations to the letter are an experiment (a baseline): they infer a person
+    /// traversable when LiDAR misses them, so a robot must opt in to run them.
+    pub allow_paper_mode: bool,
     /// When set, every frame that asks for a rolling window (or gives no grid) gets this one.
     pub rolling_window: Option<RollingWindow>,
 }
@@ -134,8 +138,16 @@ impl Runtime {
     /// Validates the program and configuration and prepares the runtime.
     pub fn new(program: Program, config: RuntimeConfig) -> Result<Runtime, RuntimeError> {
         program.validate().map_err(RuntimeError::Program)?;
+        let program = program.with_people_floor();
         let params = effective_params(&program.params, &ParamOverrides::default(), &config);
         params.validate().map_err(|e| RuntimeError::Config(e.to_string()))?;
+        if params.mode == Mode::Paper && !config.allow_paper_mode {
+            return Err(RuntimeError::Config(
+                "mode `paper` is an experiment mode: the paper's equations to the letter infer a person \
+                 traversable when LiDAR misses them; set `RuntimeConfig::allow_paper_mode` to run it"
+                    .to_string(),
+            ));
+        }
         if let Some(w) = &config.rolling_window {
             window::rolling_spec(w, &Pose::default()).map_err(RuntimeError::Config)?;
         }
@@ -266,22 +278,53 @@ impl Runtime {
     }
 
     /// Matches objects, decides their traversability and writes the semantic layer and `I`.
+    ///
+    /// An object whose class no rule names still counts in the default mode when its kind
+    /// is a solid obstacle or an agent (its box is lethal, with no directional or velocity
+    /// cost); the paper mode ignores it. A label that names no class is ignored. Both are
+    /// listed in `Layers::ignored`.
     fn semantic(&mut self, frame: &Frame) {
         self.matched.clear();
         let l = &mut self.layers;
         let spec = *l.geo.spec();
-        let mut reported = 0;
+        let (mut reported, mut ignored) = (0, 0);
         for (index, object) in frame.objects.iter().enumerate() {
-            let Some(rule_index) = self.labels.rule_of(&object.label) else {
+            let Some(class) = self.labels.class_of(&object.label) else {
                 l.stats.objects_unknown_label += 1;
+                write_ignored(
+                    &mut l.ignored,
+                    &mut ignored,
+                    index,
+                    &object.label,
+                    IgnoredReason::UnknownLabel,
+                );
                 continue;
             };
-            // The label index was built from this program: its rule indices are in range.
-            let rule = &self.program.objects[rule_index];
+            let rule_index = self.labels.rule(class);
+            if rule_index.is_none() && self.params.mode == Mode::Paper {
+                l.stats.objects_without_rule += 1;
+                write_ignored(
+                    &mut l.ignored,
+                    &mut ignored,
+                    index,
+                    &object.label,
+                    IgnoredReason::NoRulePaperMode,
+                );
+                continue;
+            }
+            // The label index was built from this program: its class and rule indices are in range.
+            let entry = &self.program.vocabulary.classes[class];
+            let rule = rule_index.map(|r| &self.program.objects[r]);
             let rect = covered_cells(&spec, object.bbox);
             l.stats.objects_empty_box += usize::from(rect.is_none());
             let mean = rect.map(|r| semantic::mean_geo(l.geo.as_slice(), spec.width, r));
-            let (traversable, source) = semantic::traversability(rule, mean, self.params.tau);
+            let (traversable, source) = match rule {
+                Some(rule) => {
+                    semantic::traversability(&rule.semantic, entry.kind, mean, self.params.tau, self.params.mode)
+                }
+                None if entry.kind.is_solid() => (false, TraversabilitySource::Kind),
+                None => (true, TraversabilitySource::NoRule),
+            };
             if let Some(r) = rect {
                 let value = semantic::semantic_value(rule, traversable, self.params.mode);
                 semantic::paint_max(l.sem.as_mut_slice(), spec.width, r, value);
@@ -289,7 +332,8 @@ impl Runtime {
             }
             let facts = ReportFacts {
                 index,
-                class: &rule.class,
+                class: &entry.name,
+                rule: rule.is_some(),
                 rect,
                 mean,
                 traversable,
@@ -297,14 +341,17 @@ impl Runtime {
             };
             write_report(&mut l.objects, reported, object, &facts);
             reported += 1;
-            self.matched.push(Matched {
-                rule: rule_index,
-                bbox: object.bbox,
-                rect,
-                traversable,
-            });
+            if let Some(rule) = rule_index {
+                self.matched.push(Matched {
+                    rule,
+                    bbox: object.bbox,
+                    rect,
+                    traversable,
+                });
+            }
         }
         l.objects.truncate(reported);
+        l.ignored.truncate(ignored);
         l.stats.objects_total = frame.objects.len();
         semantic::fuse(l.geo.as_slice(), l.sem.as_slice(), l.fused.as_mut_slice());
     }
@@ -452,6 +499,7 @@ fn spatial(fused: &[u8], dir: &[u8], mask: &[bool], mode: Mode, spat: &mut [u8])
 struct ReportFacts<'a> {
     index: usize,
     class: &'a str,
+    rule: bool,
     rect: Option<CellRect>,
     mean: Option<f64>,
     traversable: bool,
@@ -468,6 +516,7 @@ fn write_report(reports: &mut Vec<ObjectReport>, k: usize, object: &FrameObject,
             r.class.clear();
             r.class.push_str(facts.class);
             r.index = facts.index;
+            r.rule = facts.rule;
             r.bbox = object.bbox;
             r.cells = cells;
             r.mean_geo = facts.mean;
@@ -478,6 +527,7 @@ fn write_report(reports: &mut Vec<ObjectReport>, k: usize, object: &FrameObject,
             index: facts.index,
             label: object.label.clone(),
             class: facts.class.to_string(),
+            rule: facts.rule,
             bbox: object.bbox,
             cells,
             mean_geo: facts.mean,
@@ -485,6 +535,24 @@ fn write_report(reports: &mut Vec<ObjectReport>, k: usize, object: &FrameObject,
             source: facts.source,
         }),
     }
+}
+
+/// Writes ignored object `*k` (reusing an earlier tick's string) and counts it.
+fn write_ignored(list: &mut Vec<IgnoredObject>, k: &mut usize, index: usize, label: &str, reason: IgnoredReason) {
+    match list.get_mut(*k) {
+        Some(slot) => {
+            slot.index = index;
+            slot.label.clear();
+            slot.label.push_str(label);
+            slot.reason = reason;
+        }
+        None => list.push(IgnoredObject {
+            index,
+            label: label.to_string(),
+            reason,
+        }),
+    }
+    *k += 1;
 }
 
 /// A grid of no cells.
@@ -511,6 +579,7 @@ fn empty_layers() -> Layers {
         kin: Grid::filled(spec, 0),
         blocked: None,
         objects: Vec::new(),
+        ignored: Vec::new(),
         stats: TickStats::default(),
     }
 }

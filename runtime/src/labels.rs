@@ -53,9 +53,13 @@ impl LabelIndex {
         found.ok().map(|i| self.entries[i].1)
     }
 
+    /// Returns the index in `program.objects` of the rule of a vocabulary class, if it has one.
+    pub fn rule(&self, class: usize) -> Option<usize> {
+        self.rules.get(class).copied().flatten()
+    }
+
     /// Returns the index in `program.objects` of the rule a detector label resolves to.
     pub fn rule_of(&mut self, label: &str) -> Option<usize> {
-        self.class_of(label)
-            .and_then(|class| self.rules.get(class).copied().flatten())
+        self.class_of(label).and_then(|class| self.rule(class))
     }
 }

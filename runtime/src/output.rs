@@ -18,8 +18,12 @@ pub struct TickStats {
     pub points_obstacle: usize,
     /// Objects given.
     pub objects_total: usize,
-    /// Objects whose label the program does not know (ignored).
+    /// Objects whose label names no class of the program (ignored and listed in
+    /// [`Layers::ignored`]).
     pub objects_unknown_label: usize,
+    /// Objects of a class no rule names that the tick ignored (paper mode, which grounds
+    /// only the classes its rules name; listed in [`Layers::ignored`]).
+    pub objects_without_rule: usize,
     /// Objects whose box covers no cell centre (no effect).
     pub objects_empty_box: usize,
 }
@@ -30,8 +34,36 @@ pub struct TickStats {
 pub enum TraversabilitySource {
     /// A rule stated it.
     Stated,
-    /// Inferred from the mean geometric cost against `tau`.
+    /// Inferred from the mean geometric cost against `tau` (regions and soft obstacles;
+    /// every object in the paper mode).
     Inferred,
+    /// Its kind decided: solid obstacles and agents are never traversable in the default
+    /// mode, whatever LiDAR saw and whether or not a rule names them.
+    Kind,
+    /// No rule names the object's class and its kind is a region or a soft obstacle: it has
+    /// no effect (geometry stands).
+    NoRule,
+}
+
+/// Why an object of the frame left no mark.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum IgnoredReason {
+    /// Its label names no class of the program.
+    UnknownLabel,
+    /// Its class has no rule, and the paper mode grounds only the classes its rules name.
+    NoRulePaperMode,
+}
+
+/// One object of the frame the tick ignored.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct IgnoredObject {
+    /// Index of the object in the frame.
+    pub index: usize,
+    /// Label as given.
+    pub label: String,
+    /// Why it was ignored.
+    pub reason: IgnoredReason,
 }
 
 /// One grounded object matched to a program class.
@@ -43,6 +75,8 @@ pub struct ObjectReport {
     pub label: String,
     /// Program class it resolved to.
     pub class: String,
+    /// Whether a rule of the program names the class.
+    pub rule: bool,
     /// Box as given, `[xmin, ymin, xmax, ymax]`.
     #[serde(rename = "box")]
     pub bbox: [f64; 4],
@@ -52,7 +86,7 @@ pub struct ObjectReport {
     pub mean_geo: Option<f64>,
     /// Traversable or not at this tick.
     pub traversable: bool,
-    /// Stated or inferred.
+    /// Stated, inferred, decided by the kind, or no rule.
     pub source: TraversabilitySource,
 }
 
@@ -83,6 +117,42 @@ pub struct Layers {
     pub blocked: Option<Grid<bool>>,
     /// Objects matched to the program at this tick.
     pub objects: Vec<ObjectReport>,
+    /// Objects of the frame the tick ignored, with the reason.
+    pub ignored: Vec<IgnoredObject>,
     /// What the tick dropped.
     pub stats: TickStats,
+}
+
+/// What a caller should know about a tick: it ran in the experiment mode, or it dropped
+/// or ignored some of its input. Each item is one sentence, for a log or `summary.json`.
+pub fn tick_warnings(layers: &Layers, mode: vocab::Mode) -> Vec<String> {
+    let mut out = Vec::new();
+    if mode == vocab::Mode::Paper {
+        out.push(
+            "paper mode (an experiment): solid obstacles and people are inferred traversable when \
+             LiDAR sees them as free, and classes no rule names are ignored; do not drive a robot with it"
+                .to_string(),
+        );
+    }
+    for o in &layers.ignored {
+        let why = match o.reason {
+            IgnoredReason::UnknownLabel => "its label names no class of the program",
+            IgnoredReason::NoRulePaperMode => {
+                "no rule names its class, and the paper mode grounds only the classes its rules name"
+            }
+        };
+        out.push(format!("object {} `{}` ignored: {why}", o.index, o.label));
+    }
+    let s = &layers.stats;
+    let dropped = [
+        (s.points_non_finite, "points with a NaN or infinite coordinate dropped"),
+        (s.points_off_grid, "points outside the grid dropped"),
+        (s.objects_empty_box, "objects whose box covers no cell had no effect"),
+    ];
+    for (n, what) in dropped {
+        if n > 0 {
+            out.push(format!("{n} {what}"));
+        }
+    }
+    out
 }

@@ -41,13 +41,18 @@ pub struct Program {
     pub robot: RobotRule,
 }
 
-/// The classes to ground and the text prompt that grounds them all.
+/// The classes a detector may report, and the text prompt that grounds them.
+///
+/// It holds every class a rule names, and every solid obstacle and agent of the ontology
+/// (with the people floor, `vocab::people`): a detected solid obstacle or agent is lethal
+/// in the default mode even when no rule names it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Vocabulary {
-    /// Grounded-SAM-2 prompt for the whole program, e.g. `"car. grass. curtain."`.
+    /// Grounded-SAM-2 prompt, e.g. `"car. grass. person."`: the classes the rules name and
+    /// the people the detector is always asked for.
     pub prompt: String,
-    /// One entry per class the program mentions, sorted by name.
+    /// One entry per class, sorted by name.
     pub classes: Vec<VocabularyEntry>,
 }
 
@@ -63,6 +68,8 @@ pub struct VocabularyEntry {
     pub prompt: String,
     /// Detector labels that resolve to this class (synonyms and plurals), sorted.
     pub labels: Vec<String>,
+    /// Whether a rule of the program names the class (else it is here for its kind).
+    pub named: bool,
 }
 
 /// Where one field of a rule came from.

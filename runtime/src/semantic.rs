@@ -22,23 +22,37 @@ pub fn mean_geo(geo: &[u8], width: usize, rect: CellRect) -> f64 {
 
 /// Returns whether an object is traversable at this tick, and how that was decided.
 ///
-/// An inferred object is non-traversable when its mean geometric cost exceeds `tau`;
-/// a box covering no cell has no mean and is inferred traversable.
-pub fn traversability(rule: &ObjectRule, mean: Option<f64>, tau: f64) -> (bool, TraversabilitySource) {
-    match &rule.semantic {
-        SemanticOp::Stated { value, .. } => (*value, TraversabilitySource::Stated),
-        SemanticOp::Infer => (mean.is_none_or(|m| m <= tau), TraversabilitySource::Inferred),
+/// A stated traversability holds. Otherwise, in the default mode, a solid obstacle or an
+/// agent (an unknown class is lowered as a solid obstacle) is non-traversable whatever
+/// LiDAR saw; a region or soft obstacle, and every object in the paper mode, is inferred:
+/// non-traversable when its mean geometric cost exceeds `tau` (a box covering no cell has
+/// no mean and is inferred traversable).
+pub fn traversability(
+    semantic: &SemanticOp,
+    kind: Kind,
+    mean: Option<f64>,
+    tau: f64,
+    mode: Mode,
+) -> (bool, TraversabilitySource) {
+    match (semantic, mode) {
+        (SemanticOp::Stated { value, .. }, _) => (*value, TraversabilitySource::Stated),
+        (SemanticOp::Infer, Mode::Default) if kind.is_solid() => (false, TraversabilitySource::Kind),
+        (SemanticOp::Infer, _) => (mean.is_none_or(|m| m <= tau), TraversabilitySource::Inferred),
     }
 }
 
-/// Returns the `C_sem` value of an object's box.
+/// Returns the `C_sem` value of an object's box (`rule` is `None` for a class no rule names).
 ///
 /// Default mode: 2 when non-traversable, 1 only for a soft obstacle stated traversable,
 /// else 0. Paper mode: 1 inside every traversable box, stated or inferred.
-pub fn semantic_value(rule: &ObjectRule, traversable: bool, mode: Mode) -> u8 {
+pub fn semantic_value(rule: Option<&ObjectRule>, traversable: bool, mode: Mode) -> u8 {
     if !traversable {
         return LETHAL;
     }
+    let Some(rule) = rule else {
+        // A class no rule names has no effect when it is traversable (geometry stands).
+        return NONE;
+    };
     let stated_yes = matches!(rule.semantic, SemanticOp::Stated { value: true, .. });
     match mode {
         Mode::Paper => FREE,

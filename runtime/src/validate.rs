@@ -1,7 +1,9 @@
 //! Invariants of a layer program, checked when it is loaded and when a runtime is built.
 
 use crate::labels::fold;
-use crate::program::{ObjectRule, Program, ProgramError, Vocabulary, PROGRAM_FORMAT, PROGRAM_VERSION};
+use crate::program::{
+    ObjectRule, Program, ProgramError, SemanticOp, Vocabulary, VocabularyEntry, PROGRAM_FORMAT, PROGRAM_VERSION,
+};
 
 impl Program {
     /// Checks every invariant the runtime relies on; the first broken one is reported.
@@ -14,7 +16,37 @@ impl Program {
         }
         self.params.validate().map_err(|v| invalid(v.message))?;
         validate_vocabulary(&self.vocabulary)?;
+        validate_people(&self.vocabulary)?;
         validate_objects(self)
+    }
+}
+
+impl Program {
+    /// Adds the classes of the people floor (`vocab::people`) that the vocabulary lacks,
+    /// so that a detected person is an agent even in a program written without one.
+    pub fn with_people_floor(mut self) -> Program {
+        for person in vocab::people::PEOPLE {
+            let known = self.vocabulary.classes.iter().any(|e| {
+                std::iter::once(&e.name)
+                    .chain(&e.labels)
+                    .any(|n| vocab::people::person(&fold(n)).is_some_and(|p| p.name == person.name))
+            });
+            if known {
+                continue;
+            }
+            let mut labels: Vec<String> = person.names.iter().map(|n| n.to_string()).collect();
+            labels.push(person.name.to_string());
+            labels.sort();
+            self.vocabulary.classes.push(VocabularyEntry {
+                name: person.name.to_string(),
+                kind: vocab::Kind::Agent,
+                prompt: person.prompt.to_string(),
+                labels,
+                named: false,
+            });
+        }
+        self.vocabulary.classes.sort_by(|a, b| a.name.cmp(&b.name));
+        self
     }
 }
 
@@ -75,6 +107,33 @@ fn validate_rule(rule: &ObjectRule, program: &Program) -> Result<(), String> {
             rule.kind.word(),
             entry.kind.word()
         ));
+    }
+    if !entry.named {
+        return Err("the vocabulary says no rule names the class".to_string());
+    }
+    let stated_yes = matches!(rule.semantic, SemanticOp::Stated { value: true, .. });
+    if stated_yes && rule.kind.is_solid() {
+        return Err(format!(
+            "{} can never be traversable (`traversable yes` on it would free its box)",
+            rule.kind.noun()
+        ));
+    }
+    Ok(())
+}
+
+/// Refuses a vocabulary that lets a name of the people floor mean anything but an agent.
+fn validate_people(vocabulary: &Vocabulary) -> Result<(), ProgramError> {
+    for entry in &vocabulary.classes {
+        let names = std::iter::once(&entry.name).chain(&entry.labels);
+        let person = names.filter_map(|n| vocab::people::person(&fold(n))).next();
+        if let Some(person) = person.filter(|_| entry.kind != vocab::Kind::Agent) {
+            return Err(invalid(format!(
+                "vocabulary class `{}` ({}) claims a name of `{}`, which is always an agent",
+                entry.name,
+                entry.kind.phrase(),
+                person.name
+            )));
+        }
     }
     Ok(())
 }

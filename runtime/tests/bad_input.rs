@@ -4,7 +4,7 @@ mod common;
 
 use common::*;
 use runtime::frame::{Frame, FrameObject, GridSource, Overrider, ParamOverrides, ParamValue, Pose};
-use runtime::program::Mode;
+use runtime::program::{Kind, Mode, Side};
 use runtime::{GridSpec, Runtime, RuntimeConfig, TickError};
 
 fn runtime() -> Runtime {
@@ -23,6 +23,23 @@ fn frame_with(objects: Vec<FrameObject>, points: Vec<[f64; 3]>) -> Frame {
 fn car(bbox: [f64; 4]) -> FrameObject {
     FrameObject {
         label: "car".into(),
+        bbox,
+        score: None,
+    }
+}
+
+/// A runtime whose only class is a region with a side rule: traversable without points,
+/// so its box is never enlarged (the box geometry alone).
+fn lane_runtime() -> Runtime {
+    let params = runtime::program::Params::default();
+    let lane = rule("lane", Kind::Region, None, Some(Side::Left), None);
+    let p = program(params, vec![entry("lane", Kind::Region, &[])], vec![lane]);
+    Runtime::new(p, RuntimeConfig::default()).unwrap()
+}
+
+fn lane(bbox: [f64; 4]) -> FrameObject {
+    FrameObject {
+        label: "lane".into(),
         bbox,
         score: None,
     }
@@ -53,15 +70,12 @@ fn non_finite_points_are_dropped_and_counted() {
 
 #[test]
 fn boxes_partly_off_the_grid_are_clipped() {
-    let mut rt = runtime();
-    let l = rt.tick(&frame_with(vec![car([4.0, 4.0, 9.0, 9.0])], vec![])).unwrap();
+    let mut rt = lane_runtime();
+    let l = rt.tick(&frame_with(vec![lane([4.0, 4.0, 9.0, 9.0])], vec![])).unwrap();
     // Columns and rows with centres in [4.0, 5.0]: 20 x 20.
     assert_eq!(l.objects[0].cells, 400);
     let masked = l.dir_mask.as_slice().iter().filter(|m| **m).count();
-    assert_eq!(
-        masked, 400,
-        "traversable (no points), not enlarged, clipped at the edge"
-    );
+    assert_eq!(masked, 400, "a traversable region, not enlarged, clipped at the edge");
     assert_eq!(l.dir_mask.get(199, 199), Some(true));
 }
 
@@ -116,10 +130,10 @@ fn a_failed_tick_keeps_the_previous_layers() {
 
 #[test]
 fn zero_area_boxes_cover_only_centres_they_contain() {
-    let mut rt = runtime();
+    let mut rt = lane_runtime();
     // A point box on no cell centre covers nothing; a zero-width box through centres covers a column.
     let c = grid_10m().cell_center(100, 100).unwrap();
-    let objects = vec![car([0.01, 0.01, 0.01, 0.01]), car([c.x, -0.1, c.x, 0.1])];
+    let objects = vec![lane([0.01, 0.01, 0.01, 0.01]), lane([c.x, -0.1, c.x, 0.1])];
     let l = rt.tick(&frame_with(objects, vec![])).unwrap();
     assert_eq!(l.objects[0].cells, 0);
     assert_eq!(l.objects[1].cells, 4);
@@ -133,9 +147,9 @@ fn zero_area_boxes_cover_only_centres_they_contain() {
 
 #[test]
 fn a_degenerate_directional_box_gets_floor_mid() {
-    let mut rt = runtime();
+    let mut rt = lane_runtime();
     let c = grid_10m().cell_center(100, 100).unwrap();
-    let l = rt.tick(&frame_with(vec![car([c.x, c.y, c.x, c.y])], vec![])).unwrap();
+    let l = rt.tick(&frame_with(vec![lane([c.x, c.y, c.x, c.y])], vec![])).unwrap();
     assert_eq!(l.dir.get(100, 100), Some(127));
     assert_eq!(l.dir_mask.as_slice().iter().filter(|m| **m).count(), 1);
 }

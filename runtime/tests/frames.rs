@@ -130,6 +130,7 @@ fn the_mode_comes_from_the_program_unless_the_config_overrides_it() {
         }
         let config = RuntimeConfig {
             params,
+            allow_paper_mode: true,
             ..Default::default()
         };
         let mut rt = Runtime::new(car_program(program_mode), config).unwrap();
@@ -140,6 +141,26 @@ fn the_mode_comes_from_the_program_unless_the_config_overrides_it() {
     assert_eq!(spat_of(Mode::Paper, None), (100, Mode::Paper));
     assert_eq!(spat_of(Mode::Default, Some(Mode::Paper)), (100, Mode::Paper));
     assert_eq!(spat_of(Mode::Paper, Some(Mode::Default)), (0, Mode::Default));
+}
+
+#[test]
+fn the_paper_mode_needs_an_explicit_opt_in() {
+    let err = Runtime::new(car_program(Mode::Paper), RuntimeConfig::default()).unwrap_err();
+    assert!(err.to_string().contains("experiment mode"), "{err}");
+    let mut params = ParamOverrides::default();
+    params
+        .set("mode", ParamValue::Mode(Mode::Paper), Overrider::Run)
+        .unwrap();
+    let config = RuntimeConfig {
+        params,
+        ..Default::default()
+    };
+    assert!(Runtime::new(car_program(Mode::Default), config.clone()).is_err());
+    let allowed = RuntimeConfig {
+        allow_paper_mode: true,
+        ..config
+    };
+    assert!(Runtime::new(car_program(Mode::Default), allowed).is_ok());
 }
 
 #[test]

@@ -4,7 +4,7 @@ mod common;
 
 use common::*;
 use runtime::program::{Kind, Params, Side, Speed};
-use runtime::{Program, ProgramError, Runtime, RuntimeConfig, RuntimeError};
+use runtime::{Program, ProgramError, Runtime, RuntimeError};
 
 fn sample() -> Program {
     let params = Params::default();
@@ -122,8 +122,5 @@ fn loading_runs_validation_and_the_runtime_refuses_invalid_programs() {
     p.params.z_min_m = 3.0;
     let json = p.to_json_pretty().unwrap();
     assert!(matches!(Program::from_json(&json), Err(ProgramError::Invalid(_))));
-    assert!(matches!(
-        Runtime::new(p, RuntimeConfig::default()),
-        Err(RuntimeError::Program(_))
-    ));
+    assert!(matches!(Runtime::new(p, experiments()), Err(RuntimeError::Program(_))));
 }

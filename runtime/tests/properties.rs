@@ -21,8 +21,8 @@ fn small_grid() -> GridSpec {
     }
 }
 
-/// Per class: kind index, stated traversability, side index, speed index.
-type RuleSpec = (usize, Option<bool>, Option<usize>, Option<usize>);
+/// Per class: kind index, stated traversability, side index, speed index, whether a rule names it.
+type RuleSpec = (usize, Option<bool>, Option<usize>, Option<usize>, bool);
 
 #[derive(Debug, Clone)]
 struct Case {
@@ -31,8 +31,8 @@ struct Case {
     yaw: f64,
     /// Per class: kind, stated traversability, side, speed.
     rules: Vec<RuleSpec>,
-    /// Per object: class, box.
-    objects: Vec<(usize, [f64; 4])>,
+    /// Per object: class (one past the last: a label that names no class), spelling, box.
+    objects: Vec<(usize, usize, [f64; 4])>,
     points: Vec<[f64; 3]>,
 }
 
@@ -46,20 +46,24 @@ fn arb_case() -> impl Strategy<Value = Case> {
         prop::option::of(any::<bool>()),
         prop::option::of(0..3usize),
         prop::option::of(0..3usize),
+        prop::bool::weighted(0.8),
     );
     (
         prop_oneof![Just(Mode::Default), Just(Mode::Paper)],
         0.3..5.0f64,
         -4.0..4.0f64,
         prop::collection::vec(rule, 1..4),
-        prop::collection::vec((0..4usize, arb_box()), 0..5),
+        prop::collection::vec((0..5usize, 0..3usize, arb_box()), 0..5),
         prop::collection::vec((-2.6..2.6f64, -2.2..2.2f64, -0.2..1.6f64), 0..300),
     )
         .prop_map(|(mode, alpha, yaw, rules, objects, points)| Case {
             mode,
             alpha,
             yaw,
-            objects: objects.into_iter().map(|(c, b)| (c % rules.len(), b)).collect(),
+            objects: objects
+                .into_iter()
+                .map(|(c, spelling, b)| (c % (rules.len() + 1), spelling, b))
+                .collect(),
             rules,
             points: points.into_iter().map(|(x, y, z)| [x, y, z]).collect(),
         })
@@ -75,11 +79,16 @@ fn build(case: &Case) -> (runtime::Program, Frame) {
     };
     let mut classes = vec![];
     let mut rules = vec![];
-    for (i, (kind, stated, side, speed)) in case.rules.iter().enumerate() {
+    for (i, (kind, stated, side, speed, named)) in case.rules.iter().enumerate() {
         let kind = KINDS[*kind];
+        let name = format!("class{i}");
+        if !named {
+            // A class no rule names: in the vocabulary for its kind only.
+            classes.push(unnamed_entry(&name, kind, &[&format!("label {i}")]));
+            continue;
+        }
         // The compiler only lets soft obstacles and regions be stated traversable.
         let stated = stated.filter(|v| !*v || matches!(kind, Kind::SoftObstacle | Kind::Region));
-        let name = format!("class{i}");
         classes.push(entry(&name, kind, &[&format!("label {i}")]));
         rules.push(rule(
             &name,
@@ -89,12 +98,22 @@ fn build(case: &Case) -> (runtime::Program, Frame) {
             speed.map(|s| SPEEDS[s]),
         ));
     }
+    // Labels are spelt as detectors spell them: case, `_`, `-` and spaces vary.
+    let spell = |c: usize, style: usize| match style {
+        0 => format!("Label  {c}"),
+        1 => format!("label_{c}"),
+        _ => format!("LABEL-{c}"),
+    };
     let objects = case
         .objects
         .iter()
-        .map(|(c, b)| FrameObject {
-            label: format!("Label  {c}"),
-            bbox: *b,
+        .map(|&(c, style, b)| FrameObject {
+            label: if c == case.rules.len() {
+                "mystery thing".into()
+            } else {
+                spell(c, style)
+            },
+            bbox: b,
             score: None,
         })
         .collect();
@@ -118,7 +137,7 @@ proptest! {
     #[test]
     fn layers_equal_the_naive_reference(case in arb_case()) {
         let (program, frame) = build(&case);
-        let mut rt = Runtime::new(program.clone(), RuntimeConfig::default()).unwrap();
+        let mut rt = Runtime::new(program.clone(), experiments()).unwrap();
         rt.tick(&frame).unwrap();
         let layers = rt.plan().unwrap();
         assert_matches_reference(layers, &reference(&program, &program.params, &frame));
@@ -127,7 +146,7 @@ proptest! {
     #[test]
     fn every_value_is_in_range(case in arb_case()) {
         let (program, frame) = build(&case);
-        let mut rt = Runtime::new(program, RuntimeConfig::default()).unwrap();
+        let mut rt = Runtime::new(program, experiments()).unwrap();
         let l = rt.tick(&frame).unwrap();
         prop_assert!(l.geo.as_slice().iter().all(|v| *v == 100 || *v == 255));
         prop_assert!(l.sem.as_slice().iter().all(|v| *v <= 2));
@@ -137,7 +156,32 @@ proptest! {
         prop_assert_eq!(l.kin.as_slice(), l.vel.as_slice());
         let spat_ok = l.spat.as_slice().iter().zip(l.fused.as_slice()).zip(l.dir.as_slice());
         prop_assert!(spat_ok.clone().all(|((s, i), d)| *s == *i || *s == *d));
-        prop_assert_eq!(l.objects.len() + l.stats.objects_unknown_label, frame.objects.len());
+        prop_assert_eq!(l.objects.len() + l.ignored.len(), frame.objects.len());
+        prop_assert_eq!(l.ignored.len(), l.stats.objects_unknown_label + l.stats.objects_without_rule);
+    }
+
+    #[test]
+    fn no_cell_inside_a_solid_obstacle_or_an_agent_is_cheaper_than_lethal(case in arb_case()) {
+        let case = Case { mode: Mode::Default, ..case };
+        let (program, frame) = build(&case);
+        let mut rt = Runtime::new(program.clone(), RuntimeConfig::default()).unwrap();
+        rt.tick(&frame).unwrap();
+        let l = rt.plan().unwrap();
+        let spec = *l.spat.spec();
+        for o in &frame.objects {
+            let Some(class) = class_of(&o.label) else { continue };
+            if !matches!(KINDS[case.rules[class].0], Kind::SolidObstacle | Kind::Agent) { continue; }
+            for iy in 0..spec.height {
+                for ix in 0..spec.width {
+                    let c = spec.cell_center(ix, iy).unwrap();
+                    let b = o.bbox;
+                    if c.x >= b[0] && c.x <= b[2] && c.y >= b[1] && c.y <= b[3] {
+                        prop_assert_eq!(l.spat.get(ix, iy), Some(255), "{} at ({}, {})", o.label, ix, iy);
+                        prop_assert_eq!(l.blocked.as_ref().and_then(|g| g.get(ix, iy)), Some(true));
+                    }
+                }
+            }
+        }
     }
 
     #[test]
@@ -148,8 +192,8 @@ proptest! {
         let l = rt.tick(&frame).unwrap();
         let spec = *l.geo.spec();
         let soft_yes: Vec<[f64; 4]> = frame.objects.iter().filter(|o| {
-            let class = o.label.split_whitespace().last().unwrap();
-            let r = &program.objects[class.parse::<usize>().unwrap()];
+            let Some(class) = class_of(&o.label) else { return false };
+            let Some(r) = program.objects.iter().find(|r| r.class == format!("class{class}")) else { return false };
             r.kind == Kind::SoftObstacle && matches!(r.semantic, SemanticOp::Stated { value: true, .. })
         }).map(|o| o.bbox).collect();
         for iy in 0..spec.height {
@@ -209,6 +253,11 @@ proptest! {
     }
 }
 
+/// Returns the class index a generated label spells, or `None` for a label of no class.
+fn class_of(label: &str) -> Option<usize> {
+    label.rsplit([' ', '_', '-']).next()?.parse().ok()
+}
+
 /// One traversable box with a side rule, no points: the directional layer alone.
 fn single_box(
     side: Side,
@@ -235,7 +284,7 @@ fn single_box(
         }],
         params: Default::default(),
     };
-    let mut rt = Runtime::new(p, RuntimeConfig::default()).unwrap();
+    let mut rt = Runtime::new(p, experiments()).unwrap();
     let layers = rt.tick(&frame).unwrap().clone();
     (layers, runtime::directional::Lateral::of_box(bbox, yaw))
 }

@@ -7,7 +7,7 @@ use nalgebra::Point2;
 use runtime::frame::{Frame, FrameObject, GridSource};
 use runtime::program::{Kind, Params, RobotRule, Speed};
 use runtime::velocity::{lookahead, speed_for_value, speed_limit_at, SpeedSource};
-use runtime::{Runtime, RuntimeConfig};
+use runtime::Runtime;
 
 fn two_zones(robot: Option<Speed>) -> (runtime::Program, Frame) {
     let params = Params::default();
@@ -43,7 +43,7 @@ fn two_zones(robot: Option<Speed>) -> (runtime::Program, Frame) {
 #[test]
 fn the_slowest_rule_wins_where_boxes_overlap() {
     let (p, frame) = two_zones(None);
-    let mut rt = Runtime::new(p, RuntimeConfig::default()).unwrap();
+    let mut rt = Runtime::new(p, experiments()).unwrap();
     let l = rt.tick(&frame).unwrap();
     let at = |x: f64, y: f64| {
         let (ix, iy) = cell_at(l.vel.spec(), x, y);
@@ -81,7 +81,7 @@ fn the_speed_at_the_robot_comes_from_its_cell_or_the_defaults() {
     let (p, mut frame) = two_zones(Some(Speed::Normal));
     frame.robot.x = -2.0;
     let robot_rule = p.robot.clone();
-    let mut rt = Runtime::new(p, RuntimeConfig::default()).unwrap();
+    let mut rt = Runtime::new(p, experiments()).unwrap();
     let l = rt.tick(&frame).unwrap().clone();
     let params = rt.params().clone();
     let fast = speed_limit_at(&l, &params, &robot_rule, Point2::new(1.0, 0.0));
@@ -103,7 +103,7 @@ fn the_speed_at_the_robot_comes_from_its_cell_or_the_defaults() {
 fn lookahead_takes_the_slowest_cell_along_the_path() {
     let (p, frame) = two_zones(None);
     let robot_rule = p.robot.clone();
-    let mut rt = Runtime::new(p, RuntimeConfig::default()).unwrap();
+    let mut rt = Runtime::new(p, experiments()).unwrap();
     let l = rt.tick(&frame).unwrap().clone();
     let params = rt.params().clone();
     let path = [Point2::new(-1.0, 0.0), Point2::new(1.0, 0.0), Point2::new(2.2, 0.3)];

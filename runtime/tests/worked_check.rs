@@ -4,10 +4,10 @@ mod common;
 
 use common::*;
 use runtime::program::Mode;
-use runtime::{Runtime, RuntimeConfig};
+use runtime::Runtime;
 
 fn column_values(mode: Mode) -> (runtime::Layers, runtime::GridSpec) {
-    let mut rt = Runtime::new(car_program(mode), RuntimeConfig::default()).unwrap();
+    let mut rt = Runtime::new(car_program(mode), experiments()).unwrap();
     rt.tick(&car_frame()).unwrap();
     let layers = rt.plan().unwrap().clone();
     let spec = *layers.geo.spec();
@@ -113,7 +113,7 @@ fn every_layer_matches_the_reference_implementation() {
     for mode in [Mode::Default, Mode::Paper] {
         let program = car_program(mode);
         let frame = car_frame();
-        let mut rt = Runtime::new(program.clone(), RuntimeConfig::default()).unwrap();
+        let mut rt = Runtime::new(program.clone(), experiments()).unwrap();
         rt.tick(&frame).unwrap();
         let layers = rt.plan().unwrap();
         assert_matches_reference(layers, &reference(&program, &program.params, &frame));

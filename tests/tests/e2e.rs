@@ -142,7 +142,11 @@ fn worked_check_from_rule_text_to_cells() {
         let text = format!("param margin = 0.3 m\nparam mode = {mode}\ncar: side left\n");
         let c = compiler::compile::compile(&Source::new("worked.norm", text), &context());
         let program = c.program.expect("compiles");
-        let mut rt = Runtime::new(program, RuntimeConfig::default()).expect("runtime");
+        let config = RuntimeConfig {
+            allow_paper_mode: true,
+            ..RuntimeConfig::default()
+        };
+        let mut rt = Runtime::new(program, config).expect("runtime");
         let layers = rt.tick(&worked_check_frame()).expect("tick");
         let iy_of = |y: f64| ((y + 5.0) / 0.05 - 0.5).round() as usize;
         let ix = 130; // x = 1.525, inside the box

@@ -79,9 +79,19 @@ pub fn emit_front_end(
         Ok(x) => x,
         Err(status) => return Ok(status),
     };
+    if status == ExitStatus::Failure {
+        if let Some(path) = output {
+            eprintln!(
+                "note: `{}` left unchanged because the instructions do not compile; \
+                 drop `-o` to see what the front end made of them",
+                path.display()
+            );
+            return Ok(status);
+        }
+    }
     let text = match what {
         Emit::Tuples => emit::tuples(&out.results),
-        Emit::Dsl => out.dsl.text.clone(),
+        Emit::Dsl => out.accepted_dsl(),
         Emit::Json | Emit::Yaml => match out.program() {
             Some(p) => serialise(p, what)?,
             None => return Ok(ExitStatus::Failure),

@@ -69,8 +69,11 @@ fn run_tick(
     let params = overrides(set, mode)?;
     let program = load_program(cli, program, mode)?;
     let frame = load_frame(frame_path)?;
+    // The CLI is where people try the paper's equations; each tick warns on stderr and in
+    // `summary.json` (see `report_warnings`), and a robot binary keeps the refusal.
     let config = RuntimeConfig {
         params,
+        allow_paper_mode: true,
         ..RuntimeConfig::default()
     };
     let mut rt = Runtime::new(program, config).map_err(|e| CliError::new(e.to_string()))?;
@@ -94,17 +97,15 @@ pub fn tick(cli: &Cli, args: &TickArgs) -> Result<ExitStatus, CliError> {
     for path in written {
         println!("{}", path.display());
     }
-    report_stats(layers);
+    report_warnings(&rt);
     Ok(ExitStatus::Clean)
 }
 
-fn report_stats(layers: &runtime::Layers) {
-    let s = &layers.stats;
-    if s.points_non_finite > 0 || s.points_off_grid > 0 || s.objects_unknown_label > 0 {
-        eprintln!(
-            "note: dropped {} non-finite and {} off-grid points; ignored {} objects with labels the program does not know",
-            s.points_non_finite, s.points_off_grid, s.objects_unknown_label
-        );
+/// Prints the tick's warnings on stderr, the same sentences `summary.json` lists.
+fn report_warnings(rt: &Runtime) {
+    let Some(layers) = rt.layers() else { return };
+    for w in runtime::output::tick_warnings(layers, rt.params().mode) {
+        eprintln!("warning: {w}");
     }
 }
 
@@ -122,6 +123,7 @@ pub fn render(cli: &Cli, args: &RenderArgs) -> Result<ExitStatus, CliError> {
     export::render::render_png_with_params(layer, layers, &frame, rt.params(), path.as_deref(), &args.output)
         .map_err(|e| CliError::new(e.to_string()))?;
     println!("{}", args.output.display());
+    report_warnings(&rt);
     Ok(ExitStatus::Clean)
 }
 

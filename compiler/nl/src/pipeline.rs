@@ -31,6 +31,13 @@ impl Output {
         self.diagnostics.iter().any(Diagnostic::is_error)
     }
 
+    /// Returns the rule file of what the checker accepted: a sentence whose rules it refused
+    /// (S201 on `drive through the pedestrians`) becomes a comment naming the codes, never a
+    /// live rule line.
+    pub fn accepted_dsl(&self) -> String {
+        emit::dsl(&self.results).text
+    }
+
     /// Returns the layer program, only when nothing anywhere is an error.
     pub fn program(&self) -> Option<&runtime::Program> {
         if self.has_errors() {

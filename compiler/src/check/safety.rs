@@ -1,7 +1,7 @@
 //! Safety: `traversable yes` on a class that must never be driven through (S201).
 //!
 //! The error fires for classes the ontology marks `never_traversable`, for every
-//! solid obstacle, and for unknown classes (kept as solid obstacles, the safe
+//! solid obstacle and agent, and for unknown classes (kept as solid obstacles, the safe
 //! default). No flag silences it: `traversable yes` makes the semantic layer free the
 //! object's box, and a wrong box over a person or a car would be a collision.
 
@@ -19,7 +19,7 @@ pub fn check_safety(rules: &[CheckedRule], ctx: &Context, diags: &mut Vec<Diagno
             continue;
         };
         let never = super::resolve::canonical_class(&ctx.ontology, name).is_some_and(|c| c.never_traversable);
-        if never || !known || *kind == Kind::SolidObstacle {
+        if never || !known || kind.is_solid() {
             diags.push(unsafe_traversable(name, *kind, *known, t.span));
         }
     }

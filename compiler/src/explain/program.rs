@@ -70,6 +70,30 @@ fn header(out: &mut String, checked: &Checked, program: &Program, source: &Sourc
     if !program.vocabulary.prompt.is_empty() {
         let _ = writeln!(out, "grounding prompt: \"{}\"", program.vocabulary.prompt);
     }
+    let unnamed: Vec<&str> = program
+        .vocabulary
+        .classes
+        .iter()
+        .filter(|c| !c.named && c.kind.is_solid())
+        .map(|c| c.name.as_str())
+        .collect();
+    match program.params.mode {
+        Mode::Default if !unnamed.is_empty() => {
+            let _ = writeln!(
+                out,
+                "lethal without a rule (solid obstacles and agents, when a detector reports them): {}",
+                unnamed.join(", ")
+            );
+        }
+        Mode::Default => {}
+        Mode::Paper => {
+            let _ = writeln!(
+                out,
+                "paper mode (an experiment): a detected object no rule names is ignored, \
+                 and people LiDAR misses read as free"
+            );
+        }
+    }
 }
 
 // ---------------------------------------------------------------- one object
@@ -88,7 +112,7 @@ fn object_section(out: &mut String, object: &ObjectRule, checked: &Checked, para
     }
     semantic_lines(out, object, params);
     match &object.directional {
-        Some(op) => directional_lines(out, op, &object.semantic, params),
+        Some(op) => directional_lines(out, op, object, params),
         None => {
             let _ = writeln!(out, "  directional layer (C_dir): none (no side rule)");
         }
@@ -204,11 +228,38 @@ fn semantic_lines(out: &mut String, object: &ObjectRule, params: &Params) {
             format!("stated traversable by {}", origin_words(origin)),
             vec![stated_traversable(object.kind, params.mode).to_string()],
         ),
+        SemanticOp::Infer if params.mode == Mode::Default && object.kind.is_solid() => (
+            "never traversable".to_string(),
+            vec![format!(
+                "{} {} is never traversable: {} stay lethal (C_sem = 2, 255) even when LiDAR sees nothing in the box",
+                article(&object.class),
+                object.class,
+                plural_noun(object.kind)
+            )],
+        ),
         SemanticOp::Infer => ("inferred at run time".to_string(), inferred(params)),
     };
     let _ = writeln!(out, "  semantic layer (C_sem): {head}");
     for line in lines {
         let _ = writeln!(out, "    {line}");
+    }
+}
+
+/// Returns `a` or `an` for a noun, by its first letter.
+fn article(noun: &str) -> &'static str {
+    match noun.chars().next() {
+        Some('a' | 'e' | 'i' | 'o' | 'u') => "an",
+        _ => "a",
+    }
+}
+
+/// Returns the kind's noun in the plural, for sentences about every class of it.
+fn plural_noun(kind: Kind) -> &'static str {
+    match kind {
+        Kind::Region => "regions",
+        Kind::SoftObstacle => "soft obstacles",
+        Kind::SolidObstacle => "solid obstacles",
+        Kind::Agent => "agents",
     }
 }
 
@@ -238,7 +289,7 @@ fn inferred(params: &Params) -> Vec<String> {
     ]
 }
 
-fn directional_lines(out: &mut String, op: &DirectionalOp, semantic: &SemanticOp, params: &Params) {
+fn directional_lines(out: &mut String, op: &DirectionalOp, object: &ObjectRule, params: &Params) {
     let _ = writeln!(
         out,
         "  directional layer (C_dir): keep {}, set by {}",
@@ -255,7 +306,7 @@ fn directional_lines(out: &mut String, op: &DirectionalOp, semantic: &SemanticOp
         num(params.alpha),
         params.mode.word()
     );
-    for line in enlarge_words(semantic, params.margin_m) {
+    for line in enlarge_words(object, params) {
         let _ = writeln!(out, "    {line}");
     }
     profile_lines(out, op, params);
@@ -268,9 +319,19 @@ fn directional_lines(out: &mut String, op: &DirectionalOp, semantic: &SemanticOp
 }
 
 /// Says when the box is enlarged: whenever the object is non-traversable at the tick.
-fn enlarge_words(semantic: &SemanticOp, margin: f64) -> Vec<String> {
-    let m = num(margin);
-    match semantic {
+fn enlarge_words(object: &ObjectRule, params: &Params) -> Vec<String> {
+    let m = num(params.margin_m);
+    let never = params.mode == Mode::Default && object.kind.is_solid();
+    match &object.semantic {
+        SemanticOp::Infer if never => vec![
+            format!(
+                "box: enlarged by margin = {m} m on every side ({} is never traversable)",
+                object.kind.noun()
+            ),
+            format!(
+                "  the object's own box stays lethal (255) in C_spat: the gradient shows in the {m} m strip around it"
+            ),
+        ],
         SemanticOp::Stated { value: false, .. } => vec![
             format!("box: enlarged by margin = {m} m on every side (stated non-traversable)"),
             format!(

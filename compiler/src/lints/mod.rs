@@ -9,6 +9,7 @@ pub mod duplicate_rule;
 pub mod fast_near_vulnerable;
 pub mod missing_unit;
 pub mod no_effect;
+pub mod paper_mode;
 pub mod shadowed_offline;
 pub mod traversable_region;
 pub mod unknown_object;
@@ -42,7 +43,7 @@ pub struct Lint {
     pub run: fn(&LintInput) -> Vec<Diagnostic>,
 }
 
-static ALL: [Lint; 7] = [
+static ALL: [Lint; 8] = [
     unknown_object::LINT,
     no_effect::LINT,
     duplicate_rule::LINT,
@@ -50,6 +51,7 @@ static ALL: [Lint; 7] = [
     fast_near_vulnerable::LINT,
     traversable_region::LINT,
     missing_unit::LINT,
+    paper_mode::LINT,
 ];
 
 /// Returns every lint, sorted by code.

@@ -12,8 +12,8 @@ use crate::layer::{LayerGrid, LayerKind, LayerName};
 use crate::{checked_spec, io_error, ExportError};
 use runtime::frame::{Frame, Pose};
 use runtime::grid::GridSpec;
-use runtime::output::{Layers, ObjectReport};
-use runtime::program::{Params, Program};
+use runtime::output::{Layers, ObjectReport, TraversabilitySource};
+use runtime::program::{Mode, Params, Program};
 use std::io::BufWriter;
 use std::path::Path;
 
@@ -139,8 +139,14 @@ pub fn render_image(
     if let Some(points) = path {
         draw_path(&mut canvas, &layout, points);
     }
-    for object in &layers.objects {
-        draw_object(&mut canvas, &layout, object);
+    let boxes: Vec<_> = layers
+        .objects
+        .iter()
+        .filter_map(|o| draw_object(&mut canvas, &layout, o))
+        .collect();
+    let mut placed = Vec::with_capacity(boxes.len());
+    for (object, at) in layers.objects.iter().zip(boxes) {
+        draw_label(&mut canvas, &layout, object, at, &mut placed);
     }
     draw_robot(&mut canvas, &layout, &frame.robot, params.robot_radius_m);
     draw_legend(&mut canvas, &layout, layer, params, path.is_some());
@@ -183,22 +189,75 @@ fn draw_cells(canvas: &mut Canvas, layout: &Layout, layer: LayerName, grid: Laye
 }
 
 /// Outlines an object's box (white between black) and writes its class and traversability above it.
-fn draw_object(canvas: &mut Canvas, layout: &Layout, object: &ObjectReport) {
+fn draw_object(canvas: &mut Canvas, layout: &Layout, object: &ObjectReport) -> Option<PixelRect> {
     let [xmin, ymin, xmax, ymax] = object.bbox;
     let (x0, y0) = layout.world_pixel(xmin.min(xmax), ymin.max(ymax));
     let (x1, y1) = layout.world_pixel(xmin.max(xmax), ymin.min(ymax));
     if ![x0, y0, x1, y1].iter().all(|v| v.is_finite()) {
-        return;
+        return None;
     }
     let (x, y) = (x0.round() as i64, y0.round() as i64);
     let (w, h) = (((x1 - x0).round() as i64).max(1), ((y1 - y0).round() as i64).max(1));
     canvas.rect_outline(x - 2, y - 2, w + 4, h + 4, 5, colormap::BLACK);
     canvas.rect_outline(x - 1, y - 1, w + 2, h + 2, 3, colormap::WHITE);
+    Some(PixelRect { x, y, w, h })
+}
+
+/// A rectangle of pixels: left, top, width, height.
+#[derive(Debug, Clone, Copy)]
+struct PixelRect {
+    x: i64,
+    y: i64,
+    w: i64,
+    h: i64,
+}
+
+impl PixelRect {
+    fn overlaps(&self, o: &PixelRect) -> bool {
+        self.x < o.x + o.w && o.x < self.x + self.w && self.y < o.y + o.h && o.y < self.y + self.h
+    }
+}
+
+/// Writes an object's class and traversability above its box (or below, or lower still,
+/// where labels already drawn are in the way), kept on the map.
+fn draw_label(canvas: &mut Canvas, layout: &Layout, object: &ObjectReport, at: PixelRect, placed: &mut Vec<PixelRect>) {
     let pass = if object.traversable { "passable" } else { "not passable" };
-    let text = format!("{} ({pass})", object.class);
-    let th = 2 * i64::from(font::GLYPH_H);
-    let ty = if y - th - 6 >= 0 { y - th - 6 } else { y + 6 };
-    canvas.label(x, ty, &text, 2, colormap::WHITE, colormap::BLACK);
+    let why = match object.source {
+        TraversabilitySource::Stated => "stated",
+        TraversabilitySource::Inferred => "from LiDAR",
+        TraversabilitySource::Kind => "by its kind",
+        TraversabilitySource::NoRule => "no rule",
+    };
+    let text = format!("{} ({pass}, {why})", object.class);
+    let th = 2 * i64::from(font::GLYPH_H) + 4;
+    let tw = 2 * i64::from(font::ADVANCE) * text.chars().count() as i64;
+    let tx = at.x.min(i64::from(layout.map_width) - tw - 2).max(0);
+    let max_y = i64::from(layout.map_height) - th;
+    let candidates = [at.y - th - 4, at.y + at.h + 6]
+        .into_iter()
+        .chain((0..8).map(|k| at.y + at.h + 6 + (k + 1) * th))
+        .filter(|&ty| (0..=max_y).contains(&ty));
+    let fits = |ty: i64| {
+        let r = PixelRect {
+            x: tx,
+            y: ty,
+            w: tw,
+            h: th,
+        };
+        !placed.iter().any(|p| p.overlaps(&r))
+    };
+    let ty = candidates
+        .clone()
+        .find(|&ty| fits(ty))
+        .or_else(|| candidates.clone().next())
+        .unwrap_or(0);
+    placed.push(PixelRect {
+        x: tx,
+        y: ty,
+        w: tw,
+        h: th,
+    });
+    canvas.label(tx, ty + 2, &text, 2, colormap::WHITE, colormap::BLACK);
 }
 
 /// Draws the path as an orange polyline with a black border.
@@ -259,8 +318,12 @@ fn draw_legend(canvas: &mut Canvas, layout: &Layout, layer: LayerName, params: &
     let spec = &layout.spec;
     let facts = format!("{} x {} cells, {} m", spec.width, spec.height, spec.resolution);
     canvas.text(x, y + 8, &facts, 1, colormap::WHITE);
-    let mode = format!("{:?}", params.mode).to_lowercase();
+    let mode = params.mode.word();
     canvas.text(x, y + 20, &format!("+y up, +x right; mode {mode}"), 1, colormap::WHITE);
+    if params.mode == Mode::Paper {
+        canvas.text(x, y + 36, "PAPER MODE (experiment)", 2, colormap::LETHAL);
+        canvas.text(x, y + 56, "people may read as passable", 1, colormap::LETHAL);
+    }
 }
 
 /// Semantic legend entries.

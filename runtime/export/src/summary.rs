@@ -6,7 +6,7 @@ use crate::{speed, write_file, ExportError};
 use nalgebra::Point2;
 use runtime::frame::{Frame, Pose};
 use runtime::grid::{Grid, GridSpec};
-use runtime::output::{Layers, ObjectReport, TickStats};
+use runtime::output::{tick_warnings, IgnoredObject, Layers, ObjectReport, TickStats};
 use runtime::program::{Mode, Params, Program, Speed};
 use runtime::velocity;
 use serde::Serialize;
@@ -15,7 +15,7 @@ use std::path::{Path, PathBuf};
 /// The value of [`Summary::format`].
 pub const SUMMARY_FORMAT: &str = "normnav-tick-summary";
 /// The schema version of [`Summary`].
-pub const SUMMARY_VERSION: u32 = 1;
+pub const SUMMARY_VERSION: u32 = 2;
 
 /// What one tick produced, for people and scripts.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -26,6 +26,10 @@ pub struct Summary {
     pub version: u32,
     /// Which reading of the paper the layers follow.
     pub mode: Mode,
+    /// Whether the mode is the paper's experiment mode, not one to drive a robot with.
+    pub experiment: bool,
+    /// What a reader should know: the experiment mode, ignored objects, dropped input.
+    pub warnings: Vec<String>,
     /// The grid.
     pub grid: GridSpec,
     /// The robot and what lies under it.
@@ -36,6 +40,8 @@ pub struct Summary {
     pub layers: LayerSummaries,
     /// The objects matched at this tick, with their traversability.
     pub objects: Vec<ObjectReport>,
+    /// The objects of the frame the tick ignored, with the reason.
+    pub ignored: Vec<IgnoredObject>,
     /// What the tick dropped.
     pub stats: TickStats,
 }
@@ -181,6 +187,8 @@ pub fn summary(layers: &Layers, frame: &Frame, program: &Program, params: &Param
         format: SUMMARY_FORMAT,
         version: SUMMARY_VERSION,
         mode: params.mode,
+        experiment: params.mode == Mode::Paper,
+        warnings: tick_warnings(layers, params.mode),
         grid: *layers.geo.spec(),
         robot: RobotSummary {
             pose: frame.robot,
@@ -191,6 +199,7 @@ pub fn summary(layers: &Layers, frame: &Frame, program: &Program, params: &Param
         speed_limit: speed_limit_at_robot(layers, frame, program, params),
         layers: layer_summaries(layers, params),
         objects: layers.objects.clone(),
+        ignored: layers.ignored.clone(),
         stats: layers.stats,
     }
 }

@@ -89,7 +89,7 @@ fn a_real_tick_exports_consistent_files() {
         .find(|o| o["class"] == "car")
         .unwrap();
     assert_eq!(car["traversable"], false);
-    assert_eq!(car["source"], "inferred");
+    assert_eq!(car["source"], "kind", "a car is never traversable, whatever LiDAR saw");
 
     let (ix, iy) = layers.spat.spec().cell_of(nalgebra::Point2::new(1.5, 0.0)).unwrap();
     let occ = std::fs::read(dir.join("spat_occupancy.pgm")).unwrap();

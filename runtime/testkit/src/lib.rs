@@ -102,6 +102,7 @@ pub fn synthetic_program(objects: usize) -> Program {
             kind: KINDS[i % KINDS.len()],
             prompt: format!("thing {i}."),
             labels: vec![format!("class{i}"), format!("thing {i}")],
+            named: true,
         })
         .collect::<Vec<_>>();
     let rules = classes

@@ -9,6 +9,14 @@ use runtime::gradient::{degenerate_cost, directional_cost};
 use runtime::program::*;
 use runtime::{GridSpec, Layers};
 
+/// A configuration that also runs the paper mode (the tests compare both modes).
+pub fn experiments() -> runtime::RuntimeConfig {
+    runtime::RuntimeConfig {
+        allow_paper_mode: true,
+        ..runtime::RuntimeConfig::default()
+    }
+}
+
 pub fn origin() -> Origin {
     Origin {
         scope: Scope::Online,
@@ -20,12 +28,22 @@ pub fn origin() -> Origin {
     }
 }
 
+/// A vocabulary entry of a class a rule names.
 pub fn entry(name: &str, kind: Kind, labels: &[&str]) -> VocabularyEntry {
     VocabularyEntry {
         name: name.into(),
         kind,
         prompt: format!("{name}."),
         labels: labels.iter().map(|s| s.to_string()).collect(),
+        named: true,
+    }
+}
+
+/// A vocabulary entry of a class no rule names (known for its kind).
+pub fn unnamed_entry(name: &str, kind: Kind, labels: &[&str]) -> VocabularyEntry {
+    VocabularyEntry {
+        named: false,
+        ..entry(name, kind, labels)
     }
 }
 
@@ -161,6 +179,8 @@ fn fold(s: &str) -> String {
 
 /// The reference implementation (params as given; the frame's grid must be fixed).
 pub fn reference(program: &Program, params: &Params, frame: &Frame) -> Reference {
+    // The runtime adds the people floor to every program; so does the reference.
+    let program = &program.clone().with_people_floor();
     let GridSource::Fixed(spec) = frame.grid else {
         panic!("reference needs a fixed grid")
     };
@@ -178,36 +198,46 @@ pub fn reference(program: &Program, params: &Params, frame: &Frame) -> Reference
             }
         }
     }
-    let mut matched = vec![];
+    // (rule, box, traversable); a class no rule names has no rule: its box is lethal when
+    // its kind is solid or an agent (default mode), else it has no effect.
+    let mut matched: Vec<(Option<&ObjectRule>, [f64; 4], bool)> = vec![];
     for o in &frame.objects {
-        let rule = program.objects.iter().find(|r| {
-            let e = program.vocabulary.classes.iter().find(|e| e.name == r.class).unwrap();
+        let entry = program.vocabulary.classes.iter().find(|e| {
             std::iter::once(&e.name)
                 .chain(e.labels.iter())
                 .any(|l| fold(l) == fold(&o.label))
         });
-        if let Some(rule) = rule {
-            let cells: Vec<usize> = (0..n).filter(|i| inside(centre(*i), o.bbox)).collect();
-            let trav = match &rule.semantic {
-                SemanticOp::Stated { value, .. } => *value,
-                SemanticOp::Infer => {
-                    cells.is_empty()
-                        || cells.iter().map(|i| f64::from(geo[*i])).sum::<f64>() / cells.len() as f64 <= params.tau
-                }
-            };
-            matched.push((rule, o.bbox, trav));
+        let Some(entry) = entry else { continue };
+        let rule = program.objects.iter().find(|r| r.class == entry.name);
+        if rule.is_none() && params.mode == Mode::Paper {
+            continue;
         }
+        let cells: Vec<usize> = (0..n).filter(|i| inside(centre(*i), o.bbox)).collect();
+        let inferred = || {
+            cells.is_empty() || cells.iter().map(|i| f64::from(geo[*i])).sum::<f64>() / cells.len() as f64 <= params.tau
+        };
+        let solid = matches!(entry.kind, Kind::SolidObstacle | Kind::Agent);
+        let trav = match rule.map(|r| &r.semantic) {
+            Some(SemanticOp::Stated { value, .. }) => *value,
+            _ if params.mode == Mode::Default && solid => false,
+            Some(SemanticOp::Infer) => inferred(),
+            None => true,
+        };
+        matched.push((rule, o.bbox, trav));
     }
     let mut sem = vec![0u8; n];
     for (rule, bbox, trav) in &matched {
-        let v = if !trav {
-            2
-        } else if params.mode == Mode::Paper
-            || (matches!(rule.semantic, SemanticOp::Stated { value: true, .. }) && rule.kind == Kind::SoftObstacle)
-        {
-            1
-        } else {
-            0
+        let v = match rule {
+            _ if !trav => 2,
+            None => 0,
+            Some(rule)
+                if params.mode == Mode::Paper
+                    || (matches!(rule.semantic, SemanticOp::Stated { value: true, .. })
+                        && rule.kind == Kind::SoftObstacle) =>
+            {
+                1
+            }
+            Some(_) => 0,
         };
         for i in 0..n {
             if inside(centre(i), *bbox) {
@@ -220,7 +250,9 @@ pub fn reference(program: &Program, params: &Params, frame: &Frame) -> Reference
     let mut dir_mask = vec![false; n];
     let yaw = frame.robot.yaw;
     for (rule, bbox, trav) in &matched {
-        let Some(op) = &rule.directional else { continue };
+        let Some(op) = rule.and_then(|r| r.directional.as_ref()) else {
+            continue;
+        };
         let d = if *trav { 0.0 } else { params.margin_m };
         let b = [bbox[0] - d, bbox[1] - d, bbox[2] + d, bbox[3] + d];
         let c = ((b[0] + b[2]) / 2.0, (b[1] + b[3]) / 2.0);
@@ -254,7 +286,9 @@ pub fn reference(program: &Program, params: &Params, frame: &Frame) -> Reference
     let mut vel = vec![0u8; n];
     let mut vel_mask = vec![false; n];
     for (rule, bbox, _) in &matched {
-        let Some(op) = &rule.velocity else { continue };
+        let Some(op) = rule.and_then(|r| r.velocity.as_ref()) else {
+            continue;
+        };
         let v = runtime::velocity::speed_cost(op.speed, params);
         for i in 0..n {
             if inside(centre(i), *bbox) {

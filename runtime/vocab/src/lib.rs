@@ -15,6 +15,7 @@
 
 mod fold;
 pub mod params;
+pub mod people;
 pub mod suggest;
 mod units;
 mod values;

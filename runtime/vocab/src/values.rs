@@ -166,6 +166,16 @@ impl Kind {
         }
     }
 
+    /// Returns the kind in prose with its article: `a soft obstacle`, `an agent`.
+    pub fn noun(self) -> &'static str {
+        match self {
+            Self::Region => "a region",
+            Self::SoftObstacle => "a soft obstacle",
+            Self::SolidObstacle => "a solid obstacle",
+            Self::Agent => "an agent",
+        }
+    }
+
     /// Returns the kind a word or phrase names: `soft_obstacle`, `soft obstacle` or `Soft-Obstacle`.
     pub fn from_phrase(text: &str) -> Option<Self> {
         let folded = crate::fold(text);

@@ -4,7 +4,7 @@
 #![allow(dead_code)]
 
 use runtime::frame::{Frame, GridSource, Pose};
-use runtime::output::{Layers, ObjectReport, TickStats, TraversabilitySource};
+use runtime::output::{IgnoredObject, IgnoredReason, Layers, ObjectReport, TickStats, TraversabilitySource};
 use runtime::program::{
     DirectionalOp, Kind, ObjectRule, Origin, Params, Program, RobotRule, Scope, SemanticOp, Side, Speed, VelocityOp,
     Vocabulary, VocabularyEntry, PROGRAM_FORMAT, PROGRAM_VERSION,
@@ -45,6 +45,11 @@ pub fn layers() -> Layers {
         kin: Grid::filled(s, 0),
         blocked: Some(Grid::filled(s, false)),
         objects: objects(),
+        ignored: vec![IgnoredObject {
+            index: 2,
+            label: "unicorn".into(),
+            reason: IgnoredReason::UnknownLabel,
+        }],
         stats: TickStats {
             points_total: 110,
             points_non_finite: 3,
@@ -54,6 +59,7 @@ pub fn layers() -> Layers {
             objects_total: 3,
             objects_unknown_label: 1,
             objects_empty_box: 0,
+            objects_without_rule: 0,
         },
     };
     for iy in 0..s.height {
@@ -108,16 +114,18 @@ fn objects() -> Vec<ObjectReport> {
             index: 0,
             label: "car".into(),
             class: "car".into(),
+            rule: true,
             bbox: CAR,
             cells: 100,
             mean_geo: Some(255.0),
             traversable: false,
-            source: TraversabilitySource::Inferred,
+            source: TraversabilitySource::Kind,
         },
         ObjectReport {
             index: 1,
             label: "lawn".into(),
             class: "grass".into(),
+            rule: true,
             bbox: GRASS,
             cells: 200,
             mean_geo: Some(100.0),
@@ -167,6 +175,7 @@ pub fn program(robot_speed: Option<Speed>) -> Program {
     let entry = |name: &str, kind| VocabularyEntry {
         name: name.into(),
         kind,
+        named: true,
         prompt: format!("{name}."),
         labels: vec![name.into()],
     };
