@@ -7,16 +7,19 @@
 
 use crate::ontology::Ontology;
 use grammar::{Diagnostic, Span};
+use std::sync::OnceLock;
 pub use vocab::{Field, FieldValue};
 use vocab::{Kind, Mode, Params, Scope, Side, Speed, Traversable};
 
 /// A source file given to the compiler.
-#[derive(Debug, Clone, PartialEq, Eq)]
+#[derive(Clone)]
 pub struct Source {
     /// Name as given on the command line (`-` for standard input).
     pub name: String,
     /// The whole text.
     pub text: String,
+    /// Where each line starts, built on the first position asked for.
+    lines: OnceLock<LineIndex>,
 }
 
 impl Source {
@@ -25,21 +28,97 @@ impl Source {
         Self {
             name: name.into(),
             text: text.into(),
+            lines: OnceLock::new(),
         }
     }
 
+    /// Returns the line index of the text (built once).
+    pub fn lines(&self) -> &LineIndex {
+        self.lines.get_or_init(|| LineIndex::new(&self.text))
+    }
+
     /// Returns the 1-based line and column (in characters) of a byte offset.
+    ///
+    /// Lines end with LF, CR LF or a lone CR, as the parser reads them. The line comes from
+    /// the index by bisection, so positions of many diagnostics cost no rescan of the file.
     pub fn line_col(&self, offset: usize) -> (u32, u32) {
         let offset = floor_char_boundary(&self.text, offset);
-        let before = self.text.get(..offset).unwrap_or("");
-        let line = before.matches('\n').count() + 1;
-        let col = before.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
-        (line as u32, col as u32)
+        let line = self.lines().line_of(offset);
+        let start = self.lines().start(line).unwrap_or(0).min(offset);
+        let before = self.text.get(start..offset).unwrap_or("");
+        let col = if before.is_ascii() {
+            before.len()
+        } else {
+            before.chars().count()
+        };
+        (saturating_u32(line + 1), saturating_u32(col + 1))
     }
 
     /// Returns the text of a span, or an empty string when it is not inside the source.
     pub fn slice(&self, span: Span) -> &str {
         self.text.get(span.start..span.end).unwrap_or("")
+    }
+}
+
+impl PartialEq for Source {
+    fn eq(&self, other: &Self) -> bool {
+        self.name == other.name && self.text == other.text
+    }
+}
+
+impl Eq for Source {}
+
+impl std::fmt::Debug for Source {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Source")
+            .field("name", &self.name)
+            .field("text", &self.text)
+            .finish()
+    }
+}
+
+fn saturating_u32(n: usize) -> u32 {
+    u32::try_from(n).unwrap_or(u32::MAX)
+}
+
+/// The byte offset where each line of a text starts (lines end with LF, CR LF or a lone CR).
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct LineIndex {
+    starts: Vec<usize>,
+}
+
+impl LineIndex {
+    /// Indexes a text.
+    pub fn new(text: &str) -> Self {
+        let mut starts = vec![0];
+        let mut offset = 0;
+        for (line, ending) in grammar::parser::lines(text) {
+            offset += line.len() + ending.len();
+            if !ending.is_empty() {
+                starts.push(offset);
+            }
+        }
+        Self { starts }
+    }
+
+    /// Returns the 0-based line holding a byte offset (the last line past the end).
+    pub fn line_of(&self, offset: usize) -> usize {
+        self.starts.partition_point(|s| *s <= offset).saturating_sub(1)
+    }
+
+    /// Returns where a 0-based line starts, or `None` past the last line.
+    pub fn start(&self, line: usize) -> Option<usize> {
+        self.starts.get(line).copied()
+    }
+
+    /// Returns the number of lines (a text ending with a line end has an empty last line).
+    pub fn len(&self) -> usize {
+        self.starts.len()
+    }
+
+    /// Returns whether the index is empty (never: a text has at least one line).
+    pub fn is_empty(&self) -> bool {
+        self.starts.is_empty()
     }
 }
 

@@ -103,6 +103,8 @@ impl Ontology {
 
     /// Parses an ontology file, checking names, prompts and duplicate forms.
     pub fn from_yaml(text: &str) -> Result<Self, String> {
+        runtime::input::check_nesting(text, runtime::input::MAX_NESTING)
+            .map_err(|e| format!("invalid ontology: {e}"))?;
         let file: OntologyFile = serde_yaml::from_str(text).map_err(|e| format!("invalid ontology: {e}"))?;
         if file.version != 1 {
             return Err(format!(

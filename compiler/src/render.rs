@@ -122,6 +122,11 @@ fn ceil_boundary(text: &str, offset: usize) -> usize {
 
 // ---------------------------------------------------------------- human
 
+/// Lines longer than this many characters are not drawn: their diagnostics are written in
+/// the plain format (miette cannot draw a label past column 65,535, and a snippet of a
+/// megabyte line helps nobody).
+pub const MAX_DRAWN_LINE: usize = 1000;
+
 fn render_human(diags: &[Diagnostic], source: &Source, color: bool) -> String {
     let theme = if color {
         GraphicalTheme::unicode()
@@ -135,7 +140,12 @@ fn render_human(diags: &[Diagnostic], source: &Source, color: bool) -> String {
     let shown = HumanSource::new(source);
     let mut out = String::new();
     for diag in diags {
-        let report = Report::new(diag, &source.text, &shown);
+        if !shown.can_draw(diag, source) {
+            out.push_str(&render_plain(std::slice::from_ref(diag), source));
+            out.push('\n');
+            continue;
+        }
+        let report = Report::new(diag, source, &shown);
         let mut one = String::new();
         match handler.render_report(&mut one, &report) {
             Ok(()) => out.push_str(&one),
@@ -148,28 +158,72 @@ fn render_human(diags: &[Diagnostic], source: &Source, color: bool) -> String {
 }
 
 /// The source as miette reads it: named, ending with a newline (so a label at end of
-/// file has a line to sit on), with columns counted in characters as everywhere else.
+/// file has a line to sit on), invisible characters drawn as one visible character each
+/// (`␛` for ESC), columns counted in characters as everywhere else, and each snippet cut
+/// from a few lines around its span with the line index (so many diagnostics cost no
+/// rescan of the file).
 struct HumanSource {
     name: String,
     text: String,
+    lines: crate::model::LineIndex,
+    /// Where the shown text grew: `(source offset, bytes added up to and including it)`.
+    grown: Vec<(usize, usize)>,
 }
 
 impl HumanSource {
     fn new(source: &Source) -> Self {
-        let mut text = source.text.clone();
+        let mut text = String::with_capacity(source.text.len() + 1);
+        let mut grown = Vec::new();
+        let mut added = 0;
+        for (at, c) in source.text.char_indices() {
+            if vocab::text::is_invisible(c) && c != '\r' {
+                let p = vocab::text::picture(c);
+                text.push(p);
+                added += p.len_utf8() - c.len_utf8();
+                grown.push((at, added));
+            } else {
+                text.push(c);
+            }
+        }
         if !text.ends_with('\n') {
             text.push('\n');
         }
         Self {
-            name: source.name.clone(),
+            name: vocab::text::visible(&source.name).into_owned(),
+            lines: crate::model::LineIndex::new(&text),
             text,
+            grown,
         }
     }
 
-    /// Returns the 0-based column, in characters, of a byte offset.
+    /// Returns the offset in the shown text of a byte offset of the source.
+    fn shown(&self, offset: usize) -> usize {
+        let i = self.grown.partition_point(|(at, _)| *at < offset);
+        offset + i.checked_sub(1).and_then(|i| self.grown.get(i)).map_or(0, |(_, n)| *n)
+    }
+
+    /// Returns whether every label of a diagnostic sits on a line short enough to draw.
+    fn can_draw(&self, diag: &Diagnostic, source: &Source) -> bool {
+        diag.labels.iter().all(|l| {
+            let span = clamp_span(&source.text, l.span);
+            [span.start, span.end]
+                .iter()
+                .all(|&o| self.line_chars(self.lines.line_of(self.shown(o))) <= MAX_DRAWN_LINE)
+        })
+    }
+
+    /// Returns the length of a 0-based line in characters (stopping past the limit).
+    fn line_chars(&self, line: usize) -> usize {
+        let start = self.lines.start(line).unwrap_or(0);
+        let end = self.lines.start(line + 1).unwrap_or(self.text.len());
+        let text = self.text.get(start..end).unwrap_or("");
+        text.chars().take(MAX_DRAWN_LINE + 2).count()
+    }
+
+    /// Returns the 0-based column, in characters, of an offset of the shown text.
     fn char_column(&self, offset: usize) -> usize {
-        let before = self.text.get(..offset).unwrap_or("");
-        before.rsplit('\n').next().map_or(0, |line| line.chars().count())
+        let start = self.lines.start(self.lines.line_of(offset)).unwrap_or(0).min(offset);
+        self.text.get(start..offset).map_or(0, |t| t.chars().count())
     }
 }
 
@@ -180,18 +234,21 @@ impl SourceCode for HumanSource {
         context_lines_before: usize,
         context_lines_after: usize,
     ) -> Result<Box<dyn SpanContents<'a> + 'a>, MietteError> {
-        let inner = self
-            .text
-            .as_str()
-            .read_span(span, context_lines_before, context_lines_after)?;
-        let column = self.char_column(inner.span().offset());
+        let first_line = self.lines.line_of(span.offset()).saturating_sub(context_lines_before);
+        let last_line = self.lines.line_of(span.offset() + span.len()) + context_lines_after + 1;
+        let from = self.lines.start(first_line).unwrap_or(0);
+        let to = self.lines.start(last_line).unwrap_or(self.text.len());
+        let window = self.text.get(from..to).ok_or(MietteError::OutOfBounds)?;
+        let local = SourceSpan::new((span.offset().saturating_sub(from)).into(), span.len());
+        let inner = window.read_span(&local, context_lines_before, context_lines_after)?;
+        let offset = inner.span().offset() + from;
         Ok(Box::new(MietteSpanContents::new_named(
             self.name.clone(),
             inner.data(),
-            *inner.span(),
-            inner.line(),
-            column,
-            inner.line_count(),
+            SourceSpan::new(offset.into(), inner.span().len()),
+            inner.line() + first_line,
+            self.char_column(offset),
+            inner.line_count() + first_line,
         )))
     }
 }
@@ -204,15 +261,16 @@ struct Report<'a> {
 }
 
 impl<'a> Report<'a> {
-    fn new(diag: &'a Diagnostic, text: &str, source: &'a HumanSource) -> Self {
+    fn new(diag: &'a Diagnostic, source: &Source, shown: &'a HumanSource) -> Self {
         let labels = diag
             .labels
             .iter()
             .enumerate()
             .map(|(i, label)| {
-                let span = clamp_span(text, label.span);
-                let message = (!label.message.is_empty()).then(|| label.message.clone());
-                let offsets = (span.start, span.len());
+                let span = clamp_span(&source.text, label.span);
+                let message = (!label.message.is_empty()).then(|| vocab::text::visible(&label.message).into_owned());
+                let (start, end) = (shown.shown(span.start), shown.shown(span.end));
+                let offsets = (start, end - start);
                 if i == 0 {
                     LabeledSpan::new_primary_with_span(message, offsets)
                 } else {
@@ -220,7 +278,11 @@ impl<'a> Report<'a> {
                 }
             })
             .collect();
-        Self { diag, source, labels }
+        Self {
+            diag,
+            source: shown,
+            labels,
+        }
     }
 }
 
@@ -232,7 +294,7 @@ impl fmt::Debug for Report<'_> {
 
 impl fmt::Display for Report<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(&self.diag.message)
+        f.write_str(&vocab::text::visible(&self.diag.message))
     }
 }
 
@@ -255,7 +317,7 @@ impl miette::Diagnostic for Report<'_> {
         self.diag
             .help
             .as_ref()
-            .map(|h| Box::new(h) as Box<dyn fmt::Display + 'b>)
+            .map(|h| Box::new(vocab::text::visible(h).into_owned()) as Box<dyn fmt::Display + 'b>)
     }
 
     fn source_code(&self) -> Option<&dyn miette::SourceCode> {
@@ -273,21 +335,24 @@ impl miette::Diagnostic for Report<'_> {
 // ---------------------------------------------------------------- plain
 
 fn render_plain(diags: &[Diagnostic], source: &Source) -> String {
+    use vocab::text::visible;
     let mut out = String::new();
+    let name = visible(&source.name);
     for diag in diags {
         let (line, col) = position(source, diag.primary_span());
         let severity = severity_word(diag.severity);
         let _ = writeln!(
             out,
-            "{}:{line}:{col}: {severity}[{}]: {}",
-            source.name, diag.code, diag.message
+            "{name}:{line}:{col}: {severity}[{}]: {}",
+            diag.code,
+            visible(&diag.message)
         );
         for label in diag.labels.iter().filter(|l| !l.message.is_empty()) {
             let (line, col) = position(source, Some(label.span));
-            let _ = writeln!(out, "{}:{line}:{col}: note: {}", source.name, one_line(&label.message));
+            let _ = writeln!(out, "{name}:{line}:{col}: note: {}", visible(&one_line(&label.message)));
         }
         for help in diag.help.iter().flat_map(|h| h.lines()) {
-            let _ = writeln!(out, "  = help: {help}");
+            let _ = writeln!(out, "  = help: {}", visible(help));
         }
     }
     out

@@ -319,3 +319,14 @@ proptest! {
         let _ = compile(&Source::new("p.norm", text), &ctx(Options { strict: true, mode: None }));
     }
 }
+
+#[test]
+fn a_file_without_rules_is_warned_about_but_a_broken_rule_is_not_hidden() {
+    let codes = |t: &str| build(t).diagnostics.iter().map(|d| d.code).collect::<Vec<_>>();
+    for empty in ["", "\n\n", "# rules to come\n", "param tau = 150\n# later\n"] {
+        assert_eq!(codes(empty), ["L309"], "{empty:?}");
+    }
+    assert_eq!(codes("car: side left\n"), Vec::<&str>::new());
+    let broken = codes("car side left\n");
+    assert!(!broken.contains(&"L309") && !broken.is_empty(), "{broken:?}");
+}

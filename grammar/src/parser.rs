@@ -34,6 +34,10 @@ impl Parsed {
 /// The byte-order mark some editors put at the start of a file.
 const BOM: &str = "\u{feff}";
 
+/// The longest line the parser reads, in bytes; a longer one is reported (P019) and
+/// skipped, so no line can make the lexer hold millions of tokens.
+pub const MAX_LINE_BYTES: usize = 64 * 1024;
+
 /// Parses a whole rule file; never panics, whatever the input.
 pub fn parse(src: &str) -> Parsed {
     let mut state = State {
@@ -44,16 +48,48 @@ pub fn parse(src: &str) -> Parsed {
         Some(rest) => (rest, BOM.len()),
         None => (src, 0),
     };
-    for raw in body.split_inclusive('\n') {
-        let line = raw.strip_suffix('\n').unwrap_or(raw);
-        let line = line.strip_suffix('\r').unwrap_or(line);
+    let mut lone_cr = None;
+    for (line, ending) in lines(body) {
+        if ending == "\r" && lone_cr.is_none() {
+            lone_cr = Some(offset + line.len());
+        }
         state.line(line, offset);
-        offset += raw.len();
+        offset += line.len() + ending.len();
+    }
+    if let Some(at) = lone_cr {
+        state.diagnostics.push(
+            Diagnostic::warning(
+                "P018",
+                "a line ends with a lone carriage return (CR)",
+                Span::new(at, at + 1),
+                "read as a line end",
+            )
+            .with_help("end lines with LF or CR LF; `normc fmt --write` rewrites the file with LF"),
+        );
     }
     Parsed {
         file: File { items: state.items },
         diagnostics: state.diagnostics,
     }
+}
+
+/// Splits text into lines and their endings: LF, CR LF, or a lone CR (as old Mac files and
+/// miette's snippets read it); the last line may have no ending.
+pub fn lines(text: &str) -> impl Iterator<Item = (&str, &str)> {
+    let mut rest = text;
+    std::iter::from_fn(move || {
+        if rest.is_empty() {
+            return None;
+        }
+        let bytes = rest.as_bytes();
+        let (line, ending) = match bytes.iter().position(|b| *b == b'\n' || *b == b'\r') {
+            None => (rest, ""),
+            Some(i) if bytes[i] == b'\r' && bytes.get(i + 1) == Some(&b'\n') => (&rest[..i], &rest[i..i + 2]),
+            Some(i) => (&rest[..i], &rest[i..=i]),
+        };
+        rest = &rest[line.len() + ending.len()..];
+        Some((line, ending))
+    })
 }
 
 /// What the file-level loop keeps between lines.
@@ -68,6 +104,22 @@ struct State<'a> {
 impl<'a> State<'a> {
     /// Parses one line that starts at byte `offset`.
     fn line(&mut self, line: &'a str, offset: usize) {
+        if line.len() > MAX_LINE_BYTES {
+            self.previous_blank = false;
+            let diag = Diagnostic::error(
+                "P019",
+                format!(
+                    "line too long: {} bytes (the limit is {} KiB)",
+                    line.len(),
+                    MAX_LINE_BYTES / 1024
+                ),
+                Span::new(offset, offset),
+                "this line is not read",
+            );
+            self.diagnostics
+                .push(diag.with_help("one rule per line; a rule and its sentence fit in a few hundred bytes"));
+            return;
+        }
         self.tokens.clear();
         lex_line(line, offset, &mut self.tokens);
         if self.tokens.first().is_none_or(|t| t.kind == TokenKind::Eol) {

@@ -34,6 +34,15 @@ pub struct RuntimeConfig {
     pub allow_paper_mode: bool,
     /// When set, every frame that asks for a rolling window (or gives no grid) gets this one.
     pub rolling_window: Option<RollingWindow>,
+    /// The largest grid a frame may ask for, in cells (`None`: [`window::MAX_CELLS`]).
+    pub max_cells: Option<usize>,
+}
+
+impl RuntimeConfig {
+    /// Returns the largest grid a frame may ask for, in cells.
+    pub fn max_cells(&self) -> usize {
+        self.max_cells.unwrap_or(window::MAX_CELLS)
+    }
 }
 
 /// Why a runtime cannot be built.
@@ -149,7 +158,7 @@ impl Runtime {
             ));
         }
         if let Some(w) = &config.rolling_window {
-            window::rolling_spec(w, &Pose::default()).map_err(RuntimeError::Config)?;
+            window::rolling_spec(w, &Pose::default(), config.max_cells()).map_err(RuntimeError::Config)?;
         }
         let mut runtime = Runtime {
             labels: LabelIndex::new(&program),
@@ -234,7 +243,7 @@ impl Runtime {
     pub fn tick(&mut self, frame: &Frame) -> Result<&Layers, TickError> {
         let params = effective_params(&self.program.params, &frame.params, &self.config);
         params.validate().map_err(|e| TickError::Params(e.to_string()))?;
-        let spec = check_frame(frame, self.config.rolling_window.as_ref())?;
+        let spec = check_frame(frame, &self.config)?;
         self.params = params;
         self.pose = frame.robot;
         self.reset(spec);
@@ -421,12 +430,13 @@ fn effective_params(base: &Params, frame: &ParamOverrides, config: &RuntimeConfi
 }
 
 /// Checks pose, grid and boxes of a frame and returns its grid.
-fn check_frame(frame: &Frame, window: Option<&RollingWindow>) -> Result<GridSpec, TickError> {
+fn check_frame(frame: &Frame, config: &RuntimeConfig) -> Result<GridSpec, TickError> {
     let pose = frame.robot;
     if !(pose.x.is_finite() && pose.y.is_finite() && pose.yaw.is_finite()) {
         return Err(TickError::Pose(pose));
     }
-    let spec = window::grid_for(&frame.grid, &pose, window).map_err(TickError::Grid)?;
+    let window = config.rolling_window.as_ref();
+    let spec = window::grid_for(&frame.grid, &pose, window, config.max_cells()).map_err(TickError::Grid)?;
     for (index, object) in frame.objects.iter().enumerate() {
         check_box(index, object)?;
     }

@@ -12,6 +12,7 @@ pub mod frame;
 pub mod geometric;
 pub mod gradient;
 pub mod grid;
+pub mod input;
 pub mod labels;
 mod load;
 pub mod output;

@@ -9,6 +9,7 @@ use crate::program::{Program, ProgramError, PROGRAM_FORMAT, PROGRAM_VERSION};
 impl Program {
     /// Parses, checks and validates a program written as JSON.
     pub fn from_json(text: &str) -> Result<Program, ProgramError> {
+        crate::input::check_nesting(text, crate::input::MAX_NESTING).map_err(ProgramError::Syntax)?;
         let value: serde_json::Value = serde_json::from_str(text).map_err(|e| ProgramError::Syntax(e.to_string()))?;
         check_header(
             value.get("format").and_then(|v| v.as_str()),
@@ -21,6 +22,7 @@ impl Program {
 
     /// Parses, checks and validates a program written as YAML.
     pub fn from_yaml(text: &str) -> Result<Program, ProgramError> {
+        crate::input::check_nesting(text, crate::input::MAX_NESTING).map_err(ProgramError::Syntax)?;
         let value: serde_yaml::Value = serde_yaml::from_str(text).map_err(|e| ProgramError::Syntax(e.to_string()))?;
         check_header(
             value.get("format").and_then(|v| v.as_str()),

@@ -144,6 +144,9 @@ pub fn tick_warnings(layers: &Layers, mode: vocab::Mode) -> Vec<String> {
         out.push(format!("object {} `{}` ignored: {why}", o.index, o.label));
     }
     let s = &layers.stats;
+    if s.points_total == 0 && s.objects_total == 0 {
+        out.push("the frame has no points and no objects: every cell is free".to_string());
+    }
     let dropped = [
         (s.points_non_finite, "points with a NaN or infinite coordinate dropped"),
         (s.points_off_grid, "points outside the grid dropped"),

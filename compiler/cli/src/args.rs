@@ -33,6 +33,14 @@ pub struct Cli {
     /// Use this lexicon (the offline parser's phrases) instead of the embedded one.
     #[arg(long, value_name = "FILE", global = true)]
     pub lexicon: Option<PathBuf>,
+    /// Read inputs up to this size (such as `1GiB`) instead of the limit of each kind:
+    /// 16 MiB for rule, instruction, path, ontology and lexicon files, 64 MiB for
+    /// programs, 256 MiB for frames.
+    #[arg(long, value_name = "SIZE", value_parser = crate::io::parse_size, global = true)]
+    pub max_input: Option<u64>,
+    /// The largest grid a frame may ask for, in cells (default 4194304, 2048 x 2048).
+    #[arg(long, value_name = "N", value_parser = bounded(1, 1 << 30), global = true)]
+    pub max_cells: Option<usize>,
     /// The verb.
     #[command(subcommand)]
     pub command: Command,
@@ -254,16 +262,21 @@ pub enum BenchWhat {
 /// Arguments of `bench tick`.
 #[derive(Debug, Args)]
 pub struct BenchTickArgs {
-    /// Grid cells per side.
-    #[arg(long, default_value_t = 200)]
+    /// Grid cells per side (1 to 2048).
+    #[arg(long, default_value_t = 200, value_parser = bounded(1, 2048))]
     pub cells: usize,
-    /// Obstacle points per frame.
-    #[arg(long, default_value_t = 20_000)]
+    /// Obstacle points per frame (up to ten million).
+    #[arg(long, default_value_t = 20_000, value_parser = bounded(0, 10_000_000))]
     pub points: usize,
-    /// Grounded objects per frame (half with side rules).
-    #[arg(long, default_value_t = 20)]
+    /// Grounded objects per frame, half with side rules (up to 10,000).
+    #[arg(long, default_value_t = 20, value_parser = bounded(0, 10_000))]
     pub objects: usize,
-    /// Timed ticks.
-    #[arg(long, default_value_t = 2_000)]
+    /// Timed ticks (1 to 1,000,000).
+    #[arg(long, default_value_t = 2_000, value_parser = bounded(1, 1_000_000))]
     pub iterations: usize,
+}
+
+/// A count between two bounds, inclusive (clap says which bound a value breaks).
+fn bounded(lo: u64, hi: u64) -> clap::builder::RangedU64ValueParser<usize> {
+    clap::builder::RangedU64ValueParser::<usize>::new().range(lo..=hi)
 }

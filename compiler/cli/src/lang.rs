@@ -8,12 +8,24 @@ use compiler::ontology::Ontology;
 use compiler::render::{explain_hint, render, stderr_wants_color, summary, ErrorFormat};
 use grammar::{Diagnostic, Severity};
 
+/// Returns the files a command reads: the given ones, and the ontology and lexicon flags.
+pub fn inputs<'a>(cli: &'a Cli, files: &[&'a str]) -> Vec<&'a std::path::Path> {
+    let mut out: Vec<&std::path::Path> = files
+        .iter()
+        .filter(|f| **f != "-")
+        .map(|f| std::path::Path::new(*f))
+        .collect();
+    out.extend(cli.ontology.as_deref());
+    out.extend(cli.lexicon.as_deref());
+    out
+}
+
 /// Builds the compile context from the global flags.
 pub fn context(cli: &Cli, mode: Option<vocab::Mode>) -> Result<Context, CliError> {
     let ontology = match &cli.ontology {
         None => Ontology::embedded(),
         Some(path) => {
-            let text = crate::io::read_text(path)?;
+            let text = crate::io::read_text(path, crate::io::Input::Data)?;
             Ontology::from_yaml(&text).map_err(|e| CliError::new(format!("`{}`: {e}", path.display())))?
         }
     };
@@ -36,10 +48,10 @@ pub fn is_natural_language(file: &str, input: Option<InputKind>) -> bool {
 pub fn report(cli: &Cli, diagnostics: &[Diagnostic], source: &Source) -> ExitStatus {
     let color = use_color(cli);
     let text = render(diagnostics, source, cli.error_format, color);
-    eprint!("{text}");
+    crate::io::err(&text);
     if cli.error_format != ErrorFormat::Json {
         for line in [summary(diagnostics), explain_hint(diagnostics)].into_iter().flatten() {
-            eprintln!("{line}");
+            crate::io::errln(line);
         }
     }
     status_of(cli, diagnostics)
@@ -78,7 +90,7 @@ pub struct Outcome {
 /// Compiles a rule file (or instructions, through the NL front end) and prints its diagnostics.
 pub fn compile_file(cli: &Cli, args: &FileArgs) -> Result<Outcome, CliError> {
     let ctx = context(cli, args.mode)?;
-    let source = read_source(&args.file)?;
+    let source = read_source(&args.file, crate::io::Input::Rules)?;
     if is_natural_language(&args.file, args.input) {
         return Ok(nlcmd::compile_instructions(cli, args, &ctx, source));
     }
@@ -93,6 +105,9 @@ pub fn compile_file(cli: &Cli, args: &FileArgs) -> Result<Outcome, CliError> {
 
 /// `normc compile FILE`.
 pub fn compile(cli: &Cli, args: &CompileArgs) -> Result<ExitStatus, CliError> {
+    if let Some(out) = &args.output {
+        crate::io::refuse_input_as_output(out, &inputs(cli, &[args.file.file.as_str()]))?;
+    }
     if matches!(args.emit, Emit::Dsl | Emit::Tuples) {
         return nlcmd::emit_front_end(cli, &args.file, args.emit, args.output.as_deref());
     }
@@ -125,7 +140,7 @@ pub fn check(cli: &Cli, args: &FileArgs) -> Result<ExitStatus, CliError> {
 /// `normc lint FILE`: warnings fail.
 pub fn lint(cli: &Cli, args: &LintArgs) -> Result<ExitStatus, CliError> {
     if args.list {
-        print!("{}", lint_list());
+        crate::io::out(&lint_list())?;
         return Ok(ExitStatus::Clean);
     }
     let file = args.file.clone().unwrap_or_else(|| "-".into());
@@ -154,7 +169,7 @@ fn lint_list() -> String {
 /// `normc explain FILE|CODE`.
 pub fn explain(cli: &Cli, args: &ExplainArgs) -> Result<ExitStatus, CliError> {
     if args.list {
-        print!("{}", compiler::explain::list_codes());
+        crate::io::out(&compiler::explain::list_codes())?;
         return Ok(ExitStatus::Clean);
     }
     let target = args.target.clone().unwrap_or_default();
@@ -171,11 +186,12 @@ pub fn explain(cli: &Cli, args: &ExplainArgs) -> Result<ExitStatus, CliError> {
         return nlcmd::explain_instructions(cli, &file_args);
     }
     let ctx = context(cli, file_args.mode)?;
-    let source = read_source(&file_args.file)?;
+    let source = read_source(&file_args.file, crate::io::Input::Rules)?;
     let compilation = compiler::compile::compile(&source, &ctx);
     let status = report(cli, &compilation.diagnostics, &compilation.source);
     if compilation.program.is_some() {
-        print!("{}", compiler::explain::explain_program(&compilation));
+        let text = compiler::explain::explain_program(&compilation);
+        crate::io::out(&vocab::text::visible(&text))?;
     }
     Ok(status)
 }
@@ -187,7 +203,7 @@ fn looks_like_code(s: &str) -> bool {
 
 fn explain_code(code: &str) -> Result<ExitStatus, CliError> {
     if let Some(page) = compiler::explain::explain_code(code) {
-        print!("{page}");
+        crate::io::out(&page)?;
         return Ok(ExitStatus::Clean);
     }
     let err = CliError::new(format!("no diagnostic has the code `{code}`"));
@@ -199,7 +215,7 @@ fn explain_code(code: &str) -> Result<ExitStatus, CliError> {
 
 /// `normc fmt [--check | --write] FILE`.
 pub fn fmt(cli: &Cli, args: &FmtArgs) -> Result<ExitStatus, CliError> {
-    let source = read_source(&args.file)?;
+    let source = read_source(&args.file, crate::io::Input::Rules)?;
     let formatted = match grammar::format::format_source(&source.text) {
         Ok(text) => text,
         Err(diagnostics) => return Ok(report(cli, &diagnostics, &source)),
@@ -207,10 +223,10 @@ pub fn fmt(cli: &Cli, args: &FmtArgs) -> Result<ExitStatus, CliError> {
     if args.check {
         let same = formatted == source.text;
         if !same {
-            eprintln!(
+            crate::io::errln(format_args!(
                 "`{}` is not in canonical form; run `normc fmt --write {}`",
                 args.file, args.file
-            );
+            ));
         }
         return Ok(if same { ExitStatus::Clean } else { ExitStatus::Failure });
     }

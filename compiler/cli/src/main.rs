@@ -22,6 +22,9 @@ fn run() -> ExitStatus {
         Ok(cli) => cli,
         Err(e) => return io::clap_error(e),
     };
+    if let Some(bytes) = cli.max_input {
+        io::set_max_input(bytes);
+    }
     dispatch(&cli)
 }
 

@@ -29,7 +29,7 @@ fn lexicon(cli: &Cli) -> Result<PhraseBook, CliError> {
     match &cli.lexicon {
         None => Ok(PhraseBook::embedded()),
         Some(path) => {
-            let text = crate::io::read_text(path)?;
+            let text = crate::io::read_text(path, crate::io::Input::Data)?;
             PhraseBook::from_yaml(&text).map_err(|e| CliError::new(format!("`{}`: {e}", path.display())))
         }
     }
@@ -74,24 +74,24 @@ pub fn emit_front_end(
         );
     }
     let ctx = context(cli, args.mode)?;
-    let source = read_source(&args.file)?;
+    let source = read_source(&args.file, crate::io::Input::Rules)?;
     let (out, status) = match run(cli, args, &ctx, &source) {
         Ok(x) => x,
         Err(status) => return Ok(status),
     };
     if status == ExitStatus::Failure {
         if let Some(path) = output {
-            eprintln!(
+            crate::io::errln(format_args!(
                 "note: `{}` left unchanged because the instructions do not compile; \
                  drop `-o` to see what the front end made of them",
                 path.display()
-            );
+            ));
             return Ok(status);
         }
     }
     let text = match what {
         Emit::Tuples => emit::tuples(&out.results),
-        Emit::Dsl => out.accepted_dsl(),
+        Emit::Dsl => vocab::text::visible(&out.accepted_dsl()).into_owned(),
         Emit::Json | Emit::Yaml => match out.program() {
             Some(p) => serialise(p, what)?,
             None => return Ok(ExitStatus::Failure),
@@ -116,20 +116,21 @@ pub fn parse(cli: &Cli, args: &ParseArgs) -> Result<ExitStatus, CliError> {
         input: Some(crate::args::InputKind::Nl),
         ..args.file.clone()
     };
+    if let Some(out) = &args.output {
+        crate::io::refuse_input_as_output(out, &crate::lang::inputs(cli, &[file.file.as_str()]))?;
+    }
     emit_front_end(cli, &file, args.emit, args.output.as_deref())
 }
 
 /// `normc explain rules.txt`: sentence -> rule -> layers.
 pub fn explain_instructions(cli: &Cli, args: &FileArgs) -> Result<ExitStatus, CliError> {
     let ctx = context(cli, args.mode)?;
-    let source = read_source(&args.file)?;
+    let source = read_source(&args.file, crate::io::Input::Rules)?;
     let (out, status) = match run(cli, args, &ctx, &source) {
         Ok(x) => x,
         Err(status) => return Ok(status),
     };
-    print!(
-        "{}",
-        nl::explain::explain_sentences(&source, &out.results, &out.compilation)
-    );
+    let text = nl::explain::explain_sentences(&source, &out.results, &out.compilation);
+    crate::io::out(&vocab::text::visible(&text))?;
     Ok(status)
 }

@@ -1,7 +1,7 @@
 //! The runtime verbs: tick, render and bench.
 
 use crate::args::{BenchArgs, BenchWhat, Cli, FileArgs, RenderArgs, TickArgs};
-use crate::io::{read_text, CliError, ExitStatus};
+use crate::io::{read_text, CliError, ExitStatus, Input};
 use runtime::frame::{Frame, Overrider, ParamOverrides, ParamValue};
 use runtime::{Program, Runtime, RuntimeConfig};
 use std::path::Path;
@@ -25,19 +25,14 @@ fn load_program(cli: &Cli, path: &str, mode: Option<Mode>) -> Result<Program, Cl
             ))),
         };
     }
-    let text = read_text(Path::new(path))?;
+    let text = read_text(Path::new(path), Input::Program)?;
     Program::from_str_auto(&text).map_err(|e| CliError::new(format!("`{path}`: {e}")))
 }
 
 /// Loads a frame from JSON or YAML.
 fn load_frame(path: &Path) -> Result<Frame, CliError> {
-    let text = read_text(path)?;
-    let parsed = if text.trim_start().starts_with('{') {
-        serde_json::from_str(&text).map_err(|e| e.to_string())
-    } else {
-        serde_yaml::from_str(&text).map_err(|e| e.to_string())
-    };
-    parsed.map_err(|e| CliError::new(format!("`{}` is not a frame: {e}", path.display())))
+    let text = read_text(path, Input::Frame)?;
+    Frame::from_str_auto(&text).map_err(|e| CliError::new(format!("`{}` is not a frame: {e}", path.display())))
 }
 
 /// Parses `--set NAME=VALUE` and `--mode`, checked against the parameter table as the
@@ -74,11 +69,18 @@ fn run_tick(
     let config = RuntimeConfig {
         params,
         allow_paper_mode: true,
+        max_cells: cli.max_cells,
         ..RuntimeConfig::default()
     };
     let mut rt = Runtime::new(program, config).map_err(|e| CliError::new(e.to_string()))?;
-    rt.tick(&frame)
-        .map_err(|e| CliError::new(format!("`{}`: {e}", frame_path.display())))?;
+    rt.tick(&frame).map_err(|e| {
+        let e = e.to_string();
+        let error = CliError::new(format!("`{}`: {e}", frame_path.display()));
+        match e.contains("than the limit of") {
+            true => error.with_help("`--max-cells N` raises the limit, if the machine has the memory"),
+            false => error,
+        }
+    })?;
     // The files and pictures include the planning space, which a tick leaves to `plan`.
     rt.plan();
     Ok((rt, frame))
@@ -90,12 +92,10 @@ pub fn tick(cli: &Cli, args: &TickArgs) -> Result<ExitStatus, CliError> {
     let layers = rt
         .layers()
         .ok_or_else(|| CliError::new("the tick produced no layers"))?;
-    std::fs::create_dir_all(&args.out)
-        .map_err(|e| CliError::new(format!("cannot create `{}`: {e}", args.out.display())))?;
     let written = export::write_layers_with_params(layers, &frame, rt.program(), rt.params(), &args.out)
         .map_err(|e| CliError::new(e.to_string()))?;
     for path in written {
-        println!("{}", path.display());
+        crate::io::outln(path.display())?;
     }
     report_warnings(&rt);
     Ok(ExitStatus::Clean)
@@ -105,13 +105,18 @@ pub fn tick(cli: &Cli, args: &TickArgs) -> Result<ExitStatus, CliError> {
 fn report_warnings(rt: &Runtime) {
     let Some(layers) = rt.layers() else { return };
     for w in runtime::output::tick_warnings(layers, rt.params().mode) {
-        eprintln!("warning: {w}");
+        crate::io::errln(format_args!("warning: {}", vocab::text::visible(&w)));
     }
 }
 
 /// `normc render`: one tick, one layer as a PNG.
 pub fn render(cli: &Cli, args: &RenderArgs) -> Result<ExitStatus, CliError> {
     let layer = args.layer;
+    let frame_file = args.frame.to_string_lossy();
+    let mut files = vec![args.program.as_str(), frame_file.as_ref()];
+    let path_file = args.path.as_ref().map(|p| p.to_string_lossy());
+    files.extend(path_file.as_deref());
+    crate::io::refuse_input_as_output(&args.output, &crate::lang::inputs(cli, &files))?;
     let path = match &args.path {
         Some(p) => Some(load_path(p)?),
         None => None,
@@ -122,13 +127,15 @@ pub fn render(cli: &Cli, args: &RenderArgs) -> Result<ExitStatus, CliError> {
         .ok_or_else(|| CliError::new("the tick produced no layers"))?;
     export::render::render_png_with_params(layer, layers, &frame, rt.params(), path.as_deref(), &args.output)
         .map_err(|e| CliError::new(e.to_string()))?;
-    println!("{}", args.output.display());
+    crate::io::outln(args.output.display())?;
     report_warnings(&rt);
     Ok(ExitStatus::Clean)
 }
 
 fn load_path(path: &Path) -> Result<Vec<[f64; 2]>, CliError> {
-    let text = read_text(path)?;
+    let text = read_text(path, Input::Path)?;
+    runtime::input::check_nesting(&text, runtime::input::MAX_NESTING)
+        .map_err(|e| CliError::new(format!("`{}`: {e}", path.display())))?;
     let parsed: Result<Vec<[f64; 2]>, String> = if text.trim_start().starts_with('[') {
         serde_json::from_str(&text).map_err(|e| e.to_string())
     } else {
@@ -140,14 +147,11 @@ fn load_path(path: &Path) -> Result<Vec<[f64; 2]>, CliError> {
 /// `normc bench tick`.
 pub fn bench(args: &BenchArgs) -> Result<ExitStatus, CliError> {
     let BenchWhat::Tick(a) = &args.what;
-    if a.cells == 0 || a.iterations == 0 {
-        return Err(CliError::new("`--cells` and `--iterations` must be at least 1"));
-    }
     // The tick (every layer and both fused maps), then with the planner's planning space.
     for plan in [false, true] {
         let stats = testkit::run_bench(a.cells, a.points, a.objects, a.iterations, plan)
             .map_err(|e| CliError::new(e.to_string()))?;
-        println!("{stats}");
+        crate::io::outln(stats)?;
     }
     Ok(ExitStatus::Clean)
 }

@@ -30,10 +30,17 @@ pub struct Origin {
 impl Dsl {
     /// Returns the index of the sentence result whose rule line contains a byte offset.
     pub fn result_at(&self, offset: usize) -> Option<usize> {
+        self.origin_at(offset).map(|o| o.result)
+    }
+
+    /// Returns the rule line that contains a byte offset. Lines are written in order, so
+    /// `origins` is sorted by span and bisected (a file of many sentences has as many
+    /// diagnostics to place).
+    pub fn origin_at(&self, offset: usize) -> Option<&Origin> {
+        let i = self.origins.partition_point(|o| o.span.end < offset);
         self.origins
-            .iter()
-            .find(|o| o.span.start <= offset && offset <= o.span.end)
-            .map(|o| o.result)
+            .get(i)
+            .filter(|o| o.span.start <= offset && offset <= o.span.end)
     }
 }
 

@@ -100,11 +100,7 @@ fn attach(results: &mut [SentenceResult], dsl: &Dsl, diagnostics: &[Diagnostic])
 }
 
 fn rule_text(dsl: &Dsl, offset: usize) -> &str {
-    let origin = dsl
-        .origins
-        .iter()
-        .find(|o| o.span.start <= offset && offset <= o.span.end);
-    origin
+    dsl.origin_at(offset)
         .and_then(|o| dsl.text.get(o.span.start..o.span.end))
         .unwrap_or("")
 }

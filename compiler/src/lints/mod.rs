@@ -6,6 +6,7 @@
 //! object), which is an error under `--strict`.
 
 pub mod duplicate_rule;
+pub mod empty_file;
 pub mod fast_near_vulnerable;
 pub mod missing_unit;
 pub mod no_effect;
@@ -43,7 +44,7 @@ pub struct Lint {
     pub run: fn(&LintInput) -> Vec<Diagnostic>,
 }
 
-static ALL: [Lint; 8] = [
+static ALL: [Lint; 9] = [
     unknown_object::LINT,
     no_effect::LINT,
     duplicate_rule::LINT,
@@ -52,6 +53,7 @@ static ALL: [Lint; 8] = [
     traversable_region::LINT,
     missing_unit::LINT,
     paper_mode::LINT,
+    empty_file::LINT,
 ];
 
 /// Returns every lint, sorted by code.

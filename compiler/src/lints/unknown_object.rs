@@ -47,6 +47,20 @@ fn run(input: &LintInput) -> Vec<Diagnostic> {
 }
 
 fn help(input: &LintInput, written: &str) -> String {
+    let lookalikes = vocab::text::lookalikes(written);
+    if !lookalikes.is_empty() {
+        let letters: Vec<String> = lookalikes.iter().map(vocab::text::Lookalike::describe).collect();
+        let latin = vocab::text::delookalike(written);
+        let ontology = &input.ctx.ontology;
+        let meant = match ontology.resolve(&latin).map(|(c, _)| c.name.as_str()) {
+            Some(_) => format!("; did you mean `{latin}`?"),
+            None => match ontology.suggest(&latin) {
+                Some((form, _)) => format!("; did you mean `{form}`?"),
+                None => format!("; in Latin letters it reads `{latin}`"),
+            },
+        };
+        return format!("`{written}` contains {}{meant}", letters.join(" and "));
+    }
     match input.ctx.ontology.suggest(written) {
         Some((form, class)) if form == class.name => format!("did you mean `{form}`?"),
         Some((form, class)) => format!("did you mean `{form}` (class `{}`)?", class.name),

@@ -57,6 +57,16 @@ impl Canvas {
 
     /// Draws a line of square dots `t` pixels wide between two points.
     pub fn line(&mut self, a: (f64, f64), b: (f64, f64), t: i64, c: Rgb) {
+        // Only the part on the canvas (widened by the thickness) is drawn, so a segment
+        // reaching far off the picture costs no more than one across it.
+        let margin = t as f64;
+        let bounds = (
+            -margin,
+            -margin,
+            f64::from(self.width) + margin,
+            f64::from(self.height) + margin,
+        );
+        let Some((a, b)) = clip(a, b, bounds) else { return };
         let steps = (b.0 - a.0).abs().max((b.1 - a.1).abs()).ceil().clamp(1.0, 1e6) as i64;
         for s in 0..=steps {
             let f = s as f64 / steps as f64;
@@ -135,4 +145,54 @@ fn inside([p0, p1, p2]: [(f64, f64); 3], q: (f64, f64)) -> bool {
     let edge = |a: (f64, f64), b: (f64, f64)| (b.0 - a.0) * (q.1 - a.1) - (b.1 - a.1) * (q.0 - a.0);
     let d = [edge(p0, p1), edge(p1, p2), edge(p2, p0)];
     d.iter().all(|&v| v >= 0.0) || d.iter().all(|&v| v <= 0.0)
+}
+
+/// Clips a segment to a rectangle `(xmin, ymin, xmax, ymax)` (Liang-Barsky); `None` when
+/// it misses the rectangle or a coordinate is not finite.
+fn clip(a: (f64, f64), b: (f64, f64), r: (f64, f64, f64, f64)) -> Option<((f64, f64), (f64, f64))> {
+    if ![a.0, a.1, b.0, b.1].iter().all(|v| v.is_finite()) {
+        return None;
+    }
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let (mut t0, mut t1) = (0.0f64, 1.0f64);
+    for (p, q) in [(-dx, a.0 - r.0), (dx, r.2 - a.0), (-dy, a.1 - r.1), (dy, r.3 - a.1)] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return None;
+            }
+            continue;
+        }
+        let t = q / p;
+        if p < 0.0 {
+            t0 = t0.max(t);
+        } else {
+            t1 = t1.min(t);
+        }
+        if t0 > t1 {
+            return None;
+        }
+    }
+    Some(((a.0 + t0 * dx, a.1 + t0 * dy), (a.0 + t1 * dx, a.1 + t1 * dy)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn segments_are_clipped_to_the_canvas() {
+        let r = (0.0, 0.0, 10.0, 10.0);
+        assert_eq!(clip((-1e12, 5.0), (1e12, 5.0), r), Some(((0.0, 5.0), (10.0, 5.0))));
+        assert_eq!(clip((2.0, 2.0), (3.0, 4.0), r), Some(((2.0, 2.0), (3.0, 4.0))));
+        assert_eq!(clip((-5.0, -5.0), (-1.0, 20.0), r), None);
+        assert_eq!(clip((f64::NAN, 0.0), (1.0, 1.0), r), None);
+    }
+
+    #[test]
+    fn a_line_far_off_the_canvas_draws_only_its_visible_part() {
+        let mut c = Canvas::new(20, 20, [0, 0, 0]);
+        c.line((-1e15, 10.0), (1e15, 10.0), 1, [255, 255, 255]);
+        let lit = c.rgb.chunks(3).filter(|p| p == &[255, 255, 255]).count();
+        assert_eq!(lit, 20, "one row across the canvas");
+    }
 }

@@ -7,7 +7,8 @@
 //! conventions used here, and the Nav2 source they come from, are listed in
 //! `runtime/export/README.md`.
 //!
-//! [`write_layers`] writes, into one directory:
+//! [`write_layers`] writes, into one directory (replaced as a whole, see [`fs::replace_dir`],
+//! so a reader never sees files of two ticks side by side):
 //! - `<layer>.pgm` + `<layer>.yaml` for every [`LayerName`] (raw 8-bit values, `mode: raw`;
 //!   boolean masks as 0/1);
 //! - `spat_occupancy.pgm/.yaml`: the spatial costmap as an occupancy map (`mode: scale`);
@@ -19,6 +20,7 @@
 pub mod colormap;
 mod draw;
 mod font;
+pub mod fs;
 pub mod layer;
 pub mod map_yaml;
 pub mod nav2;
@@ -80,6 +82,11 @@ pub enum ExportError {
     },
     /// `summary.json` could not be serialised.
     Json(String),
+    /// A path to draw has more points than a picture shows.
+    PathTooLong {
+        /// Points given.
+        points: usize,
+    },
 }
 
 impl fmt::Display for ExportError {
@@ -104,6 +111,11 @@ impl fmt::Display for ExportError {
                 write!(f, "a {width} x {height} px picture is too large to render")
             }
             Self::Json(m) => write!(f, "cannot serialise the summary: {m}"),
+            Self::PathTooLong { points } => write!(
+                f,
+                "a path of {points} points is more than a picture shows (at most {})",
+                render::MAX_PATH_POINTS
+            ),
         }
     }
 }
@@ -176,7 +188,22 @@ pub fn write_layers_with_params(
     dir: &Path,
 ) -> Result<Vec<PathBuf>, ExportError> {
     let spec = checked_spec(layers)?;
-    std::fs::create_dir_all(dir).map_err(|e| io_error(dir, e))?;
+    fs::replace_dir(dir, io_error, |staging| {
+        write_set(layers, frame, program, params, &spec, staging, dir)
+    })
+}
+
+/// Writes every file of [`write_layers_with_params`] into `dir`.
+fn write_set(
+    layers: &Layers,
+    frame: &Frame,
+    program: &Program,
+    params: &Params,
+    spec: &GridSpec,
+    dir: &Path,
+    read_from: &Path,
+) -> Result<Vec<PathBuf>, ExportError> {
+    let spec = *spec;
     let mut written = Vec::new();
     for &layer in LayerName::ALL {
         let raw = layer.raw_bytes(layers).ok_or(ExportError::NotComputed(layer))?;
@@ -184,7 +211,7 @@ pub fn write_layers_with_params(
         let yaml = MapYaml::new(&spec, &format!("{layer}.pgm"), MapMode::Raw);
         written.extend(write_map(dir, layer.as_str(), &bytes, &yaml)?);
     }
-    written.extend(nav2::write_nav2(layers, program, params, dir)?);
+    written.extend(nav2::write_nav2(layers, program, params, dir, read_from)?);
     let summary = summary::summary(layers, frame, program, params);
     written.push(summary::write_summary(&summary, dir)?);
     Ok(written)
@@ -206,5 +233,5 @@ pub(crate) fn write_map(dir: &Path, stem: &str, pgm_bytes: &[u8], yaml: &MapYaml
 
 /// Writes bytes to a file, tagging any error with the path.
 pub(crate) fn write_file(path: &Path, bytes: &[u8]) -> Result<(), ExportError> {
-    std::fs::write(path, bytes).map_err(|e| io_error(path, e))
+    fs::write_atomic(path, bytes).map_err(|e| io_error(path, e))
 }

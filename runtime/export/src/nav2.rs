@@ -256,13 +256,15 @@ pub fn filter_info_yaml(
 /// Writes one filter's mask, mask YAML and filter-info parameters; returns the three paths.
 fn write_filter(
     dir: &Path,
+    read_from: &Path,
     spec: &GridSpec,
     occ: &[u8],
     info: &FilterInfo,
     files: &FilterFiles,
 ) -> Result<Vec<PathBuf>, ExportError> {
     let [pgm, yaml] = write_scale_map(dir, files.stem, spec, occ)?;
-    let yaml_abs = std::fs::canonicalize(&yaml).map_err(|e| io_error(&yaml, e))?;
+    let name = yaml.file_name().unwrap_or_default();
+    let yaml_abs = std::path::absolute(read_from.join(name)).map_err(|e| io_error(&yaml, e))?;
     let text = filter_info_yaml(
         info,
         files.info_topic,
@@ -303,12 +305,15 @@ fn speed_comment(info: &FilterInfo, params: &Params) -> String {
     c
 }
 
-/// Writes the occupancy map and the keepout and speed filters; returns the paths written.
+/// Writes the occupancy map and the keepout and speed filters into `dir`; returns the
+/// paths written. The filter-info files name the masks by absolute path in `read_from`,
+/// the directory the mask servers will read (`dir` itself, or where `dir` is moved to).
 pub fn write_nav2(
     layers: &Layers,
     program: &Program,
     params: &Params,
     dir: &Path,
+    read_from: &Path,
 ) -> Result<Vec<PathBuf>, ExportError> {
     let spec = crate::checked_spec(layers)?;
     let spat: Vec<u8> = layers.spat.as_slice().iter().map(|&c| occupancy_of_cost(c)).collect();
@@ -321,6 +326,7 @@ pub fn write_nav2(
     };
     written.extend(write_filter(
         dir,
+        read_from,
         &spec,
         &keepout_occupancy(layers),
         &FilterInfo::keepout(),
@@ -339,6 +345,7 @@ pub fn write_nav2(
         };
         written.extend(write_filter(
             dir,
+            read_from,
             &spec,
             &speed_occupancy(&speeds, &info, params),
             &info,

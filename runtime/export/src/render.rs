@@ -14,11 +14,14 @@ use runtime::frame::{Frame, Pose};
 use runtime::grid::GridSpec;
 use runtime::output::{Layers, ObjectReport, TraversabilitySource};
 use runtime::program::{Mode, Params, Program};
-use std::io::BufWriter;
 use std::path::Path;
 
 /// The map's longer side is upscaled to at least this many pixels.
 pub const MIN_MAP_PX: usize = 600;
+/// The most points a path to draw may have: a plan over the largest grid has a few
+/// thousand, and every point costs a line to draw.
+pub const MAX_PATH_POINTS: usize = 100_000;
+
 /// Width of the legend panel in pixels.
 pub const PANEL_W: u32 = 290;
 /// Height of the canvas at least (the legend needs it).
@@ -132,6 +135,9 @@ pub fn render_image(
     path: Option<&[[f64; 2]]>,
 ) -> Result<Image, ExportError> {
     let spec = checked_spec(layers)?;
+    if let Some(points) = path.map(<[[f64; 2]]>::len).filter(|n| *n > MAX_PATH_POINTS) {
+        return Err(ExportError::PathTooLong { points });
+    }
     let grid = layer.grid(layers).ok_or(ExportError::NotComputed(layer))?;
     let layout = Layout::for_spec(&spec)?;
     let mut canvas = Canvas::new(layout.width, layout.height, colormap::PANEL);
@@ -159,8 +165,14 @@ pub fn render_image(
 
 /// Encodes a picture as an 8-bit RGB PNG file.
 pub fn write_png(image: &Image, out: &Path) -> Result<(), ExportError> {
-    let file = std::fs::File::create(out).map_err(|e| io_error(out, e))?;
-    let mut encoder = png::Encoder::new(BufWriter::new(file), image.width, image.height);
+    let bytes = encode_png(image, out)?;
+    crate::fs::write_atomic(out, &bytes).map_err(|e| io_error(out, e))
+}
+
+/// Encodes a picture as PNG bytes (`out` names it in errors).
+fn encode_png(image: &Image, out: &Path) -> Result<Vec<u8>, ExportError> {
+    let mut bytes = Vec::new();
+    let mut encoder = png::Encoder::new(&mut bytes, image.width, image.height);
     encoder.set_color(png::ColorType::Rgb);
     encoder.set_depth(png::BitDepth::Eight);
     let png_error = |e: png::EncodingError| ExportError::Png {
@@ -169,7 +181,8 @@ pub fn write_png(image: &Image, out: &Path) -> Result<(), ExportError> {
     };
     let mut writer = encoder.write_header().map_err(png_error)?;
     writer.write_image_data(&image.rgb).map_err(png_error)?;
-    writer.finish().map_err(png_error)
+    writer.finish().map_err(png_error)?;
+    Ok(bytes)
 }
 
 /// Paints every cell as a block of its colour.

@@ -17,6 +17,7 @@ mod fold;
 pub mod params;
 pub mod people;
 pub mod suggest;
+pub mod text;
 mod units;
 mod values;
 pub mod word;

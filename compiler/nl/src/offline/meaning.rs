@@ -132,6 +132,8 @@ pub(crate) enum Problem {
     Unmapped(Vec<Word>),
     /// T403: a task, a question or chit-chat.
     NotConstraint,
+    /// T402: no word of the sentence is one the parser reads (another language).
+    Unread(Vec<Word>),
     /// T404: an instruction aimed at the tool.
     AimedAtTool(Vec<Word>),
     /// T405: behaviour the rule language cannot express.
@@ -218,6 +220,11 @@ fn screen(units: &[Unit]) -> Option<Problem> {
         .iter()
         .any(|u| u.kind.is_cue() || matches!(u.kind, Kind::Object(_)));
     if has(Kind::Goal) || !content {
+        // A sentence of which no word is known is not chit-chat but a language the parser
+        // does not read: it may say "slow down near the children", so it is an error.
+        if units.iter().all(|u| u.kind == Kind::Unknown) {
+            return Some(Problem::Unread(merge_adjacent(words(&|_| true))));
+        }
         return Some(Problem::NotConstraint);
     }
     let unknown = |u: &Unit| {
@@ -404,13 +411,17 @@ fn held_before(units: &[Unit], pos: usize) -> bool {
 }
 
 /// Applies each negation to the nearest cue (a following one on ties); returns whether one had no cue.
+///
+/// `forbidden` / `off limits` come first: with no cue of their own they become one
+/// (`traversable no`), which a `not` then negates (`the curtain is not off limits` lets the
+/// robot through), as it negates the cue a `forbidden` negated (`it is not forbidden to
+/// cross the lawn`).
 fn apply_negations(units: &[Unit], cues: &mut Vec<Cue>) -> bool {
     let mut dangling = false;
-    for (pos, unit) in units.iter().enumerate() {
+    let forbids = units.iter().enumerate().filter(|(_, u)| u.kind == Kind::Forbid);
+    let negations = units.iter().enumerate().filter(|(_, u)| u.kind == Kind::Neg);
+    for (pos, unit) in forbids.chain(negations) {
         let forbid = unit.kind == Kind::Forbid;
-        if unit.kind != Kind::Neg && !forbid {
-            continue;
-        }
         let nearest = (0..cues.len()).min_by_key(|&k| {
             let at = cues.get(k).map_or(usize::MAX, |c| c.pos);
             (at.abs_diff(pos), at < pos)

@@ -74,6 +74,8 @@ impl PhraseBook {
 
     /// Parses a lexicon file, refusing an unknown version and a phrase with two meanings.
     pub fn from_yaml(text: &str) -> Result<Self, String> {
+        runtime::input::check_nesting(text, runtime::input::MAX_NESTING)
+            .map_err(|e| format!("invalid lexicon: {e}"))?;
         let file: LexiconFile = serde_yaml::from_str(text).map_err(|e| format!("invalid lexicon: {e}"))?;
         if file.version != 1 {
             return Err(format!(

@@ -22,6 +22,20 @@ fn diagnostic(problem: &Problem, instr: &Instruction, lex: &Lexicon, ontology: &
     match problem {
         Problem::Unmapped(words) => unmapped(words, instr, ontology),
         Problem::NotConstraint => not_constraint(instr),
+        Problem::Unread(words) => labelled(
+            error(
+                "T402",
+                "cannot read this instruction: none of its words is one the offline parser knows",
+                instr,
+            ),
+            words,
+            instr,
+            "not understood",
+        )
+        .with_help(
+            "the offline parser reads English and Chinese; a sentence in another language may be a safety rule, \
+             so it is not skipped: rephrase it in English or Chinese, use `--llm`, or write the rule by hand",
+        ),
         Problem::AimedAtTool(words) => labelled(
             error(
                 "T404",

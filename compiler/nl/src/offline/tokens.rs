@@ -94,7 +94,7 @@ fn punct_token(sep: SepWord, start: usize, end: usize) -> Token {
 }
 
 fn push_word(tokens: &mut Vec<Token>, raw: &str, start: usize, end: usize, lex: &Lexicon) {
-    let lower = raw.to_lowercase().replace('\u{2019}', "'");
+    let lower = halfwidth(raw).to_lowercase().replace('\u{2019}', "'");
     for piece in expand(&lower) {
         tokens.push(word_token(piece, start, end, lex));
     }
@@ -117,6 +117,17 @@ fn word_token(word: String, start: usize, end: usize, lex: &Lexicon) -> Token {
         }
     }
     token
+}
+
+/// Returns a word with full-width Latin letters and digits (`ｓｌｏｗ`, as East Asian
+/// keyboards type them) as their ASCII forms.
+fn halfwidth(word: &str) -> String {
+    word.chars()
+        .map(|c| match u32::from(c) {
+            n @ 0xff01..=0xff5e => char::from_u32(n - 0xfee0).unwrap_or(c),
+            _ => c,
+        })
+        .collect()
 }
 
 /// Expands contractions: `don't` -> `do not`, `robot's` -> `robot 's`.
