@@ -8,6 +8,10 @@
 //! object boxes at obstacle height, 20% on the ground, 10% above the robot and 10%
 //! anywhere. The robot's heading is arbitrary (not axis-aligned).
 
+mod plan_scene;
+
+pub use plan_scene::{plan_scene, PlanScene, SCENE_ROBOT_RADIUS};
+
 use fastrand::Rng;
 use runtime::frame::{Frame, FrameObject, GridSource, ParamOverrides, Pose};
 use runtime::program::{

@@ -137,6 +137,9 @@ impl Range {
         match (self.min, self.max) {
             (Bound::Inclusive(lo), Bound::Inclusive(hi)) => format!("be between {lo} and {hi}{unit}"),
             (Bound::Exclusive(lo), Bound::Open) => format!("be greater than {lo}{unit}"),
+            (Bound::Exclusive(lo), Bound::Inclusive(hi)) => {
+                format!("be greater than {lo} and at most {hi}{unit}")
+            }
             (Bound::Inclusive(0.0), Bound::Open) => "not be negative".to_string(),
             (Bound::Inclusive(lo), Bound::Open) => format!("be at least {lo}{unit}"),
             (Bound::Open, Bound::Inclusive(hi)) => format!("be at most {hi}{unit}"),
@@ -321,10 +324,29 @@ params! {
     /// inflation's cost grows with its square).
     robot_radius_m: f64 = 0.35, "robot_radius", Length, Range::between(0.0, MAX_ROBOT_RADIUS_M), frame: true, run: true,
         help: "the radius inflates lethal cells for the planner; no robot is wider than 20 m";
+    /// The planner's cost per metre of a move before behavioural costs (Nav2 NavFn's
+    /// `COST_NEUTRAL`): a move costs its length x (neutral_cost + cost_factor x C_spat).
+    neutral_cost: f64 = 50.0, "neutral_cost", Unitless, PLANNER_WEIGHT, frame: false, run: true,
+        help: "the planner's cost per metre before behavioural costs; Nav2 NavFn uses 50";
+    /// The planner's weight of the spatial cost of the cell a move enters (Nav2 NavFn's
+    /// `COST_FACTOR`).
+    cost_factor: f64 = 0.8, "cost_factor", Unitless, Range::between(0.0, 100.0), frame: false, run: true,
+        help: "the planner's weight of the spatial cost; 0 plans the shortest path, Nav2 NavFn uses 0.8";
+    /// The deceleration the speed profile plans with, m/s^2 (a plain number in m/s^2):
+    /// the robot is already at a slow zone's speed when it enters it.
+    decel: f64 = 0.5, "decel", Unitless, Range::between(0.01, 100.0), frame: false, run: true,
+        help: "the deceleration limit in m/s^2 (SCOUT 2.0 default 0.5)";
     /// Which reading of the paper to follow.
     mode: Mode = Mode::Default, "mode", Word, Range::ANY, frame: false, run: true,
         help: "`default` follows the costmap conventions, `paper` the paper's equations literally";
 }
+
+/// The range of `neutral_cost`: positive (the planner's heuristic needs it) and at most
+/// 10,000, so move costs stay exact in the planner's fixed-point arithmetic.
+pub const PLANNER_WEIGHT: Range = Range {
+    min: Bound::Exclusive(0.0),
+    max: Bound::Inclusive(10_000.0),
+};
 
 /// The largest robot radius a program may set, in metres.
 pub const MAX_ROBOT_RADIUS_M: f64 = 20.0;

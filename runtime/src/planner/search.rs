@@ -1,0 +1,173 @@
+//! A* over a padded copy of the planning grid.
+//!
+//! The grid is copied once per plan into one byte per cell, `C_spat` where the robot may
+//! enter and [`IMPASSABLE`] where it may not (lethal, blocked by the planning space), with
+//! a border of impassable cells all round, so a neighbour is always an index of the
+//! buffer and the inner loop needs no bounds test. Keys are fixed-point `f = g + h` in a
+//! [`RadixHeap`]; `g` and the entering direction of every reached cell live in flat arrays
+//! reused between plans.
+
+use super::cost::{Octile, Weights, IMPASSABLE};
+use super::radix::RadixHeap;
+
+/// The eight moves as `(dx, dy)`: the four straight ones first, then the diagonals.
+pub const MOVES: [(i8, i8); 8] = [(1, 0), (0, 1), (-1, 0), (0, -1), (1, 1), (-1, 1), (-1, -1), (1, -1)];
+
+/// Reusable buffers and the padded grid of one search.
+#[derive(Debug, Clone, Default)]
+pub struct Search {
+    /// Padded width (grid width + 2).
+    stride: usize,
+    /// One byte per padded cell: cost, or `IMPASSABLE`.
+    cells: Vec<u8>,
+    /// Best known fixed-point cost from the start (`u64::MAX`: not reached).
+    g: Vec<u64>,
+    /// The move (index into `MOVES`) that reached each cell.
+    from: Vec<u8>,
+    /// Cells already expanded.
+    closed: Vec<bool>,
+    heap: RadixHeap,
+}
+
+/// What a finished search found.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Found {
+    /// Cells of the path from start to goal, `(ix, iy)` of the unpadded grid.
+    pub cells: Vec<(usize, usize)>,
+    /// Fixed-point cost.
+    pub cost: u64,
+    /// Cells expanded.
+    pub expansions: usize,
+}
+
+impl Search {
+    /// Copies a grid into the padded buffer: `value(ix, iy)` gives each cell's byte.
+    pub fn load(&mut self, width: usize, height: usize, value: impl Fn(usize) -> u8) {
+        self.stride = width + 2;
+        let len = self.stride * (height + 2);
+        self.cells.clear();
+        self.cells.resize(len, IMPASSABLE);
+        for iy in 0..height {
+            let row = (iy + 1) * self.stride + 1;
+            for (ix, cell) in self.cells[row..row + width].iter_mut().enumerate() {
+                *cell = value(iy * width + ix);
+            }
+        }
+    }
+
+    /// Returns the byte of an unpadded cell (`IMPASSABLE` outside the loaded grid).
+    pub fn cell(&self, ix: usize, iy: usize) -> u8 {
+        let i = (iy + 1) * self.stride + ix + 1;
+        match ix.checked_add(1) {
+            Some(x) if x < self.stride.saturating_sub(1) => self.cells.get(i).copied().unwrap_or(IMPASSABLE),
+            _ => IMPASSABLE,
+        }
+    }
+
+    /// Returns the cheapest passable cost of the loaded grid, `None` when nothing is passable.
+    pub fn cheapest(&self) -> Option<u8> {
+        self.cells.iter().copied().filter(|&c| c != IMPASSABLE).min()
+    }
+
+    /// Runs A* from `start` to `goal` (unpadded cells, both passable); without a path,
+    /// returns the number of cells expanded (every cell reachable from the start).
+    pub fn run(&mut self, start: (usize, usize), goal: (usize, usize), w: &Weights, h: Octile) -> Result<Found, usize> {
+        let len = self.cells.len();
+        self.g.clear();
+        self.g.resize(len, u64::MAX);
+        self.from.clear();
+        self.from.resize(len, 0);
+        self.closed.clear();
+        self.closed.resize(len, false);
+        self.heap.clear();
+        let s = self.index(start);
+        let t = self.index(goal);
+        self.g[s] = 0;
+        self.heap
+            .push(h.bound(start.0.abs_diff(goal.0), start.1.abs_diff(goal.1)), s as u32);
+        let expansions = self.expand_until(t, w, h)?;
+        Ok(Found {
+            cells: self.walk_back(t),
+            cost: self.g[t],
+            expansions,
+        })
+    }
+
+    /// Pops cells until the goal is expanded; returns the number of expansions, as an
+    /// error when the queue runs dry first.
+    fn expand_until(&mut self, goal: usize, w: &Weights, h: Octile) -> Result<usize, usize> {
+        let stride = self.stride;
+        // Division is by the padded width, which is far below `u32::MAX` for any grid
+        // that fits in memory; 32-bit division is the cheaper one.
+        let stride32 = stride as u32;
+        let (gx, gy) = (goal % stride, goal / stride);
+        let offsets = MOVES.map(|(dx, dy)| isize::from(dx) + isize::from(dy) * stride as isize);
+        let mut expansions = 0;
+        while let Some((_, node)) = self.heap.pop() {
+            let u = node as usize;
+            if self.closed[u] {
+                continue;
+            }
+            self.closed[u] = true;
+            expansions += 1;
+            if u == goal {
+                return Ok(expansions);
+            }
+            let uy = node / stride32;
+            let (ux, uy) = ((node - uy * stride32) as usize, uy as usize);
+            let gu = self.g[u];
+            for (k, (&off, &(dx, dy))) in offsets.iter().zip(MOVES.iter()).enumerate() {
+                // Cells popped are inside the border, so every neighbour is in the buffer.
+                let v = u.wrapping_add_signed(off);
+                let c = self.cells[v];
+                if c == IMPASSABLE || self.closed[v] {
+                    continue;
+                }
+                let diagonal = k >= 4;
+                if diagonal && self.cuts_corner(u, dx, dy) {
+                    continue;
+                }
+                let gv = gu + w.of(c, diagonal);
+                if gv < self.g[v] {
+                    self.g[v] = gv;
+                    self.from[v] = k as u8;
+                    let vx = ux.wrapping_add_signed(isize::from(dx));
+                    let vy = uy.wrapping_add_signed(isize::from(dy));
+                    self.heap.push(gv + h.bound(vx.abs_diff(gx), vy.abs_diff(gy)), v as u32);
+                }
+            }
+        }
+        Err(expansions)
+    }
+
+    /// Returns whether a diagonal move `(dx, dy)` from `u` passes a blocked corner: the
+    /// straight neighbour along its x step or the one along its y step is impassable.
+    #[inline]
+    fn cuts_corner(&self, u: usize, dx: i8, dy: i8) -> bool {
+        let beside_x = u.wrapping_add_signed(isize::from(dx));
+        let beside_y = u.wrapping_add_signed(isize::from(dy) * self.stride as isize);
+        self.cells[beside_x] == IMPASSABLE || self.cells[beside_y] == IMPASSABLE
+    }
+
+    /// Returns the padded index of an unpadded cell.
+    fn index(&self, (ix, iy): (usize, usize)) -> usize {
+        (iy + 1) * self.stride + ix + 1
+    }
+
+    /// Follows the entering moves back from `goal` to the start.
+    fn walk_back(&self, goal: usize) -> Vec<(usize, usize)> {
+        let stride = self.stride as isize;
+        let mut cells = Vec::new();
+        let mut v = goal;
+        loop {
+            cells.push((v % self.stride - 1, v / self.stride - 1));
+            if self.g[v] == 0 {
+                break;
+            }
+            let (dx, dy) = MOVES[usize::from(self.from[v])];
+            v = v.wrapping_add_signed(-(isize::from(dx) + isize::from(dy) * stride));
+        }
+        cells.reverse();
+        cells
+    }
+}
