@@ -10,6 +10,7 @@ pub mod cells;
 pub mod command;
 pub mod curve;
 pub mod directional;
+pub mod drive;
 pub mod engine;
 pub mod frame;
 pub mod geometric;
