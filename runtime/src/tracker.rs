@@ -53,6 +53,14 @@ pub struct Steer {
 }
 
 impl PurePursuit {
+    /// Returns the default tracker with another look-ahead distance, m.
+    pub fn with_lookahead(lookahead_m: f64) -> Self {
+        Self {
+            lookahead_m,
+            ..Self::default()
+        }
+    }
+
     /// Returns the index of the path point nearest the robot so far.
     pub fn progress(&self) -> usize {
         self.progress

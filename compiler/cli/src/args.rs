@@ -68,9 +68,43 @@ pub enum Command {
     Tick(TickArgs),
     /// Run one tick and render a layer as a PNG picture.
     Render(RenderArgs),
+    /// Run one tick and plan a path to a goal: path (JSON, CSV), plan.png, speed profile (CSV, PNG), summary.json.
+    #[command(long_about = PLAN_HELP)]
+    Plan(PlanArgs),
+    /// Plan, then follow the path with the tracker: also the SCOUT 2.0 CAN log and the SpeedLimit messages.
+    #[command(long_about = DRIVE_HELP)]
+    Drive(DriveArgs),
     /// Measure the runtime.
     Bench(BenchArgs),
 }
+
+/// The long help of `plan`.
+const PLAN_HELP: &str = "Run one tick on a frame, then plan a path from the robot (or --start) to --goal \
+over the spatial costmap and its planning space, and the speed profile along it from the kinematic costmap.
+
+Cost model (Nav2 NavFn's): 8-connected moves, no corner cutting past a blocked cell; a move costs its length \
+in metres x (neutral_cost + cost_factor x C_spat of the cell entered), defaults 50 and 0.8 (--set \
+neutral_cost=60 --set cost_factor=1). Free floor (100) costs 130 per metre, a preferred side down to 50, so \
+the path is drawn to the preferred side, and lethal (255) or blocked cells are never entered. The search is \
+A* with an admissible octile heuristic and is exactly optimal in fixed-point costs.
+
+A goal off a rolling window is projected onto the window's edge (the grid cell nearest the goal); off a \
+fixed map it is an error. Speed profile: the kinematic limit of each cell, the robot already slow entering a \
+slow zone (deceleration `decel`, default 0.5 m/s^2); --robot-cell gives the paper's robot-cell-only limit.
+
+Writes into --out: path.json, path.csv (index,ix,iy,x,y,spat), plan.png, speed_profile.csv \
+(s_m,x,y,limit_mps,speed_mps,source), speed_profile.png and summary.json with a `plan` entry.";
+
+/// The long help of `drive`.
+const DRIVE_HELP: &str = "Plan as `normc plan` does, then follow the path with the pure-pursuit tracker on a \
+differential-drive model at --rate Hz (50 or more), the commands clamped to the SCOUT 2.0 (1.5 m/s, \
+0.5235 rad/s) and ramped at its acceleration limits.
+
+Also writes: scout.log, the AgileX protocol v2 CAN frames as candump log lines (control mode 421#01, then \
+one motion command 111#VVVVWWWW00000000 per step: linear mm/s and angular 0.001 rad/s, int16 big-endian), \
+which `canplayer -I scout.log` replays (bring the bus up with `ip link set can0 up type can bitrate 500000`); \
+speed_limits.jsonl, the nav2_msgs/SpeedLimit messages (`percentage`, `speed_limit`) each time the limit \
+changes, a real limit never 0 (0 means no limit in Nav2); trajectory.csv (t,x,y,yaw,v,w,planned_mps).";
 
 /// What kind of text the input is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -234,6 +268,56 @@ pub struct RenderArgs {
     /// Override the program's mode.
     #[arg(long, value_parser = word::<Mode>())]
     pub mode: Option<Mode>,
+}
+
+/// Arguments of `plan`.
+#[derive(Debug, Args)]
+pub struct PlanArgs {
+    /// The layer program (JSON or YAML), or a rule file to compile first.
+    #[arg(long, short)]
+    pub program: String,
+    /// The frame (JSON or YAML).
+    #[arg(long, short)]
+    pub frame: PathBuf,
+    /// The goal, `x,y` in metres in the grid frame.
+    #[arg(long, value_name = "X,Y", allow_hyphen_values = true)]
+    pub goal: String,
+    /// The start, `x,y` in metres (default: the frame's robot pose).
+    #[arg(long, value_name = "X,Y", allow_hyphen_values = true)]
+    pub start: Option<String>,
+    /// Directory for the output files (created when missing).
+    #[arg(long, short)]
+    pub out: PathBuf,
+    /// Also write the smoothed path (for tracking) into path.json and plan.png.
+    #[arg(long)]
+    pub smooth: bool,
+    /// Limit speeds by the robot's cell only, as the paper does (no look-ahead).
+    #[arg(long)]
+    pub robot_cell: bool,
+    /// Override a parameter for this run: `--set neutral_cost=60 --set decel=0.3`
+    /// (also alpha, margin, tau, z_min, h_max, robot_radius, cost_factor).
+    #[arg(long = "set", value_name = "NAME=VALUE")]
+    pub set: Vec<String>,
+    /// Override the program's mode.
+    #[arg(long, value_parser = word::<Mode>())]
+    pub mode: Option<Mode>,
+}
+
+/// Arguments of `drive`.
+#[derive(Debug, Args)]
+pub struct DriveArgs {
+    /// What to plan.
+    #[command(flatten)]
+    pub plan: PlanArgs,
+    /// Command rate, Hz (the SCOUT 2.0 needs 50 or more).
+    #[arg(long, default_value_t = 50.0)]
+    pub rate: f64,
+    /// The CAN interface named in the log.
+    #[arg(long, default_value = "can0")]
+    pub interface: String,
+    /// The tracker's look-ahead distance, m.
+    #[arg(long, default_value_t = 0.6)]
+    pub lookahead: f64,
 }
 
 /// Arguments of `bench`.

@@ -4,6 +4,7 @@ mod args;
 mod io;
 mod lang;
 mod nlcmd;
+mod plancmd;
 mod run;
 mod words;
 
@@ -36,6 +37,8 @@ fn dispatch(cli: &Cli) -> ExitStatus {
         args::Command::Parse(a) => nlcmd::parse(cli, a),
         args::Command::Tick(a) => run::tick(cli, a),
         args::Command::Render(a) => run::render(cli, a),
+        args::Command::Plan(a) => plancmd::plan(cli, a),
+        args::Command::Drive(a) => plancmd::drive(cli, a),
         args::Command::Bench(a) => run::bench(a),
     };
     result.unwrap_or_else(|e| e.report())

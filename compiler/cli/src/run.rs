@@ -8,7 +8,7 @@ use std::path::Path;
 use vocab::Mode;
 
 /// Loads a layer program, compiling it first when given a rule or instruction file.
-fn load_program(cli: &Cli, path: &str, mode: Option<Mode>) -> Result<Program, CliError> {
+pub(crate) fn load_program(cli: &Cli, path: &str, mode: Option<Mode>) -> Result<Program, CliError> {
     let is_program = path.ends_with(".json") || path.ends_with(".yaml") || path.ends_with(".yml");
     if !is_program {
         let args = FileArgs {
@@ -30,7 +30,7 @@ fn load_program(cli: &Cli, path: &str, mode: Option<Mode>) -> Result<Program, Cl
 }
 
 /// Loads a frame from JSON or YAML.
-fn load_frame(path: &Path) -> Result<Frame, CliError> {
+pub(crate) fn load_frame(path: &Path) -> Result<Frame, CliError> {
     let text = read_text(path)?;
     let parsed = if text.trim_start().starts_with('{') {
         serde_json::from_str(&text).map_err(|e| e.to_string())
@@ -42,7 +42,7 @@ fn load_frame(path: &Path) -> Result<Frame, CliError> {
 
 /// Parses `--set NAME=VALUE` and `--mode`, checked against the parameter table as the
 /// compiler checks the rule file's `param` lines.
-fn overrides(set: &[String], mode: Option<Mode>) -> Result<ParamOverrides, CliError> {
+pub(crate) fn overrides(set: &[String], mode: Option<Mode>) -> Result<ParamOverrides, CliError> {
     let mut o = ParamOverrides::default();
     for item in set {
         o.set_assignment(item, Overrider::Run).map_err(|e| {

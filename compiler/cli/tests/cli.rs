@@ -454,3 +454,89 @@ fn a_lexicon_file_extends_the_offline_parser() {
     assert_eq!(code(&o), 2);
     assert!(stderr(&o).contains("`slowly` is listed twice"), "{}", stderr(&o));
 }
+
+#[test]
+fn plan_and_drive_write_the_path_profile_pictures_can_log_and_speed_limits() {
+    let dir = scratch("plan");
+    let out = dir.join("drive");
+    let o = normc(&[
+        "drive",
+        "--program",
+        "rules/campus.norm",
+        "--frame",
+        "examples/campus-frame.json",
+        "--goal",
+        "4.5,-1.5",
+        "--smooth",
+        "--set",
+        "neutral_cost=60",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    for file in [
+        "path.json",
+        "path.csv",
+        "plan.png",
+        "speed_profile.csv",
+        "speed_profile.png",
+        "summary.json",
+        "scout.log",
+        "speed_limits.jsonl",
+        "trajectory.csv",
+    ] {
+        assert!(out.join(file).is_file(), "{file} written");
+    }
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["plan"]["neutral_cost"], 60.0);
+    let path: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("path.json")).unwrap()).unwrap();
+    assert_eq!(path["format"], "normnav-path");
+    assert!(path["smoothed"].as_array().is_some_and(|s| s.len() >= 2));
+    let log = std::fs::read_to_string(out.join("scout.log")).unwrap();
+    let mut lines = log.lines();
+    assert_eq!(lines.next(), Some("(0000000000.000000) can0 421#01"));
+    assert!(lines.all(|l| l.contains(" can0 111#") && l.len() == "(0000000000.001000) can0 111#".len() + 16));
+    for line in std::fs::read_to_string(out.join("speed_limits.jsonl")).unwrap().lines() {
+        let m: serde_json::Value = serde_json::from_str(line).unwrap();
+        assert!(m["percentage"].is_boolean() && m["speed_limit"].is_number(), "{line}");
+    }
+}
+
+#[test]
+fn plan_reports_bad_goals_and_starts_clearly() {
+    let dir = scratch("plan-bad");
+    let out = dir.join("out");
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "plan",
+            "--program",
+            "rules/campus.norm",
+            "--frame",
+            "examples/campus-frame.json",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        normc(&args)
+    };
+    for (extra, message) in [
+        (&["--goal", "50,0"][..], "outside the fixed map"),
+        (&["--goal", "1,nan"][..], "must be finite"),
+        (&["--goal", "1;2"][..], "expected `x,y`"),
+        (
+            &["--goal", "1,1", "--start", "-40,0"][..],
+            "the start (-40, 0) lies outside the grid",
+        ),
+        (&["--goal", "2.5,0.7"][..], "is lethal or within the robot radius"),
+        (
+            &["--goal", "1,1", "--set", "neutral_cost=0"][..],
+            "`neutral_cost` must be greater than 0",
+        ),
+    ] {
+        let o = run(extra);
+        assert_eq!(code(&o), 2, "{extra:?}: {}", stderr(&o));
+        assert!(stderr(&o).contains(message), "{extra:?}: {}", stderr(&o));
+    }
+}

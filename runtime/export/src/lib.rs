@@ -15,6 +15,9 @@
 //! - `speed_mask.pgm/.yaml` + `speed_filter_info.yaml` (Nav2 speed filter, type 2, m/s);
 //! - `speed_percent_mask.pgm/.yaml` + `speed_percent_filter_info.yaml` (type 1, percent);
 //! - `summary.json` (see [`summary::summary`]).
+//!
+//! [`plan`] writes the files of a planned path: `path.json`, `path.csv`,
+//! `speed_profile.csv`, `plan.png` and `speed_profile.png`.
 
 pub mod colormap;
 mod draw;
@@ -23,6 +26,7 @@ pub mod layer;
 pub mod map_yaml;
 pub mod nav2;
 pub mod pgm;
+pub mod plan;
 pub mod render;
 pub mod speed;
 pub mod summary;

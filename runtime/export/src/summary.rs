@@ -38,6 +38,9 @@ pub struct Summary {
     pub objects: Vec<ObjectReport>,
     /// What the tick dropped.
     pub stats: TickStats,
+    /// The planned path, when `normc plan` or `normc drive` wrote the summary.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub plan: Option<crate::plan::PlanSummary>,
 }
 
 /// The robot's pose and cell.
@@ -192,6 +195,7 @@ pub fn summary(layers: &Layers, frame: &Frame, program: &Program, params: &Param
         layers: layer_summaries(layers, params),
         objects: layers.objects.clone(),
         stats: layers.stats,
+        plan: None,
     }
 }
 
