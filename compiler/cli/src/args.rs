@@ -68,10 +68,10 @@ pub enum Command {
     Tick(TickArgs),
     /// Run one tick and render a layer as a PNG picture.
     Render(RenderArgs),
-    /// Run one tick and plan a path to a goal: path (JSON, CSV), plan.png, speed profile (CSV, PNG), summary.json.
+    /// Run one tick and plan a path to a goal, with its speed profile.
     #[command(long_about = PLAN_HELP)]
     Plan(PlanArgs),
-    /// Plan, then follow the path with the tracker: also the SCOUT 2.0 CAN log and the SpeedLimit messages.
+    /// Plan, then follow the path: also the SCOUT 2.0 CAN log and the SpeedLimit messages.
     #[command(long_about = DRIVE_HELP)]
     Drive(DriveArgs),
     /// Measure the runtime.

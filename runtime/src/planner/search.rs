@@ -13,6 +13,9 @@ use super::radix::RadixHeap;
 /// The eight moves as `(dx, dy)`: the four straight ones first, then the diagonals.
 pub const MOVES: [(i8, i8); 8] = [(1, 0), (0, 1), (-1, 0), (0, -1), (1, 1), (-1, 1), (-1, -1), (1, -1)];
 
+/// The bit of `Search::from` that marks an expanded cell.
+const CLOSED: u8 = 0x80;
+
 /// Reusable buffers and the padded grid of one search.
 #[derive(Debug, Clone, Default)]
 pub struct Search {
@@ -22,10 +25,9 @@ pub struct Search {
     cells: Vec<u8>,
     /// Best known fixed-point cost from the start (`u64::MAX`: not reached).
     g: Vec<u64>,
-    /// The move (index into `MOVES`) that reached each cell.
+    /// The move (index into `MOVES`) that reached each cell, with [`CLOSED`] once the
+    /// cell is expanded (one byte holds both, one array less to touch per neighbour).
     from: Vec<u8>,
-    /// Cells already expanded.
-    closed: Vec<bool>,
     heap: RadixHeap,
 }
 
@@ -77,8 +79,6 @@ impl Search {
         self.g.resize(len, u64::MAX);
         self.from.clear();
         self.from.resize(len, 0);
-        self.closed.clear();
-        self.closed.resize(len, false);
         self.heap.clear();
         let s = self.index(start);
         let t = self.index(goal);
@@ -105,10 +105,10 @@ impl Search {
         let mut expansions = 0;
         while let Some((_, node)) = self.heap.pop() {
             let u = node as usize;
-            if self.closed[u] {
+            if self.from[u] & CLOSED != 0 {
                 continue;
             }
-            self.closed[u] = true;
+            self.from[u] |= CLOSED;
             expansions += 1;
             if u == goal {
                 return Ok(expansions);
@@ -120,7 +120,7 @@ impl Search {
                 // Cells popped are inside the border, so every neighbour is in the buffer.
                 let v = u.wrapping_add_signed(off);
                 let c = self.cells[v];
-                if c == IMPASSABLE || self.closed[v] {
+                if c == IMPASSABLE || self.from[v] & CLOSED != 0 {
                     continue;
                 }
                 let diagonal = k >= 4;
@@ -164,7 +164,7 @@ impl Search {
             if self.g[v] == 0 {
                 break;
             }
-            let (dx, dy) = MOVES[usize::from(self.from[v])];
+            let (dx, dy) = MOVES[usize::from(self.from[v] & !CLOSED)];
             v = v.wrapping_add_signed(-(isize::from(dx) + isize::from(dy) * stride));
         }
         cells.reverse();
