@@ -8,7 +8,7 @@ use std::path::Path;
 use vocab::Mode;
 
 /// Loads a layer program, compiling it first when given a rule or instruction file.
-fn load_program(cli: &Cli, path: &str, mode: Option<Mode>) -> Result<Program, CliError> {
+pub(crate) fn load_program(cli: &Cli, path: &str, mode: Option<Mode>) -> Result<Program, CliError> {
     let is_program = path.ends_with(".json") || path.ends_with(".yaml") || path.ends_with(".yml");
     if !is_program {
         let args = FileArgs {
@@ -30,14 +30,14 @@ fn load_program(cli: &Cli, path: &str, mode: Option<Mode>) -> Result<Program, Cl
 }
 
 /// Loads a frame from JSON or YAML.
-fn load_frame(path: &Path) -> Result<Frame, CliError> {
+pub(crate) fn load_frame(path: &Path) -> Result<Frame, CliError> {
     let text = read_text(path, Input::Frame)?;
     Frame::from_str_auto(&text).map_err(|e| CliError::new(format!("`{}` is not a frame: {e}", path.display())))
 }
 
 /// Parses `--set NAME=VALUE` and `--mode`, checked against the parameter table as the
 /// compiler checks the rule file's `param` lines.
-fn overrides(set: &[String], mode: Option<Mode>) -> Result<ParamOverrides, CliError> {
+pub(crate) fn overrides(set: &[String], mode: Option<Mode>) -> Result<ParamOverrides, CliError> {
     let mut o = ParamOverrides::default();
     for item in set {
         o.set_assignment(item, Overrider::Run).map_err(|e| {
@@ -54,7 +54,7 @@ fn overrides(set: &[String], mode: Option<Mode>) -> Result<ParamOverrides, CliEr
 }
 
 /// Builds a runtime and runs one tick.
-fn run_tick(
+pub(crate) fn run_tick(
     cli: &Cli,
     program: &str,
     frame_path: &Path,
@@ -102,7 +102,7 @@ pub fn tick(cli: &Cli, args: &TickArgs) -> Result<ExitStatus, CliError> {
 }
 
 /// Prints the tick's warnings on stderr, the same sentences `summary.json` lists.
-fn report_warnings(rt: &Runtime) {
+pub(crate) fn report_warnings(rt: &Runtime) {
     let Some(layers) = rt.layers() else { return };
     for w in runtime::output::tick_warnings(layers, rt.params().mode) {
         crate::io::errln(format_args!("warning: {}", vocab::text::visible(&w)));

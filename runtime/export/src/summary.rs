@@ -44,6 +44,9 @@ pub struct Summary {
     pub ignored: Vec<IgnoredObject>,
     /// What the tick dropped.
     pub stats: TickStats,
+    /// The planned path, when `normc plan` or `normc drive` wrote the summary.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub plan: Option<crate::plan::PlanSummary>,
 }
 
 /// The robot's pose and cell.
@@ -201,6 +204,7 @@ pub fn summary(layers: &Layers, frame: &Frame, program: &Program, params: &Param
         objects: layers.objects.clone(),
         ignored: layers.ignored.clone(),
         stats: layers.stats,
+        plan: None,
     }
 }
 
