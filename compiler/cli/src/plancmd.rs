@@ -2,8 +2,8 @@
 //! and a simulated drive with its SCOUT 2.0 CAN log and Nav2 SpeedLimit messages.
 
 use crate::args::{Cli, DriveArgs, PlanArgs};
-use crate::io::{CliError, ExitStatus};
 use crate::io::{errln, outln};
+use crate::io::{CliError, ExitStatus};
 use crate::run::{report_warnings, run_tick};
 use nalgebra::Point2;
 use runtime::command::{Platform, SpeedLimitMsg, Twist};
@@ -39,10 +39,7 @@ pub fn plan(cli: &Cli, args: &PlanArgs) -> Result<ExitStatus, CliError> {
 }
 
 /// Writes every file of a command into `out` as a whole (see `export::fs::replace_dir`).
-fn write_out(
-    out: &Path,
-    fill: impl FnOnce(&Path) -> Result<Vec<PathBuf>, CliError>,
-) -> Result<Vec<PathBuf>, CliError> {
+fn write_out(out: &Path, fill: impl FnOnce(&Path) -> Result<Vec<PathBuf>, CliError>) -> Result<Vec<PathBuf>, CliError> {
     let io = |p: &Path, e: std::io::Error| CliError::new(format!("cannot write `{}`: {e}", p.display()));
     export::fs::replace_dir(out, io, fill)
 }
