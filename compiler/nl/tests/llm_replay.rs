@@ -143,6 +143,15 @@ fn real_exchanges_replay_through_loopback() {
     );
     for (sentence, records) in &groups {
         let mut server = Server::new();
+        // A request the recording has no answer to (a repair round that the sentence check
+        // asks for since) gets a plain 404 that says so, rather than mockito's 501.
+        let _unrecorded = server
+            .mock("POST", Matcher::Any)
+            .with_status(404)
+            .with_header("content-type", "application/json")
+            .with_body(r#"{"error": {"message": "not recorded: the model was never asked this request"}}"#)
+            .expect_at_least(0)
+            .create();
         let mocks: Vec<mockito::Mock> = records
             .iter()
             .map(|r| {

@@ -1,13 +1,22 @@
 //! Judging an answer: render it to rule-language text, compile that like a hand-written
-//! file and either accept the rules or collect the problems for a repair round.
+//! file, check each rule against the sentence, and either accept the rules or collect the
+//! problems for a repair round.
+//!
+//! The sentence check ([`off_sentence`]): a rule for an object must be about something the
+//! instruction mentions (its name, a synonym or a plural, through the ontology; Chinese
+//! names as substrings; an unknown object by its words), and a robot-wide rule is accepted
+//! only when the instruction names no object of the ontology. So `avoid the grass`
+//! answered with `robot: speed fast` or with an extra `curtain: traversable yes` goes back
+//! to the model, and is refused when the repair rounds do not fix it (M518).
 
 use super::answer::{Answer, RawRule};
-use super::render;
+use super::{codes, render};
 use crate::Tuple;
 use compiler::compile::compile;
 use compiler::model::{Compilation, Context, Source};
+use compiler::ontology::{regular_plurals, Ontology};
 use grammar::ast::Item;
-use grammar::Diagnostic;
+use grammar::{Diagnostic, Span};
 use vocab::Scope;
 
 /// What became of one answer.
@@ -45,8 +54,15 @@ impl Verdict {
     }
 }
 
-/// Judges an answer to `sentence` in `scope`.
+/// Judges an answer to `sentence` in `scope`: the checker's verdict, then the sentence check.
 pub fn judge(answer: &Answer, sentence: &str, scope: Scope, ctx: &Context) -> Verdict {
+    match judge_answer(answer, sentence, scope, ctx) {
+        Verdict::Accepted { tuples, text } => check_sentence(tuples, text, sentence, &ctx.ontology),
+        other => other,
+    }
+}
+
+fn judge_answer(answer: &Answer, sentence: &str, scope: Scope, ctx: &Context) -> Verdict {
     match answer {
         Answer::Refusal(reason) => Verdict::Refused(reason.clone()),
         Answer::Unusable(why) => problems(None, vec![why.clone()], Vec::new(), Vec::new()),
@@ -162,4 +178,218 @@ fn describe(diagnostic: &Diagnostic, source: &Source) -> String {
         text.push_str(&format!(" in `{line}`"));
     }
     text
+}
+
+/// Accepts the rules when each belongs to the sentence, else returns the problems (M518).
+fn check_sentence(tuples: Vec<Tuple>, text: String, sentence: &str, ontology: &Ontology) -> Verdict {
+    let lines: Vec<(usize, &str)> = line_starts(&text);
+    let mut problems = Vec::new();
+    let mut diagnostics = Vec::new();
+    for (i, tuple) in tuples.iter().enumerate() {
+        let Some(why) = off_sentence(tuple.object.as_deref(), sentence, ontology) else {
+            continue;
+        };
+        let span = match lines.get(i).filter(|_| lines.len() == tuples.len()) {
+            Some((start, line)) => Span::new(*start, start + line.len()),
+            None => Span::new(0, text.trim_end().len()),
+        };
+        let body = render::rule_body(tuple);
+        problems.push(format!("{}: `{body}`: {why}", codes::OFF_SENTENCE));
+        let message = match &tuple.object {
+            Some(object) => format!("the model's rule for `{object}` is not about this instruction"),
+            None => "the model's robot-wide rule ignores the objects the instruction names".to_string(),
+        };
+        let d = codes::at(codes::OFF_SENTENCE, message, span, "not what the instruction says").with_help(why);
+        diagnostics.push(d);
+    }
+    if problems.is_empty() {
+        return Verdict::Accepted { tuples, text };
+    }
+    Verdict::Problems {
+        text: Some(text),
+        problems,
+        diagnostics,
+        tuples,
+    }
+}
+
+fn line_starts(text: &str) -> Vec<(usize, &str)> {
+    let mut out = Vec::new();
+    let mut start = 0;
+    for line in text.split_inclusive('\n') {
+        let trimmed = line.trim_end_matches('\n');
+        if !trimmed.trim().is_empty() {
+            out.push((start, trimmed));
+        }
+        start += line.len();
+    }
+    out
+}
+
+/// Returns why a rule for `object` (`None`: robot-wide) does not belong to `sentence`, if it
+/// does not: an object the sentence does not mention by any of its names, or a robot-wide
+/// rule for a sentence that names an object of the ontology.
+pub fn off_sentence(object: Option<&str>, sentence: &str, ontology: &Ontology) -> Option<String> {
+    let text = Mentions::new(sentence);
+    match object {
+        None => {
+            let named = named_objects(&text, ontology);
+            (!named.is_empty()).then(|| {
+                let names: Vec<String> = named.iter().map(|n| format!("`{n}`")).collect();
+                format!(
+                    "the rule is for the whole robot, but the instruction names {}; give the rule for what it names",
+                    names.join(", ")
+                )
+            })
+        }
+        Some(name) => match ontology.class(name) {
+            Some(class) => {
+                let mentioned = ontology
+                    .forms()
+                    .filter(|(_, c, _)| c.name == class.name)
+                    .any(|(form, _, _)| text.has_phrase(form));
+                (!mentioned).then(|| {
+                    format!(
+                        "the instruction does not mention `{}` (by any of its names); give rules only for the objects it names",
+                        class.name
+                    )
+                })
+            }
+            None => {
+                let words = Mentions::new(name);
+                let mentioned = !words.words.is_empty() && words.words.iter().all(|w| text.has_word_or_plural(w));
+                (!mentioned).then(|| {
+                    format!("the instruction does not mention `{name}`; give rules only for the objects it names")
+                })
+            }
+        },
+    }
+}
+
+/// Returns the classes (canonical names) whose names the sentence mentions.
+fn named_objects(text: &Mentions, ontology: &Ontology) -> Vec<String> {
+    let mut found: Vec<String> = Vec::new();
+    for (form, class, _) in ontology.forms() {
+        if !found.contains(&class.name) && text.has_phrase(form) {
+            found.push(class.name.clone());
+        }
+    }
+    found
+}
+
+/// Words of names shorter than this must be spelt exactly (`bus` is not a misspelt `but`).
+const FUZZY_MIN: usize = 5;
+
+/// A text folded for mention checks: lower case, punctuation as spaces (`vocab::fold`).
+struct Mentions {
+    /// ` word word ... `, with a space at each end.
+    padded: String,
+    words: Vec<String>,
+}
+
+impl Mentions {
+    fn new(text: &str) -> Mentions {
+        let spaced: String = text
+            .chars()
+            .map(|c| if c.is_alphanumeric() { c } else { ' ' })
+            .collect();
+        let folded = vocab::fold(&spaced);
+        Mentions {
+            padded: format!(" {folded} "),
+            words: folded
+                .split(' ')
+                .filter(|w| !w.is_empty())
+                .map(str::to_string)
+                .collect(),
+        }
+    }
+
+    /// Whether a (folded) name occurs: as whole words, or misspelt (a word of at least
+    /// [`FUZZY_MIN`] letters may be one edit away, two from eight letters on, with the
+    /// first letter right: `pedestrains`; `vocab::suggest`'s distance, a swap is one
+    /// edit), or as a substring when it has non-ASCII letters (Chinese is written
+    /// without spaces).
+    fn has_phrase(&self, form: &str) -> bool {
+        let form = Mentions::new(form);
+        let folded = form.padded.trim();
+        if folded.is_empty() {
+            return false;
+        }
+        if !folded.is_ascii() {
+            return self.padded.contains(folded);
+        }
+        if self.padded.contains(&form.padded) {
+            return true;
+        }
+        let close = |word: &str, name: &str| {
+            let (n, m) = (name.chars().count(), word.chars().count());
+            let limit = if n >= 8 { 2 } else { 1 };
+            n.min(m) >= FUZZY_MIN
+                && word.chars().next() == name.chars().next()
+                && m.abs_diff(n) <= limit
+                && vocab::suggest::distance(word, name) <= limit
+        };
+        self.words.windows(form.words.len()).any(|window| {
+            window
+                .iter()
+                .zip(&form.words)
+                .all(|(word, name)| word == name || close(word, name))
+        })
+    }
+
+    /// Whether a word occurs, or its plural, or it is the plural of a word that occurs.
+    fn has_word_or_plural(&self, word: &str) -> bool {
+        if !word.is_ascii() {
+            return self.padded.contains(word);
+        }
+        self.words.iter().any(|w| {
+            w == word || regular_plurals(word).iter().any(|p| p == w) || regular_plurals(w).iter().any(|p| p == word)
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn o() -> Ontology {
+        Ontology::embedded()
+    }
+
+    #[test]
+    fn objects_must_be_mentioned_by_some_name() {
+        let o = o();
+        assert_eq!(off_sentence(Some("grass"), "Avoid the grass!", &o), None);
+        assert_eq!(off_sentence(Some("grass"), "keep off the LAWNS, please", &o), None);
+        assert_eq!(off_sentence(Some("grass"), "不要走草坪", &o), None);
+        assert_eq!(off_sentence(Some("grass"), "请避开草地 please", &o), None);
+        assert!(off_sentence(Some("curtain"), "avoid the grass", &o).is_some());
+        assert!(off_sentence(Some("tall grass"), "avoid the grass", &o).is_some());
+        assert!(off_sentence(Some("car"), "avoid the carpet", &o).is_some());
+        assert_eq!(
+            off_sentence(Some("pedestrian"), "slow down near the pedestrains", &o),
+            None
+        );
+        assert!(off_sentence(Some("bus"), "slow down but carefully", &o).is_some());
+    }
+
+    #[test]
+    fn robot_wide_rules_only_for_sentences_without_objects() {
+        let o = o();
+        assert_eq!(off_sentence(None, "drive slowly everywhere", &o), None);
+        let why = off_sentence(None, "avoid the grass", &o).unwrap();
+        assert!(why.contains("`grass`"), "{why}");
+    }
+
+    #[test]
+    fn unknown_objects_count_by_their_words() {
+        let o = o();
+        assert_eq!(off_sentence(Some("fountain"), "avoid the fountains", &o), None);
+        assert_eq!(
+            off_sentence(Some("red fountain"), "pass the red fountain on the left", &o),
+            None
+        );
+        assert!(off_sentence(Some("person shaped curtain"), "avoid the grass", &o).is_some());
+        assert!(off_sentence(Some("\u{1b}[31mgrass"), "avoid the grass", &o).is_some());
+    }
 }

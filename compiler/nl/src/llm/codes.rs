@@ -39,6 +39,9 @@ pub const CONFIG: &str = "M515";
 pub const NO_KEY: &str = "M516";
 /// The cache or the record directory could not be written (a warning).
 pub const CACHE_WRITE: &str = "M517";
+/// A rule of the answer is about an object the instruction does not name, or is
+/// robot-wide although the instruction names an object.
+pub const OFF_SENTENCE: &str = "M518";
 
 /// Creates an error that points at no source text (configuration problems).
 pub fn global(code: &'static str, message: impl Into<String>) -> Diagnostic {
