@@ -1,16 +1,16 @@
-//! The HTTP side: one POST with timeouts and a size cap, retries with exponential
-//! backoff and jitter on 429, 5xx and timeouts, and `Retry-After`.
+//! The HTTP side: one POST with a read timeout, a total deadline and a size cap; retries
+//! with exponential backoff and jitter on 429, 5xx and timeouts, and `Retry-After`; the
+//! file's time budget and the circuit breaker; redirects only within the origin.
 
 use super::config::{LlmConfig, RetryPolicy};
-use std::io::Read as _;
-use std::time::{Duration, SystemTime};
+use std::time::{Duration, Instant, SystemTime};
 
 /// A response as received: status, the headers worth keeping, the body.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Exchange {
     /// HTTP status.
     pub status: u16,
-    /// `content-type` and `retry-after`, lower-case names.
+    /// `content-type`, `retry-after` and `location`, lower-case names.
     pub headers: Vec<(String, String)>,
     /// The body, decoded as UTF-8 (invalid bytes replaced).
     pub body: String,
@@ -28,37 +28,105 @@ impl Exchange {
 pub enum Fault {
     /// The connection could not be made or broke.
     Connect(String),
-    /// Connecting or reading took longer than allowed.
+    /// Connecting took too long, or the server was silent for longer than the read timeout.
     Timeout(String),
+    /// The response was not complete within the request deadline (a server that drips).
+    Deadline(Duration),
+    /// The file's time budget ran out; what was going on then.
+    Budget(String),
     /// The body is larger than the cap.
     TooLarge(usize),
+    /// The request could not be built (such as an invalid header value).
+    Request(String),
 }
 
 /// Headers kept in records.
-const KEPT_HEADERS: [&str; 2] = ["content-type", "retry-after"];
+const KEPT_HEADERS: [&str; 3] = ["content-type", "retry-after", "location"];
 
-/// A blocking HTTP client for one endpoint.
+/// Redirects followed within the server's origin, at most.
+pub const MAX_REDIRECTS: usize = 5;
+
+/// The time limits of a request: each attempt's deadline and the end of the file's budget.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Limits {
+    /// Total time of one attempt.
+    pub request: Duration,
+    /// When the file's time budget ends, if it has one.
+    pub file_end: Option<Instant>,
+}
+
+impl Limits {
+    /// Returns whether the file's budget is spent.
+    pub fn budget_spent(&self) -> bool {
+        self.file_end.is_some_and(|end| Instant::now() >= end)
+    }
+}
+
+/// Counts consecutive failed attempts of one server; open, it stops all requests.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Breaker {
+    threshold: u32,
+    failures: u32,
+}
+
+impl Breaker {
+    /// Creates a closed breaker that opens after `threshold` consecutive failures (0: never).
+    pub fn new(threshold: u32) -> Breaker {
+        Breaker { threshold, failures: 0 }
+    }
+
+    /// Counts a failed attempt (429, 5xx, timeout, deadline).
+    pub fn failure(&mut self) {
+        self.failures = self.failures.saturating_add(1);
+    }
+
+    /// Resets the count: the server answered.
+    pub fn success(&mut self) {
+        self.failures = 0;
+    }
+
+    /// Returns whether no more requests may be sent.
+    pub fn is_open(&self) -> bool {
+        self.threshold > 0 && self.failures >= self.threshold
+    }
+
+    /// Returns the consecutive failures so far.
+    pub fn failures(&self) -> u32 {
+        self.failures
+    }
+}
+
+/// An HTTP client for one endpoint (async reqwest on a runtime of its own, so that the
+/// read timeout and the total deadline are separate limits).
 pub struct Http {
-    client: reqwest::blocking::Client,
+    runtime: tokio::runtime::Runtime,
+    client: reqwest::Client,
     endpoint: String,
     secret: Option<String>,
     max_bytes: usize,
 }
 
 impl Http {
-    /// Builds a client with the configured timeouts (rustls; loopback URLs bypass any proxy).
+    /// Builds a client with the configured timeouts (rustls; loopback URLs bypass any
+    /// proxy; redirects are followed only within the endpoint's origin).
     pub fn new(config: &LlmConfig) -> Result<Http, String> {
-        let mut builder = reqwest::blocking::Client::builder();
+        let mut builder = reqwest::Client::builder();
         if is_loopback(&config.base_url) {
             builder = builder.no_proxy();
         }
         let client = builder
             .connect_timeout(config.connect_timeout)
-            .timeout(config.read_timeout)
+            .read_timeout(config.read_timeout)
+            .redirect(reqwest::redirect::Policy::custom(same_origin_only))
             .user_agent(concat!("normc/", env!("CARGO_PKG_VERSION")))
             .build()
-            .map_err(|e| e.to_string())?;
+            .map_err(|e| error_chain(&e))?;
+        let runtime = tokio::runtime::Builder::new_current_thread()
+            .enable_all()
+            .build()
+            .map_err(|e| format!("cannot start the HTTP runtime: {e}"))?;
         Ok(Http {
+            runtime,
             client,
             endpoint: config.endpoint(),
             secret: config.api_key.as_ref().map(|k| k.secret().to_string()),
@@ -66,43 +134,127 @@ impl Http {
         })
     }
 
-    /// Posts a JSON body once.
-    pub fn post(&self, body: &serde_json::Value) -> Result<Exchange, Fault> {
+    /// Posts a JSON body once; the attempt ends at its deadline or the file's, whichever is first.
+    pub fn post(&self, body: &serde_json::Value, limits: &Limits) -> Result<Exchange, Fault> {
+        let now = Instant::now();
+        let request_end = now + limits.request;
+        let (end, file_binds) = match limits.file_end {
+            Some(file_end) if file_end <= request_end => (file_end, true),
+            _ => (request_end, false),
+        };
+        let over = || {
+            if file_binds {
+                Fault::Budget("waiting for an answer".into())
+            } else {
+                Fault::Deadline(limits.request)
+            }
+        };
+        let remaining = end.saturating_duration_since(now);
+        if remaining.is_zero() {
+            return Err(over());
+        }
+        // The timer is made inside the runtime, which it needs.
+        let attempt = async { tokio::time::timeout(remaining, self.exchange(body)).await };
+        match self.runtime.block_on(attempt) {
+            Ok(result) => result,
+            Err(_elapsed) => Err(over()),
+        }
+    }
+
+    async fn exchange(&self, body: &serde_json::Value) -> Result<Exchange, Fault> {
         let mut request = self.client.post(&self.endpoint).json(body);
         if let Some(secret) = &self.secret {
             request = request.bearer_auth(secret);
         }
-        let response = request.send().map_err(|e| fault_of(&e))?;
+        let mut response = request.send().await.map_err(|e| fault_of(&e))?;
         let status = response.status().as_u16();
         let headers = kept_headers(response.headers());
         if response.content_length().is_some_and(|n| n > self.max_bytes as u64) {
             return Err(Fault::TooLarge(self.max_bytes));
         }
-        let body = read_limited(response, self.max_bytes)?;
+        let mut bytes = Vec::new();
+        loop {
+            match response.chunk().await {
+                Ok(Some(chunk)) if bytes.len() + chunk.len() > self.max_bytes => {
+                    return Err(Fault::TooLarge(self.max_bytes))
+                }
+                Ok(Some(chunk)) => bytes.extend_from_slice(&chunk),
+                Ok(None) => break,
+                Err(e) if is_timeout(&e) => {
+                    return Err(Fault::Timeout(format!("reading the response: {}", error_chain(&e))))
+                }
+                Err(e) => return Err(Fault::Connect(format!("reading the response: {}", error_chain(&e)))),
+            }
+        }
+        let body = String::from_utf8_lossy(&bytes).into_owned();
         Ok(Exchange { status, headers, body })
     }
 
     /// Posts with retries on 429, 5xx and timeouts; `sleep` waits between attempts.
+    ///
+    /// A response not complete within the request deadline is not retried (a server that
+    /// drips would only drip again). Every failed attempt counts on the breaker and every
+    /// answer resets it; once it is open no retry is made. A retry whose wait would end
+    /// after the file's budget is not waited for.
     pub fn post_with_retries(
         &self,
         body: &serde_json::Value,
         policy: &RetryPolicy,
+        limits: &Limits,
+        breaker: &mut Breaker,
         sleep: &mut dyn FnMut(Duration),
     ) -> Result<Exchange, Fault> {
         let mut attempt = 0;
         loop {
-            let result = self.post(body);
-            let retry_after = match &result {
-                Ok(ex) if retryable(ex.status) => ex.header("retry-after").and_then(parse_retry_after),
-                Err(Fault::Timeout(_)) => None,
-                _ => return result,
+            if limits.budget_spent() {
+                return Err(Fault::Budget("before sending the request".into()));
+            }
+            let result = self.post(body, limits);
+            let (retry_after, what) = match &result {
+                Ok(ex) if retryable(ex.status) => {
+                    breaker.failure();
+                    let wait = ex.header("retry-after").and_then(parse_retry_after);
+                    (wait, format!("HTTP {}", ex.status))
+                }
+                Err(Fault::Timeout(_)) => {
+                    breaker.failure();
+                    (None, "a timeout".to_string())
+                }
+                Err(Fault::Deadline(_)) => {
+                    breaker.failure();
+                    return result;
+                }
+                Ok(_) => {
+                    breaker.success();
+                    return result;
+                }
+                Err(_) => return result,
             };
-            if attempt >= policy.max_retries {
+            if attempt >= policy.max_retries || breaker.is_open() {
                 return result;
             }
-            sleep(retry_delay(policy, attempt, retry_after));
+            let delay = retry_delay(policy, attempt, retry_after);
+            if limits.file_end.is_some_and(|end| Instant::now() + delay >= end) {
+                let wait = delay.as_secs_f64();
+                return Err(Fault::Budget(format!("the retry after {what} was due in {wait:.1} s")));
+            }
+            sleep(delay);
             attempt += 1;
         }
+    }
+}
+
+/// Follows a redirect only to the origin (scheme, host, port) of the first request, and
+/// at most [`MAX_REDIRECTS`] times; otherwise the 3xx response itself is returned.
+fn same_origin_only(attempt: reqwest::redirect::Attempt<'_>) -> reqwest::redirect::Action {
+    let same = attempt
+        .previous()
+        .first()
+        .is_some_and(|first| first.origin() == attempt.url().origin());
+    if same && attempt.previous().len() <= MAX_REDIRECTS {
+        attempt.follow()
+    } else {
+        attempt.stop()
     }
 }
 
@@ -118,30 +270,15 @@ fn kept_headers(map: &reqwest::header::HeaderMap) -> Vec<(String, String)> {
     KEPT_HEADERS
         .iter()
         .filter_map(|name| {
-            let value = map.get(*name)?.to_str().ok()?;
-            Some((name.to_string(), value.to_string()))
+            let value = map.get(*name)?;
+            let text = String::from_utf8_lossy(value.as_bytes()).into_owned();
+            Some((name.to_string(), text))
         })
         .collect()
 }
 
-fn read_limited(response: reqwest::blocking::Response, max: usize) -> Result<String, Fault> {
-    let mut bytes = Vec::new();
-    let limit = u64::try_from(max).unwrap_or(u64::MAX).saturating_add(1);
-    match response.take(limit).read_to_end(&mut bytes) {
-        Ok(_) if bytes.len() > max => Err(Fault::TooLarge(max)),
-        Ok(_) => Ok(String::from_utf8_lossy(&bytes).into_owned()),
-        Err(e) if io_timed_out(&e) => Err(Fault::Timeout(format!("reading the response: {}", error_chain(&e)))),
-        Err(e) => Err(Fault::Connect(format!("reading the response: {}", error_chain(&e)))),
-    }
-}
-
-/// Returns whether reading a body failed because the read timeout passed.
-fn io_timed_out(error: &std::io::Error) -> bool {
-    let reqwest_timeout = error
-        .get_ref()
-        .and_then(|inner| inner.downcast_ref::<reqwest::Error>())
-        .is_some_and(reqwest::Error::is_timeout);
-    reqwest_timeout || error.kind() == std::io::ErrorKind::TimedOut || is_timeout_text(&error_chain(error))
+fn is_timeout(error: &reqwest::Error) -> bool {
+    error.is_timeout() || is_timeout_text(&error_chain(error))
 }
 
 fn is_timeout_text(text: &str) -> bool {
@@ -151,7 +288,9 @@ fn is_timeout_text(text: &str) -> bool {
 
 fn fault_of(error: &reqwest::Error) -> Fault {
     let text = error_chain(error);
-    if error.is_timeout() || is_timeout_text(&text) {
+    if error.is_builder() {
+        Fault::Request(text)
+    } else if is_timeout(error) {
         Fault::Timeout(text)
     } else {
         Fault::Connect(text)

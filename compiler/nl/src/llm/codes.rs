@@ -42,6 +42,14 @@ pub const CACHE_WRITE: &str = "M517";
 /// A rule of the answer is about an object the instruction does not name, or is
 /// robot-wide although the instruction names an object.
 pub const OFF_SENTENCE: &str = "M518";
+/// The file's time budget (`--deadline`) ran out; the rest of the file is not sent.
+pub const BUDGET: &str = "M519";
+/// The server failed too often in a row (the circuit breaker); the rest is not sent.
+pub const BREAKER: &str = "M520";
+/// A cache entry failed its integrity check (a warning online, an error with `--offline`).
+pub const CACHE_CORRUPT: &str = "M521";
+/// The server redirected to another origin, which normc does not follow.
+pub const REDIRECT: &str = "M522";
 
 /// Creates an error that points at no source text (configuration problems).
 pub fn global(code: &'static str, message: impl Into<String>) -> Diagnostic {

@@ -42,9 +42,15 @@ pub struct LlmArgs {
     /// Directory of the answer cache (default: `$XDG_CACHE_HOME/normc` or `~/.cache/normc`).
     #[cfg_attr(feature = "clap", arg(long = "cache-dir", value_name = "DIR"))]
     pub cache_dir: Option<PathBuf>,
-    /// Read timeout of one request in seconds (default 60).
+    /// Read timeout in seconds: the longest silence of the server within a request (default 60).
     #[cfg_attr(feature = "clap", arg(long = "timeout", value_name = "SECS"))]
     pub timeout: Option<f64>,
+    /// Total time one request may take, from connecting to the last byte (default: twice `--timeout`).
+    #[cfg_attr(feature = "clap", arg(long = "request-deadline", value_name = "SECS"))]
+    pub request_deadline: Option<f64>,
+    /// Time budget in seconds for all requests of one instruction file; what is not answered by then is not sent (default: none).
+    #[cfg_attr(feature = "clap", arg(long = "deadline", value_name = "SECS"))]
+    pub deadline: Option<f64>,
     /// Constrains llama.cpp answers with a GBNF grammar of the rule language instead of a JSON schema.
     #[cfg_attr(feature = "clap", arg(long = "llm-grammar"))]
     pub llm_grammar: bool,
@@ -153,6 +159,18 @@ impl ApiKey {
     pub fn secret(&self) -> &str {
         &self.secret
     }
+
+    /// Returns what makes the key unusable in an `Authorization` header, if anything
+    /// (without showing the key).
+    pub fn header_problem(&self) -> Option<&'static str> {
+        if self.secret.contains(['\r', '\n']) {
+            Some("contains a line break")
+        } else if reqwest::header::HeaderValue::from_str(&format!("Bearer {}", self.secret)).is_err() {
+            Some("contains characters not allowed in an HTTP header (control characters)")
+        } else {
+            None
+        }
+    }
 }
 
 impl std::fmt::Debug for ApiKey {
@@ -209,8 +227,18 @@ pub struct LlmConfig {
     pub api_key: Option<ApiKey>,
     /// Connect timeout.
     pub connect_timeout: Duration,
-    /// Read timeout of one request (the whole exchange).
+    /// Read timeout: the longest silence of the server within one request (waiting for the
+    /// response head, then between two reads of the body).
     pub read_timeout: Duration,
+    /// Total time of one request attempt; `None` means twice the read timeout
+    /// (see [`LlmConfig::request_deadline`]).
+    pub request_deadline: Option<Duration>,
+    /// Time budget of one `parse` call (one instruction file): requests and the waits
+    /// between retries; `None` means no budget.
+    pub file_deadline: Option<Duration>,
+    /// Consecutive failed attempts (429, 5xx, timeouts) after which no more requests go to
+    /// the server for the rest of the file; 0 disables the circuit breaker.
+    pub breaker_threshold: u32,
     /// Retry policy.
     pub retry: RetryPolicy,
     /// Rounds of checker feedback to the model.
@@ -240,6 +268,9 @@ struct FileConfig {
     preset: Option<String>,
     connect_timeout: Option<f64>,
     timeout: Option<f64>,
+    request_deadline: Option<f64>,
+    deadline: Option<f64>,
+    circuit_breaker: Option<u32>,
     retries: Option<u32>,
     backoff_ms: Option<u64>,
     max_backoff_ms: Option<u64>,
@@ -254,6 +285,19 @@ struct FileConfig {
 
 /// The default cap on response bodies: 1 MiB.
 pub const DEFAULT_MAX_RESPONSE_BYTES: usize = 1 << 20;
+
+/// The default circuit-breaker threshold: consecutive failed attempts (HTTP 429, 5xx,
+/// timeouts) after which the server is not asked again for the rest of the file. With the
+/// default 3 retries, that is one instruction's four attempts and one more.
+pub const DEFAULT_BREAKER_THRESHOLD: u32 = 5;
+
+/// The largest number of seconds a timeout or deadline takes: one day.
+pub const MAX_SECONDS: f64 = 86_400.0;
+
+/// The config-file keys, for error messages.
+const KNOWN_KEYS: &str = "base_url, model, preset, connect_timeout, timeout, request_deadline, deadline, \
+circuit_breaker, retries, backoff_ms, max_backoff_ms, retry_after_cap, repair_rounds, cache_dir, max_response_bytes, \
+temperature, max_tokens, grammar";
 
 impl LlmConfig {
     /// Resolves flags, the config file and the environment into a configuration.
@@ -291,6 +335,9 @@ impl LlmConfig {
             api_key: None,
             connect_timeout: Duration::from_secs(10),
             read_timeout: Duration::from_secs(60),
+            request_deadline: None,
+            file_deadline: None,
+            breaker_threshold: DEFAULT_BREAKER_THRESHOLD,
             retry: RetryPolicy::default(),
             repair_rounds: 2,
             cache_dir: None,
@@ -310,6 +357,13 @@ impl LlmConfig {
         if let Some(s) = file.timeout {
             self.read_timeout = seconds(s, "timeout")?;
         }
+        if let Some(s) = file.request_deadline {
+            self.request_deadline = Some(seconds(s, "request_deadline")?);
+        }
+        if let Some(s) = file.deadline {
+            self.file_deadline = Some(seconds(s, "deadline")?);
+        }
+        self.breaker_threshold = file.circuit_breaker.unwrap_or(self.breaker_threshold);
         if let Some(s) = file.retry_after_cap {
             self.retry.retry_after_cap = seconds(s, "retry_after_cap")?;
         }
@@ -328,6 +382,12 @@ impl LlmConfig {
     fn apply_args(&mut self, args: &LlmArgs, env: &dyn Fn(&str) -> Option<String>) -> Result<(), Diagnostic> {
         if let Some(s) = args.timeout {
             self.read_timeout = seconds(s, "--timeout")?;
+        }
+        if let Some(s) = args.request_deadline {
+            self.request_deadline = Some(seconds(s, "--request-deadline")?);
+        }
+        if let Some(s) = args.deadline {
+            self.file_deadline = Some(seconds(s, "--deadline")?);
         }
         self.repair_rounds = args.repair_rounds.unwrap_or(self.repair_rounds);
         self.grammar = self.grammar || args.llm_grammar;
@@ -360,6 +420,16 @@ impl LlmConfig {
         Ok(())
     }
 
+    /// Returns the total time one request attempt may take: the configured deadline, else
+    /// twice the read timeout (at most [`MAX_SECONDS`]).
+    pub fn request_deadline(&self) -> Duration {
+        self.request_deadline.unwrap_or_else(|| {
+            self.read_timeout
+                .saturating_mul(2)
+                .min(Duration::from_secs_f64(MAX_SECONDS))
+        })
+    }
+
     /// Returns the URL requests are posted to.
     pub fn endpoint(&self) -> String {
         match self.preset {
@@ -379,7 +449,7 @@ fn read_file_config(path: &Path) -> Result<FileConfig, Diagnostic> {
     serde_yaml::from_str(&text).map_err(|e| {
         config_error(
             format!("invalid LLM config file `{}`", path.display()),
-            format!("{e}; known keys: base_url, model, preset, connect_timeout, timeout, retries, backoff_ms, max_backoff_ms, retry_after_cap, repair_rounds, cache_dir, max_response_bytes, temperature, max_tokens, grammar"),
+            format!("{e}; known keys: {KNOWN_KEYS}"),
         )
     })
 }
@@ -440,14 +510,28 @@ fn default_cache_dir(env: &dyn Fn(&str) -> Option<String>) -> Option<PathBuf> {
     xdg.or_else(home).map(|base| base.join("normc"))
 }
 
+/// Checks a number of seconds: more than 0 and at most [`MAX_SECONDS`] (one day).
 fn seconds(value: f64, what: &str) -> Result<Duration, Diagnostic> {
-    if value.is_finite() && value > 0.0 && value < 86_400.0 {
+    if value.is_finite() && value > 0.0 && value <= MAX_SECONDS {
         Ok(Duration::from_secs_f64(value))
     } else {
         Err(config_error(
-            format!("`{what}` must be a positive number of seconds, found `{value}`"),
+            format!(
+                "`{what}` must be more than 0 and at most {MAX_SECONDS} seconds (one day), found `{}`",
+                compact_number(value)
+            ),
             "use a value such as `30` or `0.5`",
         ))
+    }
+}
+
+/// Prints a number briefly: `1e300` rather than its 301 digits.
+pub fn compact_number(value: f64) -> String {
+    let magnitude = value.abs();
+    if value.is_finite() && value != 0.0 && !(1e-3..1e6).contains(&magnitude) {
+        format!("{value:e}")
+    } else {
+        format!("{value}")
     }
 }
 

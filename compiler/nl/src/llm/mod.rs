@@ -15,12 +15,13 @@ pub mod gbnf;
 pub mod prompt;
 pub mod render;
 pub mod request;
+pub mod safe;
 mod session;
 
 pub use config::{LlmArgs, LlmConfig, Mode, Preset, RetryPolicy};
 
 use crate::{Backend, Instruction, SentenceResult, Tuple};
-use client::Http;
+use client::{Breaker, Http};
 use compiler::model::Context;
 use grammar::Diagnostic;
 use std::time::Duration;
@@ -50,7 +51,11 @@ pub struct LlmBackend {
     http: Option<Http>,
     sleep: Box<dyn FnMut(Duration)>,
     traces: Vec<Trace>,
+    /// The fault that stops the rest of the file (connection refused, timeouts, the
+    /// budget, the circuit breaker); reset by each `parse` call.
     fatal: Option<Diagnostic>,
+    breaker: Breaker,
+    redactor: safe::Redactor,
 }
 
 impl std::fmt::Debug for LlmBackend {
@@ -73,12 +78,15 @@ impl LlmBackend {
             Mode::Online => Some(online_client(&config)?),
             Mode::Offline | Mode::Replay(_) => None,
         };
+        let redactor = safe::Redactor::new(config.api_key.as_ref().map(|k| k.secret()));
         Ok(LlmBackend {
+            breaker: Breaker::new(config.breaker_threshold),
             config,
             http,
             sleep: Box::new(std::thread::sleep),
             traces: Vec::new(),
             fatal: None,
+            redactor,
         })
     }
 
@@ -107,15 +115,20 @@ fn online_client(config: &LlmConfig) -> Result<Http, Diagnostic> {
             "set NORMC_API_KEY or {usual}; keys are read from the environment only"
         )));
     }
-    Http::new(config)
-        .map_err(|e| codes::global(codes::CONFIG, "cannot create the HTTP client").with_help(scrub_secret(config, &e)))
-}
-
-fn scrub_secret(config: &LlmConfig, text: &str) -> String {
-    match &config.api_key {
-        Some(key) if !key.secret().is_empty() => text.replace(key.secret(), "[redacted]"),
-        _ => text.to_string(),
+    if let Some(key) = &config.api_key {
+        if let Some(problem) = key.header_problem() {
+            let message = format!("the API key in {} {problem}", key.variable);
+            return Err(codes::global(codes::CONFIG, message).with_help(
+                "the key is sent in the `Authorization` header, which cannot hold line breaks or other control \
+characters; check how the variable was set (a key file with a line break inside?); the key is not printed",
+            ));
+        }
     }
+    let redactor = safe::Redactor::new(config.api_key.as_ref().map(|k| k.secret()));
+    Http::new(config).map_err(|e| {
+        let help = safe::visible(&redactor.redact(&e), false).into_owned();
+        codes::global(codes::CONFIG, "cannot create the HTTP client").with_help(help)
+    })
 }
 
 impl Backend for LlmBackend {

@@ -85,14 +85,44 @@ fn llama_fields(config: &LlmConfig, grammar: Option<&str>) -> Value {
     fields
 }
 
+/// Version of the answer cache's key and entry format; part of every cache key.
+pub const CACHE_FORMAT: u32 = 2;
+
 /// Returns the content address of a request: sha256 of the prompt version and the body
 /// (model, preset shape, messages with the instruction). The key is never part of a body.
-pub fn cache_key(body: &Value) -> String {
+/// It names record files (`--record`, `--replay`), which do not depend on the server.
+pub fn request_key(body: &Value) -> String {
     let mut hasher = Sha256::new();
     hasher.update(PROMPT_VERSION.as_bytes());
     hasher.update(b"\n");
     hasher.update(body.to_string().as_bytes());
-    hasher.finalize().iter().map(|b| format!("{b:02x}")).collect()
+    hex(&hasher.finalize())
+}
+
+/// Returns the answer cache's key of a request: sha256 of the cache format, the endpoint
+/// (base URL and path), the preset, the prompt version and the body (model, sampling
+/// settings, schema or grammar, the whole conversation). A second server with the same
+/// model has other keys, so it is asked rather than answered from the first one's cache.
+pub fn cache_key(config: &LlmConfig, body: &Value) -> String {
+    let endpoint = config.endpoint();
+    let endpoint = reqwest::Url::parse(&endpoint).map_or(endpoint, |u| u.to_string());
+    let mut hasher = Sha256::new();
+    let head = format!(
+        "normnav-llm-cache-{CACHE_FORMAT}\n{endpoint}\n{}\n{PROMPT_VERSION}\n",
+        config.preset.name()
+    );
+    hasher.update(head.as_bytes());
+    hasher.update(body.to_string().as_bytes());
+    hex(&hasher.finalize())
+}
+
+/// Returns the sha256 of a text, in hex.
+pub fn sha256_hex(text: &str) -> String {
+    hex(&Sha256::digest(text.as_bytes()))
+}
+
+fn hex(bytes: &[u8]) -> String {
+    bytes.iter().map(|b| format!("{b:02x}")).collect()
 }
 
 #[cfg(test)]
@@ -130,9 +160,22 @@ mod tests {
             &[Message::new("user", "a")],
             None,
         );
-        assert_ne!(cache_key(&a), cache_key(&b));
-        assert_ne!(cache_key(&a), cache_key(&c));
-        assert_eq!(cache_key(&a), cache_key(&a.clone()));
-        assert_eq!(cache_key(&a).len(), 64);
+        assert_ne!(request_key(&a), request_key(&b));
+        assert_ne!(request_key(&a), request_key(&c));
+        assert_eq!(request_key(&a), request_key(&a.clone()));
+        assert_eq!(request_key(&a).len(), 64);
+    }
+
+    #[test]
+    fn cache_keys_depend_on_the_server_too() {
+        let m = [Message::new("user", "a")];
+        let one = config(Preset::LlamaCpp);
+        let two = LlmConfig::new("http://127.0.0.1:2/v1", "m", Preset::LlamaCpp);
+        let (b1, b2) = (body(&one, &m, None), body(&two, &m, None));
+        assert_eq!(b1, b2, "the same model and conversation");
+        assert_eq!(request_key(&b1), request_key(&b2));
+        assert_ne!(cache_key(&one, &b1), cache_key(&two, &b2));
+        assert_eq!(cache_key(&one, &b1), cache_key(&one.clone(), &b1));
+        assert_ne!(cache_key(&one, &b1), request_key(&b1));
     }
 }

@@ -1,18 +1,21 @@
 //! One `parse` call: the prompt built once, then per instruction the exchange with the
-//! model, the checks and the repair rounds.
+//! model, the checks and the repair rounds; the file's time budget and the circuit
+//! breaker span the whole call.
 
 use super::answer::{parse_answer, parse_envelope, EnvelopeError, Reply};
-use super::cache::{self, Record, RecordedRequest, RecordedResponse};
+use super::cache::{self, Lookup, Origin, Record, RecordedRequest, RecordedResponse};
 use super::check::{judge, Verdict};
-use super::client::{Exchange, Fault};
+use super::client::{Breaker, Exchange, Fault, Limits, MAX_REDIRECTS};
 use super::codes;
-use super::config::{LlmConfig, Mode};
+use super::config::{compact_number, LlmConfig, Mode};
 use super::prompt::{named_classes, Message, Prompt, Style, PROMPT_VERSION};
+use super::safe::{visible, Redactor};
 use super::{gbnf, request, LlmBackend, Trace};
 use crate::{Instruction, SentenceResult, Tuple};
 use compiler::model::Context;
-use grammar::{Diagnostic, Label};
+use grammar::{Diagnostic, Label, Severity};
 use serde_json::Value;
+use std::time::{Duration, Instant};
 
 /// The state of one `parse` call.
 pub(super) struct Session<'a> {
@@ -21,10 +24,13 @@ pub(super) struct Session<'a> {
     prompt: Prompt,
     grammar: Option<String>,
     notes: Vec<Diagnostic>,
+    /// When the file's time budget ends (`--deadline`).
+    file_end: Option<Instant>,
 }
 
 impl<'a> Session<'a> {
-    /// Builds the prompt (and grammar) for the context's ontology.
+    /// Builds the prompt (and grammar) for the context's ontology; starts the file's
+    /// budget and a closed circuit breaker.
     pub(super) fn new(backend: &'a mut LlmBackend, ctx: &'a Context) -> Self {
         let style = if backend.config.grammar {
             Style::RuleText
@@ -32,16 +38,21 @@ impl<'a> Session<'a> {
             Style::Json
         };
         let grammar = backend.config.grammar.then(|| gbnf::rule_grammar(&ctx.ontology));
+        backend.fatal = None;
+        backend.breaker = Breaker::new(backend.config.breaker_threshold);
+        let file_end = backend.config.file_deadline.map(|d| Instant::now() + d);
         Session {
             prompt: Prompt::new(&ctx.ontology, style),
             backend,
             ctx,
             grammar,
             notes: Vec::new(),
+            file_end,
         }
     }
 
-    /// Parses one instruction, recording a trace; the API key is scrubbed from the result.
+    /// Parses one instruction, recording a trace; the API key is redacted from the result
+    /// and control characters in diagnostics are escaped.
     pub(super) fn parse_one(&mut self, ins: &Instruction) -> SentenceResult {
         let mut trace = Trace {
             sentence: ins.sentence.clone(),
@@ -54,13 +65,19 @@ impl<'a> Session<'a> {
         };
         let mut result = self.run(ins, &mut trace);
         result.diagnostics.append(&mut self.notes);
-        let config = &self.backend.config;
+        let redactor = &self.backend.redactor;
         result.diagnostics = result
             .diagnostics
             .into_iter()
-            .map(|d| scrub_diagnostic(config, d))
+            .map(|d| clean_diagnostic(redactor, d))
             .collect();
-        trace.answers = trace.answers.iter().map(|a| super::scrub_secret(config, a)).collect();
+        for answer in &mut trace.answers {
+            redactor.redact_string(answer);
+        }
+        let objects = trace.first.iter_mut().chain(result.rules.iter_mut());
+        for object in objects.filter_map(|t| t.object.as_mut()) {
+            redactor.redact_string(object);
+        }
         self.backend.traces.push(trace);
         result
     }
@@ -75,8 +92,10 @@ impl<'a> Session<'a> {
         // A refusal of a sentence that names known classes is questioned once (a repair round).
         let named = named_classes(&self.ctx.ontology, &ins.sentence);
         let mut challenged = false;
+        // Why the previous answer went back to the model, for a cache or replay miss.
+        let mut sent_back: Option<String> = None;
         for round in 0..=rounds {
-            let reply = match self.ask(&messages, ins, round, trace) {
+            let reply = match self.ask(&messages, ins, round, trace, sent_back.as_deref()) {
                 Ok(reply) => reply,
                 Err(d) => return self.fault(ins, d),
             };
@@ -91,6 +110,7 @@ impl<'a> Session<'a> {
                 Verdict::Accepted { tuples, .. } => return accepted(ins, tuples),
                 Verdict::Refused(_) if round < rounds && !challenged && !named.is_empty() => {
                     challenged = true;
+                    sent_back = Some("was a refusal, which went back to the model once".into());
                     messages.push(Message::new("assistant", reply.content));
                     messages.push(self.prompt.challenge(&ins.sentence, &named));
                 }
@@ -100,7 +120,10 @@ impl<'a> Session<'a> {
                 } if round == rounds => {
                     return failed(ins, repair_failed(ins, rounds, &reply.content, diagnostics, &problems))
                 }
-                Verdict::Problems { problems, .. } => {
+                Verdict::Problems {
+                    problems, diagnostics, ..
+                } => {
+                    sent_back = Some(why_sent_back(&diagnostics, &problems));
                     messages.push(Message::new("assistant", reply.content));
                     messages.push(self.prompt.repair(&ins.sentence, &problems));
                 }
@@ -110,10 +133,39 @@ impl<'a> Session<'a> {
     }
 
     fn fault(&mut self, ins: &Instruction, diagnostic: Diagnostic) -> SentenceResult {
-        if [codes::CONNECT, codes::TIMEOUT, codes::AUTH].contains(&diagnostic.code) {
-            self.backend.fatal = Some(diagnostic.clone());
+        let stops = [
+            codes::CONNECT,
+            codes::TIMEOUT,
+            codes::AUTH,
+            codes::BUDGET,
+            codes::CONFIG,
+        ];
+        let mut diagnostics = vec![diagnostic.clone()];
+        if stops.contains(&diagnostic.code) {
+            self.backend.fatal = Some(diagnostic);
+        } else if self.backend.breaker.is_open() && self.backend.fatal.is_none() {
+            let open = self.breaker_diagnostic(ins);
+            self.backend.fatal = Some(open.clone());
+            diagnostics.push(open);
         }
-        failed(ins, vec![diagnostic])
+        failed(ins, diagnostics)
+    }
+
+    fn breaker_diagnostic(&self, ins: &Instruction) -> Diagnostic {
+        let config = &self.backend.config;
+        let message = format!(
+            "stopped asking the LLM server at `{}` after {} failed attempts in a row",
+            config.base_url,
+            self.backend.breaker.failures()
+        );
+        let help = format!(
+            "the circuit breaker opens after {} consecutive failed attempts (HTTP 429, 5xx, timeouts) across the \
+file, so a failing server is not asked again for every instruction; the remaining instructions are not sent. \
+Compile again when the server is back (answers so far are cached); `circuit_breaker` in the `--llm-config` file \
+changes the threshold (0 turns the breaker off)",
+            config.breaker_threshold
+        );
+        codes::at(codes::BREAKER, message, ins.span, "the server failed again here").with_help(help)
     }
 
     /// Sends one conversation (or looks it up) and returns the model's reply.
@@ -123,37 +175,34 @@ impl<'a> Session<'a> {
         ins: &Instruction,
         round: u32,
         trace: &mut Trace,
+        sent_back: Option<&str>,
     ) -> Result<Reply, Diagnostic> {
         let body = request::body(&self.backend.config, messages, self.grammar.as_deref());
-        let key = request::cache_key(&body);
+        let record_key = request::request_key(&body);
+        let cache_key = request::cache_key(&self.backend.config, &body);
         trace.requests += 1;
         let config = &self.backend.config;
         let (exchange, fresh) = match &config.mode {
-            Mode::Replay(dir) => match cache::read_record(dir, &key) {
+            Mode::Replay(dir) => match cache::read_record(dir, &record_key) {
                 Some(record) => (record.response.exchange(), false),
                 None => {
-                    return Err(miss(
-                        codes::REPLAY_MISS,
-                        ins,
-                        &format!("`{}` has no recorded exchange `{key}`", dir.display()),
-                    ))
+                    let why = format!("`{}` has no recorded exchange `{record_key}`", dir.display());
+                    return Err(miss(codes::REPLAY_MISS, ins, sent_back, &why));
                 }
             },
-            Mode::Offline => match config.cache_dir.as_deref().and_then(|d| cache::read_cached(d, &key)) {
-                Some(body) => (ok_exchange(body), false),
-                None => {
-                    return Err(miss(
-                        codes::CACHE_MISS,
-                        ins,
-                        "the cache has no answer for it (model, prompt version and instruction)",
-                    ))
+            Mode::Offline => match config.cache_dir.as_deref().map(|d| cache::read_cached(d, &cache_key)) {
+                Some(Lookup::Hit(body)) => (ok_exchange(body), false),
+                Some(Lookup::Corrupt(why)) => return Err(corrupt(ins, &why, Severity::Error)),
+                Some(Lookup::Miss) | None => {
+                    let why = "the cache has no answer for it (server, model, prompt version and instruction)";
+                    return Err(miss(codes::CACHE_MISS, ins, sent_back, why));
                 }
             },
-            Mode::Online => self.fetch(&body, &key, ins, round, trace)?,
+            Mode::Online => self.fetch(&body, &record_key, &cache_key, ins, round, trace)?,
         };
         let reply = reply_of(&self.backend.config, &exchange, ins)?;
         if fresh {
-            self.store(&key, &ins.sentence, &exchange.body);
+            self.store(&cache_key, &ins.sentence, &exchange.body);
         }
         Ok(reply)
     }
@@ -162,7 +211,8 @@ impl<'a> Session<'a> {
     fn fetch(
         &mut self,
         body: &Value,
-        key: &str,
+        record_key: &str,
+        cache_key: &str,
         ins: &Instruction,
         round: u32,
         trace: &mut Trace,
@@ -170,8 +220,10 @@ impl<'a> Session<'a> {
         let backend = &mut *self.backend;
         let config = &backend.config;
         let cached = config.cache_dir.as_deref().filter(|_| config.record_dir.is_none());
-        if let Some(hit) = cached.and_then(|d| cache::read_cached(d, key)) {
-            return Ok((ok_exchange(hit), false));
+        match cached.map(|d| cache::read_cached(d, cache_key)) {
+            Some(Lookup::Hit(hit)) => return Ok((ok_exchange(hit), false)),
+            Some(Lookup::Corrupt(why)) => self.notes.push(corrupt(ins, &why, Severity::Warning)),
+            Some(Lookup::Miss) | None => {}
         }
         let Some(http) = backend.http.as_ref() else {
             return Err(codes::at(
@@ -181,16 +233,20 @@ impl<'a> Session<'a> {
                 "not sent",
             ));
         };
+        let limits = Limits {
+            request: config.request_deadline(),
+            file_end: self.file_end,
+        };
         let sleep = &mut backend.sleep;
         let mut wait = |d| {
             trace.waits.push(d);
             sleep(d);
         };
         let exchange = http
-            .post_with_retries(body, &config.retry, &mut wait)
+            .post_with_retries(body, &config.retry, &limits, &mut backend.breaker, &mut wait)
             .map_err(|f| fault_diagnostic(config, &f, ins))?;
         if let Some(dir) = &config.record_dir {
-            let record = record_of(config, key, ins, round, body, &exchange);
+            let record = record_of(config, &backend.redactor, record_key, ins, round, body, &exchange);
             if let Err(e) = cache::write_record(dir, &record) {
                 self.notes.push(write_warning(ins, "record", &e));
             }
@@ -201,14 +257,52 @@ impl<'a> Session<'a> {
     fn store(&mut self, key: &str, sentence: &str, body: &str) {
         let config = &self.backend.config;
         let Some(dir) = &config.cache_dir else { return };
-        let body = super::scrub_secret(config, body);
-        if let Err(e) = cache::write_cached(dir, key, &config.model, sentence, &body) {
+        let body = self.backend.redactor.redact(body);
+        let origin = Origin {
+            base_url: &config.base_url,
+            preset: config.preset.name(),
+            model: &config.model,
+            instruction: sentence,
+        };
+        if let Err(e) = cache::write_cached(dir, key, origin, &body) {
             let span = grammar::Span::default();
             self.notes.push(
                 Diagnostic::warning(codes::CACHE_WRITE, "cannot write the LLM answer cache", span, "").with_help(e),
             );
         }
     }
+}
+
+/// Says why an answer went back to the model: the checker's codes, or the first problem.
+fn why_sent_back(diagnostics: &[Diagnostic], problems: &[String]) -> String {
+    let mut codes: Vec<&str> = diagnostics.iter().map(|d| d.code).collect();
+    codes.dedup();
+    if codes.is_empty() {
+        let first = problems.first().map_or("unusable", String::as_str);
+        format!("was unusable ({}), and went back to the model", excerpt(first))
+    } else {
+        format!(
+            "was refused by the checker ({}), and went back to the model",
+            codes.join(", ")
+        )
+    }
+}
+
+fn corrupt(ins: &Instruction, why: &str, severity: Severity) -> Diagnostic {
+    let sentence = excerpt(&ins.sentence);
+    let (message, help) = match severity {
+        Severity::Error => (
+            format!("the cached answer for `{sentence}` failed its integrity check and was not used"),
+            format!("{why}; run once with the server to ask again (the entry is replaced), or delete the file"),
+        ),
+        _ => (
+            format!("the cached answer for `{sentence}` failed its integrity check; asking the server instead"),
+            format!("{why}; the entry is replaced by the server's answer"),
+        ),
+    };
+    let mut d = codes::at(codes::CACHE_CORRUPT, message, ins.span, "cached answer not used").with_help(help);
+    d.severity = severity;
+    d
 }
 
 fn ok_exchange(body: String) -> Exchange {
@@ -219,9 +313,26 @@ fn ok_exchange(body: String) -> Exchange {
     }
 }
 
-fn record_of(config: &LlmConfig, key: &str, ins: &Instruction, round: u32, body: &Value, ex: &Exchange) -> Record {
+/// Returns the record of an exchange, with the key redacted from the request (the history
+/// of a repair round carries the model's earlier answers), the headers and the body.
+fn record_of(
+    config: &LlmConfig,
+    redactor: &Redactor,
+    key: &str,
+    ins: &Instruction,
+    round: u32,
+    body: &Value,
+    ex: &Exchange,
+) -> Record {
     let endpoint = config.endpoint();
     let path = reqwest::Url::parse(&endpoint).map_or(endpoint, |u| u.path().to_string());
+    let mut request_body = body.clone();
+    redactor.redact_value(&mut request_body);
+    let headers = ex
+        .headers
+        .iter()
+        .map(|(k, v)| (k.clone(), redactor.redact(v).into_owned()))
+        .collect();
     Record {
         key: key.to_string(),
         prompt_version: PROMPT_VERSION.to_string(),
@@ -231,12 +342,12 @@ fn record_of(config: &LlmConfig, key: &str, ins: &Instruction, round: u32, body:
         round,
         request: RecordedRequest {
             path,
-            body: body.clone(),
+            body: request_body,
         },
         response: RecordedResponse {
             status: ex.status,
-            headers: ex.headers.clone(),
-            body: super::scrub_secret(config, &ex.body),
+            headers,
+            body: redactor.redact(&ex.body).into_owned(),
         },
     }
 }
@@ -286,6 +397,7 @@ fn status_diagnostic(config: &LlmConfig, ex: &Exchange, ins: &Instruction) -> Di
     let server = server_message(&ex.body);
     let label = format!("HTTP {status}");
     match status {
+        300..=399 => redirect_diagnostic(config, ex, ins),
         401 | 403 => {
             let message = format!(
                 "the LLM server at `{}` rejected the credentials (HTTP {status})",
@@ -331,6 +443,44 @@ fn status_diagnostic(config: &LlmConfig, ex: &Exchange, ins: &Instruction) -> Di
     }
 }
 
+/// A redirect that was not followed: to another origin, or too many within the origin.
+fn redirect_diagnostic(config: &LlmConfig, ex: &Exchange, ins: &Instruction) -> Diagnostic {
+    let status = ex.status;
+    let endpoint = reqwest::Url::parse(&config.endpoint()).ok();
+    let location = ex.header("location").map(|l| {
+        endpoint
+            .as_ref()
+            .and_then(|e| e.join(l).ok())
+            .map_or_else(|| l.to_string(), |u| u.to_string())
+    });
+    let target = location.as_deref().and_then(|l| reqwest::Url::parse(l).ok());
+    let same_origin = matches!((&endpoint, &target), (Some(e), Some(t)) if e.origin() == t.origin());
+    let message = format!(
+        "the LLM server at `{}` redirected the request (HTTP {status})",
+        config.base_url
+    );
+    let help = match (&location, same_origin) {
+        (Some(l), false) => format!(
+            "the server redirected to {}; normc does not follow redirects to another origin (scheme, host and \
+port), since the request carries the prompt and the API key; if that server is the right one, give it with `--llm`",
+            excerpt(l)
+        ),
+        (Some(l), true) => format!(
+            "the server kept redirecting (last to {}); normc follows at most {MAX_REDIRECTS} redirects within the \
+server's origin",
+            excerpt(l)
+        ),
+        (None, _) => "the redirect has no `Location`; check the URL given with `--llm`".to_string(),
+    };
+    codes::at(
+        codes::REDIRECT,
+        message,
+        ins.span,
+        format!("HTTP {status}, not followed"),
+    )
+    .with_help(help)
+}
+
 fn fault_diagnostic(config: &LlmConfig, fault: &Fault, ins: &Instruction) -> Diagnostic {
     let base = &config.base_url;
     let tries = config.retry.max_retries + 1;
@@ -343,8 +493,35 @@ fn fault_diagnostic(config: &LlmConfig, fault: &Fault, ins: &Instruction) -> Dia
                 config.connect_timeout.as_secs_f64(),
                 config.read_timeout.as_secs_f64()
             )),
+        Fault::Deadline(limit) => codes::at(
+            codes::TIMEOUT,
+            format!("the LLM server at `{base}` did not finish its answer within the request deadline of {} s", seconds(*limit)),
+            ins.span,
+            "no answer",
+        )
+        .with_help(format!(
+            "the response was still arriving when the deadline passed (a server that sends slowly is cut off, and not \
+asked again); raise it with `--request-deadline` (by default twice `--timeout`, which is {} s here); the remaining \
+instructions are not sent",
+            seconds(config.read_timeout)
+        )),
+        Fault::Budget(what) => {
+            let budget = config.file_deadline.map_or_else(|| "?".to_string(), seconds);
+            codes::at(
+                codes::BUDGET,
+                format!("the time budget of the instruction file ran out (`--deadline {budget}`)"),
+                ins.span,
+                "no answer",
+            )
+            .with_help(format!(
+                "it ran out {what}; the remaining instructions are not sent; raise `--deadline`, or compile again \
+(answers so far are cached)"
+            ))
+        }
         Fault::TooLarge(max) => codes::at(codes::TOO_LARGE, format!("the LLM server's response is larger than {max} bytes"), ins.span, "answer dropped")
             .with_help("an answer for one instruction is a few hundred bytes; check the URL and the server (`max_response_bytes` in the config file raises the cap)"),
+        Fault::Request(detail) => codes::at(codes::CONFIG, format!("cannot build the request to `{base}`"), ins.span, "not sent")
+            .with_help(format!("{}; check the API key variable and the URL", excerpt(detail))),
     }
 }
 
@@ -361,18 +538,38 @@ fn server_message(body: &str) -> String {
     format!("`{}`", excerpt(&message.unwrap_or_else(|| body.to_string())))
 }
 
-/// Returns at most 200 characters of a text, on one line.
-fn excerpt(text: &str) -> String {
-    let one_line: String = text.split_whitespace().collect::<Vec<_>>().join(" ");
-    match one_line.char_indices().nth(200) {
-        Some((cut, _)) => format!("{}...", &one_line[..cut]),
-        None => one_line,
-    }
+/// Prints a duration in seconds briefly.
+fn seconds(d: Duration) -> String {
+    compact_number((d.as_secs_f64() * 1000.0).round() / 1000.0)
 }
 
-fn miss(code: &'static str, ins: &Instruction, why: &str) -> Diagnostic {
-    let message = format!("no stored answer for `{}`", excerpt(&ins.sentence));
-    let help = format!("{why}; run once with a server (and `--record DIR` for replay files) to fill it");
+/// Returns at most 200 characters of a text, on one line, control characters escaped.
+fn excerpt(text: &str) -> String {
+    let one_line: String = text.split_whitespace().collect::<Vec<_>>().join(" ");
+    let short = match one_line.char_indices().nth(200) {
+        Some((cut, _)) => format!("{}...", &one_line[..cut]),
+        None => one_line,
+    };
+    visible(&short, false).into_owned()
+}
+
+/// A cache or replay miss; `sent_back` says why the previous answer went back to the
+/// model when this was a repair round (the stored answer exists, but was refused).
+fn miss(code: &'static str, ins: &Instruction, sent_back: Option<&str>, why: &str) -> Diagnostic {
+    let sentence = excerpt(&ins.sentence);
+    let (message, help) = match sent_back {
+        None => (
+            format!("no stored answer for `{sentence}`"),
+            format!("{why}; run once with a server (and `--record DIR` for replay files) to fill it"),
+        ),
+        Some(previous) => (
+            format!("the stored answer for `{sentence}` {previous}; there is no stored answer to that repair request"),
+            format!(
+                "{why}; the answers were stored by a run with other repair settings or one that stopped early; run \
+once with a server (and `--record DIR` for replay files) to fill it"
+            ),
+        ),
+    };
     codes::at(code, message, ins.span, "not answered").with_help(help)
 }
 
@@ -386,8 +583,9 @@ fn write_warning(ins: &Instruction, what: &str, error: &str) -> Diagnostic {
     .with_help(error.to_string())
 }
 
+/// The diagnostic of an instruction not sent because of an earlier fault; it names the instruction.
 fn skipped(fatal: &Diagnostic, ins: &Instruction) -> Diagnostic {
-    let message = format!("not sent: {}", fatal.message);
+    let message = format!("not sent: `{}`: {}", excerpt(&ins.sentence), fatal.message);
     let d = codes::at(fatal.code, message, ins.span, "not sent");
     d.with_help("an earlier instruction met this fault; fix it and compile again")
 }
@@ -429,11 +627,13 @@ fn relabel(mut diagnostic: Diagnostic, ins: &Instruction) -> Diagnostic {
     diagnostic
 }
 
-fn scrub_diagnostic(config: &LlmConfig, mut d: Diagnostic) -> Diagnostic {
-    d.message = super::scrub_secret(config, &d.message);
-    d.help = d.help.map(|h| super::scrub_secret(config, &h));
+/// Redacts the API key and escapes control characters (a help keeps its line breaks).
+fn clean_diagnostic(redactor: &Redactor, mut d: Diagnostic) -> Diagnostic {
+    let clean = |text: &str, newlines: bool| visible(&redactor.redact(text), newlines).into_owned();
+    d.message = clean(&d.message, false);
+    d.help = d.help.map(|h| clean(&h, true));
     for label in &mut d.labels {
-        label.message = super::scrub_secret(config, &label.message);
+        label.message = clean(&label.message, false);
     }
     d
 }
