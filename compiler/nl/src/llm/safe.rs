@@ -129,12 +129,14 @@ impl Redactor {
     /// checker quotes the start of a name, a server may cut the key), the longest.
     fn match_chars(&self, text: &str, start: usize) -> Option<usize> {
         let lead = text[start..].chars().next()?;
-        if !matches!(lead, '\\' | '%' | '&') && !self.secret.iter().any(|c| same(lead, *c)) {
-            return None;
-        }
+        let escaped = matches!(lead, '\\' | '%' | '&');
         let need = MIN_FRAGMENT.min(self.secret.len());
         let mut best: Option<usize> = None;
         for from in 0..=(self.secret.len() - need) {
+            // A run can only start where the key has this character (or an escape starts).
+            if !escaped && !same(lead, self.secret[from]) {
+                continue;
+            }
             let mut at = start;
             let mut matched = 0;
             for &c in &self.secret[from..] {
