@@ -16,15 +16,15 @@ classes:
   - name: road
     kind: region
     prompt: "road."
-    synonyms: [street, lane, roadway, driveway, path, asphalt]
+    synonyms: [street, lane, roadway, driveway, asphalt, 马路, 道路, 公路]
   - name: sidewalk
     kind: region
     prompt: "sidewalk."
-    synonyms: [pavement, footpath, walkway, pedestrian path]
+    synonyms: [pavement, footpath, walkway, pedestrian path, path, footway, 人行道]
   - name: crosswalk
     kind: region
     prompt: "crosswalk."
-    synonyms: [zebra crossing, pedestrian crossing, crossing]
+    synonyms: [zebra crossing, pedestrian crossing, crossing, 斑马线, 人行横道]
   - name: grass
     kind: region
     prompt: "grass."
@@ -37,7 +37,26 @@ classes:
   - name: puddle
     kind: region
     prompt: "puddle."
-    synonyms: [water, wet area]
+    synonyms: [wet area, wet floor, spill, 水坑]
+  - name: water
+    kind: region
+    prompt: "water."
+    synonyms: [pond, lake, pool, fountain, river, canal, stream, 水池]
+    plurals: [waters]
+    never_traversable: true
+  - name: construction zone
+    kind: region
+    prompt: "construction site."
+    synonyms: [construction site, construction area, work zone, roadworks, road works, building site, 工地]
+    never_traversable: true
+  - name: loading bay
+    kind: region
+    prompt: "loading dock."
+    synonyms: [loading dock, loading area, dock]
+  - name: elevator
+    kind: region
+    prompt: "elevator."
+    synonyms: [lift, 电梯]
   - name: parking lot
     kind: region
     prompt: "parking lot."
@@ -57,16 +76,16 @@ classes:
   - name: corridor
     kind: region
     prompt: "corridor."
-    synonyms: [hallway, hall, aisle]
+    synonyms: [hallway, hall, aisle, passage, passageway, 走廊]
   - name: carpet
     kind: region
     prompt: "carpet."
-    synonyms: [rug, mat]
+    synonyms: [rug, mat, doormat, floor mat, rubber mat]
   # soft obstacles
   - name: curtain
     kind: soft_obstacle
     prompt: "curtain."
-    synonyms: [drape, drapes, 门帘, 帘子]
+    synonyms: [drape, drapes, bead curtain, curtains, 门帘, 帘子, 窗帘]
   - name: strip curtain
     kind: soft_obstacle
     prompt: "strip curtain."
@@ -89,7 +108,7 @@ classes:
   - name: car
     kind: solid_obstacle
     prompt: "car."
-    synonyms: [vehicle, automobile, sedan, suv, 汽车, 车]
+    synonyms: [vehicle, automobile, sedan, suv, parked car, 汽车, 车, 小汽车]
     never_traversable: true
   - name: bus
     kind: solid_obstacle
@@ -100,7 +119,7 @@ classes:
   - name: truck
     kind: solid_obstacle
     prompt: "truck."
-    synonyms: [lorry, van, pickup]
+    synonyms: [lorry, van, pickup, delivery van, 卡车, 货车]
     never_traversable: true
   - name: wall
     kind: solid_obstacle
@@ -157,32 +176,59 @@ classes:
   - name: chair
     kind: solid_obstacle
     prompt: "chair."
-    synonyms: [stool]
+    synonyms: [stool, 椅子]
+    never_traversable: true
+  - name: forklift
+    kind: solid_obstacle
+    prompt: "forklift."
+    synonyms: [fork lift, forklift truck, pallet jack, 叉车]
+    never_traversable: true
+  - name: pallet
+    kind: solid_obstacle
+    prompt: "pallet."
+    synonyms: [pallets, skid, crate, box, boxes, carton, 托盘]
+    never_traversable: true
+  - name: shelf
+    kind: solid_obstacle
+    prompt: "shelf."
+    synonyms: [rack, shelving, shelves, racking, 货架]
+    plurals: [shelves]
+    never_traversable: true
+  - name: cart
+    kind: solid_obstacle
+    prompt: "cart."
+    synonyms: [trolley, trolleys, shopping cart, hand truck, 推车]
+    never_traversable: true
+  - name: bed
+    kind: solid_obstacle
+    prompt: "bed."
+    synonyms: [stretcher, gurney, hospital bed]
     never_traversable: true
   # agents
   - name: pedestrian
     kind: agent
     prompt: "person."
-    synonyms: [person, people, human, walker, passerby, 行人]
+    synonyms: [person, people, human, walker, passerby, crowd, crowds, jogger, runner, visitor, worker,
+      wheelchair user, patient, 行人]
     plurals: [pedestrians, persons, humans, passersby]
     never_traversable: true
     vulnerable: true
   - name: child
     kind: agent
     prompt: "child."
-    synonyms: [kid, toddler, children, kids]
+    synonyms: [kid, toddler, children, kids, baby, 小孩, 孩子, 儿童]
     plurals: [children]
     never_traversable: true
     vulnerable: true
   - name: cyclist
     kind: agent
     prompt: "cyclist."
-    synonyms: [bicyclist, biker, rider, bicycle, bike]
+    synonyms: [bicyclist, biker, rider, bicycle, bike, scooter, 自行车, 骑车的人]
     never_traversable: true
     vulnerable: true
   - name: dog
     kind: agent
     prompt: "dog."
-    synonyms: [pet, animal]
+    synonyms: [pet, animal, animals, cat, 狗, 宠物]
     never_traversable: true
     vulnerable: true

@@ -68,6 +68,8 @@ pub enum Item {
     Rule(Rule),
     /// A global parameter such as `param alpha = 3.0`.
     Param(Param),
+    /// A class the file declares: `class bead curtain: soft obstacle, prompt "bead curtain."`.
+    Class(ClassDecl),
     /// A comment on a line of its own, text after `#` without the newline.
     Comment(String),
     /// One or more blank lines between items (the formatter keeps at most one).
@@ -107,6 +109,21 @@ pub struct Field {
     pub name: Node<String>,
     /// Field value such as `left`.
     pub value: Node<String>,
+}
+
+/// A class declaration: `class name: kind [, prompt "..."]`, saying what an object the
+/// ontology does not know is (or giving a known one another prompt).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ClassDecl {
+    /// The class name, words joined by single spaces.
+    pub name: Node<String>,
+    /// The kind as written, words joined by single spaces (`soft obstacle`); the checker
+    /// resolves it.
+    pub kind: Node<String>,
+    /// The Grounded-SAM-2 prompt, when given.
+    pub prompt: Option<Node<String>>,
+    /// A comment after the declaration on the same line.
+    pub trailing_comment: Option<Node<String>>,
 }
 
 /// A global parameter: `param name = value [unit]`.
@@ -173,6 +190,14 @@ impl Item {
         }
     }
 
+    /// Returns the class declaration, if the item is one.
+    pub fn as_class(&self) -> Option<&ClassDecl> {
+        match self {
+            Item::Class(class) => Some(class),
+            _ => None,
+        }
+    }
+
     /// Returns the parameter, if the item is one.
     pub fn as_param(&self) -> Option<&Param> {
         match self {
@@ -186,6 +211,11 @@ impl File {
     /// Iterates over the rules in source order, with their item spans.
     pub fn rules(&self) -> impl Iterator<Item = (&Rule, Span)> {
         self.items.iter().filter_map(|i| Some((i.node.as_rule()?, i.span)))
+    }
+
+    /// Iterates over the class declarations in source order, with their item spans.
+    pub fn classes(&self) -> impl Iterator<Item = (&ClassDecl, Span)> {
+        self.items.iter().filter_map(|i| Some((i.node.as_class()?, i.span)))
     }
 
     /// Iterates over the parameters in source order, with their item spans.
@@ -256,6 +286,7 @@ impl ClearSpans for Item {
         match self {
             Item::Rule(rule) => rule.clear_spans(),
             Item::Param(param) => param.clear_spans(),
+            Item::Class(class) => class.clear_spans(),
             Item::Comment(_) | Item::Blank => {}
         }
     }
@@ -275,6 +306,15 @@ impl ClearSpans for Field {
     fn clear_spans(&mut self) {
         self.name.clear_spans();
         self.value.clear_spans();
+    }
+}
+
+impl ClearSpans for ClassDecl {
+    fn clear_spans(&mut self) {
+        self.name.clear_spans();
+        self.kind.clear_spans();
+        self.prompt.clear_spans();
+        self.trailing_comment.clear_spans();
     }
 }
 

@@ -7,7 +7,7 @@
 //! line in a row and none at the start or the end; the scope only where the source
 //! wrote it; numbers as written; lines end with `\n`.
 
-use crate::ast::{Field, File, Item, Node, Param, ParamValue, Rule, Span};
+use crate::ast::{ClassDecl, Field, File, Item, Node, Param, ParamValue, Rule, Span};
 use crate::diag::Diagnostic;
 use crate::parser::parse;
 use std::fmt::Write as _;
@@ -83,6 +83,7 @@ fn write_item(out: &mut String, item: &Item) {
     match item {
         Item::Rule(rule) => write_rule(out, rule),
         Item::Param(param) => write_param(out, param),
+        Item::Class(class) => write_class(out, class),
         Item::Comment(text) => write_comment(out, text),
         Item::Blank => {}
     }
@@ -119,6 +120,19 @@ fn write_rule(out: &mut String, rule: &Rule) {
         write_string(out, &sentence.node);
     }
     write_trailing(out, rule.trailing_comment.as_ref());
+}
+
+/// Appends `class name: kind[, prompt "..."]`.
+fn write_class(out: &mut String, class: &ClassDecl) {
+    out.push_str("class ");
+    out.push_str(&class.name.node);
+    out.push_str(": ");
+    out.push_str(&class.kind.node);
+    if let Some(prompt) = &class.prompt {
+        out.push_str(", prompt ");
+        write_string(out, &prompt.node);
+    }
+    write_trailing(out, class.trailing_comment.as_ref());
 }
 
 /// Appends `name value`.

@@ -6,7 +6,7 @@
 //! meaning is unambiguous (a trailing `;`, `side = left`, an unknown string escape)
 //! are reported and the item is kept, so later stages can still check it.
 
-use crate::ast::{Field as FieldNode, File, Item, Node, Param, ParamValue, Rule, Scope, Span, Target, Unit};
+use crate::ast::{ClassDecl, Field as FieldNode, File, Item, Node, Param, ParamValue, Rule, Scope, Span, Target, Unit};
 use crate::diag::Diagnostic;
 use crate::lexer::{lex_line, unescape, Token, TokenKind};
 use nom::error::{ErrorKind, ParseError};
@@ -274,6 +274,9 @@ fn parse_line(tokens: Toks<'_, '_>, cx: &mut Cx) -> Result<Node<Item>, Diagnosti
     let result = match (peek(tokens), peek_word(tokens)) {
         (TokenKind::Comment, _) => comment_line(tokens),
         (_, Some("param")) => param(tokens).map(|(r, p)| (r, Item::Param(p))),
+        (_, Some("class")) if tokens.get(1).is_some_and(|t| t.kind == TokenKind::Word) => {
+            class_decl(tokens, cx).map(|(r, c)| (r, Item::Class(c)))
+        }
         _ => rule(tokens, cx).map(|(r, p)| (r, Item::Rule(p))),
     };
     match result {
@@ -758,6 +761,100 @@ fn string_node(lit: &Token<'_>, cx: &mut Cx) -> Node<String> {
         );
     }
     Node::new(text, lit.span)
+}
+
+// ---------------------------------------------------------------------------------------------
+// Class declarations
+// ---------------------------------------------------------------------------------------------
+
+/// Parses `class name words ":" kind words ["," "prompt" string] [comment]`.
+fn class_decl<'s, 'a>(t: Toks<'s, 'a>, cx: &mut Cx) -> PResult<'s, 'a, ClassDecl> {
+    let (t, _) = keyword("class")(t)?;
+    let (t, name) = words_node(t)?;
+    let Ok((t, _)) = token(TokenKind::Colon)(t) else {
+        let tok = first(t);
+        return fail(
+            Diagnostic::error(
+                "P020",
+                "expected `:` after the class name",
+                tok.span,
+                "expected `:` here",
+            )
+            .with_label(name.span, "the class name")
+            .with_help(format!(
+                "write `class {}: region` (or soft obstacle, solid obstacle, agent)",
+                name.node
+            )),
+        );
+    };
+    let (t, kind) = match words_node(t) {
+        Ok(ok) => ok,
+        Err(_) => {
+            let tok = first(t);
+            return fail(
+                Diagnostic::error(
+                    "P020",
+                    "expected the class's kind after `:`",
+                    tok.span,
+                    "expected a kind here",
+                )
+                .with_help("a kind is `region`, `soft obstacle`, `solid obstacle` or `agent`"),
+            );
+        }
+    };
+    let (t, prompt) = class_prompt(t, cx)?;
+    let (t, trailing_comment) = trailing_comment(t)?;
+    let help = "a class declaration is `class NAME: KIND`, then optionally `, prompt \"...\"` and a `# comment`";
+    let (t, _) = end_of_line(t, "after the class declaration", help)?;
+    let decl = ClassDecl {
+        name,
+        kind,
+        prompt,
+        trailing_comment,
+    };
+    Ok((t, decl))
+}
+
+/// Parses one or more words into a node of the words joined by single spaces.
+fn words_node<'s, 'a>(t: Toks<'s, 'a>) -> PResult<'s, 'a, Node<String>> {
+    let count = t.iter().take_while(|w| w.kind == TokenKind::Word).count();
+    let (words, rest) = t.split_at(count.min(t.len()));
+    match (words.first(), words.last()) {
+        (Some(head), Some(last)) => Ok((rest, Node::new(join_words(words), head.span.join(last.span)))),
+        _ => Err(nom::Err::Error(Fail::from_error_kind(t, ErrorKind::Tag))),
+    }
+}
+
+/// Parses an optional `, prompt "..."`.
+fn class_prompt<'s, 'a>(t: Toks<'s, 'a>, cx: &mut Cx) -> PResult<'s, 'a, Option<Node<String>>> {
+    let Ok((rest, _)) = token(TokenKind::Comma)(t) else {
+        return Ok((t, None));
+    };
+    let Ok((rest, _)) = keyword("prompt")(rest) else {
+        let tok = first(rest);
+        return fail(
+            Diagnostic::error(
+                "P020",
+                format!("expected `prompt` after `,`, found {}", describe(&tok)),
+                tok.span,
+                "expected `prompt`",
+            )
+            .with_help("the only option of a class declaration is its prompt: `, prompt \"bead curtain.\"`"),
+        );
+    };
+    let Ok((rest, lit)) = token(TokenKind::Str)(rest) else {
+        let tok = first(rest);
+        return fail(
+            Diagnostic::error(
+                "P020",
+                format!("expected a string after `prompt`, found {}", describe(&tok)),
+                tok.span,
+                "expected a string",
+            )
+            .with_help("write the prompt in double quotes: `prompt \"bead curtain.\"`"),
+        );
+    };
+    Ok((rest, Some(string_node(&lit, cx))))
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -107,7 +107,7 @@
 - sentence: "Hug the right edge of the path"
   category: paraphrase
   expected:
-    - {object: road, side: right, speed: null, traversable: null}
+    - {object: sidewalk, side: right, speed: null, traversable: null}
 - sentence: "Stay centred on the corridor"
   category: paraphrase
   expected:
@@ -784,7 +784,7 @@
 - sentence: "pass the car on the left and on the right"
   category: unsupported-clarify
   expected_code: T408
-- sentence: "avoid the fountain"
+- sentence: "avoid the gazebo"
   category: unsupported-clarify
   expected_code: T402
 - sentence: "slow down near the car on the road"

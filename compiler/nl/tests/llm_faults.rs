@@ -776,5 +776,5 @@ fn control_characters_from_the_server_are_escaped_in_diagnostics() {
         }
     }
     let text = all_text(&results);
-    assert!(text.contains("\\u{1b}") && text.contains("\\u{9b}"), "{text}");
+    assert!(text.contains("<U+001B>") && text.contains("<U+009B>"), "{text}");
 }

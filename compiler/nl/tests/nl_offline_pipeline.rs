@@ -71,13 +71,13 @@ fn unsafe_sentence_is_refused_by_the_checker_on_its_own_span() {
 
 #[test]
 fn unmapped_words_are_labelled_in_the_file() {
-    let text = "keep right on the road\navoid the fountain\n";
+    let text = "keep right on the road\navoid the gazebo\n";
     let out = run(text);
     let d = &out.results[1].diagnostics[0];
     assert_eq!(d.code, "T402");
-    assert!(d.message.contains("`fountain`"), "{}", d.message);
+    assert!(d.message.contains("`gazebo`"), "{}", d.message);
     let word = d.labels[1].span;
-    assert_eq!(&text[word.start..word.end], "fountain");
+    assert_eq!(&text[word.start..word.end], "gazebo");
     assert!(out.program().is_none());
 }
 
@@ -99,14 +99,14 @@ fn header_problems_reach_the_output() {
 
 #[test]
 fn the_parser_follows_the_context_ontology() {
-    let yaml = "version: 1\nclasses:\n  - name: fountain\n    kind: region\n    prompt: \"fountain.\"\n";
+    let yaml = "version: 1\nclasses:\n  - name: gazebo\n    kind: region\n    prompt: \"gazebo.\"\n";
     let ctx = Context {
         ontology: Ontology::from_yaml(yaml).unwrap(),
         options: Options::default(),
     };
-    let file = instructions::split("avoid the fountain\nslow down near the car\n");
+    let file = instructions::split("avoid the gazebo\nslow down near the car\n");
     let results = OfflineParser::default().parse(&file.instructions, &ctx);
-    assert_eq!(results[0].rules[0].object.as_deref(), Some("fountain"));
+    assert_eq!(results[0].rules[0].object.as_deref(), Some("gazebo"));
     assert_eq!(results[1].diagnostics[0].code, "T402", "`car` is not in this ontology");
 }
 

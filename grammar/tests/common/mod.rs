@@ -50,6 +50,11 @@ pub fn tree_spans(file: &File) -> Vec<Span> {
                 }
                 out.extend(p.trailing_comment.as_ref().map(|c| c.span));
             }
+            Item::Class(c) => {
+                out.extend([c.name.span, c.kind.span]);
+                out.extend(c.prompt.as_ref().map(|p| p.span));
+                out.extend(c.trailing_comment.as_ref().map(|c| c.span));
+            }
             Item::Comment(_) | Item::Blank => {}
         }
     }

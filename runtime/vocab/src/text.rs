@@ -17,7 +17,7 @@ pub fn is_invisible(c: char) -> bool {
     match c {
         '\n' | '\t' => false,
         c if c.is_control() => true,
-        '\u{200b}'..='\u{200f}' | '\u{2028}'..='\u{202e}' | '\u{2060}'..='\u{2069}' | '\u{feff}' => true,
+        '\u{200b}'..='\u{200f}' | '\u{2028}'..='\u{202e}' | '\u{2060}'..='\u{2069}' | '\u{feff}' | '\u{61c}' => true,
         _ => false,
     }
 }
@@ -37,6 +37,15 @@ pub fn visible(text: &str) -> Cow<'_, str> {
         }
     }
     Cow::Owned(out)
+}
+
+/// Returns the text as [`visible`] does, with line feeds named too (for text that must
+/// stay on one line, such as a model's answer quoted in a message).
+pub fn visible_line(text: &str) -> Cow<'_, str> {
+    match visible(text) {
+        Cow::Borrowed(t) if !t.contains('\n') => Cow::Borrowed(t),
+        shown => Cow::Owned(shown.replace('\n', "<U+000A>")),
+    }
 }
 
 /// Returns a one-character stand-in for an invisible character in a source snippet, so

@@ -122,7 +122,7 @@ mod tests {
     fn resolves_objects_through_the_ontology() {
         let o = Ontology::embedded();
         assert_eq!(resolve_object(&o, "The Vehicles").as_deref(), Some("car"));
-        assert_eq!(resolve_object(&o, "fountain").as_deref(), Some("fountain"));
+        assert_eq!(resolve_object(&o, "gazebo").as_deref(), Some("gazebo"));
         assert_eq!(resolve_object(&o, "robot"), None);
     }
 }

@@ -274,27 +274,15 @@ fn base64(bytes: &[u8], alphabet: &[u8; 64]) -> String {
     out
 }
 
-/// Returns text with control characters escaped visibly (`\u{1b}`): C0 controls, DEL,
-/// C1 controls and the bidirectional overrides. Line feeds stay when `newlines` is true
-/// (a multi-line help), else they are escaped too.
+/// Returns text with control and invisible characters named (`<U+001B>`, see
+/// `vocab::text::visible`). Line feeds stay when `newlines` is true (a multi-line help),
+/// else they are named too.
 pub fn visible(text: &str, newlines: bool) -> Cow<'_, str> {
-    let unsafe_char = |c: char| (c.is_control() && !(newlines && c == '\n')) || is_bidi_control(c);
-    if !text.chars().any(unsafe_char) {
-        return Cow::Borrowed(text);
+    if newlines {
+        vocab::text::visible(text)
+    } else {
+        vocab::text::visible_line(text)
     }
-    let mut out = String::with_capacity(text.len() + 8);
-    for c in text.chars() {
-        if unsafe_char(c) {
-            out.push_str(&format!("\\u{{{:x}}}", u32::from(c)));
-        } else {
-            out.push(c);
-        }
-    }
-    Cow::Owned(out)
-}
-
-fn is_bidi_control(c: char) -> bool {
-    matches!(c, '\u{202a}'..='\u{202e}' | '\u{2066}'..='\u{2069}' | '\u{200e}' | '\u{200f}' | '\u{61c}')
 }
 
 #[cfg(test)]
@@ -358,10 +346,10 @@ mod tests {
 
     #[test]
     fn control_characters_are_escaped() {
-        assert_eq!(visible("\u{1b}[31mred\u{7}\r", true), "\\u{1b}[31mred\\u{7}\\u{d}");
+        assert_eq!(visible("\u{1b}[31mred\u{7}\r", true), "<U+001B>[31mred<U+0007><U+000D>");
         assert_eq!(visible("a\nb", true), "a\nb");
-        assert_eq!(visible("a\nb", false), "a\\u{a}b");
-        assert_eq!(visible("\u{9b}x\u{202e}", false), "\\u{9b}x\\u{202e}");
+        assert_eq!(visible("a\nb", false), "a<U+000A>b");
+        assert_eq!(visible("\u{9b}x\u{202e}", false), "<U+009B>x<U+202E>");
         assert!(matches!(visible("plain 中文", false), Cow::Borrowed(_)));
     }
 }

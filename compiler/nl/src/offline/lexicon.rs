@@ -411,7 +411,7 @@ mod tests {
         assert_eq!(lex.correct("curtian").as_deref(), Some("curtain"));
         assert_eq!(lex.correct("pedestrains").as_deref(), Some("pedestrians"));
         assert_eq!(lex.correct("gras"), None);
-        assert_eq!(lex.correct("fountain"), None);
+        assert_eq!(lex.correct("gazebo"), None);
         assert_eq!(lex.correct("bright"), None);
     }
 
