@@ -17,8 +17,16 @@ pub fn compile(source: &Source, ctx: &Context) -> Compilation {
 
 /// Checks, lints and lowers an already parsed file, keeping the parser's diagnostics.
 pub fn compile_parsed(source: &Source, file: File, parse_diagnostics: Vec<Diagnostic>, ctx: &Context) -> Compilation {
+    // The file's class declarations extend the ontology before anything is resolved.
+    let (ontology, declare_diagnostics) = crate::check::classes::declare(&file, &ctx.ontology);
+    let declared = Context {
+        ontology,
+        options: ctx.options.clone(),
+    };
+    let ctx = &declared;
     let (checked, check_diagnostics) = check(&file, source, ctx);
     let mut diagnostics = parse_diagnostics;
+    diagnostics.extend(declare_diagnostics);
     diagnostics.extend(check_diagnostics);
     let input = LintInput {
         file: &file,

@@ -66,8 +66,9 @@ fn classes(rules: &[CheckedRule]) -> BTreeMap<&str, Kind> {
 /// Builds the vocabulary: every class of the ontology and every class a rule names, each
 /// with its kind, its prompt and every label that names it. A detector may report any of
 /// them: a solid obstacle or agent no rule names is still lethal, a region or soft obstacle
-/// no rule names has no effect, and both are reported as known classes, not unknown labels. The prompt asks for the named classes and for
-/// people (`vocab::people`), whatever the rules say.
+/// no rule names has no effect, and both are reported as known classes, not unknown
+/// labels. The prompt asks for the classes rules name or the file declares, and for people
+/// (`vocab::people`), whatever the rules say.
 pub fn vocabulary(named: &BTreeMap<&str, Kind>, ontology: &Ontology) -> Vocabulary {
     let mut classes: BTreeMap<&str, (Kind, bool)> = named.iter().map(|(n, k)| (*n, (*k, true))).collect();
     for class in ontology.classes() {
@@ -102,15 +103,21 @@ pub fn vocabulary(named: &BTreeMap<&str, Kind>, ontology: &Ontology) -> Vocabula
             }
         })
         .collect();
+    let declared = |e: &VocabularyEntry| ontology.class(&e.name).is_some_and(|c| c.declared || c.reprompted);
     Vocabulary {
-        prompt: grounding_prompt(&entries),
+        prompt: grounding_prompt(&entries, declared),
         classes: entries,
     }
 }
 
-/// Returns the prompts of the named classes, then those of the people always asked for.
-fn grounding_prompt(entries: &[VocabularyEntry]) -> String {
-    let mut prompts: Vec<&str> = entries.iter().filter(|e| e.named).map(|e| e.prompt.as_str()).collect();
+/// Returns the prompts of the classes rules name or the file declares, then those of the
+/// people always asked for.
+fn grounding_prompt(entries: &[VocabularyEntry], declared: impl Fn(&VocabularyEntry) -> bool) -> String {
+    let mut prompts: Vec<&str> = entries
+        .iter()
+        .filter(|e| e.named || declared(e))
+        .map(|e| e.prompt.as_str())
+        .collect();
     let people = vocab::people::PEOPLE.iter().filter(|p| p.always_prompted);
     for person in people {
         let prompt = entries

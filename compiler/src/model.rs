@@ -101,7 +101,8 @@ impl LineIndex {
         Self { starts }
     }
 
-    /// Returns the 0-based line holding a byte offset (the last line past the end).
+    /// Returns the 0-based line holding a byte offset (the last line past the end), in
+    /// logarithmic time.
     pub fn line_of(&self, offset: usize) -> usize {
         self.starts.partition_point(|s| *s <= offset).saturating_sub(1)
     }
@@ -280,4 +281,25 @@ pub struct Context {
     pub ontology: Ontology,
     /// Command-line settings.
     pub options: Options,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lines_end_with_lf_cr_lf_or_a_lone_cr() {
+        let s = Source::new("t", "ab\ncd\r\n\rx");
+        assert_eq!(s.line_col(0), (1, 1));
+        assert_eq!(s.line_col(2), (1, 3));
+        assert_eq!(s.line_col(3), (2, 1));
+        assert_eq!(s.line_col(7), (3, 1));
+        assert_eq!(s.line_col(8), (4, 1));
+        assert_eq!(s.line_col(100), (4, 2));
+        assert_eq!(
+            Source::new("t", "草坪\nx").line_col(6),
+            (1, 3),
+            "columns count characters"
+        );
+    }
 }

@@ -32,9 +32,15 @@ pub struct Class {
     /// `traversable yes` is an error for this class, whatever the flags.
     #[serde(default)]
     pub never_traversable: bool,
-    /// `fast` near this class is a warning.
+    /// `fast` near this class is an error (S202).
     #[serde(default)]
     pub vulnerable: bool,
+    /// Declared by the rule file being compiled (`class NAME: KIND`), not by the ontology.
+    #[serde(skip)]
+    pub declared: bool,
+    /// An ontology class whose prompt the rule file being compiled declared anew.
+    #[serde(skip)]
+    pub reprompted: bool,
 }
 
 #[derive(Debug, Deserialize)]
@@ -170,6 +176,8 @@ impl Ontology {
             plurals: Vec::new(),
             never_traversable: true,
             vulnerable: true,
+            declared: false,
+            reprompted: false,
         };
         self.add(class)?;
         Ok(self.classes.len() - 1)
@@ -218,6 +226,35 @@ impl Ontology {
     /// Inserts a generated form unless another class already owns it.
     fn insert_soft(&mut self, term: &str, id: usize, form: Form) {
         self.index.entry(normalize(term)).or_insert((id, form));
+    }
+
+    /// Adds a class a rule file declares, or gives a known class of the same kind, declared
+    /// by its name, the declared prompt (the checker has refused a declaration that changes
+    /// a kind; one of a synonym changes nothing, which lint L310 reports). A declared solid
+    /// obstacle or agent is never traversable, and an agent is vulnerable.
+    pub fn declare(&mut self, name: &str, kind: Kind, prompt: Option<String>) {
+        if let Some(&(id, form)) = self.index.get(&normalize(name)) {
+            if let (Some(class), Some(prompt), Form::Name) = (self.classes.get_mut(id), prompt, form) {
+                class.prompt = prompt;
+                class.reprompted = true;
+            }
+            return;
+        }
+        let name = normalize(name);
+        let class = Class {
+            prompt: prompt.unwrap_or_else(|| format!("{name}.")),
+            name,
+            kind,
+            synonyms: Vec::new(),
+            plurals: Vec::new(),
+            never_traversable: kind.is_solid(),
+            vulnerable: kind == Kind::Agent,
+            declared: true,
+            reprompted: false,
+        };
+        // A new name: `add` can only fail on a form another class owns, which `index` ruled out
+        // for the name; generated plurals never fail.
+        let _ = self.add(class);
     }
 
     /// Returns every class in file order.

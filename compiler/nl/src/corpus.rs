@@ -107,6 +107,7 @@ fn tuple(raw: RawTuple, scope: Scope) -> Result<Tuple, vocab::word::UnknownWord>
         speed: raw.speed.as_deref().map(str::parse).transpose()?,
         traversable: raw.traversable.as_deref().map(str::parse).transpose()?,
         scope,
+        kind: None,
     })
 }
 

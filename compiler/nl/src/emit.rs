@@ -78,9 +78,13 @@ pub fn rule_line(tuple: &Tuple, sentence: Option<&str>) -> String {
 }
 
 /// Renders every result as a rule file; sentences without rules become comments naming the code.
+///
+/// A tuple that says what its unknown object is (`kind`) is preceded by the class
+/// declaration (`class cobblestones: region`), once per class.
 pub fn dsl(results: &[SentenceResult]) -> Dsl {
     let mut out = Dsl::default();
     let mut line = 1u32;
+    let mut declared: Vec<String> = Vec::new();
     for (index, result) in results.iter().enumerate() {
         if result.rules.is_empty() {
             out.text.push_str(&no_rule_comment(result));
@@ -89,6 +93,18 @@ pub fn dsl(results: &[SentenceResult]) -> Dsl {
             continue;
         }
         for tuple in &result.rules {
+            if let Some(decl) = declaration(tuple).filter(|d| !declared.contains(d)) {
+                let start = out.text.len();
+                out.text.push_str(&decl);
+                out.origins.push(Origin {
+                    span: Span::new(start, out.text.len()),
+                    line,
+                    result: index,
+                });
+                out.text.push('\n');
+                line += 1;
+                declared.push(decl);
+            }
             let start = out.text.len();
             out.text.push_str(&rule_line(tuple, Some(&result.instruction.sentence)));
             out.origins.push(Origin {
@@ -101,6 +117,12 @@ pub fn dsl(results: &[SentenceResult]) -> Dsl {
         }
     }
     out
+}
+
+/// Returns the class declaration a tuple carries: `class cobblestones: region`.
+fn declaration(tuple: &Tuple) -> Option<String> {
+    let object = tuple.object.as_deref()?;
+    Some(format!("class {object}: {}", tuple.kind?.phrase()))
 }
 
 fn no_rule_comment(result: &SentenceResult) -> String {
@@ -153,6 +175,7 @@ mod tests {
             speed,
             traversable: None,
             scope: Scope::Online,
+            kind: None,
         }
     }
 
@@ -213,6 +236,7 @@ mod tests {
                 speed: Some(Speed::Slow),
                 traversable: None,
                 scope: Scope::Offline,
+                kind: None,
             }],
             diagnostics: vec![],
         };

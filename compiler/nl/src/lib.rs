@@ -17,7 +17,7 @@ pub use offline::OfflineParser;
 
 use grammar::Diagnostic;
 use serde::Serialize;
-use vocab::{Scope, Side, Speed, Traversable};
+use vocab::{Kind, Scope, Side, Speed, Traversable};
 
 /// One rule as the paper's tuple `(O, d, v, t)` plus its scope, canonical class names.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
@@ -32,6 +32,10 @@ pub struct Tuple {
     pub traversable: Option<Traversable>,
     /// Whole task or current situation.
     pub scope: Scope,
+    /// What an object the ontology does not know is, when the back end says so; the rule
+    /// file then declares it (`class cobblestones: region`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kind: Option<Kind>,
 }
 
 /// One instruction of an instruction file and what became of it.

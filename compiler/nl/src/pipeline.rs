@@ -55,6 +55,7 @@ pub fn run(source: &Source, backend: &mut dyn Backend, ctx: &Context) -> Output 
 /// Parses and compiles instructions already split from `source`.
 pub fn run_split(source: &Source, file: InstructionFile, backend: &mut dyn Backend, ctx: &Context) -> Output {
     let mut results = backend.parse(&file.instructions, ctx);
+    forget_known_kinds(&mut results, ctx);
     let dsl = emit::dsl(&results);
     let generated = Source::new(format!("{} (generated rules)", source.name), dsl.text.clone());
     let compilation = compile(&generated, ctx);
@@ -68,6 +69,20 @@ pub fn run_split(source: &Source, file: InstructionFile, backend: &mut dyn Backe
         dsl,
         compilation,
         diagnostics,
+    }
+}
+
+/// Drops the kind a back end gave an object the ontology knows: the ontology's holds, and
+/// only unknown objects are declared.
+fn forget_known_kinds(results: &mut [SentenceResult], ctx: &Context) {
+    for tuple in results.iter_mut().flat_map(|r| r.rules.iter_mut()) {
+        if tuple
+            .object
+            .as_deref()
+            .is_some_and(|o| ctx.ontology.resolve(o).is_some())
+        {
+            tuple.kind = None;
+        }
     }
 }
 

@@ -42,6 +42,7 @@ fn tuple(object: &str, side: Option<&str>, speed: Option<&str>, traversable: Opt
         speed: speed.map(|w| w.parse().unwrap()),
         traversable: traversable.map(|w| w.parse().unwrap()),
         scope: scope.parse().unwrap(),
+        kind: None,
     }
 }
 

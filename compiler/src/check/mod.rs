@@ -6,10 +6,10 @@
 //! ([`overrides`]). Errors are collected, never fail-fast; every pass is linear in the
 //! number of rules (hash maps keyed by target, field and scope).
 
+pub mod classes;
 pub mod conflicts;
 pub mod fields;
 pub mod fxhash;
-pub mod lines;
 pub mod overrides;
 pub mod params;
 pub mod resolve;
@@ -18,7 +18,6 @@ pub mod safety;
 use crate::model::{Checked, CheckedRule, Context, Source, TargetRef};
 use grammar::ast::{Item, Rule};
 use grammar::{Diagnostic, File, Span};
-use lines::LineIndex;
 use resolve::Resolver;
 use runtime::program::Scope;
 
@@ -26,7 +25,6 @@ use runtime::program::Scope;
 pub fn check(file: &File, source: &Source, ctx: &Context) -> (Checked, Vec<Diagnostic>) {
     let mut diags = Vec::new();
     let (params, settings) = params::check_params(file, &mut diags);
-    let lines = LineIndex::new(&source.text);
     let resolver = Resolver::new(&ctx.ontology);
     let mut rules = Vec::with_capacity(file.items.len());
     for (i, item) in file.items.iter().enumerate() {
@@ -36,7 +34,6 @@ pub fn check(file: &File, source: &Source, ctx: &Context) -> (Checked, Vec<Diagn
                 item: i,
                 item_span: item.span,
                 source,
-                lines: &lines,
             };
             rules.push(check_rule(rule, target, &at, &mut diags));
         }
@@ -53,12 +50,11 @@ pub fn check(file: &File, source: &Source, ctx: &Context) -> (Checked, Vec<Diagn
     (checked, diags)
 }
 
-/// Where a rule sits: its item index and span, and the source with its line index.
+/// Where a rule sits: its item index and span, and the source.
 struct Located<'a> {
     item: usize,
     item_span: Span,
     source: &'a Source,
-    lines: &'a LineIndex,
 }
 
 fn check_rule(rule: &Rule, target: TargetRef, at: &Located, diags: &mut Vec<Diagnostic>) -> CheckedRule {
@@ -68,7 +64,7 @@ fn check_rule(rule: &Rule, target: TargetRef, at: &Located, diags: &mut Vec<Diag
     CheckedRule {
         item: at.item,
         span,
-        line: at.lines.line(span.start),
+        line: at.source.line_col(span.start).0,
         text: at.source.slice(span).trim().to_string(),
         scope: scope_of(rule),
         target,

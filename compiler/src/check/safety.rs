@@ -1,4 +1,5 @@
-//! Safety: `traversable yes` on a class that must never be driven through (S201).
+//! Safety: `traversable yes` on a class that must never be driven through (S201), and
+//! `speed fast` on a vulnerable class (S202).
 //!
 //! The error fires for classes the ontology marks `never_traversable`, for every
 //! solid obstacle and agent, and for unknown classes (kept as solid obstacles, the safe
@@ -9,8 +10,10 @@ use crate::model::{CheckedRule, Context, TargetRef};
 use grammar::Diagnostic;
 use vocab::Kind;
 
-/// Reports `traversable yes` on never-traversable, solid and unknown classes.
+/// Reports `traversable yes` on never-traversable, solid and unknown classes, and
+/// `speed fast` on vulnerable ones.
 pub fn check_safety(rules: &[CheckedRule], ctx: &Context, diags: &mut Vec<Diagnostic>) {
+    check_fast(rules, ctx, diags);
     for rule in rules {
         let Some(t) = rule.traversable.filter(|t| t.value.as_bool()) else {
             continue;
@@ -39,8 +42,42 @@ fn unsafe_traversable(name: &str, kind: Kind, known: bool, span: grammar::Span) 
             format!(
                 "`{name}` is not in the ontology and is treated as a solid obstacle, which can never be traversable"
             ),
-            "if the robot may pass it, add the class to the ontology as a `soft_obstacle`".to_string(),
+            format!(
+                "if the robot may pass it, say what it is in the rule file: `class {name}: soft obstacle` \
+                 (or add the class to the ontology)"
+            ),
         )
     };
     Diagnostic::error("S201", message, span, "unsafe: makes the object's box free").with_help(help)
+}
+
+/// Reports `speed fast` on a class the ontology marks vulnerable (people, children,
+/// cyclists, animals; a declared agent too). No flag silences it.
+fn check_fast(rules: &[CheckedRule], ctx: &Context, diags: &mut Vec<Diagnostic>) {
+    for rule in rules {
+        let Some(s) = rule.speed.filter(|s| s.value == vocab::Speed::Fast) else {
+            continue;
+        };
+        let Some(class) = rule
+            .class()
+            .and_then(|c| super::resolve::canonical_class(&ctx.ontology, c))
+        else {
+            continue;
+        };
+        if class.vulnerable {
+            diags.push(
+                Diagnostic::error(
+                    "S202",
+                    format!("`speed fast` near `{}`, a vulnerable class", class.name),
+                    s.span,
+                    "unsafe: fast near people or animals",
+                )
+                .with_help(format!(
+                    "the robot has the least time to react where a collision hurts most; \
+                     write `{}: speed slow` or `speed normal`",
+                    class.name
+                )),
+            );
+        }
+    }
 }

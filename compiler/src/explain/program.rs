@@ -54,6 +54,22 @@ fn no_program(compilation: &Compilation) -> String {
     )
 }
 
+/// Lists the classes the file declares, with the kind and prompt the program holds.
+fn declared_lines(out: &mut String, file: &grammar::File, program: &Program) {
+    for (decl, _) in file.classes() {
+        let name = vocab::fold(&decl.name.node);
+        if let Some(entry) = program.vocabulary.classes.iter().find(|c| c.name == name) {
+            let _ = writeln!(
+                out,
+                "declared: {} ({}, prompt \"{}\")",
+                entry.name,
+                entry.kind.phrase(),
+                entry.prompt
+            );
+        }
+    }
+}
+
 fn header(out: &mut String, checked: &Checked, program: &Program, source: &Source) {
     let robot = checked.rules.iter().filter(|r| r.target == TargetRef::Robot).count();
     let objects = program.objects.len();
@@ -70,6 +86,7 @@ fn header(out: &mut String, checked: &Checked, program: &Program, source: &Sourc
     if !program.vocabulary.prompt.is_empty() {
         let _ = writeln!(out, "grounding prompt: \"{}\"", program.vocabulary.prompt);
     }
+    declared_lines(out, &grammar::parse(&source.text).file, program);
     let unnamed: Vec<&str> = program
         .vocabulary
         .classes

@@ -1,13 +1,14 @@
-//! L305 fast-near-vulnerable: `speed fast` where the robot meets vulnerable classes.
+//! L305 fast-near-vulnerable: a robot-wide `speed fast` where the robot meets vulnerable
+//! classes.
 //!
-//! What it does: reports `speed fast` on a class the ontology marks `vulnerable`
-//! (pedestrian, child, cyclist, dog), and a robot-wide `speed fast` when the file
-//! names a vulnerable class that has no speed rule of its own, so the robot-wide
-//! speed is the one that applies near it.
+//! What it does: reports a robot-wide `speed fast` when the file names a vulnerable class
+//! (pedestrian, child, cyclist, dog) that has no speed rule of its own, so the robot-wide
+//! speed is the one that applies near it. (`speed fast` on the vulnerable class itself is
+//! the safety error S202.)
 //! Why: a fast robot next to people and animals has the least time to react where a
 //! collision hurts most; the paper's rules slow down near them.
-//! Example: `pedestrian: speed fast` -> "`speed fast` near `pedestrian`, a
-//! vulnerable class".
+//! Example: `robot: speed fast` with `pedestrian: side right` -> "robot-wide `speed fast`
+//! applies near `pedestrian`".
 
 use super::{Lint, LintInput};
 use crate::check::fxhash::FxHashSet;
@@ -21,36 +22,18 @@ use std::collections::BTreeSet;
 pub const LINT: Lint = Lint {
     code: "L305",
     name: "fast-near-vulnerable",
-    summary: "`speed fast` near a vulnerable class such as pedestrians or children",
+    summary: "a robot-wide `speed fast` where it applies near a vulnerable class",
     run,
 };
 
 fn run(input: &LintInput) -> Vec<Diagnostic> {
-    let rules = &input.checked.rules;
     let vulnerable = |r: &CheckedRule| {
         r.class()
             .and_then(|c| canonical_class(&input.ctx.ontology, c))
             .is_some_and(|c| c.vulnerable)
     };
-    let mut out = Vec::new();
-    for rule in rules {
-        let Some(s) = rule.speed.filter(|s| s.value == Speed::Fast && vulnerable(rule)) else {
-            continue;
-        };
-        // Only a class can be vulnerable: the robot is not.
-        let Some(class) = rule.class() else { continue };
-        out.push(
-            Diagnostic::warning(
-                "L305",
-                format!("`speed fast` near `{class}`, a vulnerable class"),
-                s.span,
-                "fast here",
-            )
-            .with_help("slow down near people and animals: `speed slow` or `speed normal`"),
-        );
-    }
-    out.extend(robot_fast(rules, &vulnerable));
-    out
+    // `speed fast` on a vulnerable class itself is the safety error S202.
+    robot_fast(&input.checked.rules, &vulnerable)
 }
 
 /// Returns the span of the robot-wide speed that holds (online first), when it is `fast`.

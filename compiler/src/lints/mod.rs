@@ -5,6 +5,7 @@
 //! `explain`; [`run`] runs every lint. Lints are warnings, except L301 (unknown
 //! object), which is an error under `--strict`.
 
+pub mod declared_known;
 pub mod duplicate_rule;
 pub mod empty_file;
 pub mod fast_near_vulnerable;
@@ -44,7 +45,7 @@ pub struct Lint {
     pub run: fn(&LintInput) -> Vec<Diagnostic>,
 }
 
-static ALL: [Lint; 9] = [
+static ALL: [Lint; 10] = [
     unknown_object::LINT,
     no_effect::LINT,
     duplicate_rule::LINT,
@@ -54,6 +55,7 @@ static ALL: [Lint; 9] = [
     missing_unit::LINT,
     paper_mode::LINT,
     empty_file::LINT,
+    declared_known::LINT,
 ];
 
 /// Returns every lint, sorted by code.

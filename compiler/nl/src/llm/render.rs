@@ -66,6 +66,7 @@ pub fn tuple_as_given(rule: &RawRule, ontology: &Ontology, scope: Scope) -> Tupl
         speed: word(&rule.speed).and_then(|w| Speed::from_word(&w)),
         traversable: word(&rule.traversable).and_then(|w| Traversable::from_word(&w)),
         scope,
+        kind: None,
     }
 }
 
@@ -81,6 +82,7 @@ pub fn tuple_of_checked(rule: &CheckedRule, scope: Scope) -> Tuple {
         speed: rule.speed.map(|s| s.value),
         traversable: rule.traversable.map(|t| t.value),
         scope,
+        kind: None,
     }
 }
 
@@ -96,6 +98,7 @@ mod tests {
             speed: None,
             traversable: Some(Traversable::No),
             scope: Scope::Online,
+            kind: None,
         };
         assert_eq!(
             rule_line(&t, "avoid the \"cover\""),

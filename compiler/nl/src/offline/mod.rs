@@ -102,6 +102,7 @@ impl OfflineParser {
             speed: f.speed,
             traversable: f.trav.map(Traversable::from_bool),
             scope,
+            kind: None,
         }
     }
 
