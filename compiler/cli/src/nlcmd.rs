@@ -11,11 +11,20 @@ use nl::{emit, Backend};
 
 /// Returns the back end the flags ask for: an LLM when `--llm` (or a replay/cache flag) is given, else the offline parser.
 fn backend(cli: &Cli, args: &LlmArgs, ctx: &Context) -> Result<Box<dyn Backend>, ExitStatus> {
+    if args.combined && !args.wants_llm() {
+        let e = CliError::new("`--combined` needs an LLM: give `--llm URL` (or `--llm-config`, `--replay`)");
+        return Err(e.report());
+    }
     if !args.wants_llm() {
         let book = lexicon(cli).map_err(|e| e.report())?;
         return Ok(Box::new(OfflineParser::with_lexicon(&ctx.ontology, book)));
     }
     match LlmBackend::from_args(args) {
+        Ok(llm) if args.combined => {
+            let book = lexicon(cli).map_err(|e| e.report())?;
+            let offline = OfflineParser::with_lexicon(&ctx.ontology, book);
+            Ok(Box::new(nl::combined::Combined::new(offline, llm)))
+        }
         Ok(b) => Ok(Box::new(b)),
         Err(diagnostic) => {
             report(cli, std::slice::from_ref(&diagnostic), &Source::new("normc", ""));

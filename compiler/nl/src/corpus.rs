@@ -152,6 +152,9 @@ pub struct Score {
     pub correct: usize,
     /// Entries in the category.
     pub total: usize,
+    /// Misses that gave rules (other rules than expected, or rules where a refusal was
+    /// expected): the misses that would steer a robot wrong. Every other miss is a refusal.
+    pub wrong: usize,
 }
 
 /// One entry that did not match.
@@ -182,6 +185,7 @@ impl Report {
         self.categories.values().fold(Score::default(), |a, s| Score {
             correct: a.correct + s.correct,
             total: a.total + s.total,
+            wrong: a.wrong + s.wrong,
         })
     }
 
@@ -197,7 +201,8 @@ impl Report {
 
     /// Returns a Markdown table of the accuracy per category.
     pub fn table(&self) -> String {
-        let mut out = String::from("| category | correct | total | accuracy |\n|---|---:|---:|---:|\n");
+        let mut out =
+            String::from("| category | correct | total | accuracy | wrong rules |\n|---|---:|---:|---:|---:|\n");
         let rows = self
             .categories
             .iter()
@@ -209,7 +214,11 @@ impl Report {
             } else {
                 100.0 * s.correct as f64 / s.total as f64
             };
-            let _ = writeln!(out, "| {name} | {} | {} | {pct:.1}% |", s.correct, s.total);
+            let _ = writeln!(
+                out,
+                "| {name} | {} | {} | {pct:.1}% | {} |",
+                s.correct, s.total, s.wrong
+            );
         }
         out
     }
@@ -225,6 +234,16 @@ pub enum Refusals {
     AnyError,
 }
 
+/// How results are compared with the expected answers.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct Scoring {
+    /// How an expected refusal is matched.
+    pub refusals: Refusals,
+    /// Compare rules without their scope (the measure of the held-out batches written
+    /// without section headers, where a scope cue such as "for now" may give `online`).
+    pub ignore_scope: bool,
+}
+
 /// Scores results against the entries they were parsed from (same order), refusals by their code.
 pub fn score(entries: &[CorpusEntry], results: &[SentenceResult]) -> Report {
     score_with(entries, results, Refusals::SameCode)
@@ -232,15 +251,25 @@ pub fn score(entries: &[CorpusEntry], results: &[SentenceResult]) -> Report {
 
 /// Scores results against the entries they were parsed from (same order).
 pub fn score_with(entries: &[CorpusEntry], results: &[SentenceResult], refusals: Refusals) -> Report {
+    let scoring = Scoring {
+        refusals,
+        ignore_scope: false,
+    };
+    score_by(entries, results, scoring)
+}
+
+/// Scores results against the entries they were parsed from (same order).
+pub fn score_by(entries: &[CorpusEntry], results: &[SentenceResult], scoring: Scoring) -> Report {
     let mut report = Report::default();
     for (k, e) in entries.iter().enumerate() {
         let got = results
             .get(k)
             .filter(|r| r.instruction.sentence.trim() == e.sentence.trim());
-        let ok = got.is_some_and(|r| matches_with(&e.expected, r, refusals));
+        let ok = got.is_some_and(|r| matches_by(&e.expected, r, scoring));
         let s = report.categories.entry(e.category.clone()).or_default();
         s.total += 1;
         s.correct += usize::from(ok);
+        s.wrong += usize::from(!ok && got.is_some_and(|r| !r.rules.is_empty()));
         if !ok {
             report.failures.push(Failure {
                 sentence: e.sentence.clone(),
@@ -260,9 +289,20 @@ pub fn matches(expected: &Expected, result: &SentenceResult) -> bool {
 
 /// Returns whether a result is exactly what was expected.
 pub fn matches_with(expected: &Expected, result: &SentenceResult, refusals: Refusals) -> bool {
+    let scoring = Scoring {
+        refusals,
+        ignore_scope: false,
+    };
+    matches_by(expected, result, scoring)
+}
+
+/// Returns whether a result is what was expected under a scoring.
+pub fn matches_by(expected: &Expected, result: &SentenceResult, scoring: Scoring) -> bool {
     let errors = || result.diagnostics.iter().filter(|d| d.is_error());
-    match (expected, refusals) {
-        (Expected::Rules(rules), _) => errors().next().is_none() && same_rules(rules, &result.rules),
+    match (expected, scoring.refusals) {
+        (Expected::Rules(rules), _) => {
+            errors().next().is_none() && same_rules(rules, &result.rules, scoring.ignore_scope)
+        }
         (Expected::Code(code), Refusals::SameCode) => {
             result.rules.is_empty() && result.diagnostics.iter().any(|d| d.code == code)
         }
@@ -270,8 +310,9 @@ pub fn matches_with(expected: &Expected, result: &SentenceResult, refusals: Refu
     }
 }
 
-fn same_rules(a: &[Tuple], b: &[Tuple]) -> bool {
-    let key = |t: &Tuple| format!("{:?}", (&t.object, &t.side, &t.speed, &t.traversable, &t.scope));
+fn same_rules(a: &[Tuple], b: &[Tuple], ignore_scope: bool) -> bool {
+    let scope = |t: &Tuple| (!ignore_scope).then_some(t.scope);
+    let key = |t: &Tuple| format!("{:?}", (&t.object, &t.side, &t.speed, &t.traversable, scope(t)));
     let mut x: Vec<String> = a.iter().map(key).collect();
     let mut y: Vec<String> = b.iter().map(key).collect();
     x.sort();

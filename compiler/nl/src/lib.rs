@@ -5,6 +5,7 @@
 //! [`SentenceResult`]s whose rules are rendered to rule-language text and then go
 //! through the same parser and checker as a hand-written `.norm` file.
 
+pub mod combined;
 pub mod corpus;
 pub mod emit;
 pub mod explain;

@@ -54,6 +54,9 @@ pub struct LlmArgs {
     /// Constrains llama.cpp answers with a GBNF grammar of the rule language instead of a JSON schema.
     #[cfg_attr(feature = "clap", arg(long = "llm-grammar"))]
     pub llm_grammar: bool,
+    /// The offline parser first, the LLM only for the sentences it cannot read (T402).
+    #[cfg_attr(feature = "clap", arg(long = "combined"))]
+    pub combined: bool,
 }
 
 impl LlmArgs {
