@@ -5,7 +5,7 @@
 use crate::calib::{transform, Calibration};
 use crate::mask::Mask;
 use crate::segment::Detection;
-use nalgebra::{Isometry3, Point3, Translation3, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Translation3, UnitQuaternion, Vector3};
 use runtime::frame::Pose;
 
 /// A box standing in the scene, in the costmap frame.
@@ -32,31 +32,31 @@ impl Cuboid {
         }
     }
 
-    /// The distance along a ray (unit-free: in multiples of `dir`) to the box, if it is hit in front.
-    fn hit(&self, origin: &Point3<f64>, dir: &Vector3<f64>) -> Option<f64> {
-        let box_from_world = self.world_from_box().inverse();
-        let (o, d) = (box_from_world * origin, box_from_world * dir);
+    /// The distance along a ray (in multiples of `dir`) to the box, if it is hit in front.
+    fn hit(&self, origin: &[f64; 3], dir: &[f64; 3]) -> Option<f64> {
+        // Into the box's frame: translate by -center, rotate by -yaw about z.
+        let (sin, cos) = self.yaw.sin_cos();
+        let rel = [
+            origin[0] - self.center[0],
+            origin[1] - self.center[1],
+            origin[2] - self.center[2],
+        ];
+        let o = [cos * rel[0] + sin * rel[1], -sin * rel[0] + cos * rel[1], rel[2]];
+        let d = [cos * dir[0] + sin * dir[1], -sin * dir[0] + cos * dir[1], dir[2]];
         let (mut near, mut far) = (f64::NEG_INFINITY, f64::INFINITY);
-        for axis in 0..3 {
-            let half = self.size[axis] / 2.0;
-            if d[axis].abs() < 1e-15 {
-                if o[axis].abs() > half {
+        for ((o, d), size) in o.iter().zip(&d).zip(&self.size) {
+            let half = size / 2.0;
+            if d.abs() < 1e-15 {
+                if o.abs() > half {
                     return None;
                 }
                 continue;
             }
-            let (a, b) = ((-half - o[axis]) / d[axis], (half - o[axis]) / d[axis]);
+            let (a, b) = ((-half - o) / d, (half - o) / d);
             near = near.max(a.min(b));
             far = far.min(a.max(b));
         }
         (near <= far && near > 1e-9).then_some(near)
-    }
-
-    fn world_from_box(&self) -> Isometry3<f64> {
-        Isometry3::from_parts(
-            Translation3::from(Vector3::from(self.center)),
-            UnitQuaternion::from_euler_angles(0.0, 0.0, self.yaw),
-        )
     }
 }
 
@@ -102,8 +102,8 @@ type Hit = (f64, Option<usize>);
 
 impl Scene {
     /// The first thing a world-frame ray hits.
-    fn cast(&self, origin: &Point3<f64>, dir: &Vector3<f64>) -> Option<Hit> {
-        let ground = (dir.z < 0.0 && origin.z > 0.0).then(|| (-origin.z / dir.z, None));
+    fn cast(&self, origin: &[f64; 3], dir: &[f64; 3]) -> Option<Hit> {
+        let ground = (dir[2] < 0.0 && origin[2] > 0.0).then(|| (-origin[2] / dir[2], None));
         let boxes = self
             .cuboids
             .iter()
@@ -115,7 +115,8 @@ impl Scene {
     /// The points a LiDAR at `pose` returns, in the LiDAR frame.
     pub fn lidar_scan(&self, calib: &Calibration, pose: &Pose, pattern: &ScanPattern) -> Vec<[f64; 3]> {
         let world_from_lidar = world_from_base(pose) * calib.base_from_lidar();
-        let origin = world_from_lidar * Point3::origin();
+        let origin = world_from_lidar.translation.vector.into();
+        let rotation = world_from_lidar.rotation.to_rotation_matrix().into_inner();
         let mut points = Vec::new();
         for elevation in steps(pattern.elevation) {
             for azimuth in steps(pattern.azimuth) {
@@ -124,7 +125,7 @@ impl Scene {
                     elevation.cos() * azimuth.sin(),
                     elevation.sin(),
                 );
-                let dir = world_from_lidar * local;
+                let dir = (rotation * local).into();
                 if let Some((t, _)) = self.cast(&origin, &dir).filter(|h| h.0 <= pattern.max_range) {
                     points.push((local * t).into());
                 }
@@ -138,7 +139,8 @@ impl Scene {
     pub fn render_masks(&self, calib: &Calibration, pose: &Pose) -> Vec<Detection> {
         let (width, height) = calib.image_size();
         let world_from_camera = world_from_base(pose) * calib.base_from_lidar() * calib.camera_from_lidar().inverse();
-        let origin = world_from_camera * Point3::origin();
+        let origin = world_from_camera.translation.vector.into();
+        let rotation = world_from_camera.rotation.to_rotation_matrix().into_inner();
         let Ok(blank) = Mask::new(width, height) else {
             return Vec::new();
         };
@@ -148,7 +150,7 @@ impl Scene {
                 let Some(ray) = calib.ray_through(f64::from(col), f64::from(row)) else {
                     continue;
                 };
-                let dir = world_from_camera * Vector3::from(ray);
+                let dir = (rotation * Vector3::from(ray)).into();
                 let Some((_, hit)) = self.cast(&origin, &dir) else {
                     continue;
                 };
@@ -181,6 +183,18 @@ impl Scene {
 /// LiDAR at 0.8 m tilted 20 degrees towards the ground, both at the front of the base;
 /// `fov_deg` is the horizontal field of view.
 pub fn paper_calibration(width: u32, height: u32, fov_deg: f64) -> Result<Calibration, crate::calib::CalibError> {
+    rig_calibration(width, height, fov_deg, 0.6, 0.0)
+}
+
+/// The paper's LiDAR mount with a camera at `camera_height` metres, pitched down by
+/// `pitch_deg`, 0.25 m ahead of the base and 0.05 m to its left.
+pub fn rig_calibration(
+    width: u32,
+    height: u32,
+    fov_deg: f64,
+    camera_height: f64,
+    pitch_deg: f64,
+) -> Result<Calibration, crate::calib::CalibError> {
     let f = f64::from(width) / 2.0 / (fov_deg.to_radians() / 2.0).tan();
     let intrinsics = crate::calib::Intrinsics {
         fx: f,
@@ -193,7 +207,10 @@ pub fn paper_calibration(width: u32, height: u32, fov_deg: f64) -> Result<Calibr
         Translation3::new(0.2, 0.0, 0.8),
         UnitQuaternion::from_euler_angles(0.0, 20f64.to_radians(), 0.0),
     );
-    let base_from_camera_body = Isometry3::from_parts(Translation3::new(0.25, 0.05, 0.6), UnitQuaternion::identity());
+    let base_from_camera_body = Isometry3::from_parts(
+        Translation3::new(0.25, 0.05, camera_height),
+        UnitQuaternion::from_euler_angles(0.0, pitch_deg.to_radians(), 0.0),
+    );
     let camera_from_base = Isometry3::from_parts(Translation3::identity(), crate::calib::optical_from_body())
         * base_from_camera_body.inverse();
     let camera_from_lidar = camera_from_base * base_from_lidar;

@@ -49,7 +49,10 @@ fn check(points: &[[f64; 3]], params: &DbscanParams) -> Result<(), TestCaseError
     let clusters = db.run(points, params);
     let labels = db.labels();
     let r = reference(points, params);
-    let mut components: Vec<usize> = (0..points.len()).filter(|&i| r.core[i]).map(|i| r.component[i]).collect();
+    let mut components: Vec<usize> = (0..points.len())
+        .filter(|&i| r.core[i])
+        .map(|i| r.component[i])
+        .collect();
     components.sort_unstable();
     components.dedup();
     prop_assert_eq!(clusters, components.len());
@@ -64,7 +67,11 @@ fn check(points: &[[f64; 3]], params: &DbscanParams) -> Result<(), TestCaseError
             prop_assert_eq!(labels[i], NOISE, "point {} is noise", i);
         } else {
             // A border point joins the cluster of one of its core neighbours.
-            prop_assert!(core_neighbours.iter().any(|&j| labels[j] == labels[i]), "border point {}", i);
+            prop_assert!(
+                core_neighbours.iter().any(|&j| labels[j] == labels[i]),
+                "border point {}",
+                i
+            );
         }
         prop_assert!(labels[i] == NOISE || (labels[i] as usize) < clusters);
     }
@@ -107,7 +114,10 @@ fn clustering_is_deterministic_and_independent_of_reuse() {
             [(t * 0.37).sin() * 2.0, (t * 0.11).cos() * 2.0, (t * 0.05).sin()]
         })
         .collect();
-    let params = DbscanParams { eps: 0.3, min_points: 4 };
+    let params = DbscanParams {
+        eps: 0.3,
+        min_points: 4,
+    };
     let mut reused = Dbscan::default();
     reused.run(&points[..100], &params);
     reused.run(&points, &params);
