@@ -6,12 +6,21 @@
 //! reaches it (a *border* point); every other point is noise. This is the definition of
 //! Ester et al. and of scikit-learn's and Open3D's `min_samples` / `min_points`.
 //!
-//! Points are sorted by their cell `floor(p / eps)`, so each cell's points are
-//! contiguous. Two points within `eps` lie in cells at most one apart on every axis, and
-//! for a fixed `(dx, dy)` the three cells `z - 1 ..= z + 1` are contiguous in the sorted
-//! order, so a point's candidates are nine contiguous slices, found once per occupied
-//! cell by binary search. Counting stops at `min_points`; nothing is stored per pair,
-//! so memory is linear in the points. Cost: `O(n log n)` plus the candidate pairs.
+//! The spatial index is a grid hash (the grid DBSCAN of Gunawan, and Gan and Tao):
+//! points are sorted by their cell `floor(p / s)` with side `s = eps / sqrt(3)`, so a
+//! cell's points are contiguous and any two of them lie within `eps`. Two points within
+//! `eps` lie in cells at most two apart on every axis, and for a fixed `(dx, dy)` the
+//! cells `z - 2 ..= z + 2` are contiguous in the sorted order, so a cell's candidates
+//! are 25 contiguous slices, found once per occupied cell by binary search. Then:
+//! a cell of at least `min_points` points is all core without a distance computed, and
+//! other points count their neighbours, stopping at `min_points`; neighbouring core
+//! cells join (union-find) as soon as one pair of their core points is within `eps`;
+//! a border point takes the cluster of the first core point it finds within `eps`.
+//! Nothing is stored per pair, so memory is linear in the points; dense objects cost
+//! little, since their cells are core outright and join on their first close pair.
+//! A cell's coordinates are packed into one `u128` (42 bits each) for the sort, so a
+//! point more than `2^41` cells from the origin on an axis (`2.5e11` m at `eps = 0.2`,
+//! 1,270 km at the smallest `eps`, 1 µm) is noise, as non-finite points are.
 
 /// The label of a noise point.
 pub const NOISE: u32 = u32::MAX;
@@ -36,10 +45,13 @@ impl Default for DbscanParams {
 }
 
 impl DbscanParams {
-    /// Checks that `eps` is finite and positive and `min_points` at least 1.
+    /// Checks that `eps` is a finite length of at least a micrometre and `min_points` at least 1.
     pub fn validate(&self) -> Result<(), String> {
-        if !(self.eps.is_finite() && self.eps > 0.0) {
-            return Err(format!("DBSCAN eps must be a positive length, found {}", self.eps));
+        if !(self.eps.is_finite() && self.eps >= 1e-6) {
+            return Err(format!(
+                "DBSCAN eps must be a length of at least 1e-6 m, found {}",
+                self.eps
+            ));
         }
         if self.min_points == 0 {
             return Err("DBSCAN min_points must be at least 1".into());
@@ -48,12 +60,64 @@ impl DbscanParams {
     }
 }
 
-type Key = (i64, i64, i64);
+/// A cell's coordinates packed into one number whose order is the lexicographic order
+/// of `(x, y, z)`: each coordinate offset by 2^41 in 42 bits.
+type Key = u128;
+
+/// Cell coordinates are kept within `±LIMIT` (minus the reach), so packing is exact.
+const LIMIT: i64 = 1 << 41;
+const BITS: u32 = 42;
+
+fn unpack(key: Key) -> [i64; 3] {
+    let mask = (1u128 << BITS) - 1;
+    let field = |shift: u32| ((key >> shift) & mask) as i64 - LIMIT;
+    [field(2 * BITS), field(BITS), field(0)]
+}
+
+fn pack(x: i64, y: i64, z: i64) -> Key {
+    let field = |v: i64| (v + LIMIT) as u128;
+    (field(x) << (2 * BITS)) | (field(y) << BITS) | field(z)
+}
+
+/// Offsets of the cells that can hold a point within `eps`: two cells apart at most.
+const REACH: i64 = 2;
+/// Slices per cell: one per `(dx, dy)` in `-REACH..=REACH`.
+const SLICES: usize = ((2 * REACH + 1) * (2 * REACH + 1)) as usize;
+/// The `(dx, dy)` of the slices, nearest first, so counts reach `min_points` early;
+/// the first is the cell's own column.
+const OFFSETS: [(i64, i64); SLICES] = [
+    (0, 0),
+    (-1, 0),
+    (1, 0),
+    (0, -1),
+    (0, 1),
+    (-1, -1),
+    (-1, 1),
+    (1, -1),
+    (1, 1),
+    (-2, 0),
+    (2, 0),
+    (0, -2),
+    (0, 2),
+    (-2, -1),
+    (-2, 1),
+    (2, -1),
+    (2, 1),
+    (-1, -2),
+    (1, -2),
+    (-1, 2),
+    (1, 2),
+    (-2, -2),
+    (-2, 2),
+    (2, -2),
+    (2, 2),
+];
 
 /// One occupied cell: its key and its points' range in the sorted order.
 #[derive(Debug, Clone, Copy)]
 struct Cell {
     key: Key,
+    at: [i64; 3],
     start: u32,
     end: u32,
 }
@@ -65,11 +129,16 @@ pub struct Dbscan {
     sorted: Vec<[f64; 3]>,
     cells: Vec<Cell>,
     cell_of: Vec<u32>,
-    near: Vec<[(u32, u32); 9]>,
+    near: Vec<[(u32, u32); SLICES]>,
     core: Vec<bool>,
+    /// Per cell, whether it holds a core point.
+    core_cell: Vec<bool>,
+    /// Union-find parents over cells.
+    parent: Vec<u32>,
+    /// Per cell root, its cluster number.
+    cluster_of: Vec<u32>,
     sorted_labels: Vec<u32>,
     labels: Vec<u32>,
-    stack: Vec<u32>,
     clusters: u32,
 }
 
@@ -85,9 +154,12 @@ impl Dbscan {
         if params.validate().is_err() || points.len() >= NOISE as usize {
             return 0;
         }
+        let eps2 = params.eps * params.eps;
         self.index(points, params.eps);
-        self.find_cores(params);
-        self.expand(params.eps * params.eps);
+        self.find_cores(eps2, params.min_points);
+        self.connect_cores(eps2);
+        self.number_clusters();
+        self.label_points(eps2);
         for (&(_, original), &label) in self.keyed.iter().zip(&self.sorted_labels) {
             if let Some(slot) = self.labels.get_mut(original as usize) {
                 *slot = label;
@@ -108,19 +180,20 @@ impl Dbscan {
 
     /// Sorts the finite points by cell and finds every cell's neighbouring slices.
     fn index(&mut self, points: &[[f64; 3]], eps: f64) {
-        // A cell a millionth wider than eps keeps two points within eps at most one cell
-        // apart on every axis despite rounding in the division.
-        let inv = 1.0 / (eps * (1.0 + 1e-6));
-        let key = |p: &[f64; 3]| -> Key {
-            let k = |v: f64| (v * inv).floor() as i64;
-            (k(p[0]), k(p[1]), k(p[2]))
+        // Cells of side eps / sqrt(3), a millionth smaller, so any two points of a cell
+        // lie within eps of each other despite rounding in the division.
+        let inv = 3f64.sqrt() / (eps * (1.0 - 1e-6));
+        let reach = (LIMIT - REACH) as f64;
+        let cell = |v: f64| {
+            let c = (v * inv).floor();
+            (c > -reach && c < reach).then_some(c as i64)
         };
         self.keyed.clear();
-        let finite = points
-            .iter()
-            .enumerate()
-            .filter(|(_, p)| p.iter().all(|v| v.is_finite()));
-        self.keyed.extend(finite.map(|(i, p)| (key(p), i as u32)));
+        for (i, p) in points.iter().enumerate() {
+            if let (Some(x), Some(y), Some(z)) = (cell(p[0]), cell(p[1]), cell(p[2])) {
+                self.keyed.push((pack(x, y, z), i as u32));
+            }
+        }
         self.keyed.sort_unstable();
         self.sorted.clear();
         self.sorted.extend(
@@ -129,10 +202,7 @@ impl Dbscan {
                 .map(|&(_, i)| points.get(i as usize).copied().unwrap_or_default()),
         );
         self.group_cells();
-        self.near.clear();
-        for cell in &self.cells {
-            self.near.push(neighbour_slices(&self.cells, cell.key));
-        }
+        neighbour_slices(&self.cells, &mut self.near);
     }
 
     /// Groups the sorted points into cells.
@@ -144,6 +214,7 @@ impl Dbscan {
                 Some(cell) if cell.key == key => cell.end = i as u32 + 1,
                 _ => self.cells.push(Cell {
                     key,
+                    at: unpack(key),
                     start: i as u32,
                     end: i as u32 + 1,
                 }),
@@ -152,75 +223,174 @@ impl Dbscan {
         }
     }
 
-    /// Marks the core points, stopping each count at `min_points`.
-    fn find_cores(&mut self, params: &DbscanParams) {
-        let eps2 = params.eps * params.eps;
+    /// Marks the core points: every point of a cell holding `min_points` points (they
+    /// are all within eps of each other), else by counting, stopping at `min_points`.
+    fn find_cores(&mut self, eps2: f64, min_points: usize) {
         self.core.clear();
-        for (p, &cell) in self.sorted.iter().zip(&self.cell_of) {
-            let mut count = 0;
-            'slices: for &(a, b) in &self.near[cell as usize] {
-                for q in &self.sorted[a as usize..b as usize] {
-                    if dist2(p, q) <= eps2 {
-                        count += 1;
-                        if count >= params.min_points {
-                            break 'slices;
-                        }
-                    }
-                }
-            }
-            self.core.push(count >= params.min_points);
-        }
-    }
-
-    /// Grows a cluster from every unlabelled core point.
-    fn expand(&mut self, eps2: f64) {
-        self.sorted_labels.clear();
-        self.sorted_labels.resize(self.sorted.len(), NOISE);
-        for seed in 0..self.sorted.len() {
-            if !self.core[seed] || self.sorted_labels[seed] != NOISE {
+        self.core.resize(self.sorted.len(), false);
+        self.core_cell.clear();
+        for (c, cell) in self.cells.iter().enumerate() {
+            let (start, end) = (cell.start as usize, cell.end as usize);
+            if end - start >= min_points {
+                self.core[start..end].fill(true);
+                self.core_cell.push(true);
                 continue;
             }
-            let cluster = self.clusters;
-            self.clusters += 1;
-            self.sorted_labels[seed] = cluster;
-            self.stack.push(seed as u32);
-            while let Some(p) = self.stack.pop() {
-                let p = p as usize;
-                let here = self.sorted[p];
-                for &(a, b) in &self.near[self.cell_of[p] as usize] {
-                    for q in a as usize..b as usize {
-                        if self.sorted_labels[q] == NOISE && dist2(&here, &self.sorted[q]) <= eps2 {
-                            self.sorted_labels[q] = cluster;
-                            if self.core[q] {
-                                self.stack.push(q as u32);
+            let mut any = false;
+            for i in start..end {
+                let p = self.sorted[i];
+                // The own cell's points are all within eps; the other candidates are
+                // counted until `min_points` is reached.
+                let mut count = end - start;
+                let own = |j: usize| (start..end).contains(&j);
+                'slices: for &(a, b) in &self.near[c] {
+                    for (j, q) in (a as usize..b as usize).zip(&self.sorted[a as usize..b as usize]) {
+                        if !own(j) && dist2(&p, q) <= eps2 {
+                            count += 1;
+                            if count >= min_points {
+                                break 'slices;
                             }
                         }
                     }
                 }
+                let core = count >= min_points;
+                self.core[i] = core;
+                any |= core;
+            }
+            self.core_cell.push(any);
+        }
+    }
+
+    /// Joins neighbouring core cells that hold two core points within eps.
+    fn connect_cores(&mut self, eps2: f64) {
+        self.parent.clear();
+        self.parent.extend(0..self.cells.len() as u32);
+        for c in 0..self.cells.len() {
+            if !self.core_cell[c] {
+                continue;
+            }
+            for &(a, b) in &self.near[c] {
+                let mut q = a as usize;
+                while q < b as usize {
+                    let other = self.cell_of[q] as usize;
+                    let other_end = self.cells[other].end as usize;
+                    let candidate = other > c && self.core_cell[other];
+                    if candidate
+                        && find(&mut self.parent, c) != find(&mut self.parent, other)
+                        && self.cores_touch(c, other, eps2)
+                    {
+                        union(&mut self.parent, c, other);
+                    }
+                    q = other_end;
+                }
             }
         }
+    }
+
+    /// Whether two cells hold a pair of core points within eps.
+    fn cores_touch(&self, a: usize, b: usize, eps2: f64) -> bool {
+        let range = |c: usize| self.cells[c].start as usize..self.cells[c].end as usize;
+        range(a).filter(|&i| self.core[i]).any(|i| {
+            let p = &self.sorted[i];
+            range(b).any(|j| self.core[j] && dist2(p, &self.sorted[j]) <= eps2)
+        })
+    }
+
+    /// Numbers the clusters in the order of their first core point.
+    fn number_clusters(&mut self) {
+        self.cluster_of.clear();
+        self.cluster_of.resize(self.cells.len(), NOISE);
+        for c in 0..self.cells.len() {
+            if self.core_cell[c] {
+                let root = find(&mut self.parent, c) as usize;
+                if self.cluster_of[root] == NOISE {
+                    self.cluster_of[root] = self.clusters;
+                    self.clusters += 1;
+                }
+            }
+        }
+    }
+
+    /// Labels core points with their cluster, border points with the cluster of the
+    /// first core point within eps, and the rest noise.
+    fn label_points(&mut self, eps2: f64) {
+        self.sorted_labels.clear();
+        self.sorted_labels.resize(self.sorted.len(), NOISE);
+        for i in 0..self.sorted.len() {
+            let c = self.cell_of[i] as usize;
+            let label = if self.core[i] {
+                Some(self.cluster_of_cell(c))
+            } else {
+                self.border_cluster(i, c, eps2)
+            };
+            self.sorted_labels[i] = label.unwrap_or(NOISE);
+        }
+    }
+
+    fn cluster_of_cell(&mut self, c: usize) -> u32 {
+        let root = find(&mut self.parent, c) as usize;
+        self.cluster_of[root]
+    }
+
+    fn border_cluster(&mut self, i: usize, c: usize, eps2: f64) -> Option<u32> {
+        if self.core_cell[c] {
+            return Some(self.cluster_of_cell(c));
+        }
+        let p = self.sorted[i];
+        let near = self.near[c];
+        let found = near.iter().find_map(|&(a, b)| {
+            (a as usize..b as usize).find(|&j| self.core[j] && dist2(&p, &self.sorted[j]) <= eps2)
+        })?;
+        let cell = self.cell_of[found] as usize;
+        Some(self.cluster_of_cell(cell))
     }
 }
 
-/// The nine slices of sorted points in the cells around `key` (`(dx, dy)` in -1..=1,
-/// `z - 1 ..= z + 1` each); empty slices are `(0, 0)`.
-fn neighbour_slices(cells: &[Cell], (x, y, z): Key) -> [(u32, u32); 9] {
-    let mut out = [(0, 0); 9];
-    let mut slot = 0;
-    for dx in -1..=1i64 {
-        for dy in -1..=1i64 {
-            let (cx, cy) = (x.saturating_add(dx), y.saturating_add(dy));
-            let lo = cells.partition_point(|c| c.key < (cx, cy, z.saturating_sub(1)));
-            let hi = cells.partition_point(|c| c.key <= (cx, cy, z.saturating_add(1)));
-            if let (Some(first), Some(last)) = (cells.get(lo), hi.checked_sub(1).and_then(|h| cells.get(h))) {
-                if lo < hi {
-                    out[slot] = (first.start, last.end);
+fn find(parent: &mut [u32], mut i: usize) -> u32 {
+    while parent[i] as usize != i {
+        let up = parent[i] as usize;
+        parent[i] = parent[up];
+        i = up;
+    }
+    i as u32
+}
+
+fn union(parent: &mut [u32], a: usize, b: usize) {
+    let (ra, rb) = (find(parent, a), find(parent, b));
+    let (low, high) = (ra.min(rb), ra.max(rb));
+    parent[high as usize] = low;
+}
+
+/// For every cell, the slices of sorted points in the cells around it: for each
+/// `(dx, dy)` within [`REACH`], the cells `z - REACH ..= z + REACH` (contiguous in the
+/// sorted order); empty slices are `(0, 0)`. Shifting keys by a fixed offset keeps their
+/// order, so as the cells are walked in order each offset's bounds only move forward:
+/// one sweep, no search.
+fn neighbour_slices(cells: &[Cell], near: &mut Vec<[(u32, u32); SLICES]>) {
+    near.clear();
+    let mut lo = [0usize; SLICES];
+    let mut hi = [0usize; SLICES];
+    for cell in cells {
+        let [x, y, z] = cell.at;
+        let mut out = [(0, 0); SLICES];
+        for (slot, &(dx, dy)) in OFFSETS.iter().enumerate() {
+            let first = pack(x + dx, y + dy, z - REACH);
+            let last = pack(x + dx, y + dy, z + REACH);
+            while cells.get(lo[slot]).is_some_and(|c| c.key < first) {
+                lo[slot] += 1;
+            }
+            hi[slot] = hi[slot].max(lo[slot]);
+            while cells.get(hi[slot]).is_some_and(|c| c.key <= last) {
+                hi[slot] += 1;
+            }
+            if let (Some(a), Some(b)) = (cells.get(lo[slot]), hi[slot].checked_sub(1).and_then(|h| cells.get(h))) {
+                if lo[slot] < hi[slot] {
+                    out[slot] = (a.start, b.end);
                 }
             }
-            slot += 1;
         }
+        near.push(out);
     }
-    out
 }
 
 fn dist2(a: &[f64; 3], b: &[f64; 3]) -> f64 {
@@ -250,6 +420,21 @@ mod tests {
         assert_ne!(labels[0], labels[1]);
         assert_eq!(labels[60], NOISE);
         assert_eq!(labels[61], NOISE);
+    }
+
+    #[test]
+    fn points_beyond_the_grid_are_noise() {
+        let mut points = vec![[1e300, 0.0, 0.0]; 5];
+        points.extend([[0.0, -1e300, 0.0]; 5]);
+        points.extend([[0.0, 0.0, 0.0]; 5]);
+        let mut db = Dbscan::default();
+        let params = DbscanParams {
+            eps: 0.2,
+            min_points: 3,
+        };
+        assert_eq!(db.run(&points, &params), 1);
+        assert!(db.labels()[..10].iter().all(|&l| l == NOISE));
+        assert!(db.labels()[10..].iter().all(|&l| l == 0));
     }
 
     #[test]
