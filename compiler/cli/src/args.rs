@@ -64,6 +64,8 @@ pub enum Command {
     Fmt(FmtArgs),
     /// Parse natural-language instructions and print tuples, rules or the program.
     Parse(ParseArgs),
+    /// Ground objects: a calibration, LiDAR clouds and masks into frames `tick` reads.
+    Ground(GroundArgs),
     /// Run one runtime tick on a frame and write every layer as map files.
     Tick(TickArgs),
     /// Run one tick and render a layer as a PNG picture.
@@ -207,6 +209,64 @@ pub struct TickArgs {
     /// Override the program's mode.
     #[arg(long, value_parser = word::<Mode>())]
     pub mode: Option<Mode>,
+}
+
+/// Arguments of `ground`.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "One frame: --cloud with --masks (or --image with --segmenter), written to --out as a frame file.\n\
+Sequence: --sequence DIR holding frames.csv (columns cloud,masks,x,y,yaw; paths relative to DIR),\n\
+one frame file per line written into the directory --out, objects tracked across the frames."
+)]
+pub struct GroundArgs {
+    /// The calibration file (YAML; ROS CameraInfo keys accepted).
+    #[arg(long, value_name = "FILE", required_unless_present = "print_prompt")]
+    pub calib: Option<PathBuf>,
+    /// The layer program (JSON or YAML) or a rule file: its classes, prompt, z_min and h_max.
+    #[arg(long, short, value_name = "FILE")]
+    pub program: Option<String>,
+    /// The LiDAR cloud of one frame: `.pcd` (PCD v0.7) or `.bin` (KITTI).
+    #[arg(long, value_name = "FILE", conflicts_with = "sequence", required_unless_present_any = ["sequence", "print_prompt"])]
+    pub cloud: Option<PathBuf>,
+    /// The frame's masks: a Grounded-SAM-2 result (JSON) or a legend of PNG masks (YAML or JSON).
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["sequence", "image"])]
+    pub masks: Option<PathBuf>,
+    /// The frame's camera image, segmented by the service at `--segmenter`.
+    #[arg(long, value_name = "FILE", requires = "segmenter", conflicts_with = "sequence")]
+    pub image: Option<PathBuf>,
+    /// A Grounded-SAM-2 HTTP service (POST of the image, the prompt as a query parameter).
+    #[arg(long, value_name = "URL", requires = "image")]
+    pub segmenter: Option<String>,
+    /// Seconds to wait for the segmenter.
+    #[arg(long, default_value_t = 30.0, value_name = "SECONDS")]
+    pub timeout: f64,
+    /// The base's odometry pose in the costmap frame: `x,y,yaw` (metres, radians).
+    #[arg(long, value_name = "X,Y,YAW", allow_hyphen_values = true)]
+    pub pose: Option<String>,
+    /// A folder of frames with poses (see below).
+    #[arg(long, value_name = "DIR")]
+    pub sequence: Option<PathBuf>,
+    /// Where to write: the frame file, or the folder of frame files in sequence mode.
+    #[arg(long, short, value_name = "PATH", required_unless_present = "print_prompt")]
+    pub out: Option<PathBuf>,
+    /// Perception settings (YAML: score_threshold, dbscan, track, ground, instances, grid).
+    #[arg(long, value_name = "FILE")]
+    pub config: Option<PathBuf>,
+    /// DBSCAN radius, metres (default 0.2).
+    #[arg(long)]
+    pub eps: Option<f64>,
+    /// DBSCAN core points (default 20).
+    #[arg(long)]
+    pub min_points: Option<usize>,
+    /// Frames aggregated per object (default 10).
+    #[arg(long)]
+    pub window: Option<usize>,
+    /// Detections scoring below this are dropped (default 0.3).
+    #[arg(long)]
+    pub score_threshold: Option<f64>,
+    /// Print the Grounded-SAM-2 prompt of the program and exit.
+    #[arg(long, requires = "program")]
+    pub print_prompt: bool,
 }
 
 /// Arguments of `render`.

@@ -38,6 +38,11 @@ impl CliError {
         }
     }
 
+    /// The message, without the help.
+    pub fn message(&self) -> &str {
+        &self.message
+    }
+
     /// Adds help text.
     pub fn with_help(mut self, help: impl Into<String>) -> Self {
         self.help = Some(help.into());

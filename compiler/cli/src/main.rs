@@ -1,6 +1,7 @@
 //! `normc`, the normnav command line: argument parsing, dispatch and exit codes.
 
 mod args;
+mod ground;
 mod io;
 mod lang;
 mod nlcmd;
@@ -34,6 +35,7 @@ fn dispatch(cli: &Cli) -> ExitStatus {
         args::Command::Explain(a) => lang::explain(cli, a),
         args::Command::Fmt(a) => lang::fmt(cli, a),
         args::Command::Parse(a) => nlcmd::parse(cli, a),
+        args::Command::Ground(a) => ground::ground(cli, a),
         args::Command::Tick(a) => run::tick(cli, a),
         args::Command::Render(a) => run::render(cli, a),
         args::Command::Bench(a) => run::bench(a),

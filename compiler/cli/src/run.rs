@@ -8,7 +8,7 @@ use std::path::Path;
 use vocab::Mode;
 
 /// Loads a layer program, compiling it first when given a rule or instruction file.
-fn load_program(cli: &Cli, path: &str, mode: Option<Mode>) -> Result<Program, CliError> {
+pub(crate) fn load_program(cli: &Cli, path: &str, mode: Option<Mode>) -> Result<Program, CliError> {
     let is_program = path.ends_with(".json") || path.ends_with(".yaml") || path.ends_with(".yml");
     if !is_program {
         let args = FileArgs {

@@ -219,6 +219,32 @@ impl Calibration {
         raw.resolve()
     }
 
+    /// The calibration as a file [`Calibration::from_yaml`] reads (transforms as
+    /// translations and `[x, y, z, w]` quaternions).
+    pub fn to_yaml(&self) -> String {
+        let k = &self.intrinsics;
+        let transform = |name: &str, iso: &Isometry3<f64>| {
+            let t = iso.translation.vector;
+            let q = iso.rotation.coords;
+            format!(
+                "{name}:\n  translation: [{}, {}, {}]\n  quaternion: [{}, {}, {}, {}]\n",
+                t.x, t.y, t.z, q.x, q.y, q.z, q.w
+            )
+        };
+        let mut text = format!(
+            "image_width: {}\nimage_height: {}\ncamera_matrix: [{}, {}, {}, 0, {}, {}, 0, 0, 1]\n",
+            self.width, self.height, k.fx, k.skew, k.cx, k.fy, k.cy
+        );
+        if let Some(d) = &self.distortion {
+            let [k1, k2, k3, k4, k5, k6] = d.k;
+            let [p1, p2] = d.p;
+            text += &format!("distortion_coefficients: [{k1}, {k2}, {p1}, {p2}, {k3}, {k4}, {k5}, {k6}]\n");
+        }
+        text += &transform("camera_from_lidar", &self.camera_from_lidar);
+        text += &transform("base_from_lidar", &self.base_from_lidar);
+        text
+    }
+
     /// Image size `(width, height)` in pixels.
     pub fn image_size(&self) -> (u32, u32) {
         (self.width, self.height)

@@ -13,8 +13,11 @@
 //!    does not join the car; a region (road, grass) is ground and keeps them;
 //! 4. DBSCAN clusters the selected points (costmap x and y, height); every cluster is
 //!    an instance, so two cars in one mask that stand more than `eps` apart become two
-//!    objects, and stray points (the wall behind a person, seen past its outline) are
-//!    noise or a cluster of their own (`instances: largest` keeps only the biggest);
+//!    objects. The camera and the LiDAR see from different places, so a mask also
+//!    catches points of what its object hides from the camera (the car behind a cone);
+//!    such background is noise or a small cluster, and clusters with fewer points than
+//!    `min_cluster_fraction` of the mask's largest are dropped (`instances: largest`
+//!    keeps only the largest);
 //! 5. instances update the tracks ([`crate::track`]), whose window boxes are the objects.
 
 use crate::calib::{Calibration, Pixel};
@@ -55,6 +58,9 @@ pub struct PerceptionConfig {
     pub ground: GroundConfig,
     /// Which clusters become objects.
     pub instances: InstancePolicy,
+    /// Clusters of one mask with fewer points than this fraction of its largest are
+    /// dropped as background seen past the object's outline (default 0.2).
+    pub min_cluster_fraction: f64,
     /// The grid of the frames produced (default: the runtime's rolling window).
     pub grid: GridSource,
 }
@@ -67,6 +73,7 @@ impl Default for PerceptionConfig {
             track: TrackConfig::default(),
             ground: GroundConfig::default(),
             instances: InstancePolicy::default(),
+            min_cluster_fraction: 0.2,
             grid: GridSource::default(),
         }
     }
@@ -79,6 +86,12 @@ impl PerceptionConfig {
             return Err(format!(
                 "score_threshold must be a number, found {}",
                 self.score_threshold
+            ));
+        }
+        if !(0.0..=1.0).contains(&self.min_cluster_fraction) {
+            return Err(format!(
+                "min_cluster_fraction must lie in [0, 1], found {}",
+                self.min_cluster_fraction
             ));
         }
         self.dbscan.validate()?;
@@ -455,13 +468,14 @@ pub fn cluster_instances(
             None => noise += 1,
         }
     }
-    if config.instances == InstancePolicy::Largest {
-        let largest = boxes
-            .iter()
-            .enumerate()
-            .max_by_key(|(i, (_, n))| (*n, std::cmp::Reverse(*i)))
-            .map(|(i, _)| i);
-        boxes = largest.and_then(|i| boxes.get(i).copied()).into_iter().collect();
+    let largest = boxes
+        .iter()
+        .enumerate()
+        .max_by_key(|(i, (_, n))| (*n, std::cmp::Reverse(*i)));
+    let (largest, most) = largest.map_or((0, 0), |(i, &(_, n))| (i, n));
+    match config.instances {
+        InstancePolicy::Largest => boxes = boxes.get(largest).copied().into_iter().collect(),
+        InstancePolicy::Each => boxes.retain(|&(_, n)| n as f64 >= config.min_cluster_fraction * most as f64),
     }
     out.extend(boxes.into_iter().map(|(bbox, points)| Instance {
         class,

@@ -129,6 +129,28 @@ impl fmt::Display for ResultError {
 
 impl std::error::Error for ResultError {}
 
+/// Writes detections as a Grounded-SAM-2 result for an image of `(width, height)`.
+pub fn write_gsam2(detections: &[Detection], (width, height): (u32, u32)) -> String {
+    let annotations: Vec<serde_json::Value> = detections
+        .iter()
+        .map(|d| {
+            serde_json::json!({
+                "class_name": d.class_name,
+                "bbox": d.bbox,
+                "segmentation": d.mask.to_rle(),
+                "score": d.score,
+            })
+        })
+        .collect();
+    let result = serde_json::json!({
+        "annotations": annotations,
+        "box_format": "xyxy",
+        "img_width": width,
+        "img_height": height,
+    });
+    format!("{result:#}\n")
+}
+
 #[derive(Deserialize)]
 struct RawResult {
     annotations: Vec<RawAnnotation>,

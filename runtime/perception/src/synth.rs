@@ -222,3 +222,51 @@ pub fn lidar_to_world(calib: &Calibration, pose: &Pose, points: &[[f64; 3]]) -> 
     let world_from_lidar = world_from_base(pose) * calib.base_from_lidar();
     points.iter().map(|p| transform(&world_from_lidar, *p)).collect()
 }
+
+/// Records a drive through a scene as `normc ground --sequence` reads it: `calib.yaml`,
+/// per pose `frame_NNN.pcd` (the LiDAR cloud) and `frame_NNN.json` (a Grounded-SAM-2
+/// result), and `frames.csv` listing them with the poses.
+pub fn record(
+    scene: &Scene,
+    calib: &Calibration,
+    poses: &[Pose],
+    pattern: &ScanPattern,
+    dir: &std::path::Path,
+) -> std::io::Result<()> {
+    std::fs::create_dir_all(dir)?;
+    std::fs::write(dir.join("calib.yaml"), calib.to_yaml())?;
+    let mut list = String::from("cloud,masks,x,y,yaw\n");
+    for (k, pose) in poses.iter().enumerate() {
+        let (cloud, masks) = (format!("frame_{k:03}.pcd"), format!("frame_{k:03}.json"));
+        let points = scene.lidar_scan(calib, pose, pattern);
+        std::fs::write(dir.join(&cloud), crate::cloud::write_pcd(&points))?;
+        let detections = scene.render_masks(calib, pose);
+        std::fs::write(
+            dir.join(&masks),
+            crate::segment::write_gsam2(&detections, calib.image_size()),
+        )?;
+        list += &format!("{cloud},{masks},{},{},{}\n", pose.x, pose.y, pose.yaw);
+    }
+    std::fs::write(dir.join("frames.csv"), list)
+}
+
+/// A street for demonstrations: a parked car on the right, a person on the left, a
+/// traffic cone ahead, a lawn as the ground.
+pub fn demo_street() -> (Scene, ScanPattern) {
+    let mut car = Cuboid::on_ground("car", 7.0, -2.0, [4.2, 1.8, 1.5]);
+    car.yaw = 0.1;
+    let scene = Scene {
+        cuboids: vec![
+            car,
+            Cuboid::on_ground("person", 5.0, 1.5, [0.5, 0.5, 1.7]),
+            Cuboid::on_ground("traffic cone", 4.0, 0.3, [0.4, 0.4, 0.5]),
+        ],
+        ground_label: Some("grass".into()),
+    };
+    let pattern = ScanPattern {
+        elevation: (-2.0, 19.0, 0.2),
+        azimuth: (-45.0, 45.0, 0.3),
+        max_range: 40.0,
+    };
+    (scene, pattern)
+}

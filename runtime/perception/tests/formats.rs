@@ -344,3 +344,11 @@ fn kitti_files_read_and_partial_ones_are_errors() {
     assert!(matches!(missing, CloudError::Io { .. }));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn written_grounded_sam2_results_read_back() {
+    let text = std::fs::read_to_string(fixture("gsam2_result.json")).unwrap();
+    let detections = read_gsam2(&text).unwrap();
+    let written = perception::segment::write_gsam2(&detections, (64, 48));
+    assert_eq!(read_gsam2(&written).unwrap(), detections);
+}

@@ -243,3 +243,19 @@ fn a_lidar_point_reaches_the_pixel_its_chain_of_transforms_gives() {
         .unwrap();
     assert!((up[1] - (239.5 - 100.0)).abs() < 1e-9);
 }
+
+#[test]
+fn a_written_calibration_reads_back() {
+    let calib = Calibration::from_yaml(ROS_YAML).unwrap();
+    let back = Calibration::from_yaml(&calib.to_yaml()).unwrap();
+    assert_eq!(back.image_size(), calib.image_size());
+    assert_eq!(back.intrinsics(), calib.intrinsics());
+    assert_eq!(back.distortion(), calib.distortion());
+    for (a, b) in [
+        (back.camera_from_lidar(), calib.camera_from_lidar()),
+        (back.base_from_lidar(), calib.base_from_lidar()),
+    ] {
+        assert!(a.rotation.angle_to(&b.rotation) < 1e-12);
+        assert!((a.translation.vector - b.translation.vector).norm() < 1e-12);
+    }
+}

@@ -102,6 +102,22 @@ pub fn read_kitti(bytes: &[u8]) -> Result<Vec<[f64; 3]>, CloudError> {
     Ok(points)
 }
 
+/// Writes points as a binary PCD v0.7 file of float32 `x y z` (an unorganised cloud).
+pub fn write_pcd(points: &[[f64; 3]]) -> Vec<u8> {
+    let n = points.len();
+    let header = format!(
+        "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n\
+         WIDTH {n}\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS {n}\nDATA binary\n"
+    );
+    let mut bytes = header.into_bytes();
+    for p in points {
+        for v in p {
+            bytes.extend_from_slice(&(*v as f32).to_le_bytes());
+        }
+    }
+    bytes
+}
+
 /// A reader of one cloud format.
 type Reader = fn(&[u8]) -> Result<Vec<[f64; 3]>, CloudError>;
 
@@ -136,6 +152,14 @@ mod tests {
         assert_eq!(points[0], [1.0, 2.0, 3.0]);
         assert!(points[1][2].is_nan());
         assert_eq!(read_kitti(&bytes[..20]), Err(CloudError::KittiLength { len: 20 }));
+    }
+
+    #[test]
+    fn written_pcd_reads_back() {
+        let points = vec![[1.5, -2.25, 0.125], [f64::NAN, 0.0, 3.0]];
+        let back = read_pcd(&write_pcd(&points)).unwrap();
+        assert_eq!(back[0], points[0]);
+        assert!(back[1][0].is_nan() && back[1][2] == 3.0);
     }
 
     #[test]
