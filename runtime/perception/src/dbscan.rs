@@ -18,9 +18,10 @@
 //! a border point takes the cluster of the first core point it finds within `eps`.
 //! Nothing is stored per pair, so memory is linear in the points; dense objects cost
 //! little, since their cells are core outright and join on their first close pair.
-//! A cell's coordinates are packed into one `u128` (42 bits each) for the sort, so a
-//! point more than `2^41` cells from the origin on an axis (`2.5e11` m at `eps = 0.2`,
-//! 1,270 km at the smallest `eps`, 1 µm) is noise, as non-finite points are.
+//! A cell's coordinates (32 bits each) and the point's index are packed into one `u128`
+//! for the sort, so a point more than `2^31` cells from the origin on an axis
+//! (250,000 km at `eps = 0.2` m, 1,240 km at the smallest `eps`, 1 mm) is noise, as
+//! non-finite points are.
 
 /// The label of a noise point.
 pub const NOISE: u32 = u32::MAX;
@@ -45,11 +46,11 @@ impl Default for DbscanParams {
 }
 
 impl DbscanParams {
-    /// Checks that `eps` is a finite length of at least a micrometre and `min_points` at least 1.
+    /// Checks that `eps` is a finite length of at least a millimetre and `min_points` at least 1.
     pub fn validate(&self) -> Result<(), String> {
-        if !(self.eps.is_finite() && self.eps >= 1e-6) {
+        if !(self.eps.is_finite() && self.eps >= 1e-3) {
             return Err(format!(
-                "DBSCAN eps must be a length of at least 1e-6 m, found {}",
+                "DBSCAN eps must be a length of at least 1e-3 m, found {}",
                 self.eps
             ));
         }
@@ -61,22 +62,33 @@ impl DbscanParams {
 }
 
 /// A cell's coordinates packed into one number whose order is the lexicographic order
-/// of `(x, y, z)`: each coordinate offset by 2^41 in 42 bits.
+/// of `(x, y, z)`: each coordinate offset by 2^31 in 32 bits (the top 96 bits of a
+/// `u128`, whose low 32 bits carry a point's index while sorting).
 type Key = u128;
 
 /// Cell coordinates are kept within `±LIMIT` (minus the reach), so packing is exact.
-const LIMIT: i64 = 1 << 41;
-const BITS: u32 = 42;
+const LIMIT: i64 = 1 << 31;
+const BITS: u32 = 32;
 
 fn unpack(key: Key) -> [i64; 3] {
     let mask = (1u128 << BITS) - 1;
     let field = |shift: u32| ((key >> shift) & mask) as i64 - LIMIT;
-    [field(2 * BITS), field(BITS), field(0)]
+    [field(3 * BITS), field(2 * BITS), field(BITS)]
+}
+
+/// The point index carried by a sorting key.
+fn index_of(keyed: u128) -> u32 {
+    (keyed & u128::from(u32::MAX)) as u32
+}
+
+/// The cell key of a sorting key.
+fn cell_key(keyed: u128) -> Key {
+    keyed & !u128::from(u32::MAX)
 }
 
 fn pack(x: i64, y: i64, z: i64) -> Key {
     let field = |v: i64| (v + LIMIT) as u128;
-    (field(x) << (2 * BITS)) | (field(y) << BITS) | field(z)
+    (field(x) << (3 * BITS)) | (field(y) << (2 * BITS)) | (field(z) << BITS)
 }
 
 /// Offsets of the cells that can hold a point within `eps`: two cells apart at most.
@@ -125,7 +137,8 @@ struct Cell {
 /// Reusable DBSCAN state: buffers are kept between runs.
 #[derive(Debug, Default, Clone)]
 pub struct Dbscan {
-    keyed: Vec<(Key, u32)>,
+    /// Cell key with the point's index in the low 32 bits.
+    keyed: Vec<u128>,
     sorted: Vec<[f64; 3]>,
     cells: Vec<Cell>,
     cell_of: Vec<u32>,
@@ -160,7 +173,8 @@ impl Dbscan {
         self.connect_cores(eps2);
         self.number_clusters();
         self.label_points(eps2);
-        for (&(_, original), &label) in self.keyed.iter().zip(&self.sorted_labels) {
+        for (&keyed, &label) in self.keyed.iter().zip(&self.sorted_labels) {
+            let original = index_of(keyed);
             if let Some(slot) = self.labels.get_mut(original as usize) {
                 *slot = label;
             }
@@ -185,13 +199,21 @@ impl Dbscan {
         let inv = 3f64.sqrt() / (eps * (1.0 - 1e-6));
         let reach = (LIMIT - REACH) as f64;
         let cell = |v: f64| {
-            let c = (v * inv).floor();
-            (c > -reach && c < reach).then_some(c as i64)
+            let c = v * inv;
+            // `floor` without the library call: truncate, then step down below zero.
+            (c > -reach && c < reach).then(|| {
+                let t = c as i64;
+                if (t as f64) > c {
+                    t - 1
+                } else {
+                    t
+                }
+            })
         };
         self.keyed.clear();
         for (i, p) in points.iter().enumerate() {
             if let (Some(x), Some(y), Some(z)) = (cell(p[0]), cell(p[1]), cell(p[2])) {
-                self.keyed.push((pack(x, y, z), i as u32));
+                self.keyed.push(pack(x, y, z) | i as u128);
             }
         }
         self.keyed.sort_unstable();
@@ -199,7 +221,7 @@ impl Dbscan {
         self.sorted.extend(
             self.keyed
                 .iter()
-                .map(|&(_, i)| points.get(i as usize).copied().unwrap_or_default()),
+                .map(|&k| points.get(index_of(k) as usize).copied().unwrap_or_default()),
         );
         self.group_cells();
         neighbour_slices(&self.cells, &mut self.near);
@@ -209,7 +231,7 @@ impl Dbscan {
     fn group_cells(&mut self) {
         self.cells.clear();
         self.cell_of.clear();
-        for (i, &(key, _)) in self.keyed.iter().enumerate() {
+        for (i, key) in self.keyed.iter().map(|&k| cell_key(k)).enumerate() {
             match self.cells.last_mut() {
                 Some(cell) if cell.key == key => cell.end = i as u32 + 1,
                 _ => self.cells.push(Cell {

@@ -421,7 +421,7 @@ fn settings_are_checked() {
     let e = Perception::new(calib(), None, bad).unwrap_err();
     assert_eq!(
         e.to_string(),
-        "invalid perception settings: DBSCAN eps must be a length of at least 1e-6 m, found -1"
+        "invalid perception settings: DBSCAN eps must be a length of at least 1e-3 m, found -1"
     );
     let window = PerceptionConfig {
         track: TrackConfig {
