@@ -79,7 +79,7 @@ fn a_frame_goes_through_ground_into_tick() {
     ]);
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(0), "{stderr}");
-    assert!(stderr.contains("3 objects [car, pedestrian, grass]"), "{stderr}");
+    assert!(stderr.contains("3 objects [car, pedestrian, road]"), "{stderr}");
     assert!(
         stderr.contains("dropped 1 detections of classes the program does not name"),
         "{stderr}"

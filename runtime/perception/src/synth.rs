@@ -251,7 +251,7 @@ pub fn record(
 }
 
 /// A street for demonstrations: a parked car on the right, a person on the left, a
-/// traffic cone ahead, a lawn as the ground.
+/// traffic cone ahead, on a road.
 pub fn demo_street() -> (Scene, ScanPattern) {
     let mut car = Cuboid::on_ground("car", 7.0, -2.0, [4.2, 1.8, 1.5]);
     car.yaw = 0.1;
@@ -261,7 +261,7 @@ pub fn demo_street() -> (Scene, ScanPattern) {
             Cuboid::on_ground("person", 5.0, 1.5, [0.5, 0.5, 1.7]),
             Cuboid::on_ground("traffic cone", 4.0, 0.3, [0.4, 0.4, 0.5]),
         ],
-        ground_label: Some("grass".into()),
+        ground_label: Some("road".into()),
     };
     let pattern = ScanPattern {
         elevation: (-2.0, 19.0, 0.2),
