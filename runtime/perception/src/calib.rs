@@ -297,9 +297,9 @@ impl Calibration {
 
     /// The pixel holding image coordinates `(u, v)`: pixel `i` spans `[i - 0.5, i + 0.5)`.
     pub fn pixel_at(&self, u: f64, v: f64) -> Option<Pixel> {
-        let (col, row) = ((u + 0.5).floor(), (v + 0.5).floor());
+        let (col, row) = (u + 0.5, v + 0.5);
         let inside = col >= 0.0 && row >= 0.0 && col < f64::from(self.width) && row < f64::from(self.height);
-        // Inside the image, both are whole numbers below `u32::MAX`.
+        // Inside the image both are non-negative, so truncation is the floor.
         inside.then_some(Pixel {
             col: col as u32,
             row: row as u32,

@@ -198,10 +198,14 @@ impl Projection {
         self.base.clear();
         self.pixel.clear();
         let base_from_lidar = calib.base_from_lidar();
+        // As a matrix and a vector: cheaper per point than the quaternion.
+        let rotation = base_from_lidar.rotation.to_rotation_matrix().into_inner();
+        let translation = base_from_lidar.translation.vector;
         let (_, height) = calib.image_size();
         let finite = cloud.iter().filter(|p| p.iter().all(|v| v.is_finite()));
         for p in finite {
-            self.base.push(crate::calib::transform(&base_from_lidar, *p));
+            self.base
+                .push((rotation * nalgebra::Vector3::from(*p) + translation).into());
             let pixel = calib
                 .pixel_of_lidar(*p)
                 .map_or(NO_PIXEL, |Pixel { col, row }| col * height + row);
