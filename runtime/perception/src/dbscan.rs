@@ -28,7 +28,7 @@ pub const NOISE: u32 = u32::MAX;
 
 /// DBSCAN's parameters.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, default)]
 pub struct DbscanParams {
     /// Neighbourhood radius, metres (default 0.2, the authors' real-robot value).
     pub eps: f64,
