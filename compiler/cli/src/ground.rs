@@ -5,7 +5,7 @@
 //! frame, so objects aggregate and keep their identity across frames.
 
 use crate::args::{Cli, GroundArgs};
-use crate::io::{read_text, CliError, ExitStatus};
+use crate::io::{errln, outln, read_text, write_output, CliError, ExitStatus, Input};
 use perception::cloud::read_cloud_file;
 use perception::http::GroundedSam2Http;
 use perception::pngmask::read_mask_legend;
@@ -24,7 +24,7 @@ pub fn ground(cli: &Cli, args: &GroundArgs) -> Result<ExitStatus, CliError> {
     };
     if args.print_prompt {
         let prompt = program.as_ref().map_or("", |p| p.vocabulary.prompt.as_str());
-        println!("{prompt}");
+        outln(prompt)?;
         return Ok(ExitStatus::Clean);
     }
     let calib_path = args
@@ -45,7 +45,7 @@ pub fn ground(cli: &Cli, args: &GroundArgs) -> Result<ExitStatus, CliError> {
 }
 
 fn load_calibration(path: &Path) -> Result<Calibration, CliError> {
-    let text = read_text(path)?;
+    let text = read_structured(path, Input::Data)?;
     Calibration::from_yaml(&text).map_err(|e| CliError::new(format!("`{}`: {e}", path.display())))
 }
 
@@ -53,7 +53,7 @@ fn load_calibration(path: &Path) -> Result<Calibration, CliError> {
 fn settings(args: &GroundArgs) -> Result<PerceptionConfig, CliError> {
     let mut config = match &args.config {
         Some(path) => {
-            let text = read_text(path)?;
+            let text = read_structured(path, Input::Data)?;
             serde_yaml::from_str(&text)
                 .map_err(|e| CliError::new(format!("`{}` is not a perception settings file: {e}", path.display())))?
         }
@@ -91,7 +91,7 @@ fn read_cloud(path: &Path) -> Result<Vec<[f64; 3]>, CliError> {
 
 /// Reads a Grounded-SAM-2 result or a PNG mask legend, told apart by their keys.
 fn read_masks(path: &Path) -> Result<Vec<Detection>, CliError> {
-    let text = read_text(path)?;
+    let text = read_structured(path, Input::Frame)?;
     let shown = path.display();
     let doc: serde_yaml::Value =
         serde_yaml::from_str(&text).map_err(|e| CliError::new(format!("`{shown}` is not JSON or YAML: {e}")))?;
@@ -135,7 +135,7 @@ fn single(perception: &mut Perception, args: &GroundArgs, out: &Path) -> Result<
     let pose = args.pose.as_deref().map(parse_pose).transpose()?.unwrap_or_default();
     let frame = process(perception, &cloud, &detections, pose, cloud_path)?;
     write_frame(&frame, out)?;
-    println!("{}", out.display());
+    outln(out.display())?;
     Ok(ExitStatus::Clean)
 }
 
@@ -157,7 +157,7 @@ fn process(
 fn report(perception: &Perception, frame: &Frame, name: &Path) {
     let s = perception.stats();
     let labels: Vec<&str> = frame.objects.iter().map(|o| o.label.as_str()).collect();
-    eprintln!(
+    errln(format!(
         "{}: {} objects [{}], {} obstacle points of {} ({} in the image)",
         name.display(),
         frame.objects.len(),
@@ -165,7 +165,7 @@ fn report(perception: &Perception, frame: &Frame, name: &Path) {
         s.obstacles,
         s.points,
         s.in_image
-    );
+    ));
     let dropped = [
         (s.non_finite, "non-finite points"),
         (s.weak, "detections below the score threshold"),
@@ -179,16 +179,25 @@ fn report(perception: &Perception, frame: &Frame, name: &Path) {
         .map(|(n, what)| format!("{n} {what}"))
         .collect();
     if !notes.is_empty() {
-        eprintln!("note: dropped {}", notes.join(", "));
+        errln(format!("note: dropped {}", notes.join(", ")));
     }
     if s.ground.is_some_and(|g| !g.fitted) {
-        eprintln!("note: no ground plane found; heights are measured from the base's z = 0");
+        errln("note: no ground plane found; heights are measured from the base's z = 0");
     }
 }
 
 fn write_frame(frame: &Frame, path: &Path) -> Result<(), CliError> {
     let text = serde_json::to_string_pretty(frame).map_err(|e| CliError::new(e.to_string()))?;
-    std::fs::write(path, text + "\n").map_err(|e| CliError::new(format!("cannot write `{}`: {e}", path.display())))
+    write_output(Some(path), &(text + "\n"))
+}
+
+/// Reads a YAML or JSON file, refusing nesting no input of normnav needs before the parser
+/// sees it (the parser's time is quadratic in the depth).
+fn read_structured(path: &Path, kind: Input) -> Result<String, CliError> {
+    let text = read_text(path, kind)?;
+    runtime::input::check_nesting(&text, runtime::input::MAX_NESTING)
+        .map_err(|e| CliError::new(format!("`{}`: {e}", path.display())))?;
+    Ok(text)
 }
 
 /// One line of `frames.csv`.
@@ -201,7 +210,7 @@ struct SequenceFrame {
 /// Reads `frames.csv`: `cloud,masks,x,y,yaw` per line (a header line and `#` comments allowed).
 fn read_sequence(dir: &Path) -> Result<Vec<SequenceFrame>, CliError> {
     let list = dir.join("frames.csv");
-    let text = read_text(&list)?;
+    let text = read_text(&list, Input::Data)?;
     let mut frames = Vec::new();
     for (number, line) in text.lines().enumerate() {
         let line = line.trim();
@@ -244,7 +253,7 @@ fn sequence(perception: &mut Perception, dir: &Path, out: &Path) -> Result<ExitS
             .map_or_else(|| "frame".into(), |s| s.to_string_lossy().into_owned());
         let path = out.join(format!("{stem}.json"));
         write_frame(&frame, &path)?;
-        println!("{}", path.display());
+        outln(path.display())?;
     }
     Ok(ExitStatus::Clean)
 }

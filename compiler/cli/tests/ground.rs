@@ -79,11 +79,13 @@ fn a_frame_goes_through_ground_into_tick() {
     ]);
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(0), "{stderr}");
-    assert!(stderr.contains("3 objects [car, pedestrian, road]"), "{stderr}");
+    // No rule names the traffic cone, but the program knows every class's kind: a detected
+    // solid obstacle is kept (and lethal), not dropped.
     assert!(
-        stderr.contains("dropped 1 detections of classes the program does not name"),
+        stderr.contains("4 objects [car, pedestrian, traffic cone, road]"),
         "{stderr}"
     );
+    assert!(!stderr.contains("dropped"), "{stderr}");
     let f = frame(&out);
     assert_eq!(f["robot"]["x"], 0.3);
     assert!(!f["points"].as_array().unwrap().is_empty());

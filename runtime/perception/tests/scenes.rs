@@ -266,22 +266,23 @@ fn a_region_keeps_its_ground_points_and_unknown_classes_are_dropped() {
 fn the_prompt_names_every_class_and_phrases_come_back() {
     let mut program = campus();
     program.vocabulary.classes.push(runtime::program::VocabularyEntry {
-        name: "scooter".into(),
+        name: "hay bale".into(),
         kind: runtime::program::Kind::SolidObstacle,
-        prompt: "scooter.".into(),
-        labels: vec!["scooter".into()],
+        prompt: "hay bale.".into(),
+        labels: vec!["hay bale".into()],
+        named: true,
     });
-    program.vocabulary.prompt.push_str(" scooter.");
+    program.vocabulary.prompt.push_str(" hay bale.");
     let calib = calib();
     let mut p = Perception::new(calib.clone(), Some(&program), PerceptionConfig::default()).unwrap();
     assert!(
-        p.prompt().ends_with("strip curtain. tall grass. scooter."),
+        p.prompt().ends_with("strip curtain. tall grass. hay bale."),
         "{}",
         p.prompt()
     );
     let scene = Scene {
         cuboids: vec![
-            Cuboid::on_ground("scooter.", 3.0, -1.0, [0.8, 0.8, 0.3]),
+            Cuboid::on_ground("hay bale.", 3.0, -1.0, [0.8, 0.8, 0.3]),
             Cuboid::on_ground("person", 3.0, 1.0, [0.8, 0.8, 0.3]),
         ],
         ground_label: None,
@@ -291,7 +292,7 @@ fn the_prompt_names_every_class_and_phrases_come_back() {
     let labels: Vec<&str> = frame.objects.iter().map(|o| o.label.as_str()).collect();
     assert_eq!(
         labels,
-        ["scooter", "pedestrian"],
+        ["hay bale", "pedestrian"],
         "an open-vocabulary class and a prompt phrase"
     );
 }
