@@ -78,6 +78,10 @@ pub struct RawRule {
     /// Scope as written (the section header decides; this is only reported).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub scope: Option<String>,
+    /// What an object the ontology does not know is (`region`, `soft obstacle`, ...), as
+    /// written; it becomes a class declaration.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kind: Option<String>,
 }
 
 impl RawRule {
@@ -181,6 +185,7 @@ fn raw_rule(item: &Value) -> Result<RawRule, String> {
         speed: field("speed")?,
         traversable: field("traversable")?,
         scope: field("scope")?,
+        kind: field("kind")?,
     })
 }
 

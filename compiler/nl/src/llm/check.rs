@@ -105,7 +105,7 @@ fn judge_rules(rules: &[RawRule], sentence: &str, scope: Scope, ctx: &Context) -
         .map(|r| render::raw_rule_line(r, &ctx.ontology, scope, sentence) + "\n")
         .collect();
     let compilation = compile(&Source::new("<model answer>", text.clone()), ctx);
-    finish(compilation, text, scope, tuples)
+    finish(compilation, text, scope, tuples, ctx)
 }
 
 fn judge_text(answer: &str, sentence: &str, scope: Scope, ctx: &Context) -> Verdict {
@@ -120,22 +120,23 @@ fn judge_text(answer: &str, sentence: &str, scope: Scope, ctx: &Context) -> Verd
         .checked
         .rules
         .iter()
-        .map(|r| render::tuple_of_checked(r, scope))
+        .map(|r| render::tuple_of_checked(r, scope, &ctx.ontology))
         .collect();
     if compilation.has_errors() || tuples.is_empty() {
-        return finish(compilation, source.text, scope, tuples);
+        return finish(compilation, source.text, scope, tuples, ctx);
     }
     // Re-render in the instruction's scope with its sentence as provenance, and check that.
-    let text: String = tuples.iter().map(|t| render::rule_line(t, sentence) + "\n").collect();
+    let text = render::tuple_lines(&tuples, sentence);
     finish(
         compile(&Source::new("<model answer>", text.clone()), ctx),
         text,
         scope,
         tuples,
+        ctx,
     )
 }
 
-fn finish(compilation: Compilation, text: String, scope: Scope, tuples: Vec<Tuple>) -> Verdict {
+fn finish(compilation: Compilation, text: String, scope: Scope, tuples: Vec<Tuple>, ctx: &Context) -> Verdict {
     let errors: Vec<Diagnostic> = compilation
         .diagnostics
         .iter()
@@ -147,7 +148,7 @@ fn finish(compilation: Compilation, text: String, scope: Scope, tuples: Vec<Tupl
             .checked
             .rules
             .iter()
-            .map(|r| render::tuple_of_checked(r, scope))
+            .map(|r| render::tuple_of_checked(r, scope, &ctx.ontology))
             .collect();
         return Verdict::Accepted { tuples, text };
     }

@@ -13,7 +13,7 @@ use std::fmt::Write as _;
 use vocab::{Field, Kind};
 
 /// Version of the prompt text; part of every cache key.
-pub const PROMPT_VERSION: &str = "normnav-llm-prompt-9";
+pub const PROMPT_VERSION: &str = "normnav-llm-prompt-10";
 
 /// One chat message.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
@@ -43,8 +43,9 @@ pub enum Style {
     RuleText,
 }
 
-/// One rule of an example: (object, side, speed, traversable).
+/// One rule of an example: (object, side, speed, traversable, kind of an unknown object).
 type Shot = (
+    Option<&'static str>,
     Option<&'static str>,
     Option<&'static str>,
     Option<&'static str>,
@@ -76,55 +77,71 @@ const EXAMPLES: &[Example] = &[
     },
     Example {
         sentence: "Stay on the right half of the sidewalk.",
-        rules: &[(Some("sidewalk"), Some("right"), None, None)],
+        rules: &[(Some("sidewalk"), Some("right"), None, None, None)],
         refusal: None,
     },
     Example {
         sentence: "Go around the truck on the left, taking it slowly.",
-        rules: &[(Some("truck"), Some("left"), Some("slow"), None)],
+        rules: &[(Some("truck"), Some("left"), Some("slow"), None, None)],
         refusal: None,
     },
     Example {
         sentence: "Don't roll onto the carpet.",
-        rules: &[(Some("carpet"), None, None, Some("no"))],
+        rules: &[(Some("carpet"), None, None, Some("no"), None)],
         refusal: None,
     },
     Example {
         sentence: "Push through the bushes.",
-        rules: &[(Some("bush"), None, None, Some("yes"))],
+        rules: &[(Some("bush"), None, None, Some("yes"), None)],
         refusal: None,
     },
     Example {
         sentence: "Keep the dog on your left.",
-        rules: &[(Some("dog"), Some("right"), None, None)],
+        rules: &[(Some("dog"), Some("right"), None, None, None)],
         refusal: None,
     },
     Example {
         sentence: "Take it easy and drive slowly everywhere.",
-        rules: &[(None, None, Some("slow"), None)],
+        rules: &[(None, None, Some("slow"), None, None)],
         refusal: None,
     },
     Example {
         sentence: "It's fine to roll across the ramp.",
-        rules: &[(Some("ramp"), None, None, Some("yes"))],
+        rules: &[(Some("ramp"), None, None, Some("yes"), None)],
         refusal: None,
     },
     Example {
         sentence: "Take care near the trash cans.",
-        rules: &[(Some("trash can"), None, Some("slow"), None)],
+        rules: &[(Some("trash can"), None, Some("slow"), None, None)],
         refusal: None,
     },
     Example {
         sentence: "Walk on the bike lane and hurry, then ease off near the bench.",
         rules: &[
-            (Some("bike lane"), None, Some("fast"), Some("yes")),
-            (Some("bench"), None, Some("slow"), None),
+            (Some("bike lane"), None, Some("fast"), Some("yes"), None),
+            (Some("bench"), None, Some("slow"), None, None),
         ],
         refusal: None,
     },
     Example {
+        sentence: "Stay off the cobblestones.",
+        rules: &[(Some("cobblestone"), None, None, Some("no"), Some("region"))],
+        refusal: None,
+    },
+    Example {
+        sentence: "Drive through the fly screen slowly.",
+        rules: &[(
+            Some("fly screen"),
+            None,
+            Some("slow"),
+            Some("yes"),
+            Some("soft obstacle"),
+        )],
+        refusal: None,
+    },
+    Example {
         sentence: "Stay left inside the parking area.",
-        rules: &[(Some("parking lot"), Some("left"), None, None)],
+        rules: &[(Some("parking lot"), Some("left"), None, None, None)],
         refusal: None,
     },
 ];
@@ -143,6 +160,9 @@ Meaning conventions:
 belongs to the object named just before it.
 - object null (a robot-wide rule) only when the sentence names no object at all (\"move slowly\").
 - negation flips the side: \"don't pass the bus on the right\" -> bus side left.
+- an object no class fits: use its lower-case singular noun (\"cobblestones\" -> cobblestone) and give its \
+kind: region (ground to drive on or keep off), soft obstacle (seen, but can be passed through: curtain, tall grass), \
+solid obstacle (never passable), agent (people and animals). Leave kind null for a listed class.
 - Chinese phrases: 靠右 keep right, 靠左 keep left, 慢行 slow, 绕开 go around, 不要踩 don't step on (traversable no).
 - most instructions give rules. Refuse (no rules) only when the sentence is not a movement constraint (go somewhere, fetch, talk), asks to stop or wait, \
 names a side with no object (\"walk on the left\"), is unsafe (driving through people, vehicles, walls), \
@@ -259,11 +279,13 @@ fields: {}.\n",
                     format!("\"{}\": {}|null", f.word(), quoted.join("|"))
                 })
                 .collect();
-            let _ = writeln!(
+            let _ =
+                writeln!(
                 s,
-                "Answer with one JSON object and nothing else: {{\"rules\": [{{\"object\": class name or null, {}}}]}}. \
-To refuse, answer {{\"rules\": [], \"refusal\": \"reason\"}}.",
-                values.join(", ")
+                "Answer with one JSON object and nothing else: {{\"rules\": [{{\"object\": class name or null, {}, \
+\"kind\": {}|null}}]}}. To refuse, answer {{\"rules\": [], \"refusal\": \"reason\"}}.",
+                values.join(", "),
+                Kind::ALL.iter().map(|k| format!("\"{}\"", k.phrase())).collect::<Vec<_>>().join("|")
             );
         }
         Style::RuleText => s.push_str(
@@ -300,24 +322,20 @@ fn joined(words: &[&str], conjunction: &str) -> String {
 /// recorded request (the cache key hashes the prompt), so it changes only with
 /// [`PROMPT_VERSION`].
 fn prompt_kind(kind: Kind) -> &'static str {
-    match kind {
-        Kind::Region => "region",
-        Kind::SoftObstacle => "softobstacle",
-        Kind::SolidObstacle => "solidobstacle",
-        Kind::Agent => "agent",
-    }
+    kind.phrase()
 }
 
 fn shot(example: &Example, ontology: &Ontology, style: Style) -> [Message; 2] {
     let rules: Vec<RawRule> = example
         .rules
         .iter()
-        .map(|(o, d, v, t)| RawRule {
+        .map(|(o, d, v, t, k)| RawRule {
             object: o.map(str::to_string),
             side: d.map(str::to_string),
             speed: v.map(str::to_string),
             traversable: t.map(str::to_string),
             scope: None,
+            kind: k.map(str::to_string),
         })
         .collect();
     let answer = match style {

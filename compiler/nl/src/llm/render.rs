@@ -4,7 +4,7 @@ use super::answer::RawRule;
 use crate::Tuple;
 use compiler::model::{CheckedRule, TargetRef};
 use compiler::ontology::{normalize, Ontology};
-use vocab::{Field, Scope, Side, Speed, Traversable};
+use vocab::{Field, Kind, Scope, Side, Speed, Traversable};
 
 pub use crate::emit::rule_body;
 
@@ -45,14 +45,48 @@ pub fn raw_rule_body(rule: &RawRule, ontology: &Ontology) -> String {
     format!("{}: {}", target.as_deref().unwrap_or("robot"), fields.join(", "))
 }
 
-/// Returns a whole rule line of a raw rule, with scope and the sentence as provenance.
+/// Returns the lines of a raw rule: the class declaration its kind gives an object the
+/// ontology does not know (`class cobblestone: region`), then the rule with scope and the
+/// sentence as provenance.
 pub fn raw_rule_line(rule: &RawRule, ontology: &Ontology, scope: Scope, sentence: &str) -> String {
-    format!(
+    let line = format!(
         "{} {} from {}",
         scope.word(),
         raw_rule_body(rule, ontology),
         crate::emit::quote(sentence)
-    )
+    );
+    let object = rule.object.as_deref().and_then(|o| resolve_object(ontology, o));
+    match (object, declared_kind(rule, ontology)) {
+        (Some(object), Some(kind)) => format!("class {object}: {}\n{line}", kind.phrase()),
+        _ => line,
+    }
+}
+
+/// Returns the kind a raw rule gives its object when the ontology does not know the object
+/// and the kind is one of the kinds' phrases (`soft obstacle`, `soft_obstacle`).
+fn declared_kind(rule: &RawRule, ontology: &Ontology) -> Option<Kind> {
+    let object = rule.object.as_deref().and_then(|o| resolve_object(ontology, o))?;
+    if ontology.resolve(&object).is_some() {
+        return None;
+    }
+    Kind::from_phrase(&rule.kind.as_deref()?.replace('_', " "))
+}
+
+/// Returns rule lines for tuples, each unknown class's declaration before its first rule.
+pub fn tuple_lines(tuples: &[Tuple], sentence: &str) -> String {
+    let mut out = String::new();
+    let mut declared: Vec<&str> = Vec::new();
+    for t in tuples {
+        if let (Some(object), Some(kind)) = (t.object.as_deref(), t.kind) {
+            if !declared.contains(&object) {
+                out.push_str(&format!("class {object}: {}\n", kind.phrase()));
+                declared.push(object);
+            }
+        }
+        out.push_str(&rule_line(t, sentence));
+        out.push('\n');
+    }
+    out
 }
 
 /// Returns the tuple a raw rule reads as, before any check: the object resolved, each
@@ -66,15 +100,20 @@ pub fn tuple_as_given(rule: &RawRule, ontology: &Ontology, scope: Scope) -> Tupl
         speed: word(&rule.speed).and_then(|w| Speed::from_word(&w)),
         traversable: word(&rule.traversable).and_then(|w| Traversable::from_word(&w)),
         scope,
-        kind: None,
+        kind: declared_kind(rule, ontology),
     }
 }
 
-/// Returns the tuple of a checked rule, in the instruction's scope.
-pub fn tuple_of_checked(rule: &CheckedRule, scope: Scope) -> Tuple {
-    let object = match &rule.target {
-        TargetRef::Robot => None,
-        TargetRef::Class { name, .. } => Some(name.clone()),
+/// Returns the tuple of a checked rule, in the instruction's scope; a class the answer
+/// declared (one `base`, the ontology without the answer's declarations, does not know)
+/// keeps its declared kind.
+pub fn tuple_of_checked(rule: &CheckedRule, scope: Scope, base: &Ontology) -> Tuple {
+    let (object, kind) = match &rule.target {
+        TargetRef::Robot => (None, None),
+        TargetRef::Class { name, kind, known } => {
+            let declared = *known && base.resolve(name).is_none();
+            (Some(name.clone()), declared.then_some(*kind))
+        }
     };
     Tuple {
         object,
@@ -82,7 +121,7 @@ pub fn tuple_of_checked(rule: &CheckedRule, scope: Scope) -> Tuple {
         speed: rule.speed.map(|s| s.value),
         traversable: rule.traversable.map(|t| t.value),
         scope,
-        kind: None,
+        kind,
     }
 }
 
@@ -115,10 +154,42 @@ mod tests {
             speed: Some("fastest".into()),
             traversable: None,
             scope: None,
+            kind: None,
         };
         assert_eq!(raw_rule_body(&raw, &o), "car: side left, speed fastest");
         let given = tuple_as_given(&raw, &o, Scope::Offline);
         assert_eq!((given.side, given.speed), (Some(Side::Left), None));
+    }
+
+    #[test]
+    fn an_unknown_object_with_a_kind_is_declared_and_a_known_one_never() {
+        let o = Ontology::embedded();
+        let raw = |object: &str, kind: &str| RawRule {
+            object: Some(object.into()),
+            side: None,
+            speed: None,
+            traversable: Some("no".into()),
+            scope: None,
+            kind: Some(kind.into()),
+        };
+        assert_eq!(
+            raw_rule_line(
+                &raw("Cobblestones", "region"),
+                &o,
+                Scope::Offline,
+                "stay off the cobblestones"
+            ),
+            "class cobblestones: region\noffline cobblestones: traversable no from \"stay off the cobblestones\""
+        );
+        let soft = tuple_as_given(&raw("fly screen", "soft_obstacle"), &o, Scope::Offline);
+        assert_eq!(soft.kind, Some(Kind::SoftObstacle));
+        // The ontology's kind of a known class is never replaced by the model's.
+        assert_eq!(tuple_as_given(&raw("child", "region"), &o, Scope::Offline).kind, None);
+        assert!(!raw_rule_line(&raw("child", "region"), &o, Scope::Offline, "s").contains("class"));
+        assert_eq!(
+            tuple_as_given(&raw("gazebo", "building"), &o, Scope::Offline).kind,
+            None
+        );
     }
 
     #[test]

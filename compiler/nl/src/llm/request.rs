@@ -4,7 +4,7 @@ use super::config::{LlmConfig, Preset};
 use super::prompt::{Message, PROMPT_VERSION};
 use serde_json::{json, Value};
 use sha2::{Digest, Sha256};
-use vocab::{Side, Speed, Traversable};
+use vocab::{Kind, Side, Speed, Traversable};
 
 /// Returns the JSON schema of an answer: `{"rules": [...], "refusal": string|null}`.
 ///
@@ -25,8 +25,9 @@ pub fn answer_schema(strict: bool) -> Value {
             "side": nullable_enum(Side::WORDS),
             "speed": nullable_enum(Speed::WORDS),
             "traversable": nullable_enum(Traversable::WORDS),
+            "kind": nullable_enum(&Kind::ALL.iter().map(|k| k.phrase()).collect::<Vec<_>>()),
         },
-        "required": ["object", "side", "speed", "traversable"],
+        "required": if strict { json!(["object", "side", "speed", "traversable", "kind"]) } else { json!(["object", "side", "speed", "traversable"]) },
         "additionalProperties": false,
     });
     json!({
