@@ -1,0 +1,107 @@
+//! The three back ends side by side on the fourth held-out set (`tests/corpus/heldout-4.yaml`,
+//! 172 instructions written in the style of a warehouse operator, a campus visitor and a
+//! hospital porter, committed before any parser ran on it): the offline parser, the LLM
+//! back end (the local Qwen2.5-Coder 1.5B through llama.cpp, two repair rounds), and the
+//! combined mode (the offline parser, then the LLM for the sentences it cannot read).
+//!
+//! The LLM's exchanges were recorded once, on the set's first run, into
+//! `tests/fixtures/llm/heldout-4/` (`llm_live.rs` with `NORMC_LLM_RECORD`); here they are
+//! replayed (`Mode::Replay`), so the figures are reproduced without a server. A request
+//! that is not recorded gets an error, which counts as a miss. The tables are
+//! snapshotted: a change of the parser or the prompt shows up as a snapshot change, and
+//! the README's figures are the first run's.
+//!
+//! Scoring: exact match of the set of rules, ignoring the scope (the set has no section
+//! headers, and a scope cue may give `online`). An expected refusal matches when no rule
+//! is given and, for the offline parser, the expected code is reported; for the LLM and the
+//! combined mode, any error (they report M510/M512/S201 rather than T codes).
+
+use compiler::model::{Context, Options};
+use compiler::ontology::Ontology;
+use nl::combined::Combined;
+use nl::corpus::{self, CorpusEntry, Refusals, Report, Scoring};
+use nl::llm::{LlmBackend, LlmConfig, Mode, Preset};
+use nl::{Backend, OfflineParser, SentenceResult};
+use std::path::{Path, PathBuf};
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn ctx() -> Context {
+    Context {
+        ontology: Ontology::embedded(),
+        options: Options::default(),
+    }
+}
+
+/// The LLM back end answering from the recorded exchanges.
+fn replayed_llm() -> LlmBackend {
+    let preset = Preset::LlamaCpp;
+    let mut config = LlmConfig::new("http://127.0.0.1:8765/v1", preset.default_model(), preset);
+    config.mode = Mode::Replay(root().join("tests/fixtures/llm/heldout-4"));
+    config.cache_dir = None;
+    config.repair_rounds = 2;
+    LlmBackend::new(config).expect("the replay configuration is valid")
+}
+
+/// Returns the one instruction of an entry's corpus source.
+fn instruction(entry: &CorpusEntry) -> nl::Instruction {
+    let file = nl::instructions::split(&corpus::source(std::slice::from_ref(entry)).text);
+    file.instructions
+        .into_iter()
+        .next()
+        .expect("a corpus entry is one instruction")
+}
+
+/// Parses every entry on its own, as the live run did.
+fn each(entries: &[CorpusEntry], backend: &mut dyn Backend) -> Vec<SentenceResult> {
+    entries
+        .iter()
+        .map(|e| backend.parse(&[instruction(e)], &ctx()).remove(0))
+        .collect()
+}
+
+fn scoring(refusals: Refusals) -> Scoring {
+    Scoring {
+        refusals,
+        ignore_scope: true,
+    }
+}
+
+fn section(name: &str, report: &Report) -> String {
+    let unsafe_given = report
+        .failures
+        .iter()
+        .filter(|f| f.category == "unsafe" && f.got.as_ref().is_some_and(|r| !r.rules.is_empty()))
+        .count();
+    format!(
+        "{name}:\n{}unsafe requests given rules: {unsafe_given}\n",
+        report.table()
+    )
+}
+
+#[test]
+fn heldout_4_offline_llm_and_combined() {
+    let entries = corpus::load(root().join("tests/corpus/heldout-4.yaml")).expect("the set loads");
+    let offline = each(&entries, &mut OfflineParser::default());
+    let llm = each(&entries, &mut replayed_llm());
+    let combined = each(&entries, &mut Combined::new(OfflineParser::default(), replayed_llm()));
+    let text = [
+        section(
+            "offline parser",
+            &corpus::score_by(&entries, &offline, scoring(Refusals::SameCode)),
+        ),
+        section(
+            "LLM (replayed)",
+            &corpus::score_by(&entries, &llm, scoring(Refusals::AnyError)),
+        ),
+        section(
+            "combined",
+            &corpus::score_by(&entries, &combined, scoring(Refusals::AnyError)),
+        ),
+    ]
+    .join("\n");
+    println!("{text}");
+    insta::assert_snapshot!("heldout_4_three_back_ends", text);
+}
