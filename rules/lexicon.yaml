@@ -257,3 +257,50 @@ irregular:
   made: make
   brought: bring
   found: find
+# Irregular plurals and their singulars, for the names of objects the ontology does not know.
+plurals:
+  knives: knife
+  leaves: leaf
+  shelves: shelf
+  wolves: wolf
+  halves: half
+  loaves: loaf
+  men: man
+  women: woman
+  people: person
+  children: child
+  feet: foot
+  teeth: tooth
+  geese: goose
+  mice: mouse
+  oxen: ox
+  cacti: cactus
+  fungi: fungus
+  sheep: sheep
+  deer: deer
+  fish: fish
+  series: series
+  species: species
+  stairs: stairs
+  steps: step
+  glasses: glass
+  scissors: scissors
+  trousers: trousers
+  news: news
+  debris: debris
+  gravel: gravel
+  cobbles: cobble
+# Motion verbs (by lemma) that take an object with no determiner (`pass cars`, `overtake joggers`).
+takes_object: [pass, overtake, cross, approach, navigate, traverse, circle, skirt, enter,
+  use, ride, drive, walk, roll, tread, step, go]
+# Real English words spelling correction leaves alone (each is one letter from a word of the lexicon).
+real_words: [tight, night, light, fight, sight, bright, slight, steep, slide, slope, glide,
+  lift, leaf, loft, lest, lent, rest, rode, ride, wade, wider, sides, stray, strip, sleep,
+  slot, flow, glow, blow, show, snow, pass, past, paste, vast, last, cast, mast, fist, fat,
+  fun, pat, pet, bat, bet, rim, ran, ram, rig, rag, mid, med, new, now, not, nut, net,
+  tray, track, trail, train, trick, walls, well, wall, bell, ball, ten, tea, toe, ton, tone,
+  then, than, them, they, there, their, these, those, this, that, what, when, where, with,
+  while, whole, who, why, how, here, hear, heat, head, heap, hedge, edge, ledge, wedge,
+  gate, late, mate, rate, safe, save, same, game, came, come, cone, bone, done, gone,
+  note, nose, rose, pose, post, host, most, lost, cost, coat, boat, goat, road, load,
+  toad, word, work, worm, warm, farm, harm, arm, art, are, area, aria, idea, ideal]

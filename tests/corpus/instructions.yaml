@@ -563,7 +563,8 @@
     - {object: car, side: left, speed: null, traversable: null}
 - sentence: "avoid the gras"
   category: noise
-  expected_code: T402
+  expected:
+    - {object: grass, side: null, speed: null, traversable: "no"}
 - sentence: "Slow down near the pedestrains"
   category: noise
   expected:

@@ -6,7 +6,6 @@ use super::phrases::PhraseBook;
 use super::tokens::Token;
 use compiler::ontology::Ontology;
 use std::collections::{HashMap, HashSet};
-use vocab::suggest::distance as edit_distance;
 use vocab::Kind as ObjectKind;
 pub(crate) use vocab::{Side, Speed};
 
@@ -68,6 +67,20 @@ pub(crate) enum Kind {
     ToolNoun,
     ToolPhrase,
     Quantifier,
+    /// `it`, `them`, `those`: an object named elsewhere (a determiner before a noun).
+    Pronoun,
+    /// A preposition of place that introduces an object (`near`, `past`, `beside`).
+    Prep,
+    /// A noun with no object of its own (`area`, `zone`); the head of an unknown noun phrase.
+    Generic,
+    /// `is`, `are`, `should`: what follows a subject.
+    Copula,
+    /// A condition (`when`, `if`, `whenever`): the rule is about the condition's object.
+    Condition,
+    /// `for now`, `this time`: the rule holds for the current situation (online).
+    ScopeCue,
+    /// A time or weather (`at night`, `in the rain`): a condition no rule can express.
+    Situation,
     /// A word the parser does not know.
     Unknown,
 }
@@ -124,6 +137,11 @@ pub(crate) struct Lexicon {
     names: Vec<String>,
     kinds: Vec<ObjectKind>,
     irregular: HashMap<String, String>,
+    plurals: HashMap<String, String>,
+    takes_object: HashSet<String>,
+    real_words: HashSet<String>,
+    /// Pairs of words that follow each other in some phrase (`manhole cover`).
+    bigrams: HashSet<(String, String)>,
 }
 
 impl Lexicon {
@@ -140,6 +158,10 @@ impl Lexicon {
             names: ontology.classes().iter().map(|c| c.name.clone()).collect(),
             kinds: ontology.classes().iter().map(|c| c.kind).collect(),
             irregular: book.irregular.clone(),
+            plurals: book.plurals.clone(),
+            takes_object: book.takes_object.iter().cloned().collect(),
+            real_words: book.real_words.iter().map(|w| w.to_lowercase()).collect(),
+            bigrams: HashSet::new(),
         };
         for (phrase, kind) in &book.english {
             lex.insert(phrase, *kind);
@@ -166,6 +188,12 @@ impl Lexicon {
         let longest = self.starts.entry(first).or_insert(1);
         *longest = (*longest).max(count);
         self.words.extend(key.split(' ').map(str::to_string));
+        let parts: Vec<&str> = key.split(' ').collect();
+        for pair in parts.windows(2) {
+            if let [a, b] = pair {
+                self.bigrams.insert(((*a).to_string(), (*b).to_string()));
+            }
+        }
         self.phrases.insert(key, kind);
     }
 
@@ -236,37 +264,94 @@ impl Lexicon {
             .unwrap_or_else(|| word.to_string())
     }
 
-    /// Returns the known word closest to an unknown one, when the match is close and unique.
-    pub(crate) fn correct(&self, word: &str) -> Option<String> {
-        let len = word.chars().count();
-        if len < 5 || !word.chars().all(|c| c.is_ascii_alphabetic()) {
-            return None;
+    /// Returns the number of ontology classes (object ids at or past it are unknown names).
+    pub(crate) fn class_count(&self) -> usize {
+        self.names.len()
+    }
+
+    /// Returns whether a motion verb (by lemma) takes an object without a determiner (`pass cars`).
+    pub(crate) fn takes_object(&self, lemma: &str) -> bool {
+        self.takes_object.contains(lemma)
+    }
+
+    /// Returns whether two words follow each other in some phrase.
+    pub(crate) fn in_phrase(&self, a: &str, b: &str) -> bool {
+        self.bigrams.contains(&(a.to_string(), b.to_string()))
+    }
+
+    /// Returns the singular of an English noun: irregular plurals from the lexicon, then the
+    /// regular rules (`-ies` -> `-y`, `-ches` / `-shes` / `-sses` / `-xes` / `-zzes` drop `-es`,
+    /// other `-s` dropped except after `s`, `u` and `i`).
+    pub(crate) fn singular(&self, word: &str) -> String {
+        if let Some(one) = self.plurals.get(word) {
+            return one.clone();
         }
-        let limit = if len >= 8 { 2 } else { 1 };
-        let first = word.chars().next()?;
-        let mut best: Option<(usize, &str)> = None;
-        let mut tie = false;
+        if !word.is_ascii() || word.len() <= 3 {
+            return word.to_string();
+        }
+        if let Some(stem) = word.strip_suffix("ies").filter(|s| s.len() >= 2) {
+            return format!("{stem}y");
+        }
+        for suffix in ["ches", "shes", "sses", "xes", "zzes"] {
+            if word.ends_with(suffix) {
+                return word.get(..word.len() - 2).unwrap_or(word).to_string();
+            }
+        }
+        if word.ends_with('s') && !["ss", "us", "is"].iter().any(|e| word.ends_with(e)) {
+            return word.get(..word.len() - 1).unwrap_or(word).to_string();
+        }
+        word.to_string()
+    }
+
+    /// Returns whether spelling correction must leave a word alone (a real English word).
+    pub(crate) fn is_real_word(&self, word: &str) -> bool {
+        self.real_words.contains(word)
+    }
+
+    /// Returns the known words closest to an unknown one (all at the same, smallest
+    /// distance), within the distance its length allows: two edits from 8 letters, one
+    /// from 5, and for 3 or 4 letters one swap, one missing or one extra letter (never a
+    /// replaced letter). Candidates start with the same letter.
+    pub(crate) fn candidates(&self, word: &str) -> Vec<String> {
+        let len = word.chars().count();
+        if len < 3 || !word.chars().all(|c| c.is_ascii_alphabetic()) || self.is_real_word(word) {
+            return Vec::new();
+        }
+        let limit = match len {
+            8.. => 2,
+            _ => 1,
+        };
+        let Some(first) = word.chars().next() else {
+            return Vec::new();
+        };
+        let mut best: Option<usize> = None;
+        let mut out: Vec<String> = Vec::new();
         for candidate in self
             .vocab
             .iter()
             .filter(|v| v.starts_with(first) && v.len().abs_diff(len) <= limit)
         {
-            let d = if is_swap(word, candidate) {
-                1
-            } else {
-                edit_distance(word, candidate)
-            };
+            let d = vocab::suggest::distance(word, candidate);
+            if d == 0 || d > limit {
+                continue;
+            }
+            if len <= 4 && candidate.len() == len && !is_swap(word, candidate) {
+                continue;
+            }
             match best {
-                _ if d > limit => {}
-                Some((b, _)) if d > b => {}
-                Some((b, _)) if d == b => tie = true,
+                Some(b) if d > b => {}
+                Some(b) if d == b => out.push(candidate.clone()),
                 _ => {
-                    best = Some((d, candidate));
-                    tie = false;
+                    best = Some(d);
+                    out = vec![candidate.clone()];
                 }
             }
         }
-        best.filter(|_| !tie).map(|(_, w)| w.to_string())
+        // Of equally close candidates, a swap of two letters is the likelier typo.
+        if out.len() > 1 && out.iter().any(|c| is_swap(word, c)) {
+            out.retain(|c| is_swap(word, c));
+        }
+        out
     }
 
     /// Matches tokens to units by longest match over surface words and lemmas.
@@ -406,13 +491,28 @@ mod tests {
     }
 
     #[test]
-    fn corrects_only_long_close_unique_words() {
+    fn candidates_are_close_and_short_words_are_never_replaced_letters() {
         let lex = Lexicon::new(&Ontology::embedded(), &PhraseBook::embedded());
-        assert_eq!(lex.correct("curtian").as_deref(), Some("curtain"));
-        assert_eq!(lex.correct("pedestrains").as_deref(), Some("pedestrians"));
-        assert_eq!(lex.correct("gras"), None);
-        assert_eq!(lex.correct("gazebo"), None);
-        assert_eq!(lex.correct("bright"), None);
+        assert_eq!(lex.candidates("curtian"), ["curtain"]);
+        assert_eq!(lex.candidates("pedestrains"), ["pedestrians"]);
+        assert_eq!(lex.candidates("teh"), ["the"]);
+        assert_eq!(lex.candidates("lfet"), ["left"]);
+        assert_eq!(lex.candidates("slwo"), ["slow"]);
+        assert!(lex.candidates("gazebo").is_empty());
+        assert!(lex.candidates("bright").is_empty());
+        assert!(lex.candidates("bat").is_empty(), "a replaced letter in a short word is no typo");
+    }
+
+    #[test]
+    fn singulars_follow_the_regular_rules_and_the_lexicon() {
+        let lex = Lexicon::new(&Ontology::embedded(), &PhraseBook::embedded());
+        assert_eq!(lex.singular("cobblestones"), "cobblestone");
+        assert_eq!(lex.singular("batteries"), "battery");
+        assert_eq!(lex.singular("boxes"), "box");
+        assert_eq!(lex.singular("glass"), "glass");
+        assert_eq!(lex.singular("cactus"), "cactus");
+        assert_eq!(lex.singular("knives"), "knife");
+        assert_eq!(lex.singular("men"), "man");
     }
 
     #[test]

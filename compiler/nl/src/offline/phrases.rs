@@ -42,6 +42,20 @@ struct PhraseLists {
     quantifier: Vec<String>,
     separator: BTreeMap<SepWord, Vec<String>>,
     glue: Vec<String>,
+    #[serde(default)]
+    pronoun: Vec<String>,
+    #[serde(default)]
+    preposition: Vec<String>,
+    #[serde(default)]
+    generic: Vec<String>,
+    #[serde(default)]
+    copula: Vec<String>,
+    #[serde(default)]
+    condition: Vec<String>,
+    #[serde(default)]
+    scope: Vec<String>,
+    #[serde(default)]
+    situation: Vec<String>,
 }
 
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -51,25 +65,32 @@ struct LexiconFile {
     phrases: PhraseLists,
     chinese: BTreeMap<String, String>,
     irregular: BTreeMap<String, String>,
+    #[serde(default)]
+    plurals: BTreeMap<String, String>,
+    #[serde(default)]
+    takes_object: Vec<String>,
+    #[serde(default)]
+    real_words: Vec<String>,
 }
 
 /// A loaded phrase book: every English phrase with its meaning, the Chinese phrasings
-/// with the English words they stand for, and irregular verb forms with their lemmas.
-#[derive(Debug, Clone, PartialEq)]
+/// with the English words they stand for, irregular verb forms with their lemmas,
+/// irregular plurals with their singulars, the motion verbs that take an object, and
+/// real English words that spelling correction must leave alone.
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct PhraseBook {
     pub(crate) english: Vec<(String, Kind)>,
     pub(crate) chinese: Vec<(String, String)>,
     pub(crate) irregular: HashMap<String, String>,
+    pub(crate) plurals: HashMap<String, String>,
+    pub(crate) takes_object: Vec<String>,
+    pub(crate) real_words: Vec<String>,
 }
 
 impl PhraseBook {
     /// Returns the embedded lexicon (checked by a test, so it always loads).
     pub fn embedded() -> Self {
-        Self::from_yaml(EMBEDDED_LEXICON).unwrap_or_else(|_| Self {
-            english: Vec::new(),
-            chinese: Vec::new(),
-            irregular: HashMap::new(),
-        })
+        Self::from_yaml(EMBEDDED_LEXICON).unwrap_or_default()
     }
 
     /// Parses a lexicon file, refusing an unknown version and a phrase with two meanings.
@@ -88,6 +109,9 @@ impl PhraseBook {
             english,
             chinese: file.chinese.into_iter().collect(),
             irregular: file.irregular.into_iter().collect(),
+            plurals: file.plurals.into_iter().collect(),
+            takes_object: file.takes_object,
+            real_words: file.real_words,
         })
     }
 
@@ -133,6 +157,13 @@ fn english(p: PhraseLists) -> Result<Vec<(String, Kind)>, String> {
         (p.tool_phrase, Kind::ToolPhrase),
         (p.quantifier, Kind::Quantifier),
         (p.glue, Kind::Glue),
+        (p.pronoun, Kind::Pronoun),
+        (p.preposition, Kind::Prep),
+        (p.generic, Kind::Generic),
+        (p.copula, Kind::Copula),
+        (p.condition, Kind::Condition),
+        (p.scope, Kind::ScopeCue),
+        (p.situation, Kind::Situation),
     ];
     lists.into_iter().for_each(|(ps, kind)| add(ps, kind));
     p.separator.into_iter().for_each(|(v, ps)| add(ps, Kind::Sep(v)));

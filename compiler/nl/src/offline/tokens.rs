@@ -1,7 +1,8 @@
 //! Tokenising one instruction: words, punctuation and Chinese phrasings, lower-cased,
-//! with contractions expanded, verbs lemmatised and long misspelt words corrected.
+//! with contractions expanded, verbs lemmatised and misspelt words corrected where the
+//! correction is close, unique and fits its place in the sentence.
 
-use super::lexicon::{is_cjk, Cjk, Lexicon, SepWord};
+use super::lexicon::{is_cjk, Cjk, Kind, Lexicon, SepWord};
 
 /// One word (or clause-separating punctuation mark) of an instruction.
 #[derive(Debug, Clone, PartialEq)]
@@ -38,7 +39,101 @@ pub(crate) fn tokenize(sentence: &str, lex: &Lexicon) -> Vec<Token> {
             }
         }
     }
+    correct(&mut tokens, lex);
     tokens
+}
+
+/// Corrects unknown words, left to right, to the closest known word whose role fits
+/// between its neighbours; a word with no fitting candidate, or several, stays as written.
+fn correct(tokens: &mut [Token], lex: &Lexicon) {
+    for i in 0..tokens.len() {
+        let Some(t) = tokens.get(i) else { continue };
+        if t.punct.is_some() || lex.knows(&t.norm) || lex.knows(&t.lemma) {
+            continue;
+        }
+        let candidates = lex.candidates(&t.norm);
+        if candidates.is_empty() {
+            continue;
+        }
+        let prev = i.checked_sub(1).and_then(|k| tokens.get(k)).filter(|t| t.punct.is_none());
+        let next = tokens.get(i + 1).filter(|t| t.punct.is_none());
+        let fitting: Vec<&String> = candidates.iter().filter(|c| fits(lex, prev, c, next)).collect();
+        let [fixed] = fitting.as_slice() else { continue };
+        let fixed = (*fixed).clone();
+        if let Some(t) = tokens.get_mut(i) {
+            t.lemma = lex.lemma(&fixed);
+            t.corrected_from = Some(std::mem::replace(&mut t.norm, fixed));
+        }
+    }
+}
+
+/// The grammatical role of a word, for the context check of spelling correction.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Role {
+    Nominal,
+    Det,
+    Side,
+    Value,
+    Verb,
+    Prep,
+    Function,
+    /// A word the lexicon does not know (or the edge of the sentence).
+    Unknown,
+}
+
+fn role_of(kind: Kind) -> Role {
+    match kind {
+        Kind::Object(_) | Kind::Generic | Kind::Part | Kind::Pronoun => Role::Nominal,
+        Kind::Det | Kind::Quantifier => Role::Det,
+        Kind::Side(_) => Role::Side,
+        Kind::Speed(_) | Kind::Trav(_) | Kind::Forbid => Role::Value,
+        Kind::Avoid
+        | Kind::Use
+        | Kind::Follow
+        | Kind::Approach
+        | Kind::Motion
+        | Kind::Stay
+        | Kind::Keep
+        | Kind::Holder
+        | Kind::Goal
+        | Kind::Unsupported
+        | Kind::ToolVerb => Role::Verb,
+        Kind::Locative | Kind::Prep => Role::Prep,
+        Kind::Unknown => Role::Unknown,
+        _ => Role::Function,
+    }
+}
+
+fn word_role(lex: &Lexicon, word: &str, lemma: &str) -> Option<Role> {
+    lex.lookup(word).or_else(|| lex.lookup(lemma)).map(role_of)
+}
+
+fn token_role(lex: &Lexicon, t: Option<&Token>) -> Role {
+    t.and_then(|t| word_role(lex, &t.norm, &t.lemma)).unwrap_or(Role::Unknown)
+}
+
+/// Returns whether a correction fits between its neighbours: after a determiner only a
+/// noun, a side, a value or another determiner; a determiner only before one of those; a
+/// verb, a preposition or a function word never right after a determiner. A word known
+/// only inside phrases fits only next to a word it shares a phrase with.
+fn fits(lex: &Lexicon, prev: Option<&Token>, candidate: &str, next: Option<&Token>) -> bool {
+    let Some(role) = word_role(lex, candidate, &lex.lemma(candidate)) else {
+        let before = prev.is_some_and(|p| lex.in_phrase(&p.norm, candidate) || lex.in_phrase(&p.lemma, candidate));
+        let after = next.is_some_and(|n| lex.in_phrase(candidate, &n.norm) || lex.in_phrase(candidate, &n.lemma));
+        return before || after;
+    };
+    let (before, after) = (token_role(lex, prev), token_role(lex, next));
+    match role {
+        Role::Det => {
+            before != Role::Det
+                && next.is_some()
+                && matches!(after, Role::Nominal | Role::Det | Role::Side | Role::Value | Role::Unknown)
+        }
+        Role::Nominal => after != Role::Det || next.is_none(),
+        Role::Verb => !matches!(before, Role::Det | Role::Prep) || prev.is_none(),
+        Role::Prep | Role::Function => before != Role::Det || prev.is_none(),
+        Role::Side | Role::Value | Role::Unknown => true,
+    }
 }
 
 fn take_while(chars: &mut std::iter::Peekable<std::str::CharIndices<'_>>, keep: impl Fn(char) -> bool) -> usize {
@@ -102,21 +197,14 @@ fn push_word(tokens: &mut Vec<Token>, raw: &str, start: usize, end: usize, lex: 
 
 fn word_token(word: String, start: usize, end: usize, lex: &Lexicon) -> Token {
     let lemma = lex.lemma(&word);
-    let mut token = Token {
+    Token {
         norm: word,
         lemma,
         start,
         end,
         punct: None,
         corrected_from: None,
-    };
-    if !lex.knows(&token.norm) && !lex.knows(&token.lemma) {
-        if let Some(fixed) = lex.correct(&token.norm) {
-            token.lemma = lex.lemma(&fixed);
-            token.corrected_from = Some(std::mem::replace(&mut token.norm, fixed));
-        }
     }
-    token
 }
 
 /// Returns a word with full-width Latin letters and digits (`ｓｌｏｗ`, as East Asian
@@ -161,9 +249,11 @@ fn expand(word: &str) -> Vec<String> {
     vec![word.replace('\'', "")]
 }
 
-/// Segments a run of Chinese characters by longest match and pushes the words it stands for.
+/// Segments a run of Chinese characters by longest match and pushes the words it stands
+/// for; characters no entry covers are kept together as one unknown word.
 fn push_chinese(tokens: &mut Vec<Token>, run: &str, offset: usize, lex: &Lexicon) {
     let chars: Vec<(usize, char)> = run.char_indices().collect();
+    let mut unknown: Option<usize> = None;
     let mut i = 0;
     while i < chars.len() {
         let (n, entry) = longest_chinese(&chars, i, run, lex);
@@ -171,6 +261,14 @@ fn push_chinese(tokens: &mut Vec<Token>, run: &str, offset: usize, lex: &Lexicon
         let end = chars.get(i + n).map_or(run.len(), |(b, _)| *b);
         let text = run.get(start..end).unwrap_or("");
         let (s, e) = (offset + start, offset + end);
+        if entry.is_none() {
+            unknown.get_or_insert(start);
+            i += n.max(1);
+            continue;
+        }
+        if let Some(from) = unknown.take() {
+            tokens.push(plain_token(run.get(from..start).unwrap_or(""), offset + from, s, lex));
+        }
         match entry {
             Some(Cjk::Words(words)) => {
                 for w in words.split_whitespace() {
@@ -180,6 +278,9 @@ fn push_chinese(tokens: &mut Vec<Token>, run: &str, offset: usize, lex: &Lexicon
             Some(Cjk::Form) | None => tokens.push(plain_token(text, s, e, lex)),
         }
         i += n.max(1);
+    }
+    if let Some(from) = unknown {
+        tokens.push(plain_token(run.get(from..).unwrap_or(""), offset + from, offset + run.len(), lex));
     }
 }
 
