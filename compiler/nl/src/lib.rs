@@ -5,6 +5,7 @@
 //! [`SentenceResult`]s whose rules are rendered to rule-language text and then go
 //! through the same parser and checker as a hand-written `.norm` file.
 
+pub mod combined;
 pub mod corpus;
 pub mod emit;
 pub mod explain;
@@ -17,7 +18,7 @@ pub use offline::OfflineParser;
 
 use grammar::Diagnostic;
 use serde::Serialize;
-use vocab::{Scope, Side, Speed, Traversable};
+use vocab::{Kind, Scope, Side, Speed, Traversable};
 
 /// One rule as the paper's tuple `(O, d, v, t)` plus its scope, canonical class names.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
@@ -32,6 +33,10 @@ pub struct Tuple {
     pub traversable: Option<Traversable>,
     /// Whole task or current situation.
     pub scope: Scope,
+    /// What an object the ontology does not know is, when the back end says so; the rule
+    /// file then declares it (`class cobblestones: region`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub kind: Option<Kind>,
 }
 
 /// One instruction of an instruction file and what became of it.
