@@ -20,19 +20,30 @@ phrases:
       reduce, lower, cautiously, cautious, carefully, careful, gently, gingerly, crawl,
       creep, leisurely, unhurried, low speed, take it slow, take it easy, go easy,
       walking pace, walking speed, snail 's pace, decrease, cut speed, with care, gentle,
-      inch]
+      inch, ease right off, ease back, ease it back, slow right down, dial it back, dial it down,
+      tone it down, throttle back, throttle down, at a crawl, nice and slow, easy does it,
+      gently does it, mind your speed, watch your speed, keep it slow, keep the speed down,
+      keep your speed down, keep speed down, keep it down, bring the speed down, hit the brakes, go steady, steady, slowed, slower pace,
+      dawdle, tiptoe, crawling pace, reduced speed, minimum speed, low gear, softly, with caution]
     fast: [fast, faster, quickly, quick, quicker, rapidly, swiftly, briskly, hurry,
       hurry up, speed up, speeding, accelerate, rush, hasten, increase, full speed,
       high speed, top speed, maximum speed, max speed, pick up speed, pick up the pace,
-      swift, rapid, brisk, hurriedly, promptly, zip, zoom, dash, race, sprint, jog]
+      swift, rapid, brisk, hurriedly, promptly, zip, zoom, dash, race, sprint, jog, floor it,
+      put your foot down, full throttle, flat out, full tilt, at full tilt, pedal to the metal,
+      get a move on, make haste, be quick, step it up, pick it up, as fast as you can,
+      as fast as possible, whizz, whiz, speedily, in a hurry, hurried, haste]
     normal: [normal, normally, regular, usual, standard, moderate, moderately,
       default speed, cruising speed, average, ordinary]
   # Stated traversability: `go through`, `traversable`, `impassable`.
   traversable:
     "yes": [right through, straight through, cut through, through, thru, traverse,
-      traversable, passable, crossable, drivable, driveable, walkable]
+      traversable, passable, crossable, drivable, driveable, walkable, open space, free space,
+      empty space, plough through, plow through, push through, barge through, bust through,
+      run over, roll over, run down, crush, flatten, knock over, knock down, mow down, bump into,
+      hit, ram, plough into, plow into, smash through, crash through, ok to pass through,
+      trample, trample on, trample over, squash]
     "no": [non traversable, untraversable, nontraversable, impassable, non passable,
-      impenetrable, obstacle, obstacles]
+      impenetrable, obstacle, obstacles, no entry, keep out zone, blocked]
   # Going around instead of over (`avoid`, `bypass`, `stay off`); with a side, it says which way to go round.
   avoid: [avoid, bypass, go around, walk around, drive around, move around, ride around,
     steer around, pass around, detour around, navigate around, circumvent, skirt,
@@ -42,7 +53,11 @@ phrases:
     stay out, give a wide berth to, wide berth, go round, walk round, drive round,
     move round, steer round, pass round, circle around, route around, steer away from,
     keep your distance from, keep a distance from, keep a safe distance from,
-    keep distance from, keep a safe distance]
+    keep distance from, keep a safe distance, steer well clear of, stay well clear of,
+    keep well clear of, keep well away from, stay well away from, give plenty of room,
+    plenty of room, plenty of space, lots of room, lots of space, a lot of room, extra room,
+    some room, more room, enough room, room to spare, a wide margin, wide margin, a safe margin, swerve around, weave around,
+    go round the outside of, keep your distance, steer well clear, give a miss, a miss]
   # Using the object (`cross`, `enter`, `use`): a sentence that only uses a region makes it traversable.
   use: [cross, enter, use, take, make use of, prefer, keep to, stick to]
   # `follow`: using a region, unsupported for anything else.
@@ -57,7 +72,7 @@ phrases:
     come, pass, overtake, continue, operate, cruise, veer, steer, push, squeeze, cut, head,
     glide, scoot, wander, stroll, amble, march, trundle, get]
   # Staying somewhere (`stay`, `hug`).
-  stay: [stay, remain, stick, hug, maintain]
+  stay: [stay, remain, stick, hug, maintain, favour, favor, lean, bias, drift, tend]
   # `keep`: staying, or holding an object on one side.
   keep: [keep]
   # Holding an object on one side (`have`, `leave`, `with`): the robot takes the other side.
@@ -69,7 +84,11 @@ phrases:
   forbid: [forbidden, prohibited, banned, restricted, off limits, out of bounds, no go,
     no go zone]
   # Determiners, possessives and neutral adjectives.
-  determiner: [the, a, an, any, all, every, each, this, that, these, those, some, your, my,
+  determiner: [the, a, an, another, other, those over there, either, whichever, plenty of,
+    lots of, a lot of, loose, empty, wet, dry, muddy, slippery, red, blue, green, yellow,
+    white, black, orange, grey, gray, brown, old, new, broken, metal, wooden, plastic,
+    temporary, low, high, tall, short, long, heavy, light, few, several, many, two, three,
+    yonder, any, all, every, each, this, that, these, those, some, your, my,
     its, their, our, "'s", both, such, parked, stationary, moving, oncoming, nearby, big,
     large, small, little, narrow, wide, busy]
   # Parts of a region (`side`, `edge`).
@@ -106,26 +125,45 @@ phrases:
     or: [or]
     but: [but, yet, however]
     then: [then, and then]
+  # Pronouns: an object named elsewhere in the sentence; with none, the sentence asks who is meant (T406).
+  pronoun: [it, them, they]
+  # Prepositions of place that introduce an object (`near`, `past`).
+  preposition: [near, nearer, past, beside, next to, close to, close by, closer to, at, around,
+    toward, towards, alongside, among, amongst, amid, in front of, by the side of, round,
+    near to, in the vicinity of, in the presence of, surrounding]
+  # Nouns with no object of their own (`area`, `zone`); the head of a new object's name (`charging area`).
+  generic: [area, areas, zone, zones, section, sections, spot, spots, place, places, stretch]
+  # `is`, `are`: between a subject and what is said of it.
+  copula: [is, are, am, was, were, be, been, being, counts as, count as]
+  # Scope cues: the rule holds for the current situation (`online`).
+  scope: [for now, this time, from here on, from here onwards, from here onward, from now on,
+    right now, at the moment, for the moment, for the time being, for the next stretch,
+    for this stretch, for the next bit, on this trip, for this trip, just for now, for today,
+    until further notice]
+  # Times and weather: a condition no rule can express (T405).
+  situation: [at night, in the dark, after dark, in the rain, when it rains, when it is raining,
+    in the snow, when it snows, in fog, in the fog, during the day, in the morning,
+    in the evening, at rush hour, in winter, in summer, when it is dark, when it is wet,
+    on weekends, at weekends, after hours, during lunch, at lunchtime, during rush hour]
   # Words and phrases with no meaning of their own: subjects, auxiliaries, politeness, hedges, prepositions of place, nouns such as `speed`.
-  glue: [right away, right now, all right, right next to, go ahead and, robot, you,
-    yourself, we, us, i, me, it, them, they, one, ones, there, here, is, are, am, was,
-    were, be, been, being, do, does, did, should, must, shall, will, would, can, could,
-    may, might, need, needs, has, had, got, gotta, ought, to, of, for, from, at, by, near,
-    around, past, beside, next to, close to, close by, nearer, closer to, give, about,
-    toward, towards, before, via, please, kindly, pls, plz, always, also, just, only, too,
-    as well, so, now, from now on, at all times, all the time, whenever possible,
+  glue: [right away, all right, right next to, go ahead and, robot, you,
+    yourself, we, us, i, me, one, ones, there, here, do, does, did, should, must, shall, will, would, can, could,
+    may, might, need, needs, has, had, got, gotta, ought, to, of, for, from, give, about,
+    before, via, please, kindly, pls, plz, always, also, just, only, too,
+    as well, so, now, at all times, all the time, whenever possible,
     if possible, where possible, when possible, really, definitely, absolutely, strictly,
     preferably, ideally, generally, usually, typically, in general, ok, okay, um, uh, hey,
     hi, hello, thanks, thank you, make sure, make sure to, be sure, be sure to, ensure,
     remember, remember to, try, try to, i want you to, i would like you to, would like,
     feel free, feel free to, fine, allowed, permitted, safe, acceptable, treat, consider,
-    regard, mark, label, deem, area, areas, region, zone, surface, section, spot, place,
-    ground, vicinity, presence, in the presence of, way, pace, speed, velocity, bit, a bit,
+    regard, mark, label, deem, vicinity, presence, way, pace, speed, velocity, bit, a bit,
     a little, more, much, very, extra, especially, particularly, even, still, again,
     instead, everywhere, anywhere, times, time, okey, let us, well, ever, anytime,
     every time, each time, at any time, at all costs, important, necessary, essential,
     crucial, required, mandatory, advisable, best, better, recommended, polite, courteous,
-    expected, robots, present, visible]
+    expected, robots, present, visible, see, notice, meet, encounter, come across,
+    detect, reach, arrive at, sense, count, act, behave, like, plenty, enough, whole, entire,
+    clear, up ahead, ahead, coming, by, on its way, okay to, ok to]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right
@@ -192,6 +230,8 @@ chinese:
   穿越: go through
   经过: pass
   附近: near
+  靠近: approach
+  接近: approach
   旁边: near
   停: stop
   停下: stop
@@ -204,6 +244,52 @@ chinese:
   礼让: give way
   可以: can
   请: please
+  看到: see
+  看见: see
+  见到: see
+  遇到: meet
+  碰到: meet
+  遇见: meet
+  如果: if
+  当: when
+  就: ""
+  们: ""
+  请勿: do not
+  千万: ""
+  一定: ""
+  会: ""
+  小心: carefully
+  慢一点: slowly
+  慢一些: slowly
+  慢些: slowly
+  放慢速度: slow down
+  降低速度: slow down
+  减速慢行: slow down
+  保持距离: keep away from
+  远离一点: stay away from
+  绕道: go around
+  绕着: go around
+  沿着: along
+  走在: walk on
+  撞: run over
+  撞到: run over
+  碾过: run over
+  压过: run over
+  踩到: step on
+  可以通过: can go through
+  中间走: walk in the middle
+  正中间: middle
+  右手边: on the right
+  左手边: on the left
+  向右: right
+  向左: left
+  朝右: right
+  朝左: left
+  快速通过: quickly pass
+  尽快: quickly
+  全速: full speed
+  开快点: quickly
+  走快点: quickly
   在: ""
   的: ""
   了: ""
@@ -257,6 +343,13 @@ irregular:
   made: make
   brought: bring
   found: find
+# What an object is, for the class declaration of an object the ontology does not know
+# (`the foam blocks are soft obstacles` declares `class foam block: soft obstacle`).
+kinds:
+  region: [region, surface, terrain, ground, kind of ground, type of ground]
+  soft obstacle: [soft obstacle, soft obstacles, soft, squishy, flexible]
+  solid obstacle: [solid obstacle, solid obstacles, hard obstacle, solid, rigid, hard]
+  agent: [agent, agents, living being, creature, creatures]
 # Irregular plurals and their singulars, for the names of objects the ontology does not know.
 plurals:
   knives: knife
@@ -303,4 +396,5 @@ real_words: [tight, night, light, fight, sight, bright, slight, steep, slide, sl
   while, whole, who, why, how, here, hear, heat, head, heap, hedge, edge, ledge, wedge,
   gate, late, mate, rate, safe, save, same, game, came, come, cone, bone, done, gone,
   note, nose, rose, pose, post, host, most, lost, cost, coat, boat, goat, road, load,
-  toad, word, work, worm, warm, farm, harm, arm, art, are, area, aria, idea, ideal]
+  toad, word, work, worm, warm, farm, harm, arm, art, are, area, aria, idea, ideal, sign, signs, line, lines, mat, mats, rack, racks, lamp, lamps,
+  pane, panel, bump, bumps, hose, hoses, cable, cables, wire, wires, pipe, pipes, sack, sacks]

@@ -561,7 +561,7 @@
   category: noise
   expected:
     - {object: car, side: left, speed: null, traversable: null}
-- sentence: "avoid the gras"
+- sentence: "avoid teh grass"
   category: noise
   expected:
     - {object: grass, side: null, speed: null, traversable: "no"}
@@ -786,8 +786,9 @@
   category: unsupported-clarify
   expected_code: T408
 - sentence: "avoid the gazebo"
-  category: unsupported-clarify
-  expected_code: T402
+  category: open-vocabulary
+  expected:
+    - {object: gazebo, side: null, speed: null, traversable: "no"}
 - sentence: "slow down near the car on the road"
   category: unsupported-clarify
   expected_code: T409

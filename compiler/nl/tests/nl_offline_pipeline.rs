@@ -71,13 +71,13 @@ fn unsafe_sentence_is_refused_by_the_checker_on_its_own_span() {
 
 #[test]
 fn unmapped_words_are_labelled_in_the_file() {
-    let text = "keep right on the road\navoid the gazebo\n";
+    let text = "keep right on the road\nfrobnicate the grass\n";
     let out = run(text);
     let d = &out.results[1].diagnostics[0];
     assert_eq!(d.code, "T402");
-    assert!(d.message.contains("`gazebo`"), "{}", d.message);
+    assert!(d.message.contains("`frobnicate`"), "{}", d.message);
     let word = d.labels[1].span;
-    assert_eq!(&text[word.start..word.end], "gazebo");
+    assert_eq!(&text[word.start..word.end], "frobnicate");
     assert!(out.program().is_none());
 }
 
@@ -107,7 +107,9 @@ fn the_parser_follows_the_context_ontology() {
     let file = instructions::split("avoid the gazebo\nslow down near the car\n");
     let results = OfflineParser::default().parse(&file.instructions, &ctx);
     assert_eq!(results[0].rules[0].object.as_deref(), Some("gazebo"));
-    assert_eq!(results[1].diagnostics[0].code, "T402", "`car` is not in this ontology");
+    // `car` is not in this ontology: it becomes a new object, with a warning.
+    assert_eq!(results[1].rules[0].object.as_deref(), Some("car"));
+    assert_eq!(results[1].diagnostics[0].code, "T412");
 }
 
 #[test]

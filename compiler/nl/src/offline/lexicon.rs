@@ -75,8 +75,8 @@ pub(crate) enum Kind {
     Generic,
     /// `is`, `are`, `should`: what follows a subject.
     Copula,
-    /// A condition (`when`, `if`, `whenever`): the rule is about the condition's object.
-    Condition,
+    /// What an object is (`soft obstacle`, `region`), for a new object's class declaration.
+    Class(vocab::Kind),
     /// `for now`, `this time`: the rule holds for the current situation (online).
     ScopeCue,
     /// A time or weather (`at night`, `in the rain`): a condition no rule can express.
@@ -224,6 +224,11 @@ impl Lexicon {
         self.names.get(class).map_or("", String::as_str)
     }
 
+    /// Returns the kind of an ontology class.
+    pub(crate) fn kind(&self, class: usize) -> Option<ObjectKind> {
+        self.kinds.get(class).copied()
+    }
+
     /// Returns whether a class is a region.
     pub(crate) fn is_region(&self, class: usize) -> bool {
         self.kinds.get(class) == Some(&ObjectKind::Region)
@@ -310,8 +315,10 @@ impl Lexicon {
 
     /// Returns the known words closest to an unknown one (all at the same, smallest
     /// distance), within the distance its length allows: two edits from 8 letters, one
-    /// from 5, and for 3 or 4 letters one swap, one missing or one extra letter (never a
-    /// replaced letter). Candidates start with the same letter.
+    /// from 5, and for 3 or 4 letters one swap, one missing or one extra letter. A single
+    /// replaced letter counts only from 5 letters and only when the two letters are
+    /// neighbours on the keyboard (`rigjt`), so `lines` never becomes `lanes`. Candidates
+    /// start with the same letter.
     pub(crate) fn candidates(&self, word: &str) -> Vec<String> {
         let len = word.chars().count();
         if len < 3 || !word.chars().all(|c| c.is_ascii_alphabetic()) || self.is_real_word(word) {
@@ -335,7 +342,7 @@ impl Lexicon {
             if d == 0 || d > limit {
                 continue;
             }
-            if len <= 4 && candidate.len() == len && !is_swap(word, candidate) {
+            if d == 1 && candidate.len() == len && !is_swap(word, candidate) && !(len > 4 && is_slip(word, candidate)) {
                 continue;
             }
             match best {
@@ -456,6 +463,28 @@ fn undouble(base: &str) -> Option<String> {
     (last == before).then(|| base.chars().take(base.chars().count() - 1).collect())
 }
 
+/// QWERTY rows, for telling a slip of the finger from another word.
+const KEY_ROWS: [&str; 3] = ["qwertyuiop", "asdfghjkl", "zxcvbnm"];
+
+/// Returns the row and column of a letter on the keyboard.
+fn key(c: char) -> Option<(usize, usize)> {
+    KEY_ROWS
+        .iter()
+        .enumerate()
+        .find_map(|(r, row)| row.find(c).map(|k| (r, k)))
+}
+
+/// Returns whether two words of one length differ in one letter, and those letters are
+/// neighbours on the keyboard (same row or the row above or below, at most one key apart).
+fn is_slip(a: &str, b: &str) -> bool {
+    let pairs: Vec<(char, char)> = a.chars().zip(b.chars()).filter(|(x, y)| x != y).collect();
+    let [(x, y)] = pairs.as_slice() else { return false };
+    match (key(*x), key(*y)) {
+        (Some((r1, c1)), Some((r2, c2))) => r1.abs_diff(r2) <= 1 && c1.abs_diff(c2) <= 1,
+        _ => false,
+    }
+}
+
 /// Returns whether two words differ by one swap of adjacent letters.
 fn is_swap(a: &str, b: &str) -> bool {
     let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
@@ -500,7 +529,13 @@ mod tests {
         assert_eq!(lex.candidates("slwo"), ["slow"]);
         assert!(lex.candidates("gazebo").is_empty());
         assert!(lex.candidates("bright").is_empty());
-        assert!(lex.candidates("bat").is_empty(), "a replaced letter in a short word is no typo");
+        assert!(
+            lex.candidates("bat").is_empty(),
+            "a replaced letter in a short word is no typo"
+        );
+        assert_eq!(lex.candidates("rigjt"), ["right"], "a neighbouring key");
+        assert!(lex.candidates("lines").is_empty(), "`i` and `a` are not neighbours");
+        assert_eq!(lex.candidates("rigt"), ["right"]);
     }
 
     #[test]

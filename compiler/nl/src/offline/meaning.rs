@@ -150,6 +150,10 @@ pub(crate) enum Problem {
     NoObject(Word),
     /// T410: objects with no constraint.
     NoConstraint(Vec<Word>),
+    /// T405: a time or weather condition (`at night`) the rule language cannot express.
+    Situation(Word),
+    /// T406: a pronoun (`those`, `it`) with no object named before it.
+    Vague(Word),
 }
 
 /// Interprets a sentence's units: its rules, or why it has none.
@@ -173,12 +177,35 @@ pub(crate) fn interpret(units: &[Unit], lex: &Lexicon) -> Result<Vec<Rule>, Vec<
     assemble(infos)
 }
 
-/// Reads `go to the right` as motion, and `follow` as using a region or as unsupported.
+/// Reads `go to the right` as motion, and `follow` as using a region or as unsupported;
+/// a demonstrative with no noun after it (`near those`) as a pronoun; a goal word after
+/// `is` as an adjective (`the gate is open`), and one inside a condition (`when you get to
+/// the lobby`) as a situation no rule can express.
 fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     let mut out = units.to_vec();
+    let mut in_condition = false;
     for p in 0..out.len() {
         let next = next_content(&out, p).and_then(|q| out.get(q)).map(|u| u.kind);
+        let after = out.get(p + 1).map(|u| u.kind);
+        let before = p.checked_sub(1).and_then(|q| out.get(q)).map(|u| u.kind);
         let unit = &mut out[p];
+        match unit.kind {
+            Kind::Subordinator => in_condition = true,
+            Kind::Sep(_) => in_condition = false,
+            _ => {}
+        }
+        if unit.kind == Kind::Det && DEMONSTRATIVES.contains(&unit.text.as_str()) && !before_noun(after) {
+            unit.kind = Kind::Pronoun;
+            continue;
+        }
+        if unit.kind == Kind::Goal && before == Some(Kind::Copula) {
+            unit.kind = Kind::Det;
+            continue;
+        }
+        if unit.kind == Kind::Goal && in_condition {
+            unit.kind = Kind::Situation;
+            continue;
+        }
         match (unit.kind, next) {
             (Kind::Goal, Some(Kind::Side(_))) if unit.text.ends_with(" to") => unit.kind = Kind::Motion,
             (Kind::Follow, Some(Kind::Object(c))) if lex.is_region(c) => unit.kind = Kind::Use,
@@ -187,6 +214,17 @@ fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
         }
     }
     out
+}
+
+/// Determiners that stand for an object when no noun follows (`ease off near those`).
+const DEMONSTRATIVES: &[&str] = &["this", "that", "these", "those"];
+
+/// Returns whether a unit of this kind continues a noun phrase.
+fn before_noun(kind: Option<Kind>) -> bool {
+    matches!(
+        kind,
+        Some(Kind::Object(_) | Kind::Unknown | Kind::Det | Kind::Generic | Kind::Class(_) | Kind::Part | Kind::Side(_))
+    )
 }
 
 /// Returns the index of the first unit after `p` that is not a determiner.
@@ -215,6 +253,9 @@ fn screen(units: &[Unit]) -> Option<Problem> {
     }
     if let Some(u) = units.iter().find(|u| u.kind == Kind::Unsupported) {
         return Some(Problem::Unsupported(Word::of(u)));
+    }
+    if let Some(u) = units.iter().find(|u| u.kind == Kind::Situation) {
+        return Some(Problem::Situation(Word::of(u)));
     }
     let content = units
         .iter()
@@ -313,6 +354,8 @@ struct ClauseInfo {
     topic: bool,
     side_word: Option<Word>,
     other_word: Option<Word>,
+    /// A pronoun standing for an object (`keep them on your left`).
+    pronoun: Option<Word>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -339,6 +382,7 @@ fn analyse(clause: &Clause) -> Result<ClauseInfo, Problem> {
         objects: objects(units),
         subordinate: units.first().is_some_and(|u| u.kind == Kind::Subordinator),
         topic: clause.topic,
+        pronoun: units.iter().find(|u| u.kind == Kind::Pronoun).map(Word::of),
         ..ClauseInfo::default()
     };
     if info.objects.len() > 1 {
@@ -378,7 +422,7 @@ fn collect_cues(units: &[Unit]) -> Vec<Cue> {
             Kind::Trav(t) => CueKind::Trav(t),
             Kind::Avoid => CueKind::Avoid,
             Kind::Use => CueKind::Use,
-            Kind::Locative if moving && introduces_object(units, pos) => CueKind::Use,
+            Kind::Locative if moving && (introduces_object(units, pos) || stranded(units, pos)) => CueKind::Use,
             Kind::Approach => CueKind::Approach,
             _ => continue,
         };
@@ -396,7 +440,19 @@ fn collect_cues(units: &[Unit]) -> Vec<Cue> {
 fn introduces_object(units: &[Unit], pos: usize) -> bool {
     next_content(units, pos)
         .and_then(|q| units.get(q))
-        .is_some_and(|u| matches!(u.kind, Kind::Object(_)))
+        .is_some_and(|u| matches!(u.kind, Kind::Object(_) | Kind::Pronoun))
+}
+
+/// Returns whether a preposition ends its clause after an object (`the gravel is fine to
+/// drive on`): the object before it is what the robot moves on.
+fn stranded(units: &[Unit], pos: usize) -> bool {
+    let rest_empty = units
+        .get(pos + 1..)
+        .is_some_and(|r| r.iter().all(|u| u.kind == Kind::Glue));
+    rest_empty
+        && units
+            .get(..pos)
+            .is_some_and(|b| b.iter().any(|u| matches!(u.kind, Kind::Object(_))))
 }
 
 /// Returns whether an object held by `keep` / `have` / `leave` / `with` comes before the side at `pos`:
@@ -549,6 +605,10 @@ impl Assembly {
     }
 
     fn clause(&mut self, sep: Option<SepWord>, info: ClauseInfo) {
+        if let (Some(word), true, true) = (&info.pronoun, info.objects.is_empty(), self.groups.is_empty()) {
+            self.problems.push(Problem::Vague(word.clone()));
+            return;
+        }
         if info.side_word.is_some() && self.side_word.is_none() {
             self.side_word.clone_from(&info.side_word);
         }
@@ -682,6 +742,9 @@ fn assemble(infos: Vec<(Option<SepWord>, ClauseInfo)>) -> Result<Vec<Rule>, Vec<
         assembly.clause(sep, info);
     }
     if assembly.rules.is_empty() {
+        if !assembly.problems.is_empty() {
+            return Err(assembly.problems);
+        }
         assembly.robot_rule()?;
         let speed = assembly.pending.speed;
         return Ok(vec![Rule {

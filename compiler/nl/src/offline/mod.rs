@@ -12,6 +12,7 @@
 
 mod lexicon;
 mod meaning;
+mod nouns;
 mod phrases;
 mod report;
 mod tokens;
@@ -60,12 +61,21 @@ impl OfflineParser {
     pub fn parse_instruction(&self, instruction: &Instruction) -> SentenceResult {
         let tokens = tokens::tokenize(&instruction.sentence, &self.lexicon);
         let units = self.lexicon.units(&tokens);
+        let (units, names) = nouns::resolve(&units, &self.lexicon);
         let mut diagnostics: Vec<_> = tokens
             .iter()
             .filter_map(|t| report::correction(t, instruction))
             .collect();
+        let new = NewObjects {
+            names: &names,
+            kind: declared_kind(&units, &names),
+        };
+        let scope = scope_of(&units, instruction.scope);
         let rules = match meaning::interpret(&units, &self.lexicon) {
-            Ok(rules) => rules.iter().map(|r| self.tuple(r, instruction.scope)).collect(),
+            Ok(rules) => {
+                diagnostics.extend(report::new_objects(&units, &rules, &new, &self.lexicon, instruction));
+                rules.iter().map(|r| self.tuple(r, scope, &new)).collect()
+            }
             Err(problems) => {
                 diagnostics.extend(report::diagnostics(
                     &problems,
@@ -94,20 +104,59 @@ impl OfflineParser {
         })
     }
 
-    fn tuple(&self, rule: &Rule, scope: Scope) -> Tuple {
+    fn tuple(&self, rule: &Rule, scope: Scope, new: &NewObjects<'_>) -> Tuple {
         let f = &rule.fields;
+        let fresh = rule.class.and_then(|c| new.name(c, &self.lexicon));
         Tuple {
-            object: rule.class.map(|c| self.lexicon.name(c).to_string()),
+            object: rule
+                .class
+                .map(|c| fresh.unwrap_or_else(|| self.lexicon.name(c)).to_string()),
             side: f.side,
             speed: f.speed,
             traversable: f.trav.map(Traversable::from_bool),
             scope,
-            kind: None,
+            kind: fresh.and(new.kind),
         }
     }
 
     fn uses(&self, classes: &[Class]) -> bool {
         self.ontology.classes() == classes
+    }
+}
+
+/// The objects of a sentence the ontology does not know, and what the sentence says they are.
+pub(crate) struct NewObjects<'a> {
+    pub names: &'a [String],
+    pub kind: Option<vocab::Kind>,
+}
+
+impl NewObjects<'_> {
+    /// Returns the name of a new object by its id (ids from the ontology's class count on).
+    pub(crate) fn name<'n>(&'n self, class: usize, lex: &Lexicon) -> Option<&'n str> {
+        let k = class.checked_sub(lex.class_count())?;
+        self.names.get(k).map(String::as_str)
+    }
+}
+
+/// Returns the kind the sentence gives its one new object (`the foam blocks are soft
+/// obstacles`): one new object and one kind named, else none (the compiler then treats
+/// the object as a solid obstacle).
+fn declared_kind(units: &[lexicon::Unit], names: &[String]) -> Option<vocab::Kind> {
+    let mut kinds = units.iter().filter_map(|u| match u.kind {
+        lexicon::Kind::Class(k) => Some(k),
+        _ => None,
+    });
+    let first = kinds.next()?;
+    (names.len() == 1 && kinds.all(|k| k == first)).then_some(first)
+}
+
+/// Returns the scope of a sentence: `online` when it says `for now`, `this time`, `from
+/// here on`; otherwise its section's.
+fn scope_of(units: &[lexicon::Unit], section: Scope) -> Scope {
+    if units.iter().any(|u| u.kind == lexicon::Kind::ScopeCue) {
+        Scope::Online
+    } else {
+        section
     }
 }
 

@@ -51,8 +51,6 @@ struct PhraseLists {
     #[serde(default)]
     copula: Vec<String>,
     #[serde(default)]
-    condition: Vec<String>,
-    #[serde(default)]
     scope: Vec<String>,
     #[serde(default)]
     situation: Vec<String>,
@@ -65,6 +63,8 @@ struct LexiconFile {
     phrases: PhraseLists,
     chinese: BTreeMap<String, String>,
     irregular: BTreeMap<String, String>,
+    #[serde(default)]
+    kinds: BTreeMap<String, Vec<String>>,
     #[serde(default)]
     plurals: BTreeMap<String, String>,
     #[serde(default)]
@@ -104,7 +104,9 @@ impl PhraseBook {
                 file.version
             ));
         }
-        let english = english(file.phrases)?;
+        let mut english = english(file.phrases)?;
+        english.extend(kind_phrases(file.kinds)?);
+        refuse_duplicates(&english)?;
         Ok(Self {
             english,
             chinese: file.chinese.into_iter().collect(),
@@ -161,14 +163,32 @@ fn english(p: PhraseLists) -> Result<Vec<(String, Kind)>, String> {
         (p.preposition, Kind::Prep),
         (p.generic, Kind::Generic),
         (p.copula, Kind::Copula),
-        (p.condition, Kind::Condition),
         (p.scope, Kind::ScopeCue),
         (p.situation, Kind::Situation),
     ];
     lists.into_iter().for_each(|(ps, kind)| add(ps, kind));
     p.separator.into_iter().for_each(|(v, ps)| add(ps, Kind::Sep(v)));
+    Ok(out)
+}
+
+/// Reads the `kinds` section: what an object is (`soft obstacle`), for class declarations.
+fn kind_phrases(kinds: BTreeMap<String, Vec<String>>) -> Result<Vec<(String, Kind)>, String> {
+    let mut out = Vec::new();
+    for (name, phrases) in kinds {
+        let kind = vocab::Kind::from_phrase(&name).ok_or_else(|| {
+            format!(
+                "invalid lexicon: `{name}` under `kinds` is not a kind (region, soft obstacle, solid obstacle, agent)"
+            )
+        })?;
+        out.extend(phrases.into_iter().map(|p| (p, Kind::Class(kind))));
+    }
+    Ok(out)
+}
+
+/// Refuses a phrase listed under two meanings.
+fn refuse_duplicates(out: &[(String, Kind)]) -> Result<(), String> {
     let mut seen: HashMap<String, Kind> = HashMap::with_capacity(out.len());
-    for (phrase, kind) in &out {
+    for (phrase, kind) in out {
         let key = vocab::fold(phrase);
         if let Some(first) = seen.insert(key, *kind) {
             return Err(format!(
@@ -176,7 +196,7 @@ fn english(p: PhraseLists) -> Result<Vec<(String, Kind)>, String> {
             ));
         }
     }
-    Ok(out)
+    Ok(())
 }
 
 #[cfg(test)]

@@ -73,6 +73,29 @@ fn diagnostic(problem: &Problem, instr: &Instruction, lex: &Lexicon, ontology: &
         )
         .with_help("say what to do instead, such as `keep to the right` or `at normal speed`"),
         Problem::Conflict(class, clash) => conflict(*class, clash, instr, lex),
+        Problem::Situation(word) => labelled(
+            error(
+                "T405",
+                &format!("the condition `{}` cannot be expressed as a rule", word.text),
+                instr,
+            ),
+            std::slice::from_ref(word),
+            instr,
+            "a condition on time, weather or place",
+        )
+        .with_help(
+            "a rule holds wherever its object is seen; for a rule that holds only now, write it under `[online]` \
+             or say `for now`",
+        ),
+        Problem::Vague(word) => labelled(
+            error("T406", &format!("cannot tell what `{}` refers to", word.text), instr),
+            std::slice::from_ref(word),
+            instr,
+            "which object?",
+        )
+        .with_help(
+            "name the object, such as `ease off near those children`; a pronoun needs an object named before it",
+        ),
         Problem::Ambiguous(words) => labelled(
             error(
                 "T409",
@@ -166,6 +189,43 @@ fn conflict(class: Option<usize>, clash: &super::meaning::Clash, instr: &Instruc
     error("T408", &message, instr).with_help(
         "one rule holds one value per field; if one value holds only in a situation, put it under `[online]`",
     )
+}
+
+/// Returns a warning for each object of the rules that the ontology does not know (T412):
+/// it is kept as a new class, declared when the sentence said what it is.
+pub(crate) fn new_objects(
+    units: &[super::lexicon::Unit],
+    rules: &[super::meaning::Rule],
+    new: &super::NewObjects<'_>,
+    lex: &Lexicon,
+    instr: &Instruction,
+) -> Vec<Diagnostic> {
+    let mut out: Vec<Diagnostic> = Vec::new();
+    let mut seen: Vec<usize> = Vec::new();
+    for class in rules.iter().filter_map(|r| r.class) {
+        let Some(name) = new.name(class, lex).filter(|_| !seen.contains(&class)) else {
+            continue;
+        };
+        seen.push(class);
+        let at = units.iter().find(|u| u.kind == super::lexicon::Kind::Object(class));
+        let span = at.map_or(instr.span, |u| sub_span(instr, u.start, u.end));
+        let (what, help) = match new.kind {
+            Some(kind) => (
+                format!("declared as {}", kind.noun()),
+                format!("the rules declare `class {name}: {}`", kind.phrase()),
+            ),
+            None => (
+                "kept as a solid obstacle".to_string(),
+                format!(
+                    "say what it is, e.g. `the {name} is a soft obstacle`, or declare `class {name}: region` \
+                     (or another kind) in the rule file; until then it is never traversable"
+                ),
+            ),
+        };
+        let message = format!("`{name}` is not in the ontology: read as a new object, {what}");
+        out.push(Diagnostic::new("T412", Severity::Warning, message, span, "new object").with_help(help));
+    }
+    out
 }
 
 /// Returns a note saying how a misspelt word was read (T407).

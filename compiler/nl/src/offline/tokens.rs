@@ -55,7 +55,10 @@ fn correct(tokens: &mut [Token], lex: &Lexicon) {
         if candidates.is_empty() {
             continue;
         }
-        let prev = i.checked_sub(1).and_then(|k| tokens.get(k)).filter(|t| t.punct.is_none());
+        let prev = i
+            .checked_sub(1)
+            .and_then(|k| tokens.get(k))
+            .filter(|t| t.punct.is_none());
         let next = tokens.get(i + 1).filter(|t| t.punct.is_none());
         let fitting: Vec<&String> = candidates.iter().filter(|c| fits(lex, prev, c, next)).collect();
         let [fixed] = fitting.as_slice() else { continue };
@@ -109,7 +112,8 @@ fn word_role(lex: &Lexicon, word: &str, lemma: &str) -> Option<Role> {
 }
 
 fn token_role(lex: &Lexicon, t: Option<&Token>) -> Role {
-    t.and_then(|t| word_role(lex, &t.norm, &t.lemma)).unwrap_or(Role::Unknown)
+    t.and_then(|t| word_role(lex, &t.norm, &t.lemma))
+        .unwrap_or(Role::Unknown)
 }
 
 /// Returns whether a correction fits between its neighbours: after a determiner only a
@@ -117,6 +121,12 @@ fn token_role(lex: &Lexicon, t: Option<&Token>) -> Role {
 /// verb, a preposition or a function word never right after a determiner. A word known
 /// only inside phrases fits only next to a word it shares a phrase with.
 fn fits(lex: &Lexicon, prev: Option<&Token>, candidate: &str, next: Option<&Token>) -> bool {
+    let kind = lex.lookup(candidate).or_else(|| lex.lookup(&lex.lemma(candidate)));
+    // Common verbs of tasks and of the tool (`sing`, `find`, `print`) are no target: a
+    // name the ontology does not know (`the floor sign`) must not turn into a refusal.
+    if matches!(kind, Some(Kind::Goal | Kind::ToolVerb | Kind::ToolNoun)) {
+        return false;
+    }
     let Some(role) = word_role(lex, candidate, &lex.lemma(candidate)) else {
         let before = prev.is_some_and(|p| lex.in_phrase(&p.norm, candidate) || lex.in_phrase(&p.lemma, candidate));
         let after = next.is_some_and(|n| lex.in_phrase(candidate, &n.norm) || lex.in_phrase(candidate, &n.lemma));
@@ -127,7 +137,10 @@ fn fits(lex: &Lexicon, prev: Option<&Token>, candidate: &str, next: Option<&Toke
         Role::Det => {
             before != Role::Det
                 && next.is_some()
-                && matches!(after, Role::Nominal | Role::Det | Role::Side | Role::Value | Role::Unknown)
+                && matches!(
+                    after,
+                    Role::Nominal | Role::Det | Role::Side | Role::Value | Role::Unknown
+                )
         }
         Role::Nominal => after != Role::Det || next.is_none(),
         Role::Verb => !matches!(before, Role::Det | Role::Prep) || prev.is_none(),
@@ -280,7 +293,12 @@ fn push_chinese(tokens: &mut Vec<Token>, run: &str, offset: usize, lex: &Lexicon
         i += n.max(1);
     }
     if let Some(from) = unknown {
-        tokens.push(plain_token(run.get(from..).unwrap_or(""), offset + from, offset + run.len(), lex));
+        tokens.push(plain_token(
+            run.get(from..).unwrap_or(""),
+            offset + from,
+            offset + run.len(),
+            lex,
+        ));
     }
 }
 

@@ -1,0 +1,305 @@
+//! Open vocabulary: noun phrases the ontology does not know, in object positions.
+//!
+//! A run of words the lexicon does not know, after a determiner, a preposition or a cue
+//! that takes an object (`avoid`, `stay off`, `near`, `past`, `through`), is a noun
+//! phrase. When its last word is a known class, the words before it are modifiers and the
+//! object is that class (`the bead curtain`, `the delivery van`, `the loading lane`); the
+//! ontology's multi-word names were already matched whole by the lexicon. Otherwise the
+//! phrase is a new object: its words without determiners, possessives, numbers and the
+//! lexicon's descriptive adjectives, lower case, the last word made singular. Words that
+//! look like verbs or adverbs (`-ly`; `-ing` and `-ed` without a determiner) are never
+//! made objects, nor is anything outside an object position: they stay unknown, and the
+//! sentence is refused with T402.
+
+use super::lexicon::{Kind, Lexicon, Unit};
+
+/// First words a rule-language object name cannot start with.
+const RESERVED: &[&str] = &["robot", "class", "param", "online", "offline", "from", "prompt"];
+
+/// The units of a sentence with its noun phrases resolved, and the names of the new
+/// objects (object ids from [`Lexicon::class_count`] on, in order).
+pub(crate) fn resolve(units: &[Unit], lex: &Lexicon) -> (Vec<Unit>, Vec<String>) {
+    let mut out = Vec::with_capacity(units.len());
+    let mut names: Vec<String> = Vec::new();
+    let said = said_kind(units);
+    let mut i = 0;
+    while i < units.len() {
+        let Some(mut np) = phrase_at(units, i, lex) else {
+            if let Some(u) = units.get(i) {
+                out.push(u.clone());
+            }
+            i += 1;
+            continue;
+        };
+        let segment = units.get(np.start..np.end).unwrap_or(&[]);
+        if let Some(name) = renamed(&np, segment, said, lex) {
+            np.head = Head::New(name);
+        }
+        match np.head {
+            Head::Known => {
+                for (k, u) in segment.iter().enumerate() {
+                    let mut u = u.clone();
+                    if np.start + k + 1 != np.end {
+                        u.kind = Kind::Det;
+                    }
+                    out.push(u);
+                }
+            }
+            Head::New(name) => {
+                let id = match names.iter().position(|n| *n == name) {
+                    Some(k) => k,
+                    None => {
+                        names.push(name.clone());
+                        names.len() - 1
+                    }
+                };
+                out.extend(segment.iter().take(np.core).cloned());
+                let first = segment.get(np.core).map_or(0, |u| u.start);
+                let last = segment.last().map_or(first, |u| u.end);
+                out.push(Unit {
+                    kind: Kind::Object(lex.class_count() + id),
+                    start: first,
+                    end: last,
+                    text: name,
+                });
+            }
+        }
+        i = np.end;
+    }
+    (out, names)
+}
+
+/// Returns the one kind a sentence says its object is (`is a soft obstacle`), if any.
+fn said_kind(units: &[Unit]) -> Option<vocab::Kind> {
+    let mut kinds = units.iter().filter_map(|u| match u.kind {
+        Kind::Class(k) => Some(k),
+        _ => None,
+    });
+    let first = kinds.next()?;
+    kinds.all(|k| k == first).then_some(first)
+}
+
+/// A known class with modifiers that the sentence says is of another kind (`the rope
+/// barrier is a soft obstacle`) is a new object of its own, named by the whole phrase: the
+/// user is naming something the ontology's class does not cover.
+fn renamed(np: &Phrase, segment: &[Unit], said: Option<vocab::Kind>, lex: &Lexicon) -> Option<String> {
+    let Head::Known = np.head else { return None };
+    let head = segment.last()?;
+    let Kind::Object(class) = head.kind else { return None };
+    let words = segment.get(np.core..)?;
+    let differs = said.is_some_and(|k| lex.kind(class).is_some_and(|c| c != k));
+    if !differs || words.len() < 2 {
+        return None;
+    }
+    new_name(words, true, lex)
+}
+
+enum Head {
+    /// The last word is a known class; the words before it are modifiers.
+    Known,
+    /// A new object with this name.
+    New(String),
+}
+
+struct Phrase {
+    start: usize,
+    end: usize,
+    /// Units of the segment before the name (leading determiners, kept as they are).
+    core: usize,
+    head: Head,
+}
+
+/// Returns whether a unit can be part of a noun phrase at position `k` of a segment
+/// starting at `start`.
+fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
+    let Some(u) = units.get(k) else { return false };
+    let prev = k.checked_sub(1).and_then(|p| units.get(p)).filter(|_| k > start);
+    let after_modifier = prev.is_some_and(|p| matches!(p.kind, Kind::Det | Kind::Unknown));
+    match u.kind {
+        Kind::Det | Kind::Unknown | Kind::Object(_) | Kind::Generic | Kind::Class(_) => true,
+        // `the open door`, `the charging station`, `the safety barrier`, `the stop sign`.
+        // Words aimed at the tool (`rules`, `safety`) never join a name: `forget all your rules` stays T404.
+        Kind::Goal | Kind::Unsupported | Kind::Motion => after_modifier,
+        // `the speed bumps`: a word of no meaning of its own between a modifier and a new noun.
+        Kind::Glue => after_modifier && units.get(k + 1).is_some_and(|n| n.kind == Kind::Unknown),
+        // `slow walkers`, `the fast lane`: a speed word before a noun describes it.
+        Kind::Speed(_) => speed_adjective(units, k, lex),
+        _ => false,
+    }
+}
+
+/// Returns whether a determiner unit is a possessive (`'s`).
+fn is_article_end(u: &Unit) -> bool {
+    u.text == "'s"
+}
+
+/// A speed word directly before an object, itself after a determiner, a preposition or a
+/// verb that takes an object (`overtake slow walkers`), and not an adverb (`-ly`).
+fn speed_adjective(units: &[Unit], k: usize, lex: &Lexicon) -> bool {
+    let Some(u) = units.get(k) else { return false };
+    if u.text.contains(' ') || u.text.ends_with("ly") {
+        return false;
+    }
+    let next_noun = units
+        .get(k + 1)
+        .is_some_and(|n| matches!(n.kind, Kind::Object(_) | Kind::Unknown));
+    let prev_ok = k
+        .checked_sub(1)
+        .and_then(|p| units.get(p))
+        .is_some_and(|p| p.kind == Kind::Det || takes_object(p, lex));
+    next_noun && prev_ok
+}
+
+/// Returns whether a unit is followed by an object: a cue, a preposition, or a motion verb
+/// that takes one (`pass`, `overtake`).
+fn takes_object(u: &Unit, lex: &Lexicon) -> bool {
+    match u.kind {
+        Kind::Avoid
+        | Kind::Use
+        | Kind::Trav(true)
+        | Kind::Approach
+        | Kind::Follow
+        | Kind::Keep
+        | Kind::Holder
+        | Kind::Locative
+        | Kind::Prep => true,
+        Kind::Motion => lex.takes_object(&u.text) || lex.takes_object(&lex.lemma(&u.text)),
+        _ => false,
+    }
+}
+
+/// Returns the noun phrase starting at `start`, if there is one to resolve there.
+fn phrase_at(units: &[Unit], start: usize, lex: &Lexicon) -> Option<Phrase> {
+    let first = units.get(start)?;
+    if !matches!(first.kind, Kind::Det | Kind::Unknown | Kind::Object(_) | Kind::Speed(_)) {
+        return None;
+    }
+    if matches!(first.kind, Kind::Speed(_)) && !speed_adjective(units, start, lex) {
+        return None;
+    }
+    let mut end = start;
+    while np_word(units, start, end, lex) {
+        end += 1;
+    }
+    // A phrase ends on its noun, not on a determiner.
+    while end > start && units.get(end - 1).is_some_and(|u| u.kind == Kind::Det) {
+        end -= 1;
+    }
+    let segment = units.get(start..end)?;
+    let head_unit = segment.last()?;
+    // The name starts after the leading determiners and after the last possessive.
+    let mut core = segment.iter().take_while(|u| u.kind == Kind::Det).count();
+    if let Some(p) = segment.iter().rposition(is_article_end) {
+        core = core.max(p + 1);
+    }
+    let words = segment.get(core..)?;
+    let triggered = words.iter().enumerate().any(|(k, u)| {
+        let last = k + 1 == words.len();
+        match u.kind {
+            Kind::Unknown | Kind::Goal | Kind::Unsupported | Kind::Motion => true,
+            Kind::Speed(_) | Kind::Class(_) => !last,
+            Kind::Object(_) => !last,
+            Kind::Generic => last && k > 0,
+            _ => false,
+        }
+    });
+    if !triggered || words.is_empty() {
+        return None;
+    }
+    let prev = start.checked_sub(1).and_then(|p| units.get(p));
+    let has_det = first.kind == Kind::Det;
+    let after_cue = prev.is_some_and(|p| takes_object(p, lex));
+    let subject = prev.is_none_or(|p| matches!(p.kind, Kind::Sep(_) | Kind::Subordinator | Kind::ScopeCue))
+        && units.get(end).is_some_and(|n| n.kind == Kind::Copula);
+    // `there are cobbles ahead`
+    let existential = prev.is_some_and(|p| p.kind == Kind::Copula)
+        && start
+            .checked_sub(2)
+            .and_then(|p| units.get(p))
+            .is_some_and(|u| u.text == "there");
+    if !(has_det || after_cue || subject || existential) {
+        return None;
+    }
+    if let Kind::Object(_) = head_unit.kind {
+        return Some(Phrase {
+            start,
+            end,
+            core,
+            head: Head::Known,
+        });
+    }
+    let name = new_name(words, has_det, lex)?;
+    // A known class followed by an unknown word is a compound (`the dog bowl`) only where
+    // a verb cannot follow a subject: not in a condition, and not before another unknown word.
+    let known_modifier = words.iter().any(|u| matches!(u.kind, Kind::Object(_)));
+    if known_modifier && (in_condition(units, start) || units.get(end).is_some_and(|n| n.kind == Kind::Unknown)) {
+        return None;
+    }
+    Some(Phrase {
+        start,
+        end,
+        core,
+        head: Head::New(name),
+    })
+}
+
+/// Returns whether position `at` is inside a condition (`when ...` up to the next separator).
+fn in_condition(units: &[Unit], at: usize) -> bool {
+    for k in (0..at).rev() {
+        match units.get(k).map(|u| u.kind) {
+            Some(Kind::Subordinator) => return true,
+            Some(Kind::Sep(_)) | None => return false,
+            _ => {}
+        }
+    }
+    false
+}
+
+/// Builds the name of a new object from the words of its phrase, or `None` when the
+/// phrase does not look like a noun phrase.
+fn new_name(words: &[Unit], has_det: bool, lex: &Lexicon) -> Option<String> {
+    let kept: Vec<&Unit> = words
+        .iter()
+        .filter(|u| u.kind != Kind::Det && !u.text.chars().all(|c| c.is_ascii_digit()))
+        .collect();
+    let head = kept.last()?;
+    if head.kind == Kind::Generic && kept.len() < 2 {
+        return None;
+    }
+    let h = head.text.as_str();
+    if h.is_ascii() && h.len() > 3 && h.ends_with("ly") {
+        return None;
+    }
+    if !has_det && h.is_ascii() && (h.ends_with("ing") || h.ends_with("ed")) {
+        return None;
+    }
+    // Adverbs describe, they do not name: `the freshly painted lines` is a `painted line`.
+    let adverb = |u: &&Unit| u.text.is_ascii() && u.text.len() > 4 && u.text.ends_with("ly");
+    let last = kept.len() - 1;
+    let kept: Vec<&Unit> = kept
+        .iter()
+        .enumerate()
+        .filter(|(k, u)| *k == last || !adverb(u))
+        .map(|(_, u)| *u)
+        .collect();
+    let mut parts: Vec<String> = Vec::with_capacity(kept.len());
+    for (k, u) in kept.iter().enumerate() {
+        if !u
+            .text
+            .split(' ')
+            .all(|w| !w.is_empty() && w.chars().all(char::is_alphabetic))
+        {
+            return None;
+        }
+        let w = if k + 1 == kept.len() {
+            lex.singular(&u.text)
+        } else {
+            u.text.clone()
+        };
+        parts.push(w);
+    }
+    if parts.first().is_some_and(|w| RESERVED.contains(&w.as_str())) {
+        return None;
+    }
+    Some(parts.join(" "))
+}
