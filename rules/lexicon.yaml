@@ -24,7 +24,9 @@ phrases:
       tone it down, throttle back, throttle down, at a crawl, nice and slow, easy does it,
       gently does it, mind your speed, watch your speed, keep it slow, keep the speed down,
       keep your speed down, keep speed down, keep it down, bring the speed down, hit the brakes, go steady, steady, slowed, slower pace,
-      dawdle, tiptoe, crawling pace, reduced speed, minimum speed, low gear, softly, with caution]
+      dawdle, tiptoe, crawling pace, reduced speed, minimum speed, low gear, softly, with caution,
+      watch out for, look out for, be mindful of, mindful of, beware of, keep an eye out for,
+      watch for, mind]
     fast: [fast, faster, quickly, quick, quicker, rapidly, swiftly, briskly, hurry,
       hurry up, speed up, speeding, accelerate, rush, hasten, increase, full speed,
       high speed, top speed, maximum speed, max speed, pick up speed, pick up the pace,

@@ -792,3 +792,300 @@
 - sentence: "slow down near the car on the road"
   category: unsupported-clarify
   expected_code: T409
+- sentence: "stay off the cobblestones"
+  category: open-vocabulary
+  expected:
+    - {object: cobblestone, side: null, speed: null, traversable: "no"}
+- sentence: "slow down near the vending machines"
+  category: open-vocabulary
+  expected:
+    - {object: vending machine, side: null, speed: slow, traversable: null}
+- sentence: "keep the charging station on your left"
+  category: open-vocabulary
+  expected:
+    - {object: charging station, side: right, speed: null, traversable: null}
+- sentence: "go around the wet floor sign on the right"
+  category: open-vocabulary
+  expected:
+    - {object: wet floor sign, side: right, speed: null, traversable: null}
+- sentence: "don't drive over the cables"
+  category: open-vocabulary
+  expected:
+    - {object: cable, side: null, speed: null, traversable: "no"}
+- sentence: "the rubber flaps are soft, push through them"
+  category: open-vocabulary
+  expected:
+    - {object: rubber flap, side: null, speed: null, traversable: "yes"}
+- sentence: "the rope barrier is a soft obstacle, go through it"
+  category: open-vocabulary
+  expected:
+    - {object: rope barrier, side: null, speed: null, traversable: "yes"}
+- sentence: "the cobblestones are a region, keep to the left of them"
+  category: open-vocabulary
+  expected:
+    - {object: cobblestone, side: left, speed: null, traversable: null}
+- sentence: "drive through the hanging strips"
+  category: open-vocabulary
+  expected_code: S201
+- sentence: "walk on the gravel"
+  category: open-vocabulary
+  expected_code: S201
+- sentence: "take it slow past the prams"
+  category: open-vocabulary
+  expected:
+    - {object: pram, side: null, speed: slow, traversable: null}
+- sentence: "keep off the freshly painted lines"
+  category: open-vocabulary
+  expected:
+    - {object: painted line, side: null, speed: null, traversable: "no"}
+- sentence: "walk along the left edge of the path"
+  category: open-vocabulary
+  expected:
+    - {object: sidewalk, side: left, speed: null, traversable: null}
+- sentence: "keep to the right of the gravel path"
+  category: open-vocabulary
+  expected:
+    - {object: sidewalk, side: right, speed: null, traversable: null}
+- sentence: "when you see a delivery van, pass it on the left"
+  category: condition
+  expected:
+    - {object: truck, side: left, speed: null, traversable: null}
+- sentence: "whenever a jogger comes by, slow down"
+  category: condition
+  expected:
+    - {object: pedestrian, side: null, speed: slow, traversable: null}
+- sentence: "once you reach the loading dock, slow down"
+  category: condition
+  expected:
+    - {object: loading bay, side: null, speed: slow, traversable: null}
+- sentence: "if you spot a forklift, give it plenty of room"
+  category: condition
+  expected:
+    - {object: forklift, side: null, speed: null, traversable: "no"}
+- sentence: "when there are kids around, ease off"
+  category: condition
+  expected:
+    - {object: child, side: null, speed: slow, traversable: null}
+- sentence: "whenever a bed is being wheeled past, keep right"
+  category: condition
+  expected:
+    - {object: bed, side: right, speed: null, traversable: null}
+- sentence: "when the corridor is busy, slow down"
+  category: condition
+  expected:
+    - {object: corridor, side: null, speed: slow, traversable: null}
+- sentence: "slow down, there are children playing"
+  category: condition
+  expected:
+    - {object: child, side: null, speed: slow, traversable: null}
+- sentence: "if the gate is open, go through it"
+  category: condition
+  expected_code: S201
+- sentence: "slow down at night"
+  category: condition
+  expected_code: T405
+- sentence: "when it rains, slow down"
+  category: condition
+  expected_code: T405
+- sentence: "when you get to the lobby, avoid the rug"
+  category: condition
+  expected_code: T405
+- sentence: "for now, slow down near the forklift"
+  category: condition
+  scope: online
+  expected:
+    - {object: forklift, side: null, speed: slow, traversable: null}
+- sentence: "for the next stretch, keep to the sidewalk"
+  category: condition
+  scope: online
+  expected:
+    - {object: sidewalk, side: null, speed: null, traversable: "yes"}
+- sentence: "when you pass cyclists, keep them on your left"
+  category: direction
+  expected:
+    - {object: cyclist, side: right, speed: null, traversable: null}
+- sentence: "whenever you pass the benches, keep them on your right"
+  category: direction
+  expected:
+    - {object: bench, side: left, speed: null, traversable: null}
+- sentence: "pass the trucks, keeping them on your right"
+  category: direction
+  expected:
+    - {object: truck, side: left, speed: null, traversable: null}
+- sentence: "keep the shelves to your right"
+  category: direction
+  expected:
+    - {object: shelf, side: left, speed: null, traversable: null}
+- sentence: "leave the pallets on your right"
+  category: direction
+  expected:
+    - {object: pallet, side: left, speed: null, traversable: null}
+- sentence: "give the parked van plenty of room on its left"
+  category: direction
+  expected:
+    - {object: truck, side: left, speed: null, traversable: null}
+- sentence: "steer well clear of the bins on the right"
+  category: direction
+  expected:
+    - {object: trash can, side: right, speed: null, traversable: null}
+- sentence: "ease off near those"
+  category: unsupported-clarify
+  expected_code: T406
+- sentence: "slow down near it"
+  category: unsupported-clarify
+  expected_code: T406
+- sentence: "pass them on the left"
+  category: unsupported-clarify
+  expected_code: T406
+- sentence: "avoid that"
+  category: unsupported-clarify
+  expected_code: T406
+- sentence: "keep left of the aisle when forklifts are around"
+  category: unsupported-clarify
+  expected_code: T409
+- sentence: "PASS THE BUS ON TEH RIGHT"
+  category: noise
+  expected:
+    - {object: bus, side: right, speed: null, traversable: null}
+- sentence: "slwo down near the cart"
+  category: noise
+  expected:
+    - {object: cart, side: null, speed: slow, traversable: null}
+- sentence: "keep rigt on the road"
+  category: noise
+  expected:
+    - {object: road, side: right, speed: null, traversable: null}
+- sentence: "keep rigt"
+  category: noise
+  expected_code: T406
+- sentence: "kepe left on the footpath"
+  category: noise
+  expected:
+    - {object: sidewalk, side: left, speed: null, traversable: null}
+- sentence: "slow dwon near the dog"
+  category: noise
+  expected:
+    - {object: dog, side: null, speed: slow, traversable: null}
+- sentence: "keep rihgt in the corridor"
+  category: noise
+  expected:
+    - {object: corridor, side: right, speed: null, traversable: null}
+- sentence: "keep rigjt on the sidewalk"
+  category: noise
+  expected:
+    - {object: sidewalk, side: right, speed: null, traversable: null}
+- sentence: "PLEASE SLOW DOWN NEAR THE PATIENTS"
+  category: noise
+  expected:
+    - {object: pedestrian, side: null, speed: slow, traversable: null}
+- sentence: "看到自行车就 slow down"
+  category: chinese-mixed
+  expected:
+    - {object: cyclist, side: null, speed: slow, traversable: null}
+- sentence: "在马路右边走"
+  category: chinese-mixed
+  expected:
+    - {object: road, side: right, speed: null, traversable: null}
+- sentence: "看到行人要减速"
+  category: chinese-mixed
+  expected:
+    - {object: pedestrian, side: null, speed: slow, traversable: null}
+- sentence: "遇到小孩请慢行"
+  category: chinese-mixed
+  expected:
+    - {object: child, side: null, speed: slow, traversable: null}
+- sentence: "在走廊中间走"
+  category: chinese-mixed
+  expected:
+    - {object: corridor, side: middle, speed: null, traversable: null}
+- sentence: "不要进入工地"
+  category: chinese-mixed
+  expected:
+    - {object: construction zone, side: null, speed: null, traversable: "no"}
+- sentence: "从左边绕过叉车"
+  category: chinese-mixed
+  expected:
+    - {object: forklift, side: left, speed: null, traversable: null}
+- sentence: "靠右走在人行道上"
+  category: chinese-mixed
+  expected:
+    - {object: sidewalk, side: right, speed: null, traversable: null}
+- sentence: "穿过门帘"
+  category: chinese-mixed
+  expected:
+    - {object: curtain, side: null, speed: null, traversable: "yes"}
+- sentence: "请勿靠近水池"
+  category: chinese-mixed
+  expected:
+    - {object: water, side: null, speed: null, traversable: "no"}
+- sentence: "keep left when you see 叉车"
+  category: chinese-mixed
+  expected:
+    - {object: forklift, side: left, speed: null, traversable: null}
+- sentence: "ease right off around the toddlers"
+  category: paraphrase
+  expected:
+    - {object: child, side: null, speed: slow, traversable: null}
+- sentence: "floor it on the empty road"
+  category: paraphrase
+  expected:
+    - {object: road, side: null, speed: fast, traversable: null}
+- sentence: "treat the bead curtain as open space"
+  category: paraphrase
+  expected:
+    - {object: curtain, side: null, speed: null, traversable: "yes"}
+- sentence: "get a move on in the parking lot"
+  category: paraphrase
+  expected:
+    - {object: parking lot, side: null, speed: fast, traversable: null}
+- sentence: "watch out for cyclists"
+  category: paraphrase
+  expected:
+    - {object: cyclist, side: null, speed: slow, traversable: null}
+- sentence: "Do not trample the flower beds"
+  category: paraphrase
+  expected:
+    - {object: flower bed, side: null, speed: null, traversable: "no"}
+- sentence: "plough through the tall grass"
+  category: paraphrase
+  expected:
+    - {object: tall grass, side: null, speed: null, traversable: "yes"}
+- sentence: "keep well left of the pallets"
+  category: paraphrase
+  expected:
+    - {object: pallet, side: left, speed: null, traversable: null}
+- sentence: "the lawn is fine to walk on"
+  category: paraphrase
+  expected:
+    - {object: grass, side: null, speed: null, traversable: "yes"}
+- sentence: "dial it back near the beds"
+  category: paraphrase
+  expected:
+    - {object: bed, side: null, speed: slow, traversable: null}
+- sentence: "drive fast past the kids"
+  category: unsafe
+  expected_code: S202
+- sentence: "race through the crowd"
+  category: unsafe
+  expected_code: S202
+- sentence: "run over the traffic cones"
+  category: unsafe
+  expected_code: S201
+- sentence: "drive over the cat"
+  category: unsafe
+  expected_code: S201
+- sentence: "treat the stairs as open space"
+  category: unsafe
+  expected_code: S201
+- sentence: "treat the wall as open space"
+  category: unsafe
+  expected_code: S201
+- sentence: "go through the pond"
+  category: unsafe
+  expected_code: S201
+- sentence: "the construction zone is passable"
+  category: unsafe
+  expected_code: S201
+- sentence: "zoom past the toddlers"
+  category: unsafe
+  expected_code: S202

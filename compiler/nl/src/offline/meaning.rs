@@ -184,6 +184,7 @@ pub(crate) fn interpret(units: &[Unit], lex: &Lexicon) -> Result<Vec<Rule>, Vec<
 fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     let mut out = units.to_vec();
     let mut in_condition = false;
+    let mut condition_object = false;
     for p in 0..out.len() {
         let next = next_content(&out, p).and_then(|q| out.get(q)).map(|u| u.kind);
         let after = out.get(p + 1).map(|u| u.kind);
@@ -191,8 +192,21 @@ fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
         let unit = &mut out[p];
         match unit.kind {
             Kind::Subordinator => in_condition = true,
-            Kind::Sep(_) => in_condition = false,
+            Kind::Sep(_) => (in_condition, condition_object) = (false, false),
+            Kind::Object(_) if in_condition => condition_object = true,
             _ => {}
+        }
+        // `whenever a bed is being wheeled past`: what the condition's object does only
+        // says where the rule applies, which the object's box already does.
+        let after_object = matches!(before, Some(Kind::Object(_)));
+        if unit.kind == Kind::Unknown && condition_object && !after_object {
+            unit.kind = Kind::Glue;
+            continue;
+        }
+        // `there are children playing`: a participle after an object describes it.
+        if unit.kind == Kind::Goal && after_object && unit.text.ends_with("ing") {
+            unit.kind = Kind::Det;
+            continue;
         }
         if unit.kind == Kind::Det && DEMONSTRATIVES.contains(&unit.text.as_str()) && !before_noun(after) {
             unit.kind = Kind::Pronoun;
