@@ -23,7 +23,7 @@ phrases:
       inch, ease right off, ease back, ease it back, slow right down, dial it back, dial it down,
       tone it down, throttle back, throttle down, at a crawl, nice and slow, easy does it,
       gently does it, mind your speed, watch your speed, keep it slow, keep the speed down,
-      keep your speed down, keep speed down, keep it down, bring the speed down, hit the brakes, go steady, steady, slowed, slower pace,
+      keep your speed down, keep speed down, keep it down, bring the speed down, hit the brakes, slowed, slower pace, speed low, keep it low,
       dawdle, tiptoe, crawling pace, reduced speed, minimum speed, low gear, softly, with caution,
       watch out for, look out for, be mindful of, mindful of, beware of, keep an eye out for,
       watch for, mind]
@@ -35,7 +35,8 @@ phrases:
       get a move on, make haste, be quick, step it up, pick it up, as fast as you can,
       as fast as possible, whizz, whiz, speedily, in a hurry, hurried, haste]
     normal: [normal, normally, regular, usual, standard, moderate, moderately,
-      default speed, cruising speed, average, ordinary]
+      default speed, cruising speed, average, ordinary, steady, go steady, steady pace,
+      even pace, usual pace, normal pace, regular pace]
   # Stated traversability: `go through`, `traversable`, `impassable`.
   traversable:
     "yes": [right through, straight through, cut through, through, thru, traverse,
@@ -163,7 +164,7 @@ phrases:
     instead, everywhere, anywhere, times, time, okey, let us, well, ever, anytime,
     every time, each time, at any time, at all costs, important, necessary, essential,
     crucial, required, mandatory, advisable, best, better, recommended, polite, courteous,
-    expected, robots, present, visible, see, notice, meet, encounter, come across,
+    expected, robots, present, visible, a lot, a lot more, lots, a great deal, see, notice, meet, encounter, come across,
     detect, reach, arrive at, sense, count, act, behave, like, plenty, enough, whole, entire,
     clear, up ahead, ahead, coming, by, on its way, okay to, ok to]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).

@@ -1089,3 +1089,22 @@
 - sentence: "zoom past the toddlers"
   category: unsafe
   expected_code: S202
+- sentence: "slow down neer the car"
+  category: noise
+  expected_code: T402
+- sentence: "go arund the tree"
+  category: noise
+  expected:
+    - {object: tree, side: null, speed: null, traversable: "no"}
+- sentence: "pass the bsu on the left"
+  category: noise
+  expected:
+    - {object: bus, side: left, speed: null, traversable: null}
+- sentence: "Keep your speed low in the ward"
+  category: open-vocabulary
+  expected:
+    - {object: ward, side: null, speed: slow, traversable: null}
+- sentence: "Keep a steady pace past the shelves"
+  category: paraphrase
+  expected:
+    - {object: shelf, side: null, speed: normal, traversable: null}

@@ -342,9 +342,6 @@ impl Lexicon {
             if d == 0 || d > limit {
                 continue;
             }
-            if d == 1 && candidate.len() == len && !is_swap(word, candidate) && !(len > 4 && is_slip(word, candidate)) {
-                continue;
-            }
             match best {
                 Some(b) if d > b => {}
                 Some(b) if d == b => out.push(candidate.clone()),
@@ -354,11 +351,29 @@ impl Lexicon {
                 }
             }
         }
-        // Of equally close candidates, a swap of two letters is the likelier typo.
-        if out.len() > 1 && out.iter().any(|c| is_swap(word, c)) {
-            out.retain(|c| is_swap(word, c));
-        }
         out
+    }
+
+    /// Of the closest known words, returns the one a typo most likely meant: a single swap
+    /// of two letters wins; otherwise the one candidate, if its edit is a likely typo. A
+    /// second word as close makes the reading ambiguous (`neer` is one edit from `near` and
+    /// from `never`), and a negation is reached only by a swap, so no correction flips a
+    /// sentence's meaning.
+    pub(crate) fn likeliest(&self, word: &str, close: Vec<String>) -> Vec<String> {
+        let swaps: Vec<&String> = close.iter().filter(|c| is_swap(word, c)).collect();
+        if let [one] = swaps.as_slice() {
+            return vec![(*one).clone()];
+        }
+        let len = word.chars().count();
+        let likely = |c: &String| {
+            let replaced = c.chars().count() == len && vocab::suggest::distance(word, c) == 1;
+            let slip = !replaced || len >= 8 || (len > 4 && is_slip(word, c));
+            slip && !matches!(self.lookup(c), Some(Kind::Neg | Kind::Forbid))
+        };
+        match close.as_slice() {
+            [one] if likely(one) => close,
+            _ => Vec::new(),
+        }
     }
 
     /// Matches tokens to units by longest match over surface words and lemmas.
@@ -507,6 +522,10 @@ pub(crate) fn is_cjk(c: char) -> bool {
 mod tests {
     use super::*;
 
+    fn best(lex: &Lexicon, word: &str) -> Vec<String> {
+        lex.likeliest(word, lex.candidates(word))
+    }
+
     #[test]
     fn lemmas_reach_known_verbs() {
         let lex = Lexicon::new(&Ontology::embedded(), &PhraseBook::embedded());
@@ -522,20 +541,23 @@ mod tests {
     #[test]
     fn candidates_are_close_and_short_words_are_never_replaced_letters() {
         let lex = Lexicon::new(&Ontology::embedded(), &PhraseBook::embedded());
-        assert_eq!(lex.candidates("curtian"), ["curtain"]);
-        assert_eq!(lex.candidates("pedestrains"), ["pedestrians"]);
-        assert_eq!(lex.candidates("teh"), ["the"]);
-        assert_eq!(lex.candidates("lfet"), ["left"]);
-        assert_eq!(lex.candidates("slwo"), ["slow"]);
-        assert!(lex.candidates("gazebo").is_empty());
-        assert!(lex.candidates("bright").is_empty());
+        assert_eq!(best(&lex, "curtian"), ["curtain"]);
+        assert_eq!(best(&lex, "pedestrains"), ["pedestrians"]);
+        assert_eq!(best(&lex, "teh"), ["the"]);
+        assert_eq!(best(&lex, "lfet"), ["left"]);
+        assert_eq!(best(&lex, "slwo"), ["slow"]);
+        assert!(best(&lex, "gazebo").is_empty());
+        assert!(best(&lex, "bright").is_empty());
         assert!(
-            lex.candidates("bat").is_empty(),
+            best(&lex, "bat").is_empty(),
             "a replaced letter in a short word is no typo"
         );
-        assert_eq!(lex.candidates("rigjt"), ["right"], "a neighbouring key");
-        assert!(lex.candidates("lines").is_empty(), "`i` and `a` are not neighbours");
-        assert_eq!(lex.candidates("rigt"), ["right"]);
+        assert_eq!(best(&lex, "rigjt"), ["right"], "a neighbouring key");
+        assert!(best(&lex, "lines").is_empty(), "`i` and `a` are not neighbours");
+        assert_eq!(best(&lex, "rigt"), ["right"]);
+        assert!(best(&lex, "neer").is_empty(), "`near` and `never` are both one edit away");
+        assert!(best(&lex, "nevr").is_empty(), "a negation only by a swap");
+        assert_eq!(best(&lex, "nveer"), ["never"]);
     }
 
     #[test]

@@ -44,7 +44,8 @@ pub(crate) fn tokenize(sentence: &str, lex: &Lexicon) -> Vec<Token> {
 }
 
 /// Corrects unknown words, left to right, to the closest known word whose role fits
-/// between its neighbours; a word with no fitting candidate, or several, stays as written.
+/// between its neighbours; a word with no fitting candidate, or several as likely, stays
+/// as written.
 fn correct(tokens: &mut [Token], lex: &Lexicon) {
     for i in 0..tokens.len() {
         let Some(t) = tokens.get(i) else { continue };
@@ -60,9 +61,10 @@ fn correct(tokens: &mut [Token], lex: &Lexicon) {
             .and_then(|k| tokens.get(k))
             .filter(|t| t.punct.is_none());
         let next = tokens.get(i + 1).filter(|t| t.punct.is_none());
-        let fitting: Vec<&String> = candidates.iter().filter(|c| fits(lex, prev, c, next)).collect();
-        let [fixed] = fitting.as_slice() else { continue };
-        let fixed = (*fixed).clone();
+        let fitting: Vec<String> = candidates.into_iter().filter(|c| fits(lex, prev, c, next)).collect();
+        let chosen = lex.likeliest(&t.norm, fitting);
+        let [fixed] = chosen.as_slice() else { continue };
+        let fixed = fixed.clone();
         if let Some(t) = tokens.get_mut(i) {
             t.lemma = lex.lemma(&fixed);
             t.corrected_from = Some(std::mem::replace(&mut t.norm, fixed));
