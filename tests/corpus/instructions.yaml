@@ -1096,7 +1096,7 @@
   category: noise
   expected:
     - {object: tree, side: null, speed: null, traversable: "no"}
-- sentence: "pass the bsu on the left"
+- sentence: "psas the bus on the left"
   category: noise
   expected:
     - {object: bus, side: left, speed: null, traversable: null}
