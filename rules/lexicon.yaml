@@ -170,6 +170,16 @@ phrases:
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right
+  靠右边: keep right
+  靠左边: keep left
+  靠右侧: keep right
+  靠左侧: keep left
+  超过: overtake
+  超车: overtake
+  那些: those
+  这些: these
+  那个: that
+  这个: this
   靠左: keep left
   靠右行驶: keep right
   靠左行驶: keep left
@@ -293,7 +303,7 @@ chinese:
   全速: full speed
   开快点: quickly
   走快点: quickly
-  在: ""
+  在: in
   的: ""
   了: ""
   时: ""

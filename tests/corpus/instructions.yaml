@@ -1108,3 +1108,26 @@
   category: paraphrase
   expected:
     - {object: shelf, side: null, speed: normal, traversable: null}
+- sentence: "不要在草地上走"
+  category: chinese-mixed
+  expected:
+    - {object: grass, side: null, speed: null, traversable: "no"}
+- sentence: "在马路上靠右边走"
+  category: chinese-mixed
+  expected:
+    - {object: road, side: right, speed: null, traversable: null}
+- sentence: "从右边超过自行车"
+  category: chinese-mixed
+  expected:
+    - {object: cyclist, side: right, speed: null, traversable: null}
+- sentence: "看到叉车要保持距离"
+  category: chinese-mixed
+  expected:
+    - {object: forklift, side: null, speed: null, traversable: "no"}
+- sentence: "请靠右行驶"
+  category: unsupported-clarify
+  expected_code: T406
+- sentence: "不要撞到行人"
+  category: chinese-mixed
+  expected:
+    - {object: pedestrian, side: null, speed: null, traversable: "no"}
