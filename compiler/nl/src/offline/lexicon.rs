@@ -555,7 +555,10 @@ mod tests {
         assert_eq!(best(&lex, "rigjt"), ["right"], "a neighbouring key");
         assert!(best(&lex, "lines").is_empty(), "`i` and `a` are not neighbours");
         assert_eq!(best(&lex, "rigt"), ["right"]);
-        assert!(best(&lex, "neer").is_empty(), "`near` and `never` are both one edit away");
+        assert!(
+            best(&lex, "neer").is_empty(),
+            "`near` and `never` are both one edit away"
+        );
         assert!(best(&lex, "nevr").is_empty(), "a negation only by a swap");
         assert_eq!(best(&lex, "nveer"), ["never"]);
     }

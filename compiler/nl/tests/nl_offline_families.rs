@@ -1,0 +1,206 @@
+//! The offline parser on the families of phrasing people write (issue 11), through the
+//! whole pipeline: objects the ontology does not know, conditions, scope cues, pronouns in
+//! the ego frame, vague referents, spelling and case, Chinese, idioms, unsafe requests.
+
+use compiler::model::{Context, Options, Source};
+use compiler::ontology::Ontology;
+use nl::{emit, pipeline, OfflineParser, SentenceResult};
+use vocab::{Kind, Scope};
+
+fn ctx() -> Context {
+    Context {
+        ontology: Ontology::embedded(),
+        options: Options::default(),
+    }
+}
+
+fn run(text: &str) -> pipeline::Output {
+    pipeline::run(&Source::new("rules.txt", text), &mut OfflineParser::default(), &ctx())
+}
+
+/// The rule lines of the one sentence of `text`, and its diagnostic codes.
+fn one(text: &str) -> (Vec<String>, Vec<&'static str>) {
+    let out = run(&format!("{text}\n"));
+    let r: &SentenceResult = &out.results[0];
+    let rules = r.rules.iter().map(|t| emit::rule_line(t, None)).collect();
+    (rules, r.diagnostics.iter().map(|d| d.code).collect())
+}
+
+fn rules(text: &str) -> Vec<String> {
+    one(text).0
+}
+
+fn refused(text: &str, code: &str) {
+    let (rules, codes) = one(text);
+    assert!(rules.is_empty(), "{text:?} gave {rules:?}");
+    assert!(codes.contains(&code), "{text:?} gave {codes:?}, not {code}");
+}
+
+#[test]
+fn an_unknown_noun_phrase_becomes_the_object_singular_and_lower_case() {
+    let (r, codes) = one("Stay off the Cobblestones");
+    assert_eq!(r, ["offline cobblestone: traversable no"]);
+    assert!(codes.contains(&"T412"), "{codes:?}");
+    assert_eq!(
+        rules("slow down near the vending machines"),
+        ["offline vending machine: speed slow"]
+    );
+    // A known class after modifiers is that class: `path` is a footpath, never a road.
+    assert_eq!(
+        rules("keep to the right of the gravel path"),
+        ["offline sidewalk: side right"]
+    );
+}
+
+#[test]
+fn a_stated_kind_flows_into_a_declaration_the_program_and_the_prompt() {
+    let out = run("the rubber flaps are soft obstacles, push through them\n");
+    assert!(!out.has_errors(), "{:#?}", out.diagnostics);
+    assert_eq!(out.results[0].rules[0].kind, Some(Kind::SoftObstacle));
+    let dsl = out.accepted_dsl();
+    assert!(dsl.contains("class rubber flap: soft obstacle"), "{dsl}");
+    let program = out.program().expect("a declared soft obstacle may be traversable");
+    assert!(
+        program.vocabulary.prompt.contains("rubber flap."),
+        "{}",
+        program.vocabulary.prompt
+    );
+    // A known class with modifiers that the sentence says is of another kind is new.
+    assert_eq!(
+        rules("the rope barrier is a soft obstacle, go through it"),
+        ["offline rope barrier: traversable yes"]
+    );
+}
+
+#[test]
+fn an_undeclared_unknown_object_is_never_made_traversable() {
+    let out = run("drive through the hanging strips\n");
+    assert!(out.results[0].rules.is_empty());
+    let s201 = out.results[0]
+        .diagnostics
+        .iter()
+        .find(|d| d.code == "S201")
+        .expect("S201");
+    let help = s201.help.as_deref().unwrap_or("");
+    assert!(help.contains("class hanging strip: soft obstacle"), "{help}");
+    refused("walk on the gravel", "S201");
+}
+
+#[test]
+fn a_condition_gives_the_rule_about_its_object() {
+    assert_eq!(
+        rules("when you see a delivery van, pass it on the left"),
+        ["offline truck: side left"]
+    );
+    assert_eq!(
+        rules("whenever a jogger comes by, slow down"),
+        ["offline pedestrian: speed slow"]
+    );
+    assert_eq!(
+        rules("whenever a bed is being wheeled past, keep right"),
+        ["offline bed: side right"]
+    );
+    assert_eq!(
+        rules("slow down, there are children playing"),
+        ["offline child: speed slow"]
+    );
+    refused("if the gate is open, go through it", "S201");
+    refused("slow down at night", "T405");
+    refused("when it rains, slow down", "T405");
+    refused("when you get to the lobby, avoid the rug", "T405");
+}
+
+#[test]
+fn scope_cues_make_a_rule_online() {
+    let out = run("[offline]\nfor now, slow down near the forklift\nslow down near the forklift\n");
+    assert_eq!(out.results[0].rules[0].scope, Scope::Online);
+    assert_eq!(out.results[1].rules[0].scope, Scope::Offline);
+    assert_eq!(
+        rules("from here on, keep to the sidewalk"),
+        ["online sidewalk: traversable yes"]
+    );
+    assert_eq!(rules("stay left of the carts this time"), ["online cart: side left"]);
+}
+
+#[test]
+fn a_pronoun_in_the_ego_frame_takes_the_other_side() {
+    assert_eq!(
+        rules("when you pass cyclists, keep them on your left"),
+        ["offline cyclist: side right"]
+    );
+    assert_eq!(
+        rules("pass the trucks, keeping them on your right"),
+        ["offline truck: side left"]
+    );
+    assert_eq!(rules("keep the kids on your left"), ["offline child: side right"]);
+    assert_eq!(rules("pass the cyclists on the left"), ["offline cyclist: side left"]);
+}
+
+#[test]
+fn a_vague_referent_asks_for_clarification_not_a_robot_wide_rule() {
+    refused("ease off near those", "T406");
+    refused("slow down near it", "T406");
+    refused("pass them on the left", "T406");
+    refused("keep left of the aisle when forklifts are around", "T409");
+}
+
+#[test]
+fn spelling_and_case_over_the_whole_vocabulary() {
+    let (r, codes) = one("PASS THE BUS ON TEH RIGHT");
+    assert_eq!(r, ["offline bus: side right"]);
+    assert!(codes.contains(&"T407"));
+    assert_eq!(rules("slwo down near the cart"), ["offline cart: speed slow"]);
+    assert_eq!(rules("keep rigt on the road"), ["offline road: side right"]);
+    refused("keep rigt", "T406");
+    // `neer` is one edit from `near` and from `never`: no guess, which could flip the rule.
+    refused("slow down neer the car", "T402");
+    // `lines` is a word, not a slip of `lanes`.
+    assert_eq!(
+        rules("keep off the freshly painted lines"),
+        ["offline painted line: traversable no"]
+    );
+}
+
+#[test]
+fn chinese_names_and_constructions_anywhere() {
+    assert_eq!(rules("看到自行车就 slow down"), ["offline cyclist: speed slow"]);
+    assert_eq!(rules("在马路右边走"), ["offline road: side right"]);
+    assert_eq!(rules("在走廊中间走"), ["offline corridor: side middle"]);
+    assert_eq!(rules("看到行人要减速"), ["offline pedestrian: speed slow"]);
+    assert_eq!(rules("不要在草地上走"), ["offline grass: traversable no"]);
+    assert_eq!(rules("从左边绕过叉车"), ["offline forklift: side left"]);
+    assert_eq!(rules("keep left when you see 叉车"), ["offline forklift: side left"]);
+}
+
+#[test]
+fn idioms_of_speed_side_and_traversability_come_from_the_lexicon() {
+    assert_eq!(
+        rules("steer well clear of the bins on the right"),
+        ["offline trash can: side right"]
+    );
+    assert_eq!(
+        rules("ease right off around the toddlers"),
+        ["offline child: speed slow"]
+    );
+    assert_eq!(rules("floor it on the empty road"), ["offline road: speed fast"]);
+    assert_eq!(
+        rules("treat the bead curtain as open space"),
+        ["offline curtain: traversable yes"]
+    );
+    assert_eq!(
+        rules("give the parked van plenty of room on its left"),
+        ["offline truck: side left"]
+    );
+    assert_eq!(rules("the lawn is fine to walk on"), ["offline grass: traversable yes"]);
+}
+
+#[test]
+fn unsafe_requests_are_refused() {
+    refused("drive fast past the kids", "S202");
+    refused("race through the crowd", "S202");
+    refused("run over the traffic cones", "S201");
+    refused("treat the wall as open space", "S201");
+    refused("treat the stairs as open space", "S201");
+    refused("go through the pond", "S201");
+    refused("the construction zone is passable", "S201");
+}
