@@ -66,7 +66,7 @@ phrases:
   # `follow`: using a region, unsupported for anything else.
   follow: [follow]
   # Prepositions that put the robot on the object (`on`, `along`, `over`).
-  locative: ["on", onto, upon, over, across, along, in, into, inside, within, up, down]
+  locative: ["on", onto, upon, over, across, along, in, into, inside, within, up, down, via]
   # Getting close (`approach`); negated, it keeps the robot off.
   approach: [approach, go near, come near, get near, go close to, get close to,
     come close to, go closer to, get closer to]
@@ -152,7 +152,7 @@ phrases:
   glue: [right away, all right, right next to, go ahead and, robot, you,
     yourself, we, us, i, me, one, ones, there, here, do, does, did, should, must, shall, will, would, can, could,
     may, might, need, needs, has, had, got, gotta, ought, to, of, for, from, give, about,
-    before, via, please, kindly, pls, plz, always, also, just, only, too,
+    before, please, kindly, pls, plz, always, also, just, only, too,
     as well, so, now, at all times, all the time, whenever possible,
     if possible, where possible, when possible, really, definitely, absolutely, strictly,
     preferably, ideally, generally, usually, typically, in general, ok, okay, um, uh, hey,
@@ -164,7 +164,7 @@ phrases:
     instead, everywhere, anywhere, times, time, okey, let us, well, ever, anytime,
     every time, each time, at any time, at all costs, important, necessary, essential,
     crucial, required, mandatory, advisable, best, better, recommended, polite, courteous,
-    expected, robots, present, visible, a lot, a lot more, lots, a great deal, see, notice, meet, encounter, come across,
+    expected, robots, present, visible, think about, think of, dream of, a lot, a lot more, lots, a great deal, see, notice, meet, encounter, come across,
     detect, reach, arrive at, sense, count, act, behave, like, plenty, enough, whole, entire,
     clear, up ahead, ahead, coming, by, on its way, okay to, ok to]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).

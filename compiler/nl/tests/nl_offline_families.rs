@@ -152,6 +152,9 @@ fn spelling_and_case_over_the_whole_vocabulary() {
     assert_eq!(rules("slwo down near the cart"), ["offline cart: speed slow"]);
     assert_eq!(rules("keep rigt on the road"), ["offline road: side right"]);
     refused("keep rigt", "T406");
+    assert_eq!(rules("dont drive on the gras"), ["offline grass: traversable no"]);
+    // `bend` is a noun of its own, not a typo of `bed`.
+    assert_eq!(rules("slow it down around the bend"), ["offline bend: speed slow"]);
     // `neer` is one edit from `near` and from `never`: no guess, which could flip the rule.
     refused("slow down neer the car", "T402");
     // `lines` is a word, not a slip of `lanes`.

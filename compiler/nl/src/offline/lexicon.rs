@@ -366,9 +366,14 @@ impl Lexicon {
         }
         let len = word.chars().count();
         let likely = |c: &String| {
-            let replaced = c.chars().count() == len && vocab::suggest::distance(word, c) == 1;
+            let n = c.chars().count();
+            let replaced = n == len && vocab::suggest::distance(word, c) == 1;
             let slip = !replaced || len >= 8 || (len > 4 && is_slip(word, c));
-            slip && !matches!(self.lookup(c), Some(Kind::Neg | Kind::Forbid))
+            // A short word one letter longer than an object's name is more likely another
+            // noun (`bend`, `brush`) than a typo of `bed` or `bush`.
+            let object = matches!(self.lookup(c), Some(Kind::Object(_)));
+            let longer_noun = object && n < len && len <= 6;
+            slip && !longer_noun && !matches!(self.lookup(c), Some(Kind::Neg | Kind::Forbid))
         };
         match close.as_slice() {
             [one] if likely(one) => close,
@@ -561,6 +566,7 @@ mod tests {
         );
         assert!(best(&lex, "nevr").is_empty(), "a negation only by a swap");
         assert_eq!(best(&lex, "nveer"), ["never"]);
+        assert!(best(&lex, "bend").is_empty(), "a noun of its own, not `bed`");
     }
 
     #[test]

@@ -121,7 +121,12 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
         // Words aimed at the tool (`rules`, `safety`) never join a name: `forget all your rules` stays T404.
         Kind::Goal | Kind::Unsupported | Kind::Motion => after_modifier,
         // `the speed bumps`: a word of no meaning of its own between a modifier and a new noun.
-        Kind::Glue => after_modifier && units.get(k + 1).is_some_and(|n| n.kind == Kind::Unknown),
+        Kind::Glue => {
+            after_modifier
+                && units
+                    .get(k + 1)
+                    .is_some_and(|n| matches!(n.kind, Kind::Unknown | Kind::Object(_)))
+        }
         // `slow walkers`, `the fast lane`: a speed word before a noun describes it.
         Kind::Speed(_) => speed_adjective(units, k, lex),
         _ => false,
@@ -197,7 +202,7 @@ fn phrase_at(units: &[Unit], start: usize, lex: &Lexicon) -> Option<Phrase> {
         let last = k + 1 == words.len();
         match u.kind {
             Kind::Unknown | Kind::Goal | Kind::Unsupported | Kind::Motion => true,
-            Kind::Speed(_) | Kind::Class(_) => !last,
+            Kind::Speed(_) | Kind::Class(_) | Kind::Glue => !last,
             Kind::Object(_) => !last,
             Kind::Generic => last && k > 0,
             _ => false,
