@@ -129,7 +129,8 @@ phrases:
     but: [but, yet, however]
     then: [then, and then]
   # Pronouns: an object named elsewhere in the sentence; with none, the sentence asks who is meant (T406).
-  pronoun: [it, them, they]
+  pronoun: [it, them, they, one, ones, thing, things, stuff, object, objects, item, items,
+    something, whatever, whatsit, thingy]
   # Prepositions of place that introduce an object (`near`, `past`).
   preposition: [near, nearer, past, beside, next to, close to, close by, closer to, at, around,
     toward, towards, alongside, among, amongst, amid, in front of, by the side of, round,
@@ -150,7 +151,7 @@ phrases:
     on weekends, at weekends, after hours, during lunch, at lunchtime, during rush hour]
   # Words and phrases with no meaning of their own: subjects, auxiliaries, politeness, hedges, prepositions of place, nouns such as `speed`.
   glue: [right away, all right, right next to, go ahead and, robot, you,
-    yourself, we, us, i, me, one, ones, there, here, do, does, did, should, must, shall, will, would, can, could,
+    yourself, we, us, i, me, there, here, do, does, did, should, must, shall, will, would, can, could,
     may, might, need, needs, has, had, got, gotta, ought, to, of, for, from, give, about,
     before, please, kindly, pls, plz, always, also, just, only, too,
     as well, so, now, at all times, all the time, whenever possible,

@@ -1131,3 +1131,21 @@
   category: chinese-mixed
   expected:
     - {object: pedestrian, side: null, speed: null, traversable: "no"}
+- sentence: "slow down near the thing"
+  category: unsupported-clarify
+  expected_code: T406
+- sentence: "avoid the red one"
+  category: unsupported-clarify
+  expected_code: T406
+- sentence: "Slow it down around the bend"
+  category: open-vocabulary
+  expected:
+    - {object: bend, side: null, speed: slow, traversable: null}
+- sentence: "Stay on the marked walkway"
+  category: paraphrase
+  expected:
+    - {object: sidewalk, side: null, speed: null, traversable: "yes"}
+- sentence: "Do not even think about going into the pond"
+  category: negation
+  expected:
+    - {object: water, side: null, speed: null, traversable: "no"}

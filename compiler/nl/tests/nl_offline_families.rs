@@ -141,6 +141,8 @@ fn a_vague_referent_asks_for_clarification_not_a_robot_wide_rule() {
     refused("ease off near those", "T406");
     refused("slow down near it", "T406");
     refused("pass them on the left", "T406");
+    refused("slow down near the thing", "T406");
+    refused("avoid the red one", "T406");
     refused("keep left of the aisle when forklifts are around", "T409");
 }
 

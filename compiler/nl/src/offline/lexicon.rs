@@ -86,6 +86,30 @@ pub(crate) enum Kind {
 }
 
 impl Kind {
+    /// Returns whether a word of this meaning has inflected forms the lemmas reach
+    /// (`slowing`, `avoided`, `crossing`): verbs and the words of values, never function
+    /// words (`thing` is not a form of `the`).
+    pub(crate) fn inflects(self) -> bool {
+        !matches!(
+            self,
+            Kind::Det
+                | Kind::Neg
+                | Kind::Sep(_)
+                | Kind::Side(_)
+                | Kind::Part
+                | Kind::Pronoun
+                | Kind::Prep
+                | Kind::Copula
+                | Kind::Generic
+                | Kind::Class(_)
+                | Kind::Subordinator
+                | Kind::Quantifier
+                | Kind::ScopeCue
+                | Kind::Situation
+                | Kind::Locative
+        )
+    }
+
     /// Returns whether the unit carries or shapes a constraint value.
     pub(crate) fn is_cue(self) -> bool {
         matches!(
@@ -265,7 +289,7 @@ impl Lexicon {
         }
         lemma_candidates(word)
             .into_iter()
-            .find(|c| self.phrases.contains_key(c.as_str()))
+            .find(|c| self.phrases.get(c.as_str()).is_some_and(|k| k.inflects()))
             .unwrap_or_else(|| word.to_string())
     }
 
@@ -541,6 +565,7 @@ mod tests {
         assert_eq!(lex.lemma("hurries"), "hurry");
         assert_eq!(lex.lemma("left"), "left");
         assert_eq!(lex.lemma("crossing"), "cross");
+        assert_eq!(lex.lemma("thing"), "thing", "not a form of `the`");
     }
 
     #[test]
