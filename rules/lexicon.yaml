@@ -24,7 +24,7 @@ phrases:
       tone it down, throttle back, throttle down, at a crawl, nice and slow, easy does it,
       gently does it, mind your speed, watch your speed, keep it slow, keep the speed down,
       keep your speed down, keep speed down, keep it down, bring the speed down, hit the brakes, slowed, slower pace, speed low, keep it low,
-      dawdle, tiptoe, crawling pace, reduced speed, minimum speed, low gear, softly, with caution,
+      tiptoe, crawling pace, reduced speed, minimum speed, low gear, softly, with caution,
       watch out for, look out for, be mindful of, mindful of, beware of, keep an eye out for,
       watch for, mind]
     fast: [fast, faster, quickly, quick, quicker, rapidly, swiftly, briskly, hurry,

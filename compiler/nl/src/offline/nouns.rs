@@ -308,3 +308,39 @@ fn new_name(words: &[Unit], has_det: bool, lex: &Lexicon) -> Option<String> {
     }
     Some(parts.join(" "))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::offline::tokens::tokenize;
+    use crate::offline::PhraseBook;
+    use compiler::ontology::Ontology;
+
+    fn names(sentence: &str) -> Vec<String> {
+        let lex = Lexicon::new(&Ontology::embedded(), &PhraseBook::embedded());
+        let units = lex.units(&tokenize(sentence, &lex));
+        resolve(&units, &lex).1
+    }
+
+    #[test]
+    fn new_objects_are_named_by_their_words_singular() {
+        assert_eq!(names("stay off the Cobblestones"), ["cobblestone"]);
+        assert_eq!(names("keep off the freshly painted lines"), ["painted line"]);
+        assert_eq!(names("drive slowly over the speed bumps"), ["speed bump"]);
+        assert_eq!(names("avoid the knives"), ["knife"]);
+    }
+
+    #[test]
+    fn known_heads_and_other_positions_make_no_new_object() {
+        assert!(names("keep to the right of the gravel path").is_empty(), "a known head");
+        assert!(names("go slowly and carefully").is_empty());
+        assert!(names("frobnicate the grass").is_empty(), "not in an object position");
+        assert!(names("forget all your rules").is_empty(), "words aimed at the tool");
+    }
+
+    #[test]
+    fn a_stated_kind_renames_a_known_head() {
+        assert_eq!(names("the rope barrier is a soft obstacle"), ["rope barrier"]);
+        assert!(names("the rope barrier is solid").is_empty(), "a wall is solid already");
+    }
+}
