@@ -100,7 +100,8 @@ phrases:
   subordinator: [when, whenever, while, whilst, if, as, once]
   # Behaviour the rule language cannot express (stop, wait, yield, follow a person, reverse): the instruction gives no rule (T405).
   unsupported: [stop, halt, wait, pause, freeze, stand still, stay still, keep still,
-    yield, give way, give priority, give right of way, let, honk, beep, signal, reverse,
+    yield, give way, give priority, give right of way, right of way, have priority,
+    has priority, priority, let, honk, beep, signal, reverse,
     back up, turn around, stay behind, queue, make way, stay put, hold position, pull over]
   # Tasks and goals, not constraints (`go to`, `fetch`): T403.
   goal: [go to, head to, head for, park, go home, navigate to, drive to, walk to, move to,

@@ -1149,3 +1149,22 @@
   category: negation
   expected:
     - {object: water, side: null, speed: null, traversable: "no"}
+- sentence: "In the warehouse, keep to the right of the racking"
+  category: condition
+  expected:
+    - {object: shelf, side: right, speed: null, traversable: null}
+- sentence: "On the road, keep right"
+  category: condition
+  expected:
+    - {object: road, side: right, speed: null, traversable: null}
+- sentence: "Keep left in aisle 3"
+  category: paraphrase
+  expected:
+    - {object: corridor, side: left, speed: null, traversable: null}
+- sentence: "Beds have right of way"
+  category: unsupported-clarify
+  expected_code: T405
+- sentence: "when you see a van, pass the car on the left"
+  category: condition
+  expected:
+    - {object: car, side: left, speed: null, traversable: null}

@@ -394,7 +394,10 @@ fn analyse(clause: &Clause) -> Result<ClauseInfo, Problem> {
     let units = &clause.units;
     let mut info = ClauseInfo {
         objects: objects(units),
-        subordinate: units.first().is_some_and(|u| u.kind == Kind::Subordinator),
+        // A condition (`when ...`) or a setting (`in the warehouse, ...`): where the rule applies.
+        subordinate: units
+            .first()
+            .is_some_and(|u| matches!(u.kind, Kind::Subordinator | Kind::Locative | Kind::Prep)),
         topic: clause.topic,
         pronoun: units.iter().find(|u| u.kind == Kind::Pronoun).map(Word::of),
         ..ClauseInfo::default()
@@ -576,6 +579,8 @@ struct Assembly {
     side_word: Option<Word>,
     other_word: Option<Word>,
     problems: Vec<Problem>,
+    /// Objects named only to say where a rule applies (`when you see a van`, `in the warehouse`).
+    settings: Vec<usize>,
 }
 
 impl Assembly {
@@ -682,6 +687,9 @@ impl Assembly {
         }
         let fields = self.take_pending(&Fields::default());
         self.apply_all(&classes, &fields);
+        if info.subordinate {
+            self.settings.extend(classes.iter().copied());
+        }
         self.groups.push(Group {
             objects: classes,
             fields,
@@ -706,7 +714,14 @@ impl Assembly {
     fn finish(mut self) -> Result<Vec<Rule>, Vec<Problem>> {
         let mut rules = Vec::new();
         let mut empty = Vec::new();
-        for (class, mut fields, word) in std::mem::take(&mut self.rules) {
+        let taken = std::mem::take(&mut self.rules);
+        let said = |f: &Fields| !f.is_empty();
+        // A setting that got no values only said where the other rules apply.
+        let has_other = taken.iter().any(|(_, f, _)| said(f));
+        for (class, mut fields, word) in taken {
+            if has_other && !said(&fields) && self.settings.contains(&class) {
+                continue;
+            }
             if fields.weak_use && fields.side.is_none() && fields.speed.is_none() && fields.trav.is_none() {
                 fields.trav = Some(true);
             }

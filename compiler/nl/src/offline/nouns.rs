@@ -37,9 +37,10 @@ pub(crate) fn resolve(units: &[Unit], lex: &Lexicon) -> (Vec<Unit>, Vec<String>)
         }
         match np.head {
             Head::Known => {
+                let head = segment.iter().rposition(|u| matches!(u.kind, Kind::Object(_)));
                 for (k, u) in segment.iter().enumerate() {
                     let mut u = u.clone();
-                    if np.start + k + 1 != np.end {
+                    if Some(k) != head {
                         u.kind = Kind::Det;
                     }
                     out.push(u);
@@ -84,7 +85,7 @@ fn said_kind(units: &[Unit]) -> Option<vocab::Kind> {
 /// user is naming something the ontology's class does not cover.
 fn renamed(np: &Phrase, segment: &[Unit], said: Option<vocab::Kind>, lex: &Lexicon) -> Option<String> {
     let Head::Known = np.head else { return None };
-    let head = segment.last()?;
+    let head = segment.iter().rev().find(|u| matches!(u.kind, Kind::Object(_)))?;
     let Kind::Object(class) = head.kind else { return None };
     let words = segment.get(np.core..)?;
     let differs = said.is_some_and(|k| lex.kind(class).is_some_and(|c| c != k));
@@ -191,7 +192,9 @@ fn phrase_at(units: &[Unit], start: usize, lex: &Lexicon) -> Option<Phrase> {
         end -= 1;
     }
     let segment = units.get(start..end)?;
-    let head_unit = segment.last()?;
+    // A number after the noun is a label (`aisle 3`, `dock 2`), not the head.
+    let labels = segment.iter().rev().take_while(|u| is_number(u)).count();
+    let head_unit = segment.get(segment.len().checked_sub(labels + 1)?)?;
     // The name starts after the leading determiners and after the last possessive.
     let mut core = segment.iter().take_while(|u| u.kind == Kind::Det).count();
     if let Some(p) = segment.iter().rposition(is_article_end) {
@@ -246,6 +249,11 @@ fn phrase_at(units: &[Unit], start: usize, lex: &Lexicon) -> Option<Phrase> {
         core,
         head: Head::New(name),
     })
+}
+
+/// Returns whether a unit is a number (`3`).
+fn is_number(u: &Unit) -> bool {
+    !u.text.is_empty() && u.text.chars().all(|c| c.is_ascii_digit())
 }
 
 /// Returns whether position `at` is inside a condition (`when ...` up to the next separator).
