@@ -24,7 +24,7 @@ phrases:
       tone it down, throttle back, throttle down, at a crawl, nice and slow, easy does it,
       gently does it, mind your speed, watch your speed, keep it slow, keep the speed down,
       keep your speed down, keep speed down, keep it down, bring the speed down, hit the brakes, slowed, slower pace, speed low, keep it low,
-      tiptoe, crawling pace, reduced speed, minimum speed, low gear, softly, with caution,
+      tiptoe, crawling pace, reduced speed, minimum speed, low gear, softly, with caution, take care, be careful,
       watch out for, look out for, be mindful of, mindful of, beware of, keep an eye out for,
       watch for, mind]
     fast: [fast, faster, quickly, quick, quicker, rapidly, swiftly, briskly, hurry,
@@ -143,7 +143,7 @@ phrases:
   # Scope cues: the rule holds for the current situation (`online`).
   scope: [for now, this time, from here on, from here onwards, from here onward, from now on,
     right now, at the moment, for the moment, for the time being, for the next stretch,
-    for this stretch, for the next bit, on this trip, for this trip, just for now, for today,
+    for this stretch, for the next bit, on this trip, for this trip, just for now, for today, today, tonight,
     until further notice]
   # Times and weather: a condition no rule can express (T405).
   situation: [at night, in the dark, after dark, in the rain, when it rains, when it is raining,

@@ -1168,3 +1168,11 @@
   category: condition
   expected:
     - {object: car, side: left, speed: null, traversable: null}
+- sentence: "Go slowly past the sleeping dog"
+  category: noise
+  expected:
+    - {object: dog, side: null, speed: slow, traversable: null}
+- sentence: "Take care near the cyclists"
+  category: paraphrase
+  expected:
+    - {object: cyclist, side: null, speed: slow, traversable: null}

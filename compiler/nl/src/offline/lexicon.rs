@@ -391,8 +391,12 @@ impl Lexicon {
         let len = word.chars().count();
         let likely = |c: &String| {
             let n = c.chars().count();
-            let replaced = n == len && vocab::suggest::distance(word, c) == 1;
+            let d = vocab::suggest::distance(word, c);
+            let replaced = n == len && d == 1;
             let slip = !replaced || len >= 8 || (len > 4 && is_slip(word, c));
+            // Two replaced letters are another word (`sleeping`, not `speeding`) unless
+            // both are slips of the finger.
+            let slip = slip && !(n == len && d == 2 && !is_swap(word, c) && !all_slips(word, c));
             // A short word one letter longer than an object's name is more likely another
             // noun (`bend`, `brush`) than a typo of `bed` or `bush`.
             let object = matches!(self.lookup(c), Some(Kind::Object(_)));
@@ -529,6 +533,13 @@ fn is_slip(a: &str, b: &str) -> bool {
     }
 }
 
+/// Returns whether every letter two words of one length differ in is a neighbouring key.
+fn all_slips(a: &str, b: &str) -> bool {
+    a.chars().zip(b.chars()).filter(|(x, y)| x != y).all(|(x, y)| {
+        matches!((key(x), key(y)), (Some((r1, c1)), Some((r2, c2))) if r1.abs_diff(r2) <= 1 && c1.abs_diff(c2) <= 1)
+    })
+}
+
 /// Returns whether two words differ by one swap of adjacent letters.
 fn is_swap(a: &str, b: &str) -> bool {
     let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
@@ -592,6 +603,7 @@ mod tests {
         assert!(best(&lex, "nevr").is_empty(), "a negation only by a swap");
         assert_eq!(best(&lex, "nveer"), ["never"]);
         assert!(best(&lex, "bend").is_empty(), "a noun of its own, not `bed`");
+        assert!(best(&lex, "sleeping").is_empty(), "two replaced letters: another word");
     }
 
     #[test]
