@@ -103,3 +103,18 @@ fn third_heldout_batch_accuracy_is_reported() {
     assert!(entries.len() >= 30);
     insta::assert_yaml_snapshot!("heldout3_tuples", rows(&entries, &results));
 }
+
+#[test]
+fn fifth_heldout_batch_accuracy_is_reported() {
+    let (entries, results, report) = run("heldout-5.yaml");
+    print_report("held-out (fifth batch)", &report);
+    // Written without section headers: a scope cue (`for now`) may rightly give `online`.
+    let scoring = corpus::Scoring {
+        ignore_scope: true,
+        ..corpus::Scoring::default()
+    };
+    let unscoped = corpus::score_by(&entries, &results, scoring);
+    println!("held-out (fifth batch), ignoring the scope:\n{}", unscoped.table());
+    assert!(entries.len() >= 70);
+    insta::assert_yaml_snapshot!("heldout5_tuples", rows(&entries, &results));
+}
