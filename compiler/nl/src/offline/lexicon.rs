@@ -396,7 +396,8 @@ impl Lexicon {
             let slip = !replaced || len >= 8 || (len > 4 && is_slip(word, c));
             // Two replaced letters are another word (`sleeping`, not `speeding`) unless
             // both are slips of the finger.
-            let slip = slip && !(n == len && d == 2 && !is_swap(word, c) && !all_slips(word, c));
+            let two_replaced = n == len && d == 2 && !is_swap(word, c);
+            let slip = slip && (!two_replaced || all_slips(word, c));
             // A short word one letter longer than an object's name is more likely another
             // noun (`bend`, `brush`) than a typo of `bed` or `bush`.
             let object = matches!(self.lookup(c), Some(Kind::Object(_)));

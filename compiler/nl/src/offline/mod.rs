@@ -4,7 +4,7 @@
 //! The pipeline is small and general: tokenise (contractions, hyphens, Chinese
 //! phrasings), normalise (lemmas, conservative spelling correction), match object
 //! mentions and cue phrases by longest match over the ontology's forms and the phrase
-//! tables, screen the sentence (tool-aimed, unsupported, not a constraint, unknown
+//! tables, read noun phrases the ontology does not know as new objects, screen the sentence (tool-aimed, unsupported, not a constraint, unknown
 //! words), split clauses on `and` / `,` / `;` / `then` / `but`, apply each negation to
 //! the nearest cue, and assemble one rule per object. It never guesses: a sentence it
 //! cannot map completely gives a T4xx diagnostic and no rule. The meaning conventions
