@@ -183,51 +183,65 @@ pub(crate) fn interpret(units: &[Unit], lex: &Lexicon) -> Result<Vec<Rule>, Vec<
 /// the lobby`) as a situation no rule can express.
 fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     let mut out = units.to_vec();
-    let mut in_condition = false;
-    let mut condition_object = false;
+    let mut condition = Condition::default();
     for p in 0..out.len() {
-        let next = next_content(&out, p).and_then(|q| out.get(q)).map(|u| u.kind);
-        let after = out.get(p + 1).map(|u| u.kind);
-        let before = p.checked_sub(1).and_then(|q| out.get(q)).map(|u| u.kind);
+        let around = Around {
+            next: next_content(&out, p).and_then(|q| out.get(q)).map(|u| u.kind),
+            after: out.get(p + 1).map(|u| u.kind),
+            before: p.checked_sub(1).and_then(|q| out.get(q)).map(|u| u.kind),
+        };
         let unit = &mut out[p];
-        match unit.kind {
-            Kind::Subordinator => in_condition = true,
-            Kind::Sep(_) => (in_condition, condition_object) = (false, false),
-            Kind::Object(_) if in_condition => condition_object = true,
-            _ => {}
-        }
-        // `whenever a bed is being wheeled past`: what the condition's object does only
-        // says where the rule applies, which the object's box already does.
-        let after_object = matches!(before, Some(Kind::Object(_)));
-        if unit.kind == Kind::Unknown && condition_object && !after_object {
-            unit.kind = Kind::Glue;
-            continue;
-        }
-        // `there are children playing`: a participle after an object describes it.
-        if unit.kind == Kind::Goal && after_object && unit.text.ends_with("ing") {
-            unit.kind = Kind::Det;
-            continue;
-        }
-        if unit.kind == Kind::Det && DEMONSTRATIVES.contains(&unit.text.as_str()) && !before_noun(after) {
-            unit.kind = Kind::Pronoun;
-            continue;
-        }
-        if unit.kind == Kind::Goal && before == Some(Kind::Copula) {
-            unit.kind = Kind::Det;
-            continue;
-        }
-        if unit.kind == Kind::Goal && in_condition {
-            unit.kind = Kind::Situation;
-            continue;
-        }
-        match (unit.kind, next) {
-            (Kind::Goal, Some(Kind::Side(_))) if unit.text.ends_with(" to") => unit.kind = Kind::Motion,
-            (Kind::Follow, Some(Kind::Object(c))) if lex.is_region(c) => unit.kind = Kind::Use,
-            (Kind::Follow, _) => unit.kind = Kind::Unsupported,
-            _ => {}
+        condition.see(unit.kind);
+        if let Some(kind) = reread(unit, &around, condition, lex) {
+            unit.kind = kind;
         }
     }
     out
+}
+
+/// Where a unit stands in a condition (`when ...` up to the next separator).
+#[derive(Debug, Clone, Copy, Default)]
+struct Condition {
+    inside: bool,
+    /// The condition has named its object.
+    object: bool,
+}
+
+impl Condition {
+    fn see(&mut self, kind: Kind) {
+        match kind {
+            Kind::Subordinator => self.inside = true,
+            Kind::Sep(_) => *self = Condition::default(),
+            Kind::Object(_) if self.inside => self.object = true,
+            _ => {}
+        }
+    }
+}
+
+/// The kinds of a unit's neighbours: the next content unit, the next and the previous unit.
+struct Around {
+    next: Option<Kind>,
+    after: Option<Kind>,
+    before: Option<Kind>,
+}
+
+/// Returns the meaning a unit has in its place, when that differs from the lexicon's.
+fn reread(unit: &Unit, around: &Around, condition: Condition, lex: &Lexicon) -> Option<Kind> {
+    let after_object = matches!(around.before, Some(Kind::Object(_)));
+    match unit.kind {
+        // `whenever a bed is being wheeled past`: what the condition's object does only
+        // says where the rule applies, which the object's box already does.
+        Kind::Unknown if condition.object && !after_object => Some(Kind::Glue),
+        // `there are children playing`: a participle after an object describes it.
+        Kind::Goal if after_object && unit.text.ends_with("ing") => Some(Kind::Det),
+        Kind::Det if DEMONSTRATIVES.contains(&unit.text.as_str()) && !before_noun(around.after) => Some(Kind::Pronoun),
+        Kind::Goal if around.before == Some(Kind::Copula) => Some(Kind::Det),
+        Kind::Goal if condition.inside => Some(Kind::Situation),
+        Kind::Goal if unit.text.ends_with(" to") && matches!(around.next, Some(Kind::Side(_))) => Some(Kind::Motion),
+        Kind::Follow if matches!(around.next, Some(Kind::Object(c)) if lex.is_region(c)) => Some(Kind::Use),
+        Kind::Follow => Some(Kind::Unsupported),
+        _ => None,
+    }
 }
 
 /// Determiners that stand for an object when no noun follows (`ease off near those`).
