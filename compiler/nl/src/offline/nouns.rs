@@ -183,14 +183,7 @@ fn phrase_at(units: &[Unit], start: usize, lex: &Lexicon) -> Option<Phrase> {
     if matches!(first.kind, Kind::Speed(_)) && !speed_adjective(units, start, lex) {
         return None;
     }
-    let mut end = start;
-    while np_word(units, start, end, lex) {
-        end += 1;
-    }
-    // A phrase ends on its noun, not on a determiner.
-    while end > start && units.get(end - 1).is_some_and(|u| u.kind == Kind::Det) {
-        end -= 1;
-    }
+    let end = extent(units, start, lex);
     let segment = units.get(start..end)?;
     // A number after the noun is a label (`aisle 3`, `dock 2`), not the head.
     let labels = segment.iter().rev().take_while(|u| is_number(u)).count();
@@ -201,21 +194,48 @@ fn phrase_at(units: &[Unit], start: usize, lex: &Lexicon) -> Option<Phrase> {
         core = core.max(p + 1);
     }
     let words = segment.get(core..)?;
-    let triggered = words.iter().enumerate().any(|(k, u)| {
+    if words.is_empty() || !needs_reading(words) || !object_position(units, start, end, lex) {
+        return None;
+    }
+    let head = match head_unit.kind {
+        Kind::Object(_) => Head::Known,
+        _ if compound_verb(words, units, start, end) => return None,
+        _ => Head::New(new_name(words, first.kind == Kind::Det, lex)?),
+    };
+    Some(Phrase { start, end, core, head })
+}
+
+/// Returns the end of the run of noun-phrase words from `start`, not ending on a determiner.
+fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
+    let mut end = start;
+    while np_word(units, start, end, lex) {
+        end += 1;
+    }
+    while end > start && units.get(end - 1).is_some_and(|u| u.kind == Kind::Det) {
+        end -= 1;
+    }
+    end
+}
+
+/// Returns whether a phrase's words hold something the lexicon did not read as one
+/// object: an unknown word, a modifier before a known name, a generic head.
+fn needs_reading(words: &[Unit]) -> bool {
+    words.iter().enumerate().any(|(k, u)| {
         let last = k + 1 == words.len();
         match u.kind {
             Kind::Unknown | Kind::Goal | Kind::Unsupported | Kind::Motion => true,
-            Kind::Speed(_) | Kind::Class(_) | Kind::Glue => !last,
-            Kind::Object(_) => !last,
+            Kind::Speed(_) | Kind::Class(_) | Kind::Glue | Kind::Object(_) => !last,
             Kind::Generic => last && k > 0,
             _ => false,
         }
-    });
-    if !triggered || words.is_empty() {
-        return None;
-    }
+    })
+}
+
+/// Returns whether `start..end` stands where an object does: after a determiner, after a
+/// cue or preposition that takes one, as a subject before `is`, or after `there is`.
+fn object_position(units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> bool {
     let prev = start.checked_sub(1).and_then(|p| units.get(p));
-    let has_det = first.kind == Kind::Det;
+    let has_det = units.get(start).is_some_and(|u| u.kind == Kind::Det);
     let after_cue = prev.is_some_and(|p| takes_object(p, lex));
     let subject = prev.is_none_or(|p| matches!(p.kind, Kind::Sep(_) | Kind::Subordinator | Kind::ScopeCue))
         && units.get(end).is_some_and(|n| n.kind == Kind::Copula);
@@ -225,30 +245,14 @@ fn phrase_at(units: &[Unit], start: usize, lex: &Lexicon) -> Option<Phrase> {
             .checked_sub(2)
             .and_then(|p| units.get(p))
             .is_some_and(|u| u.text == "there");
-    if !(has_det || after_cue || subject || existential) {
-        return None;
-    }
-    if let Kind::Object(_) = head_unit.kind {
-        return Some(Phrase {
-            start,
-            end,
-            core,
-            head: Head::Known,
-        });
-    }
-    let name = new_name(words, has_det, lex)?;
-    // A known class followed by an unknown word is a compound (`the dog bowl`) only where
-    // a verb cannot follow a subject: not in a condition, and not before another unknown word.
+    has_det || after_cue || subject || existential
+}
+
+/// A known class followed by an unknown word is a compound (`the dog bowl`) only where a
+/// verb cannot follow a subject: not in a condition, and not before another unknown word.
+fn compound_verb(words: &[Unit], units: &[Unit], start: usize, end: usize) -> bool {
     let known_modifier = words.iter().any(|u| matches!(u.kind, Kind::Object(_)));
-    if known_modifier && (in_condition(units, start) || units.get(end).is_some_and(|n| n.kind == Kind::Unknown)) {
-        return None;
-    }
-    Some(Phrase {
-        start,
-        end,
-        core,
-        head: Head::New(name),
-    })
+    known_modifier && (in_condition(units, start) || units.get(end).is_some_and(|n| n.kind == Kind::Unknown))
 }
 
 /// Returns whether a unit is a number (`3`).
