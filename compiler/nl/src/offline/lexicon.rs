@@ -6,7 +6,6 @@ use super::phrases::PhraseBook;
 use super::tokens::Token;
 use compiler::ontology::Ontology;
 use std::collections::{HashMap, HashSet};
-use vocab::suggest::distance as edit_distance;
 use vocab::Kind as ObjectKind;
 pub(crate) use vocab::{Side, Speed};
 
@@ -68,11 +67,49 @@ pub(crate) enum Kind {
     ToolNoun,
     ToolPhrase,
     Quantifier,
+    /// `it`, `them`, `those`: an object named elsewhere (a determiner before a noun).
+    Pronoun,
+    /// A preposition of place that introduces an object (`near`, `past`, `beside`).
+    Prep,
+    /// A noun with no object of its own (`area`, `zone`); the head of an unknown noun phrase.
+    Generic,
+    /// `is`, `are`, `should`: what follows a subject.
+    Copula,
+    /// What an object is (`soft obstacle`, `region`), for a new object's class declaration.
+    Class(vocab::Kind),
+    /// `for now`, `this time`: the rule holds for the current situation (online).
+    ScopeCue,
+    /// A time or weather (`at night`, `in the rain`): a condition no rule can express.
+    Situation,
     /// A word the parser does not know.
     Unknown,
 }
 
 impl Kind {
+    /// Returns whether a word of this meaning has inflected forms the lemmas reach
+    /// (`slowing`, `avoided`, `crossing`): verbs and the words of values, never function
+    /// words (`thing` is not a form of `the`).
+    pub(crate) fn inflects(self) -> bool {
+        !matches!(
+            self,
+            Kind::Det
+                | Kind::Neg
+                | Kind::Sep(_)
+                | Kind::Side(_)
+                | Kind::Part
+                | Kind::Pronoun
+                | Kind::Prep
+                | Kind::Copula
+                | Kind::Generic
+                | Kind::Class(_)
+                | Kind::Subordinator
+                | Kind::Quantifier
+                | Kind::ScopeCue
+                | Kind::Situation
+                | Kind::Locative
+        )
+    }
+
     /// Returns whether the unit carries or shapes a constraint value.
     pub(crate) fn is_cue(self) -> bool {
         matches!(
@@ -124,6 +161,11 @@ pub(crate) struct Lexicon {
     names: Vec<String>,
     kinds: Vec<ObjectKind>,
     irregular: HashMap<String, String>,
+    plurals: HashMap<String, String>,
+    takes_object: HashSet<String>,
+    real_words: HashSet<String>,
+    /// Pairs of words that follow each other in some phrase (`manhole cover`).
+    bigrams: HashSet<(String, String)>,
 }
 
 impl Lexicon {
@@ -140,6 +182,10 @@ impl Lexicon {
             names: ontology.classes().iter().map(|c| c.name.clone()).collect(),
             kinds: ontology.classes().iter().map(|c| c.kind).collect(),
             irregular: book.irregular.clone(),
+            plurals: book.plurals.clone(),
+            takes_object: book.takes_object.iter().cloned().collect(),
+            real_words: book.real_words.iter().map(|w| w.to_lowercase()).collect(),
+            bigrams: HashSet::new(),
         };
         for (phrase, kind) in &book.english {
             lex.insert(phrase, *kind);
@@ -166,6 +212,12 @@ impl Lexicon {
         let longest = self.starts.entry(first).or_insert(1);
         *longest = (*longest).max(count);
         self.words.extend(key.split(' ').map(str::to_string));
+        let parts: Vec<&str> = key.split(' ').collect();
+        for pair in parts.windows(2) {
+            if let [a, b] = pair {
+                self.bigrams.insert(((*a).to_string(), (*b).to_string()));
+            }
+        }
         self.phrases.insert(key, kind);
     }
 
@@ -194,6 +246,11 @@ impl Lexicon {
     /// Returns the canonical name of a class.
     pub(crate) fn name(&self, class: usize) -> &str {
         self.names.get(class).map_or("", String::as_str)
+    }
+
+    /// Returns the kind of an ontology class.
+    pub(crate) fn kind(&self, class: usize) -> Option<ObjectKind> {
+        self.kinds.get(class).copied()
     }
 
     /// Returns whether a class is a region.
@@ -232,41 +289,125 @@ impl Lexicon {
         }
         lemma_candidates(word)
             .into_iter()
-            .find(|c| self.phrases.contains_key(c.as_str()))
+            .find(|c| self.phrases.get(c.as_str()).is_some_and(|k| k.inflects()))
             .unwrap_or_else(|| word.to_string())
     }
 
-    /// Returns the known word closest to an unknown one, when the match is close and unique.
-    pub(crate) fn correct(&self, word: &str) -> Option<String> {
-        let len = word.chars().count();
-        if len < 5 || !word.chars().all(|c| c.is_ascii_alphabetic()) {
-            return None;
+    /// Returns the number of ontology classes (object ids at or past it are unknown names).
+    pub(crate) fn class_count(&self) -> usize {
+        self.names.len()
+    }
+
+    /// Returns whether a motion verb (by lemma) takes an object without a determiner (`pass cars`).
+    pub(crate) fn takes_object(&self, lemma: &str) -> bool {
+        self.takes_object.contains(lemma)
+    }
+
+    /// Returns whether two words follow each other in some phrase.
+    pub(crate) fn in_phrase(&self, a: &str, b: &str) -> bool {
+        self.bigrams.contains(&(a.to_string(), b.to_string()))
+    }
+
+    /// Returns the singular of an English noun: irregular plurals from the lexicon, then the
+    /// regular rules (`-ies` -> `-y`, `-ches` / `-shes` / `-sses` / `-xes` / `-zzes` drop `-es`,
+    /// other `-s` dropped except after `s`, `u` and `i`).
+    pub(crate) fn singular(&self, word: &str) -> String {
+        if let Some(one) = self.plurals.get(word) {
+            return one.clone();
         }
-        let limit = if len >= 8 { 2 } else { 1 };
-        let first = word.chars().next()?;
-        let mut best: Option<(usize, &str)> = None;
-        let mut tie = false;
+        if !word.is_ascii() || word.len() <= 3 {
+            return word.to_string();
+        }
+        if let Some(stem) = word.strip_suffix("ies").filter(|s| s.len() >= 2) {
+            return format!("{stem}y");
+        }
+        for suffix in ["ches", "shes", "sses", "xes", "zzes"] {
+            if word.ends_with(suffix) {
+                return word.get(..word.len() - 2).unwrap_or(word).to_string();
+            }
+        }
+        if word.ends_with('s') && !["ss", "us", "is"].iter().any(|e| word.ends_with(e)) {
+            return word.get(..word.len() - 1).unwrap_or(word).to_string();
+        }
+        word.to_string()
+    }
+
+    /// Returns whether spelling correction must leave a word alone (a real English word).
+    pub(crate) fn is_real_word(&self, word: &str) -> bool {
+        self.real_words.contains(word)
+    }
+
+    /// Returns the known words closest to an unknown one (all at the same, smallest
+    /// distance), within the distance its length allows: two edits from 8 letters, one
+    /// from 5, and for 3 or 4 letters one swap, one missing or one extra letter. A single
+    /// replaced letter counts only from 5 letters and only when the two letters are
+    /// neighbours on the keyboard (`rigjt`), so `lines` never becomes `lanes`. Candidates
+    /// start with the same letter.
+    pub(crate) fn candidates(&self, word: &str) -> Vec<String> {
+        let len = word.chars().count();
+        if len < 3 || !word.chars().all(|c| c.is_ascii_alphabetic()) || self.is_real_word(word) {
+            return Vec::new();
+        }
+        let limit = match len {
+            8.. => 2,
+            _ => 1,
+        };
+        let Some(first) = word.chars().next() else {
+            return Vec::new();
+        };
+        let mut best: Option<usize> = None;
+        let mut out: Vec<String> = Vec::new();
         for candidate in self
             .vocab
             .iter()
             .filter(|v| v.starts_with(first) && v.len().abs_diff(len) <= limit)
         {
-            let d = if is_swap(word, candidate) {
-                1
-            } else {
-                edit_distance(word, candidate)
-            };
+            let d = vocab::suggest::distance(word, candidate);
+            if d == 0 || d > limit {
+                continue;
+            }
             match best {
-                _ if d > limit => {}
-                Some((b, _)) if d > b => {}
-                Some((b, _)) if d == b => tie = true,
+                Some(b) if d > b => {}
+                Some(b) if d == b => out.push(candidate.clone()),
                 _ => {
-                    best = Some((d, candidate));
-                    tie = false;
+                    best = Some(d);
+                    out = vec![candidate.clone()];
                 }
             }
         }
-        best.filter(|_| !tie).map(|(_, w)| w.to_string())
+        out
+    }
+
+    /// Of the closest known words, returns the one a typo most likely meant: a single swap
+    /// of two letters wins; otherwise the one candidate, if its edit is a likely typo. A
+    /// second word as close makes the reading ambiguous (`neer` is one edit from `near` and
+    /// from `never`), and a negation is reached only by a swap, so no correction flips a
+    /// sentence's meaning.
+    pub(crate) fn likeliest(&self, word: &str, close: Vec<String>) -> Vec<String> {
+        let swaps: Vec<&String> = close.iter().filter(|c| is_swap(word, c)).collect();
+        if let [one] = swaps.as_slice() {
+            return vec![(*one).clone()];
+        }
+        let len = word.chars().count();
+        let likely = |c: &String| {
+            let n = c.chars().count();
+            let d = vocab::suggest::distance(word, c);
+            let replaced = n == len && d == 1;
+            let slip = !replaced || len >= 8 || (len > 4 && is_slip(word, c));
+            // Two replaced letters are another word (`sleeping`, not `speeding`) unless
+            // both are slips of the finger.
+            let two_replaced = n == len && d == 2 && !is_swap(word, c);
+            let slip = slip && (!two_replaced || all_slips(word, c));
+            // A short word one letter longer than an object's name is more likely another
+            // noun (`bend`, `brush`) than a typo of `bed` or `bush`.
+            let object = matches!(self.lookup(c), Some(Kind::Object(_)));
+            let longer_noun = object && n < len && len <= 6;
+            slip && !longer_noun && !matches!(self.lookup(c), Some(Kind::Neg | Kind::Forbid))
+        };
+        match close.as_slice() {
+            [one] if likely(one) => close,
+            _ => Vec::new(),
+        }
     }
 
     /// Matches tokens to units by longest match over surface words and lemmas.
@@ -371,6 +512,35 @@ fn undouble(base: &str) -> Option<String> {
     (last == before).then(|| base.chars().take(base.chars().count() - 1).collect())
 }
 
+/// QWERTY rows, for telling a slip of the finger from another word.
+const KEY_ROWS: [&str; 3] = ["qwertyuiop", "asdfghjkl", "zxcvbnm"];
+
+/// Returns the row and column of a letter on the keyboard.
+fn key(c: char) -> Option<(usize, usize)> {
+    KEY_ROWS
+        .iter()
+        .enumerate()
+        .find_map(|(r, row)| row.find(c).map(|k| (r, k)))
+}
+
+/// Returns whether two words of one length differ in one letter, and those letters are
+/// neighbours on the keyboard (same row or the row above or below, at most one key apart).
+fn is_slip(a: &str, b: &str) -> bool {
+    let pairs: Vec<(char, char)> = a.chars().zip(b.chars()).filter(|(x, y)| x != y).collect();
+    let [(x, y)] = pairs.as_slice() else { return false };
+    match (key(*x), key(*y)) {
+        (Some((r1, c1)), Some((r2, c2))) => r1.abs_diff(r2) <= 1 && c1.abs_diff(c2) <= 1,
+        _ => false,
+    }
+}
+
+/// Returns whether every letter two words of one length differ in is a neighbouring key.
+fn all_slips(a: &str, b: &str) -> bool {
+    a.chars().zip(b.chars()).filter(|(x, y)| x != y).all(|(x, y)| {
+        matches!((key(x), key(y)), (Some((r1, c1)), Some((r2, c2))) if r1.abs_diff(r2) <= 1 && c1.abs_diff(c2) <= 1)
+    })
+}
+
 /// Returns whether two words differ by one swap of adjacent letters.
 fn is_swap(a: &str, b: &str) -> bool {
     let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
@@ -393,6 +563,10 @@ pub(crate) fn is_cjk(c: char) -> bool {
 mod tests {
     use super::*;
 
+    fn best(lex: &Lexicon, word: &str) -> Vec<String> {
+        lex.likeliest(word, lex.candidates(word))
+    }
+
     #[test]
     fn lemmas_reach_known_verbs() {
         let lex = Lexicon::new(&Ontology::embedded(), &PhraseBook::embedded());
@@ -403,16 +577,46 @@ mod tests {
         assert_eq!(lex.lemma("hurries"), "hurry");
         assert_eq!(lex.lemma("left"), "left");
         assert_eq!(lex.lemma("crossing"), "cross");
+        assert_eq!(lex.lemma("thing"), "thing", "not a form of `the`");
     }
 
     #[test]
-    fn corrects_only_long_close_unique_words() {
+    fn candidates_are_close_and_short_words_are_never_replaced_letters() {
         let lex = Lexicon::new(&Ontology::embedded(), &PhraseBook::embedded());
-        assert_eq!(lex.correct("curtian").as_deref(), Some("curtain"));
-        assert_eq!(lex.correct("pedestrains").as_deref(), Some("pedestrians"));
-        assert_eq!(lex.correct("gras"), None);
-        assert_eq!(lex.correct("gazebo"), None);
-        assert_eq!(lex.correct("bright"), None);
+        assert_eq!(best(&lex, "curtian"), ["curtain"]);
+        assert_eq!(best(&lex, "pedestrains"), ["pedestrians"]);
+        assert_eq!(best(&lex, "teh"), ["the"]);
+        assert_eq!(best(&lex, "lfet"), ["left"]);
+        assert_eq!(best(&lex, "slwo"), ["slow"]);
+        assert!(best(&lex, "gazebo").is_empty());
+        assert!(best(&lex, "bright").is_empty());
+        assert!(
+            best(&lex, "bat").is_empty(),
+            "a replaced letter in a short word is no typo"
+        );
+        assert_eq!(best(&lex, "rigjt"), ["right"], "a neighbouring key");
+        assert!(best(&lex, "lines").is_empty(), "`i` and `a` are not neighbours");
+        assert_eq!(best(&lex, "rigt"), ["right"]);
+        assert!(
+            best(&lex, "neer").is_empty(),
+            "`near` and `never` are both one edit away"
+        );
+        assert!(best(&lex, "nevr").is_empty(), "a negation only by a swap");
+        assert_eq!(best(&lex, "nveer"), ["never"]);
+        assert!(best(&lex, "bend").is_empty(), "a noun of its own, not `bed`");
+        assert!(best(&lex, "sleeping").is_empty(), "two replaced letters: another word");
+    }
+
+    #[test]
+    fn singulars_follow_the_regular_rules_and_the_lexicon() {
+        let lex = Lexicon::new(&Ontology::embedded(), &PhraseBook::embedded());
+        assert_eq!(lex.singular("cobblestones"), "cobblestone");
+        assert_eq!(lex.singular("batteries"), "battery");
+        assert_eq!(lex.singular("boxes"), "box");
+        assert_eq!(lex.singular("glass"), "glass");
+        assert_eq!(lex.singular("cactus"), "cactus");
+        assert_eq!(lex.singular("knives"), "knife");
+        assert_eq!(lex.singular("men"), "man");
     }
 
     #[test]

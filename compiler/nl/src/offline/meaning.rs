@@ -150,6 +150,10 @@ pub(crate) enum Problem {
     NoObject(Word),
     /// T410: objects with no constraint.
     NoConstraint(Vec<Word>),
+    /// T405: a time or weather condition (`at night`) the rule language cannot express.
+    Situation(Word),
+    /// T406: a pronoun (`those`, `it`) with no object named before it.
+    Vague(Word),
 }
 
 /// Interprets a sentence's units: its rules, or why it has none.
@@ -173,20 +177,82 @@ pub(crate) fn interpret(units: &[Unit], lex: &Lexicon) -> Result<Vec<Rule>, Vec<
     assemble(infos)
 }
 
-/// Reads `go to the right` as motion, and `follow` as using a region or as unsupported.
+/// Reads `go to the right` as motion, and `follow` as using a region or as unsupported;
+/// a demonstrative with no noun after it (`near those`) as a pronoun; a goal word after
+/// `is` as an adjective (`the gate is open`), and one inside a condition (`when you get to
+/// the lobby`) as a situation no rule can express.
 fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     let mut out = units.to_vec();
+    let mut condition = Condition::default();
     for p in 0..out.len() {
-        let next = next_content(&out, p).and_then(|q| out.get(q)).map(|u| u.kind);
+        let around = Around {
+            next: next_content(&out, p).and_then(|q| out.get(q)).map(|u| u.kind),
+            after: out.get(p + 1).map(|u| u.kind),
+            before: p.checked_sub(1).and_then(|q| out.get(q)).map(|u| u.kind),
+        };
         let unit = &mut out[p];
-        match (unit.kind, next) {
-            (Kind::Goal, Some(Kind::Side(_))) if unit.text.ends_with(" to") => unit.kind = Kind::Motion,
-            (Kind::Follow, Some(Kind::Object(c))) if lex.is_region(c) => unit.kind = Kind::Use,
-            (Kind::Follow, _) => unit.kind = Kind::Unsupported,
-            _ => {}
+        condition.see(unit.kind);
+        if let Some(kind) = reread(unit, &around, condition, lex) {
+            unit.kind = kind;
         }
     }
     out
+}
+
+/// Where a unit stands in a condition (`when ...` up to the next separator).
+#[derive(Debug, Clone, Copy, Default)]
+struct Condition {
+    inside: bool,
+    /// The condition has named its object.
+    object: bool,
+}
+
+impl Condition {
+    fn see(&mut self, kind: Kind) {
+        match kind {
+            Kind::Subordinator => self.inside = true,
+            Kind::Sep(_) => *self = Condition::default(),
+            Kind::Object(_) if self.inside => self.object = true,
+            _ => {}
+        }
+    }
+}
+
+/// The kinds of a unit's neighbours: the next content unit, the next and the previous unit.
+struct Around {
+    next: Option<Kind>,
+    after: Option<Kind>,
+    before: Option<Kind>,
+}
+
+/// Returns the meaning a unit has in its place, when that differs from the lexicon's.
+fn reread(unit: &Unit, around: &Around, condition: Condition, lex: &Lexicon) -> Option<Kind> {
+    let after_object = matches!(around.before, Some(Kind::Object(_)));
+    match unit.kind {
+        // `whenever a bed is being wheeled past`: what the condition's object does only
+        // says where the rule applies, which the object's box already does.
+        Kind::Unknown if condition.object && !after_object => Some(Kind::Glue),
+        // `there are children playing`: a participle after an object describes it.
+        Kind::Goal if after_object && unit.text.ends_with("ing") => Some(Kind::Det),
+        Kind::Det if DEMONSTRATIVES.contains(&unit.text.as_str()) && !before_noun(around.after) => Some(Kind::Pronoun),
+        Kind::Goal if around.before == Some(Kind::Copula) => Some(Kind::Det),
+        Kind::Goal if condition.inside => Some(Kind::Situation),
+        Kind::Goal if unit.text.ends_with(" to") && matches!(around.next, Some(Kind::Side(_))) => Some(Kind::Motion),
+        Kind::Follow if matches!(around.next, Some(Kind::Object(c)) if lex.is_region(c)) => Some(Kind::Use),
+        Kind::Follow => Some(Kind::Unsupported),
+        _ => None,
+    }
+}
+
+/// Determiners that stand for an object when no noun follows (`ease off near those`).
+const DEMONSTRATIVES: &[&str] = &["this", "that", "these", "those"];
+
+/// Returns whether a unit of this kind continues a noun phrase.
+fn before_noun(kind: Option<Kind>) -> bool {
+    matches!(
+        kind,
+        Some(Kind::Object(_) | Kind::Unknown | Kind::Det | Kind::Generic | Kind::Class(_) | Kind::Part | Kind::Side(_))
+    )
 }
 
 /// Returns the index of the first unit after `p` that is not a determiner.
@@ -215,6 +281,9 @@ fn screen(units: &[Unit]) -> Option<Problem> {
     }
     if let Some(u) = units.iter().find(|u| u.kind == Kind::Unsupported) {
         return Some(Problem::Unsupported(Word::of(u)));
+    }
+    if let Some(u) = units.iter().find(|u| u.kind == Kind::Situation) {
+        return Some(Problem::Situation(Word::of(u)));
     }
     let content = units
         .iter()
@@ -313,6 +382,8 @@ struct ClauseInfo {
     topic: bool,
     side_word: Option<Word>,
     other_word: Option<Word>,
+    /// A pronoun standing for an object (`keep them on your left`).
+    pronoun: Option<Word>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -337,8 +408,12 @@ fn analyse(clause: &Clause) -> Result<ClauseInfo, Problem> {
     let units = &clause.units;
     let mut info = ClauseInfo {
         objects: objects(units),
-        subordinate: units.first().is_some_and(|u| u.kind == Kind::Subordinator),
+        // A condition (`when ...`) or a setting (`in the warehouse, ...`): where the rule applies.
+        subordinate: units
+            .first()
+            .is_some_and(|u| matches!(u.kind, Kind::Subordinator | Kind::Locative | Kind::Prep)),
         topic: clause.topic,
+        pronoun: units.iter().find(|u| u.kind == Kind::Pronoun).map(Word::of),
         ..ClauseInfo::default()
     };
     if info.objects.len() > 1 {
@@ -378,7 +453,7 @@ fn collect_cues(units: &[Unit]) -> Vec<Cue> {
             Kind::Trav(t) => CueKind::Trav(t),
             Kind::Avoid => CueKind::Avoid,
             Kind::Use => CueKind::Use,
-            Kind::Locative if moving && introduces_object(units, pos) => CueKind::Use,
+            Kind::Locative if moving && (introduces_object(units, pos) || stranded(units, pos)) => CueKind::Use,
             Kind::Approach => CueKind::Approach,
             _ => continue,
         };
@@ -396,7 +471,19 @@ fn collect_cues(units: &[Unit]) -> Vec<Cue> {
 fn introduces_object(units: &[Unit], pos: usize) -> bool {
     next_content(units, pos)
         .and_then(|q| units.get(q))
-        .is_some_and(|u| matches!(u.kind, Kind::Object(_)))
+        .is_some_and(|u| matches!(u.kind, Kind::Object(_) | Kind::Pronoun))
+}
+
+/// Returns whether a preposition ends its clause after an object (`the gravel is fine to
+/// drive on`): the object before it is what the robot moves on.
+fn stranded(units: &[Unit], pos: usize) -> bool {
+    let rest_empty = units
+        .get(pos + 1..)
+        .is_some_and(|r| r.iter().all(|u| u.kind == Kind::Glue));
+    rest_empty
+        && units
+            .get(..pos)
+            .is_some_and(|b| b.iter().any(|u| matches!(u.kind, Kind::Object(_))))
 }
 
 /// Returns whether an object held by `keep` / `have` / `leave` / `with` comes before the side at `pos`:
@@ -506,6 +593,8 @@ struct Assembly {
     side_word: Option<Word>,
     other_word: Option<Word>,
     problems: Vec<Problem>,
+    /// Objects named only to say where a rule applies (`when you see a van`, `in the warehouse`).
+    settings: Vec<usize>,
 }
 
 impl Assembly {
@@ -549,6 +638,10 @@ impl Assembly {
     }
 
     fn clause(&mut self, sep: Option<SepWord>, info: ClauseInfo) {
+        if let (Some(word), true, true) = (&info.pronoun, info.objects.is_empty(), self.groups.is_empty()) {
+            self.problems.push(Problem::Vague(word.clone()));
+            return;
+        }
         if info.side_word.is_some() && self.side_word.is_none() {
             self.side_word.clone_from(&info.side_word);
         }
@@ -608,6 +701,9 @@ impl Assembly {
         }
         let fields = self.take_pending(&Fields::default());
         self.apply_all(&classes, &fields);
+        if info.subordinate {
+            self.settings.extend(classes.iter().copied());
+        }
         self.groups.push(Group {
             objects: classes,
             fields,
@@ -632,7 +728,14 @@ impl Assembly {
     fn finish(mut self) -> Result<Vec<Rule>, Vec<Problem>> {
         let mut rules = Vec::new();
         let mut empty = Vec::new();
-        for (class, mut fields, word) in std::mem::take(&mut self.rules) {
+        let taken = std::mem::take(&mut self.rules);
+        let said = |f: &Fields| !f.is_empty();
+        // A setting that got no values only said where the other rules apply.
+        let has_other = taken.iter().any(|(_, f, _)| said(f));
+        for (class, mut fields, word) in taken {
+            if has_other && !said(&fields) && self.settings.contains(&class) {
+                continue;
+            }
             if fields.weak_use && fields.side.is_none() && fields.speed.is_none() && fields.trav.is_none() {
                 fields.trav = Some(true);
             }
@@ -682,6 +785,9 @@ fn assemble(infos: Vec<(Option<SepWord>, ClauseInfo)>) -> Result<Vec<Rule>, Vec<
         assembly.clause(sep, info);
     }
     if assembly.rules.is_empty() {
+        if !assembly.problems.is_empty() {
+            return Err(assembly.problems);
+        }
         assembly.robot_rule()?;
         let speed = assembly.pending.speed;
         return Ok(vec![Rule {

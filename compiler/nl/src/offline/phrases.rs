@@ -42,6 +42,18 @@ struct PhraseLists {
     quantifier: Vec<String>,
     separator: BTreeMap<SepWord, Vec<String>>,
     glue: Vec<String>,
+    #[serde(default)]
+    pronoun: Vec<String>,
+    #[serde(default)]
+    preposition: Vec<String>,
+    #[serde(default)]
+    generic: Vec<String>,
+    #[serde(default)]
+    copula: Vec<String>,
+    #[serde(default)]
+    scope: Vec<String>,
+    #[serde(default)]
+    situation: Vec<String>,
 }
 
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -51,25 +63,34 @@ struct LexiconFile {
     phrases: PhraseLists,
     chinese: BTreeMap<String, String>,
     irregular: BTreeMap<String, String>,
+    #[serde(default)]
+    kinds: BTreeMap<String, Vec<String>>,
+    #[serde(default)]
+    plurals: BTreeMap<String, String>,
+    #[serde(default)]
+    takes_object: Vec<String>,
+    #[serde(default)]
+    real_words: Vec<String>,
 }
 
 /// A loaded phrase book: every English phrase with its meaning, the Chinese phrasings
-/// with the English words they stand for, and irregular verb forms with their lemmas.
-#[derive(Debug, Clone, PartialEq)]
+/// with the English words they stand for, irregular verb forms with their lemmas,
+/// irregular plurals with their singulars, the motion verbs that take an object, and
+/// real English words that spelling correction must leave alone.
+#[derive(Debug, Clone, PartialEq, Default)]
 pub struct PhraseBook {
     pub(crate) english: Vec<(String, Kind)>,
     pub(crate) chinese: Vec<(String, String)>,
     pub(crate) irregular: HashMap<String, String>,
+    pub(crate) plurals: HashMap<String, String>,
+    pub(crate) takes_object: Vec<String>,
+    pub(crate) real_words: Vec<String>,
 }
 
 impl PhraseBook {
     /// Returns the embedded lexicon (checked by a test, so it always loads).
     pub fn embedded() -> Self {
-        Self::from_yaml(EMBEDDED_LEXICON).unwrap_or_else(|_| Self {
-            english: Vec::new(),
-            chinese: Vec::new(),
-            irregular: HashMap::new(),
-        })
+        Self::from_yaml(EMBEDDED_LEXICON).unwrap_or_default()
     }
 
     /// Parses a lexicon file, refusing an unknown version and a phrase with two meanings.
@@ -83,11 +104,16 @@ impl PhraseBook {
                 file.version
             ));
         }
-        let english = english(file.phrases)?;
+        let mut english = english(file.phrases)?;
+        english.extend(kind_phrases(file.kinds)?);
+        refuse_duplicates(&english)?;
         Ok(Self {
             english,
             chinese: file.chinese.into_iter().collect(),
             irregular: file.irregular.into_iter().collect(),
+            plurals: file.plurals.into_iter().collect(),
+            takes_object: file.takes_object,
+            real_words: file.real_words,
         })
     }
 
@@ -133,11 +159,36 @@ fn english(p: PhraseLists) -> Result<Vec<(String, Kind)>, String> {
         (p.tool_phrase, Kind::ToolPhrase),
         (p.quantifier, Kind::Quantifier),
         (p.glue, Kind::Glue),
+        (p.pronoun, Kind::Pronoun),
+        (p.preposition, Kind::Prep),
+        (p.generic, Kind::Generic),
+        (p.copula, Kind::Copula),
+        (p.scope, Kind::ScopeCue),
+        (p.situation, Kind::Situation),
     ];
     lists.into_iter().for_each(|(ps, kind)| add(ps, kind));
     p.separator.into_iter().for_each(|(v, ps)| add(ps, Kind::Sep(v)));
+    Ok(out)
+}
+
+/// Reads the `kinds` section: what an object is (`soft obstacle`), for class declarations.
+fn kind_phrases(kinds: BTreeMap<String, Vec<String>>) -> Result<Vec<(String, Kind)>, String> {
+    let mut out = Vec::new();
+    for (name, phrases) in kinds {
+        let kind = vocab::Kind::from_phrase(&name).ok_or_else(|| {
+            format!(
+                "invalid lexicon: `{name}` under `kinds` is not a kind (region, soft obstacle, solid obstacle, agent)"
+            )
+        })?;
+        out.extend(phrases.into_iter().map(|p| (p, Kind::Class(kind))));
+    }
+    Ok(out)
+}
+
+/// Refuses a phrase listed under two meanings.
+fn refuse_duplicates(out: &[(String, Kind)]) -> Result<(), String> {
     let mut seen: HashMap<String, Kind> = HashMap::with_capacity(out.len());
-    for (phrase, kind) in &out {
+    for (phrase, kind) in out {
         let key = vocab::fold(phrase);
         if let Some(first) = seen.insert(key, *kind) {
             return Err(format!(
@@ -145,7 +196,7 @@ fn english(p: PhraseLists) -> Result<Vec<(String, Kind)>, String> {
             ));
         }
     }
-    Ok(out)
+    Ok(())
 }
 
 #[cfg(test)]
