@@ -118,3 +118,20 @@ fn fifth_heldout_batch_accuracy_is_reported() {
     assert!(entries.len() >= 70);
     insta::assert_yaml_snapshot!("heldout5_tuples", rows(&entries, &results));
 }
+
+#[test]
+fn fourth_heldout_batch_accuracy_is_reported() {
+    // 172 instructions in the style of a warehouse operator, a campus visitor and a
+    // hospital porter, committed before the parser first ran on it; the first run's
+    // figures are the README's (see also `heldout_backends.rs` for the LLM side by side).
+    let (entries, results, report) = run("heldout-4.yaml");
+    print_report("held-out (fourth batch)", &report);
+    let scoring = corpus::Scoring {
+        ignore_scope: true,
+        ..corpus::Scoring::default()
+    };
+    let unscoped = corpus::score_by(&entries, &results, scoring);
+    println!("held-out (fourth batch), ignoring the scope:\n{}", unscoped.table());
+    assert!(entries.len() >= 150);
+    insta::assert_yaml_snapshot!("heldout4_tuples", rows(&entries, &results));
+}
