@@ -100,9 +100,11 @@ fn entry(raw: RawEntry) -> Result<CorpusEntry, String> {
     })
 }
 
+/// Reads an expected tuple; `object: robot` (the rule language's robot-wide target) is the
+/// same as `object: null`.
 fn tuple(raw: RawTuple, scope: Scope) -> Result<Tuple, vocab::word::UnknownWord> {
     Ok(Tuple {
-        object: raw.object,
+        object: raw.object.filter(|o| vocab::fold(o) != "robot"),
         side: raw.side.as_deref().map(str::parse).transpose()?,
         speed: raw.speed.as_deref().map(str::parse).transpose()?,
         traversable: raw.traversable.as_deref().map(str::parse).transpose()?,
@@ -318,4 +320,21 @@ fn same_rules(a: &[Tuple], b: &[Tuple], ignore_scope: bool) -> bool {
     x.sort();
     y.sort();
     x == y
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_expected_robot_object_is_a_robot_wide_rule() {
+        let text =
+            "- sentence: Move quickly.\n  category: speed\n  expected:\n    - object: Robot\n      speed: fast\n";
+        let entries = parse(text).unwrap();
+        let Expected::Rules(rules) = &entries[0].expected else {
+            panic!("rules expected")
+        };
+        assert_eq!(rules[0].object, None);
+        assert_eq!(rules[0].speed, Some(vocab::Speed::Fast));
+    }
 }
