@@ -33,16 +33,6 @@ fn context() -> Context {
     }
 }
 
-/// The context the real exchanges were recorded in (their system prompt lists its classes).
-fn recorded_context() -> Context {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/fixtures/llm/real-ontology.yaml");
-    let text = std::fs::read_to_string(path).expect("the recorded ontology");
-    Context {
-        ontology: Ontology::from_yaml(&text).expect("it loads"),
-        options: Options::default(),
-    }
-}
-
 fn instruction(sentence: &str, scope: &str) -> Instruction {
     let prefix = if scope == "online" { "[online]\n" } else { "" };
     Instruction {
@@ -182,7 +172,7 @@ fn real_exchanges_replay_through_loopback() {
         config.grammar = grammar;
         let mut llm = LlmBackend::new(config).unwrap().with_sleeper(|_| {});
         let result = llm
-            .parse(&[instruction(sentence, &scope_of(first))], &recorded_context())
+            .parse(&[instruction(sentence, &scope_of(first))], &context())
             .remove(0);
         for m in &mocks {
             m.assert();
