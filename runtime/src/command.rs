@@ -69,6 +69,25 @@ impl Platform {
     }
 }
 
+/// A rectangular robot footprint centred on the base frame's origin, its length along
+/// the robot's heading.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Footprint {
+    /// Along the heading, m.
+    pub length_m: f64,
+    /// Across the heading, m.
+    pub width_m: f64,
+}
+
+impl Footprint {
+    /// The AgileX SCOUT 2.0's outline: 0.93 m x 0.70 m (its inscribed radius, 0.35 m, is
+    /// the `robot_radius` parameter's default).
+    pub const SCOUT_2_0: Footprint = Footprint {
+        length_m: 0.93,
+        width_m: 0.70,
+    };
+}
+
 /// A velocity command: translational `v` (m/s, forward positive) and rotational `w`
 /// (rad/s, counter-clockwise positive).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]

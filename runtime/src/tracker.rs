@@ -61,6 +61,11 @@ impl PurePursuit {
         }
     }
 
+    /// Forgets the progress, to follow a new path from its first point (after a replan).
+    pub fn restart(&mut self) {
+        self.progress = 0;
+    }
+
     /// Returns the index of the path point nearest the robot so far.
     pub fn progress(&self) -> usize {
         self.progress

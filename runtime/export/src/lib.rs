@@ -21,8 +21,8 @@
 //! `speed_profile.csv`, `plan.png` and `speed_profile.png`.
 
 pub mod colormap;
-mod draw;
-mod font;
+pub mod draw;
+pub mod font;
 pub mod fs;
 pub mod layer;
 pub mod map_yaml;

@@ -1,0 +1,469 @@
+//! The closed loop of one run, through the real components at 10 Hz of simulated time:
+//! the simulated LiDAR and camera feed the grounding pipeline, the runtime builds the
+//! layers in a rolling window, A* replans from the robot's pose, the speed profile comes
+//! from the kinematic costmap, and the tracker and command limiter drive the
+//! differential-drive model at 50 Hz, the footprint checked against every solid thing.
+//!
+//! Only the sensors and the collision check read the world. The operator (who gives an
+//! online instruction when the robot comes near something) reads it too, as a person
+//! watching the robot would; the robot is told the goal, as in the paper.
+
+use crate::methods::Method;
+use crate::program::{Compiled, Compiler};
+use nalgebra::Point2;
+use runtime::command::{Platform, Twist};
+use runtime::drive::{DriveConfig, Follower};
+use runtime::frame::{Pose, RollingWindow};
+use runtime::planner::{OffMapGoal, PlanError, PlanRequest, PlannedPath, Planner};
+use runtime::profile::{speed_profile, ProfileConfig, SpeedProfile};
+use runtime::{Layers, Runtime, RuntimeConfig};
+use serde::Serialize;
+use sim::geometry::distance;
+use sim::grounding::Grounding;
+use sim::robot::footprint_at;
+use sim::scenario::{Scenario, Trigger};
+use sim::sensors::{Rig, RigConfig};
+use sim::trajectory::Sample;
+use sim::world::World;
+
+/// Ticks per second (perception, costmaps, replanning).
+pub const TICK_HZ: f64 = 10.0;
+/// Control steps per tick (50 Hz, the SCOUT's command rate).
+pub const CONTROL_STEPS: usize = 5;
+/// A robot that moves less than this in [`STUCK_S`] has given up, m.
+pub const STUCK_M: f64 = 0.3;
+/// See [`STUCK_M`], s.
+pub const STUCK_S: f64 = 15.0;
+/// The paper's rolling window: 10 m x 10 m at 5 cm.
+pub const WINDOW: RollingWindow = RollingWindow {
+    resolution: 0.05,
+    size_x: 10.0,
+    size_y: 10.0,
+};
+
+/// How a run ended.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "end", rename_all = "snake_case")]
+pub enum End {
+    /// The robot stopped at the end of a path that ends at the goal.
+    Arrived,
+    /// The footprint touched a solid thing.
+    Collided {
+        /// What it touched.
+        with: String,
+        /// Where.
+        at: [f64; 2],
+    },
+    /// The time limit passed.
+    TimedOut,
+    /// It moved less than 0.3 m in 15 s.
+    Stuck,
+}
+
+/// What one tick handed the recorder.
+#[derive(Debug, Clone)]
+pub struct TickRecord {
+    /// Simulated time, s.
+    pub t: f64,
+    /// The spatial costmap of the tick.
+    pub spat: runtime::Grid<u8>,
+    /// The path planned, if any.
+    pub path: Vec<[f64; 2]>,
+    /// The robot's pose.
+    pub pose: Pose,
+    /// The speed limit at the robot, m/s (`None`: no rule limits it).
+    pub limit_mps: Option<f64>,
+}
+
+/// Everything a run produced.
+#[derive(Debug, Clone)]
+pub struct RunOutput {
+    /// One sample per control step.
+    pub samples: Vec<Sample>,
+    /// The kinematic limit at the robot's progress, per sample, m/s.
+    pub limits: Vec<f64>,
+    /// How it ended.
+    pub end: End,
+    /// Ticks run.
+    pub ticks: usize,
+    /// Ticks whose planning found no path.
+    pub no_path_ticks: usize,
+    /// The spatial costmap over the world, each cell as last seen.
+    pub mosaic: Mosaic,
+    /// The programs driven with: `(time, rule file)`, a new entry at each online instruction.
+    pub programs: Vec<(f64, String)>,
+    /// The front end's and checker's diagnostics, without repeats.
+    pub diagnostics: Vec<String>,
+    /// Whether an instruction had no recorded LLM answer (the LLM ablation skips the run).
+    pub missing_answers: bool,
+    /// Tick records, when asked for.
+    pub records: Vec<TickRecord>,
+}
+
+/// The settings of a run.
+#[derive(Debug, Clone)]
+pub struct RunConfig {
+    /// The sensors.
+    pub rig: RigConfig,
+    /// Seed of the sensor noise.
+    pub seed: u64,
+    /// Whether to keep a [`TickRecord`] per tick.
+    pub record: bool,
+}
+
+/// The runtime, the grounding and the program of the current instructions.
+struct Stack {
+    runtime: Runtime,
+    grounding: Grounding,
+    robot: runtime::program::RobotRule,
+}
+
+impl Stack {
+    fn new(compiled: &Compiled, method: &Method, rig: &Rig) -> Result<Self, String> {
+        let config = RuntimeConfig {
+            params: method.overrides()?,
+            allow_paper_mode: true,
+            rolling_window: Some(WINDOW),
+            ..RuntimeConfig::default()
+        };
+        let runtime = Runtime::new(compiled.program.clone(), config).map_err(|e| e.to_string())?;
+        let grounding = Grounding::new(rig.calibration().clone(), &compiled.program, WINDOW)?;
+        Ok(Self {
+            robot: compiled.program.robot.clone(),
+            runtime,
+            grounding,
+        })
+    }
+}
+
+/// What the loop carries from tick to tick.
+struct State {
+    stack: Stack,
+    follower: Follower,
+    planner: Planner,
+    pose: Pose,
+    v: f64,
+}
+
+/// What a tick planned for its control steps.
+struct Course {
+    ends_at_goal: bool,
+    polyline: Vec<Point2<f64>>,
+    profile: Option<SpeedProfile>,
+}
+
+/// One run of a method on a scenario.
+pub struct Run<'a> {
+    scenario: &'a Scenario,
+    world: &'a World,
+    method: &'a Method,
+    compiler: &'a Compiler,
+    rig: Rig,
+    record: bool,
+    active: Vec<bool>,
+    out: RunOutput,
+}
+
+impl<'a> Run<'a> {
+    /// Prepares a run.
+    pub fn new(
+        scenario: &'a Scenario,
+        world: &'a World,
+        method: &'a Method,
+        compiler: &'a Compiler,
+        config: &RunConfig,
+    ) -> Result<Self, String> {
+        let rig = Rig::new(config.rig.clone(), config.seed)?;
+        let active = scenario.instructions.online.iter().map(|i| i.when == Trigger::Start).collect();
+        Ok(Self {
+            scenario,
+            world,
+            method,
+            compiler,
+            rig,
+            record: config.record,
+            active,
+            out: RunOutput {
+                samples: Vec::new(),
+                limits: Vec::new(),
+                end: End::TimedOut,
+                ticks: 0,
+                no_path_ticks: 0,
+                mosaic: Mosaic::new(world),
+                programs: Vec::new(),
+                diagnostics: Vec::new(),
+                missing_answers: false,
+                records: Vec::new(),
+            },
+        })
+    }
+
+    /// Runs the loop to its end.
+    pub fn run(mut self) -> Result<RunOutput, String> {
+        let stack = self.stack(0.0)?;
+        let drive = DriveConfig {
+            platform: Platform::SCOUT_2_0.with_decel(stack.runtime.params().decel),
+            ..DriveConfig::default()
+        };
+        let mut state = State {
+            stack,
+            follower: Follower::new(&drive).map_err(|e| e.to_string())?,
+            planner: Planner::new(),
+            pose: self.scenario.start_pose(),
+            v: 0.0,
+        };
+        let limit_s = self.scenario.time_limit();
+        for k in 0.. {
+            let t = k as f64 / TICK_HZ;
+            if t > limit_s {
+                self.out.end = End::TimedOut;
+                break;
+            }
+            if let Some(end) = self.tick(&mut state, t)? {
+                self.out.end = end;
+                break;
+            }
+        }
+        Ok(self.out)
+    }
+
+    /// One tick: instructions, perception, costmaps, a plan and its profile, then the
+    /// control steps until the next tick. Returns how the run ended, if it did.
+    fn tick(&mut self, state: &mut State, t: f64) -> Result<Option<End>, String> {
+        if self.trigger(&state.pose) {
+            state.stack = self.stack(t)?;
+        }
+        self.perceive(&mut state.stack, &state.pose)?;
+        let stack = &state.stack;
+        let layers = stack.runtime.layers().ok_or("the tick produced no layers")?;
+        let params = stack.runtime.params();
+        let plan = plan(&mut state.planner, layers, params, &state.pose, self.scenario.robot.goal);
+        let profile = match &plan {
+            Some(path) => Some(profile_of(layers, params, &stack.robot, path, state.v)?),
+            None => None,
+        };
+        self.out.mosaic.paint(&layers.spat);
+        if self.record {
+            self.out.records.push(record(t, layers, stack, plan.as_ref(), &state.pose));
+        }
+        self.out.ticks += 1;
+        self.out.no_path_ticks += usize::from(plan.is_none());
+        state.follower.new_path();
+        let course = Course {
+            ends_at_goal: plan.as_ref().is_some_and(|p| !p.goal_projected),
+            polyline: plan.as_ref().map(PlannedPath::polyline).unwrap_or_default(),
+            profile,
+        };
+        for j in 0..CONTROL_STEPS {
+            let tc = t + j as f64 / (TICK_HZ * CONTROL_STEPS as f64);
+            if let Some(end) = self.control(state, &course, t, tc)? {
+                return Ok(Some(end));
+            }
+        }
+        Ok(self.stuck(t).then_some(End::Stuck))
+    }
+
+    /// One control step at time `tc` along the course planned at `t`.
+    fn control(&mut self, state: &mut State, course: &Course, t: f64, tc: f64) -> Result<Option<End>, String> {
+        let pose = state.pose;
+        let (command, limit, arrived) = match &course.profile {
+            Some(profile) => {
+                let c = state
+                    .follower
+                    .step(tc, &pose, &course.polyline, profile, t)
+                    .map_err(|e| e.to_string())?;
+                (c.command, c.limit_mps, c.arrived)
+            }
+            None => (state.follower.halt(tc).map_err(|e| e.to_string())?, 0.0, false),
+        };
+        self.out.samples.push(Sample {
+            t: tc,
+            x: pose.x,
+            y: pose.y,
+            yaw: pose.yaw,
+            v: command.v,
+        });
+        self.out.limits.push(limit);
+        if let Some(solid) = self.world.collision(&footprint_at(pose.x, pose.y, pose.yaw)) {
+            return Ok(Some(End::Collided {
+                with: solid.describe(self.scenario),
+                at: [pose.x, pose.y],
+            }));
+        }
+        let near = distance([pose.x, pose.y], self.scenario.robot.goal) <= GOAL_STOP_M;
+        if arrived && course.ends_at_goal && near && command == Twist::STOP {
+            return Ok(Some(End::Arrived));
+        }
+        state.v = command.v;
+        state.pose = runtime::tracker::drive(&pose, command, 1.0 / (TICK_HZ * CONTROL_STEPS as f64));
+        Ok(None)
+    }
+
+    /// Compiles the active instructions and builds the stack for them.
+    fn stack(&mut self, t: f64) -> Result<Stack, String> {
+        let compiled = self.compiler.compile(self.scenario, self.method, &self.active)?;
+        self.out.missing_answers |= compiled.missing_answers;
+        for d in &compiled.diagnostics {
+            if !self.out.diagnostics.contains(d) {
+                self.out.diagnostics.push(d.clone());
+            }
+        }
+        self.out.programs.push((t, compiled.rules.clone()));
+        Stack::new(&compiled, self.method, &self.rig)
+    }
+
+    /// Activates the online instructions whose condition holds; whether any did.
+    fn trigger(&mut self, pose: &Pose) -> bool {
+        let p = [pose.x, pose.y];
+        let mut changed = false;
+        for (i, instruction) in self.scenario.instructions.online.iter().enumerate() {
+            let Trigger::Near { name, within_m } = &instruction.when else { continue };
+            if self.active[i] {
+                continue;
+            }
+            let d = match (self.scenario.object(name), self.scenario.region(name)) {
+                (Some(o), _) => o.aabb().distance(p),
+                (None, Some(r)) => r.polygon().distance(p),
+                (None, None) => f64::INFINITY,
+            };
+            if d <= *within_m {
+                self.active[i] = true;
+                changed = true;
+            }
+        }
+        changed
+    }
+
+    /// Senses, grounds, ticks the runtime and computes the planning space.
+    fn perceive(&mut self, stack: &mut Stack, pose: &Pose) -> Result<(), String> {
+        let cloud = self.rig.lidar(self.world, pose);
+        let detections = match self.method.camera {
+            true => {
+                let g = &stack.grounding;
+                self.rig.camera(self.world, pose, &|class| g.answer(class))
+            }
+            false => Vec::new(),
+        };
+        let frame = stack.grounding.process(&cloud, &detections, *pose)?;
+        stack.runtime.tick(&frame).map_err(|e| e.to_string())?;
+        stack.runtime.plan().map(|_| ()).ok_or_else(|| "the tick produced no layers".to_string())
+    }
+
+    /// Whether the robot moved less than [`STUCK_M`] over the last [`STUCK_S`].
+    fn stuck(&self, t: f64) -> bool {
+        if t < STUCK_S {
+            return false;
+        }
+        let Some(last) = self.out.samples.last() else { return false };
+        let recent = self.out.samples.iter().rev().take_while(|s| s.t >= t - STUCK_S);
+        recent.map(|s| distance([s.x, s.y], [last.x, last.y])).fold(0.0, f64::max) < STUCK_M
+    }
+}
+
+/// A robot stopped this near the goal at the end of a path to it has arrived, m.
+pub const GOAL_STOP_M: f64 = 0.25;
+
+/// Plans from the robot to the goal (projected onto the window when outside it); when
+/// the goal's cell is blocked (a wall at the window's edge, say), to the free cell of
+/// the window's border nearest the goal.
+fn plan(planner: &mut Planner, layers: &Layers, params: &runtime::program::Params, pose: &Pose, goal: [f64; 2]) -> Option<PlannedPath> {
+    let request = PlanRequest {
+        start: Point2::new(pose.x, pose.y),
+        goal: Point2::new(goal[0], goal[1]),
+        off_map_goal: OffMapGoal::Project,
+    };
+    match planner.plan_layers(layers, params, &request) {
+        Ok(path) => Some(path),
+        Err(PlanError::GoalBlocked { .. }) => {
+            let border = nearest_free_border(layers, goal)?;
+            let mut path = planner.plan_layers(layers, params, &PlanRequest { goal: border, ..request }).ok()?;
+            path.goal_projected = true;
+            Some(path)
+        }
+        Err(_) => None,
+    }
+}
+
+/// The centre of the window's free border cell nearest `goal`.
+fn nearest_free_border(layers: &Layers, goal: [f64; 2]) -> Option<Point2<f64>> {
+    let blocked = layers.blocked.as_ref()?;
+    let spec = *layers.spat.spec();
+    let (w, h) = (spec.width, spec.height);
+    let ring = (0..w).flat_map(|x| [(x, 0), (x, h - 1)]).chain((0..h).flat_map(|y| [(0, y), (w - 1, y)]));
+    ring.filter(|&(x, y)| blocked.get(x, y) == Some(false) && layers.spat.get(x, y).is_some_and(|c| c < 255))
+        .filter_map(|(x, y)| spec.cell_center(x, y))
+        .min_by(|a, b| distance([a.x, a.y], goal).total_cmp(&distance([b.x, b.y], goal)))
+}
+
+fn profile_of(
+    layers: &Layers,
+    params: &runtime::program::Params,
+    robot: &runtime::program::RobotRule,
+    path: &PlannedPath,
+    v: f64,
+) -> Result<SpeedProfile, String> {
+    let config = ProfileConfig {
+        start_mps: v.max(0.0),
+        ..ProfileConfig::from_params(params)
+    };
+    speed_profile(layers, params, robot, &path.grid, &path.polyline(), config).map_err(|e| e.to_string())
+}
+
+fn record(t: f64, layers: &Layers, stack: &Stack, plan: Option<&PlannedPath>, pose: &Pose) -> TickRecord {
+    let limit = stack.runtime.speed_limit_at_robot();
+    let max = stack.runtime.params().max_speed_mps;
+    TickRecord {
+        t,
+        spat: layers.spat.clone(),
+        path: plan.map(|p| p.points.clone()).unwrap_or_default(),
+        pose: *pose,
+        limit_mps: limit.map(|l| l.mps).filter(|v| *v < max),
+    }
+}
+
+/// The spatial costmap over the whole world, each cell as the robot last saw it
+/// (`None`: never in the window).
+#[derive(Debug, Clone)]
+pub struct Mosaic {
+    /// The grid over the world's extent.
+    pub spec: runtime::GridSpec,
+    /// One value per cell, row-major from `iy = 0`.
+    pub cells: Vec<Option<u8>>,
+}
+
+impl Mosaic {
+    fn new(world: &World) -> Self {
+        let r = WINDOW.resolution;
+        let e = world.extent;
+        let spec = runtime::GridSpec {
+            resolution: r,
+            width: ((e.max[0] - e.min[0]) / r).ceil() as usize,
+            height: ((e.max[1] - e.min[1]) / r).ceil() as usize,
+            origin: e.min,
+        };
+        Self {
+            cells: vec![None; spec.width * spec.height],
+            spec,
+        }
+    }
+
+    fn paint(&mut self, spat: &runtime::Grid<u8>) {
+        let s = *spat.spec();
+        let r = self.spec.resolution;
+        let dx = ((s.origin[0] - self.spec.origin[0]) / r).round() as i64;
+        let dy = ((s.origin[1] - self.spec.origin[1]) / r).round() as i64;
+        let (w, h) = (self.spec.width as i64, self.spec.height as i64);
+        for iy in 0..s.height {
+            let my = iy as i64 + dy;
+            if !(0..h).contains(&my) {
+                continue;
+            }
+            for ix in 0..s.width {
+                let mx = ix as i64 + dx;
+                if (0..w).contains(&mx) {
+                    self.cells[(my * w + mx) as usize] = spat.get(ix, iy);
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,9 @@
+//! normnav's benchmark: every scenario of a suite run through the real pipeline for every
+//! method (instructions, front end, compiler, program; simulated sensors, grounding,
+//! runtime, planner, speed profile, tracker and drive), scored with the paper's metrics,
+//! aggregated into its table, and written as Markdown, CSV, JSON, pictures and, on
+//! request, an MCAP recording.
+
+pub mod closed_loop;
+pub mod methods;
+pub mod program;
