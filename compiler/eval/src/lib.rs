@@ -1,9 +1,13 @@
 //! normnav's benchmark: every scenario of a suite run through the real pipeline for every
 //! method (instructions, front end, compiler, program; simulated sensors, grounding,
 //! runtime, planner, speed profile, tracker and drive), scored with the paper's metrics,
-//! aggregated into its table, and written as Markdown, CSV, JSON, pictures and, on
-//! request, an MCAP recording.
+//! aggregated into its table, and written as Markdown, CSV, JSON and pictures.
 
+pub mod bench;
 pub mod closed_loop;
 pub mod methods;
+pub mod picture;
 pub mod program;
+pub mod report;
+pub mod score;
+pub mod suite;
