@@ -86,7 +86,21 @@ pub enum Command {
     Drive(DriveArgs),
     /// Measure the runtime.
     Bench(BenchArgs),
+    /// Run a benchmark suite: every scenario with every method, through the whole pipeline.
+    #[command(long_about = EVAL_HELP)]
+    Eval(EvalArgs),
 }
+
+/// The long help of `eval`.
+const EVAL_HELP: &str = "Run a benchmark suite: every scenario (YAML, see the simulator's README and \
+rules/scenarios/schema.json) with every method, each a configuration of the same stack, in closed loop at 10 Hz \
+of simulated time: instructions, offline parser, compiler, simulated LiDAR and camera, grounding, runtime, A*, \
+speed profile, tracker and the SCOUT 2.0 model.
+
+Prints the table (task x method: SR, SPL, FD, BFA) and writes into --out: table.md, summary.csv, runs.csv, \
+results.json, and pictures/<scenario>/<method>.png (the costmap as seen, the human path in white, the executed \
+path in orange, red rings where a predicate broke). The same seed gives the same numbers, whatever --jobs.";
+
 
 /// The long help of `plan`.
 const PLAN_HELP: &str = "Run one tick on a frame, then plan a path from the robot (or --start) to --goal \
@@ -386,6 +400,39 @@ pub struct DriveArgs {
     /// The tracker's look-ahead distance, m.
     #[arg(long, default_value_t = 0.6)]
     pub lookahead: f64,
+}
+
+/// Arguments of `eval`.
+#[derive(Debug, Args)]
+pub struct EvalArgs {
+    /// A folder of scenario files (`*.yaml`, searched recursively) or one scenario file.
+    #[arg(required_unless_present_any = ["list_methods", "print_schema"])]
+    pub suite: Option<PathBuf>,
+    /// The methods to run, comma-separated (default: every method and ablation; the LLM
+    /// ablation only with --llm-replay).
+    #[arg(long, value_delimiter = ',', value_name = "NAMES")]
+    pub methods: Option<Vec<String>>,
+    /// Runs at once (default: one per core).
+    #[arg(long, short, default_value_t = 0, value_parser = bounded(0, 256))]
+    pub jobs: usize,
+    /// The seed of the sensor noise.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// The folder to write the results into (created).
+    #[arg(long, short, value_name = "DIR", required_unless_present_any = ["list_methods", "print_schema"])]
+    pub out: Option<PathBuf>,
+    /// A folder of recorded LLM answers, for the `normnav-llm` ablation.
+    #[arg(long, value_name = "DIR")]
+    pub llm_replay: Option<PathBuf>,
+    /// Write no pictures.
+    #[arg(long)]
+    pub no_pictures: bool,
+    /// List the methods and exit.
+    #[arg(long)]
+    pub list_methods: bool,
+    /// Print the JSON Schema of scenario files and exit.
+    #[arg(long)]
+    pub print_schema: bool,
 }
 
 /// Arguments of `bench`.

@@ -1,6 +1,7 @@
 //! `normc`, the normnav command line: argument parsing, dispatch and exit codes.
 
 mod args;
+mod evalcmd;
 mod ground;
 mod io;
 mod lang;
@@ -45,6 +46,7 @@ fn dispatch(cli: &Cli) -> ExitStatus {
         args::Command::Plan(a) => plancmd::plan(cli, a),
         args::Command::Drive(a) => plancmd::drive(cli, a),
         args::Command::Bench(a) => run::bench(a),
+        args::Command::Eval(a) => evalcmd::eval(a),
     };
     result.unwrap_or_else(|e| e.report())
 }
