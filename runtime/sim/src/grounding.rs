@@ -3,10 +3,19 @@
 //! frame out, and the prompt a segmenter is given.
 
 use perception::calib::Calibration;
+use perception::dbscan::DbscanParams;
 use perception::{Detection, Perception, PerceptionConfig};
 use runtime::frame::{GridSource, Pose, RollingWindow};
 use runtime::{Frame, Program};
 use vocab::fold;
+
+/// DBSCAN radius for the simulated scan, m. The real MID-360 returns some 20,000 points a
+/// tenth of a second and the authors cluster with 0.2 m; the simulated scan casts a
+/// tenth of that (`sensors::RigConfig`), so ground returns a few metres ahead lie up to
+/// a metre apart and the radius is widened to join them.
+pub const SIM_DBSCAN_EPS_M: f64 = 0.6;
+/// DBSCAN core points for the simulated scan (the real value, 20, scaled like the scan).
+pub const SIM_DBSCAN_MIN_POINTS: usize = 4;
 
 /// Grounding for one program: tracks across ticks, and the phrases of its prompt.
 #[derive(Debug, Clone)]
@@ -19,9 +28,13 @@ pub struct Grounding {
 impl Grounding {
     /// Grounding with the program's vocabulary and heights, producing frames on `window`.
     pub fn new(calib: Calibration, program: &Program, window: RollingWindow) -> Result<Self, String> {
-        let config = PerceptionConfig {
+        let mut config = PerceptionConfig {
             grid: GridSource::Rolling { rolling: window },
             ..PerceptionConfig::default()
+        };
+        config.dbscan = DbscanParams {
+            eps: SIM_DBSCAN_EPS_M,
+            min_points: SIM_DBSCAN_MIN_POINTS,
         };
         let perception = Perception::new(calib, Some(program), config).map_err(|e| e.to_string())?;
         Ok(Self {

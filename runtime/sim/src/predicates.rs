@@ -74,6 +74,7 @@ enum Check<'a> {
     Pass(Aabb, PassSide),
     MaxSpeed { bbox: Aabb, radius: f64, max: f64 },
     MinSpeed { polygon: Polygon, min: f64 },
+    MaxSpeedIn { polygon: Polygon, max: f64 },
     NoCollision(&'a World),
     Through(Aabb),
     Reach { goal: P2, tolerance: f64 },
@@ -164,6 +165,10 @@ fn check_of<'a>(s: &'a Scenario, world: &'a World, p: &'a Predicate) -> Option<C
             polygon: s.region(region)?.polygon(),
             min: *min_mps,
         },
+        Predicate::MaxSpeedIn { region, max_mps } => Check::MaxSpeedIn {
+            polygon: s.region(region)?.polygon(),
+            max: *max_mps,
+        },
         Predicate::ReachGoal { tolerance_m } => Check::Reach {
             goal: s.robot.goal,
             tolerance: *tolerance_m,
@@ -186,6 +191,7 @@ pub fn describe(p: &Predicate) -> String {
             format!("max_speed_near({object}, {radius_m} m, {max_mps} m/s)")
         }
         Predicate::MinSpeedIn { region, min_mps } => format!("min_speed_in({region}, {min_mps} m/s)"),
+        Predicate::MaxSpeedIn { region, max_mps } => format!("max_speed_in({region}, {max_mps} m/s)"),
         Predicate::ReachGoal { tolerance_m } => format!("reach_goal({tolerance_m} m)"),
         Predicate::NoCollision => "no_collision".to_string(),
     }
@@ -219,6 +225,10 @@ fn verdict(check: &Check<'_>, p: &Piece) -> Verdict {
         },
         Check::MinSpeed { polygon, min } => match polygon.contains(p.at) {
             true => held(p.v >= *min),
+            false => Verdict::NotApplicable,
+        },
+        Check::MaxSpeedIn { polygon, max } => match polygon.contains(p.at) {
+            true => held(p.v <= *max),
             false => Verdict::NotApplicable,
         },
         Check::NoCollision(world) => held(world.collision(&footprint_at(p.at[0], p.at[1], p.yaw)).is_none()),

@@ -315,6 +315,13 @@ pub enum Predicate {
         /// Speed limit, m/s.
         max_mps: f64,
     },
+    /// While the robot's centre is in the region, the speed is at most `max_mps`.
+    MaxSpeedIn {
+        /// Region name.
+        region: String,
+        /// Speed limit, m/s.
+        max_mps: f64,
+    },
     /// While the robot's centre is in the region, the speed is at least `min_mps`.
     MinSpeedIn {
         /// Region name.

@@ -305,6 +305,10 @@ fn predicate(s: &Scenario, field: &str, p: &Predicate) -> Check {
             region(r)?;
             positive(&format!("{field}.min_mps"), *min_mps)
         }
+        Predicate::MaxSpeedIn { region: r, max_mps } => {
+            region(r)?;
+            positive(&format!("{field}.max_mps"), *max_mps)
+        }
         Predicate::AvoidObject { object: o } | Predicate::PassObject { object: o, .. } | Predicate::ThroughObject { object: o } => object(o),
         Predicate::MaxSpeedNear { object: o, radius_m, max_mps } => {
             object(o)?;
