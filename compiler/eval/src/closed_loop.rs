@@ -363,9 +363,11 @@ impl<'a> Run<'a> {
 /// A robot stopped this near the goal at the end of a path to it has arrived, m.
 pub const GOAL_STOP_M: f64 = 0.25;
 
-/// Plans from the robot to the goal (projected onto the window when outside it); when
-/// the goal's cell is blocked (a wall at the window's edge, say), to the free cell of
-/// the window's border nearest the goal.
+/// Plans from the robot to the goal (projected onto the window when outside it). When
+/// the goal's cell is blocked or cannot be reached inside the window (the goal lies
+/// behind a wall the window cuts), to the reachable free cell of the window's border
+/// nearest the goal: the candidates are tried nearest first, at most
+/// [`BORDER_TRIES`] of them at least [`BORDER_SPACING_M`] apart.
 fn plan(planner: &mut Planner, layers: &Layers, params: &runtime::program::Params, pose: &Pose, goal: [f64; 2]) -> Option<PlannedPath> {
     let request = PlanRequest {
         start: Point2::new(pose.x, pose.y),
@@ -374,25 +376,45 @@ fn plan(planner: &mut Planner, layers: &Layers, params: &runtime::program::Param
     };
     match planner.plan_layers(layers, params, &request) {
         Ok(path) => Some(path),
-        Err(PlanError::GoalBlocked { .. }) => {
-            let border = nearest_free_border(layers, goal)?;
-            let mut path = planner.plan_layers(layers, params, &PlanRequest { goal: border, ..request }).ok()?;
-            path.goal_projected = true;
-            Some(path)
+        Err(PlanError::GoalBlocked { .. } | PlanError::NoConnection { .. }) => {
+            for border in border_candidates(layers, goal) {
+                if let Ok(mut path) = planner.plan_layers(layers, params, &PlanRequest { goal: border, ..request }) {
+                    path.goal_projected = true;
+                    return Some(path);
+                }
+            }
+            None
         }
         Err(_) => None,
     }
 }
 
-/// The centre of the window's free border cell nearest `goal`.
-fn nearest_free_border(layers: &Layers, goal: [f64; 2]) -> Option<Point2<f64>> {
-    let blocked = layers.blocked.as_ref()?;
+/// Border cells tried when the goal cannot be reached.
+pub const BORDER_TRIES: usize = 8;
+/// Least distance between two border cells tried, m.
+pub const BORDER_SPACING_M: f64 = 1.0;
+
+/// The centres of the window's free border cells, nearest `goal` first, spaced out.
+fn border_candidates(layers: &Layers, goal: [f64; 2]) -> Vec<Point2<f64>> {
+    let Some(blocked) = layers.blocked.as_ref() else { return Vec::new() };
     let spec = *layers.spat.spec();
     let (w, h) = (spec.width, spec.height);
     let ring = (0..w).flat_map(|x| [(x, 0), (x, h - 1)]).chain((0..h).flat_map(|y| [(0, y), (w - 1, y)]));
-    ring.filter(|&(x, y)| blocked.get(x, y) == Some(false) && layers.spat.get(x, y).is_some_and(|c| c < 255))
+    let mut free: Vec<Point2<f64>> = ring
+        .filter(|&(x, y)| blocked.get(x, y) == Some(false) && layers.spat.get(x, y).is_some_and(|c| c < 255))
         .filter_map(|(x, y)| spec.cell_center(x, y))
-        .min_by(|a, b| distance([a.x, a.y], goal).total_cmp(&distance([b.x, b.y], goal)))
+        .collect();
+    free.sort_by(|a, b| distance([a.x, a.y], goal).total_cmp(&distance([b.x, b.y], goal)));
+    let mut chosen: Vec<Point2<f64>> = Vec::new();
+    for p in free {
+        if chosen.len() == BORDER_TRIES {
+            break;
+        }
+        if chosen.iter().all(|c| distance([c.x, c.y], [p.x, p.y]) >= BORDER_SPACING_M) {
+            chosen.push(p);
+        }
+    }
+    chosen
 }
 
 fn profile_of(

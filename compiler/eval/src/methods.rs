@@ -185,9 +185,13 @@ pub fn select(names: Option<&[String]>) -> Result<Vec<Method>, String> {
 }
 
 impl Method {
-    /// The runtime's overrides of this method: its mode and parameters.
+    /// The runtime's overrides of this method: the SCOUT 2.0's circumscribed radius as
+    /// the planning radius (every method alike, so the rectangular footprint cannot touch
+    /// what the plan keeps clear of), then its mode and parameters.
     pub fn overrides(&self) -> Result<ParamOverrides, String> {
         let mut o = ParamOverrides::default();
+        let radius = ParamValue::Number(sim::robot::circumscribed_radius());
+        o.set("robot_radius", radius, Overrider::Run).map_err(|e| e.to_string())?;
         for (name, value) in &self.set {
             o.set(name, ParamValue::Number(*value), Overrider::Run).map_err(|e| e.to_string())?;
         }

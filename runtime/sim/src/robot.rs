@@ -21,6 +21,13 @@ pub fn footprint_at(x: f64, y: f64, yaw: f64) -> OrientedRect {
     }
 }
 
+/// The radius of the circle around the SCOUT 2.0's footprint (0.58 m): planning with it,
+/// the rectangle clears everything the plan clears whatever the heading.
+pub fn circumscribed_radius() -> f64 {
+    let f = Footprint::SCOUT_2_0;
+    (f.length_m / 2.0).hypot(f.width_m / 2.0)
+}
+
 /// The resolution of the grid the shortest path is searched on, m.
 pub const SHORTEST_RESOLUTION_M: f64 = 0.05;
 
