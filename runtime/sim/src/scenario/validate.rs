@@ -95,9 +95,6 @@ fn polygon(field: &str, points: &[[f64; 2]]) -> Check {
         finite_point(&format!("{field}[{k}]"), *p)?;
     }
     let poly = Polygon::new(points.to_vec());
-    if poly.signed_area().abs() < 1e-9 {
-        return fail(field, "the polygon has no area (its vertices are collinear or repeated)");
-    }
     if let Some((i, j)) = poly.self_crossing() {
         let n = points.len();
         return fail(
@@ -110,6 +107,9 @@ fn polygon(field: &str, points: &[[f64; 2]]) -> Check {
                 show(points[(j + 1) % n])
             ),
         );
+    }
+    if poly.signed_area().abs() < 1e-9 {
+        return fail(field, "the polygon has no area (its vertices are collinear or repeated)");
     }
     Ok(())
 }
