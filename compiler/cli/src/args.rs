@@ -101,7 +101,6 @@ Prints the table (task x method: SR, SPL, FD, BFA) and writes into --out: table.
 results.json, and pictures/<scenario>/<method>.png (the costmap as seen, the human path in white, the executed \
 path in orange, red rings where a predicate broke). The same seed gives the same numbers, whatever --jobs.";
 
-
 /// The long help of `plan`.
 const PLAN_HELP: &str = "Run one tick on a frame, then plan a path from the robot (or --start) to --goal \
 over the spatial costmap and its planning space, and the speed profile along it from the kinematic costmap.

@@ -61,7 +61,9 @@ fn choose_methods(args: &EvalArgs) -> Result<Vec<Method>, CliError> {
         chosen.retain(|m| m.parser != Parser::LlmReplay);
     }
     if args.llm_replay.is_none() && chosen.iter().any(|m| m.parser == Parser::LlmReplay) {
-        return Err(CliError::new("the `normnav-llm` method needs `--llm-replay DIR` (the recorded answers)"));
+        return Err(CliError::new(
+            "the `normnav-llm` method needs `--llm-replay DIR` (the recorded answers)",
+        ));
     }
     Ok(chosen)
 }
@@ -71,7 +73,11 @@ type Loaded = Result<Vec<eval::bench::SuiteScenario>, Vec<sim::ScenarioError>>;
 /// Reads every scenario file of the suite (each within the data input limit).
 fn load_suite(path: &Path) -> Result<Loaded, CliError> {
     let files = eval::suite::scenario_files(path).map_err(CliError::new)?;
-    let base = if path.is_dir() { path } else { path.parent().unwrap_or(path) };
+    let base = if path.is_dir() {
+        path
+    } else {
+        path.parent().unwrap_or(path)
+    };
     let mut texts = Vec::with_capacity(files.len());
     for file in &files {
         let name = file.strip_prefix(base).unwrap_or(file).display().to_string();

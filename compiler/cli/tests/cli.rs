@@ -10,7 +10,7 @@ fn help_lists_every_verb_and_the_exit_codes() {
     assert_eq!(code(&o), 0);
     insta::assert_snapshot!("help", stdout(&o));
     for verb in [
-        "compile", "check", "lint", "explain", "fmt", "parse", "tick", "render", "bench",
+        "compile", "check", "lint", "explain", "fmt", "parse", "tick", "render", "bench", "eval",
     ] {
         let o = normc(&[verb, "--help"]);
         assert_eq!(code(&o), 0, "{verb} --help");

@@ -95,7 +95,10 @@ pub fn run_suite(
             .par_iter()
             .map(|item| prepare(item, settings))
             .collect::<Result<_, _>>()?;
-        let pairs: Vec<(&Prepared, &Method)> = prepared.iter().flat_map(|p| methods.iter().map(move |m| (p, m))).collect();
+        let pairs: Vec<(&Prepared, &Method)> = prepared
+            .iter()
+            .flat_map(|p| methods.iter().map(move |m| (p, m)))
+            .collect();
         pairs
             .par_iter()
             .map(|(p, m)| {
@@ -129,7 +132,9 @@ fn prepare<'a>(item: &'a SuiteScenario, settings: &Settings) -> Result<Prepared<
 
 /// The sensor seed of a scenario's runs: the suite seed mixed with the id (FNV-1a).
 pub fn run_seed(seed: u64, id: &str) -> u64 {
-    id.bytes().fold(seed ^ 0xcbf2_9ce4_8422_2325, |h, b| (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3))
+    id.bytes().fold(seed ^ 0xcbf2_9ce4_8422_2325, |h, b| {
+        (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3)
+    })
 }
 
 fn run_one(p: &Prepared, method: &Method, settings: &Settings) -> Result<RunResult, String> {

@@ -174,7 +174,12 @@ impl<'a> Run<'a> {
         config: &RunConfig,
     ) -> Result<Self, String> {
         let rig = Rig::new(config.rig.clone(), config.seed)?;
-        let active = scenario.instructions.online.iter().map(|i| i.when == Trigger::Start).collect();
+        let active = scenario
+            .instructions
+            .online
+            .iter()
+            .map(|i| i.when == Trigger::Start)
+            .collect();
         Ok(Self {
             scenario,
             world,
@@ -237,14 +242,22 @@ impl<'a> Run<'a> {
         let stack = &state.stack;
         let layers = stack.runtime.layers().ok_or("the tick produced no layers")?;
         let params = stack.runtime.params();
-        let plan = plan(&mut state.planner, layers, params, &state.pose, self.scenario.robot.goal);
+        let plan = plan(
+            &mut state.planner,
+            layers,
+            params,
+            &state.pose,
+            self.scenario.robot.goal,
+        );
         let profile = match &plan {
             Some(path) => Some(profile_of(layers, params, &stack.robot, path, state.v)?),
             None => None,
         };
         self.out.mosaic.paint(&layers.spat);
         if self.record {
-            self.out.records.push(record(t, layers, stack, plan.as_ref(), &state.pose));
+            self.out
+                .records
+                .push(record(t, layers, stack, plan.as_ref(), &state.pose));
         }
         self.out.ticks += 1;
         self.out.no_path_ticks += usize::from(plan.is_none());
@@ -317,7 +330,9 @@ impl<'a> Run<'a> {
         let p = [pose.x, pose.y];
         let mut changed = false;
         for (i, instruction) in self.scenario.instructions.online.iter().enumerate() {
-            let Trigger::Near { name, within_m } = &instruction.when else { continue };
+            let Trigger::Near { name, within_m } = &instruction.when else {
+                continue;
+            };
             if self.active[i] {
                 continue;
             }
@@ -346,7 +361,11 @@ impl<'a> Run<'a> {
         };
         let frame = stack.grounding.process(&cloud, &detections, *pose)?;
         stack.runtime.tick(&frame).map_err(|e| e.to_string())?;
-        stack.runtime.plan().map(|_| ()).ok_or_else(|| "the tick produced no layers".to_string())
+        stack
+            .runtime
+            .plan()
+            .map(|_| ())
+            .ok_or_else(|| "the tick produced no layers".to_string())
     }
 
     /// Whether the robot moved less than [`STUCK_M`] over the last [`STUCK_S`].
@@ -354,9 +373,14 @@ impl<'a> Run<'a> {
         if t < STUCK_S {
             return false;
         }
-        let Some(last) = self.out.samples.last() else { return false };
+        let Some(last) = self.out.samples.last() else {
+            return false;
+        };
         let recent = self.out.samples.iter().rev().take_while(|s| s.t >= t - STUCK_S);
-        recent.map(|s| distance([s.x, s.y], [last.x, last.y])).fold(0.0, f64::max) < STUCK_M
+        recent
+            .map(|s| distance([s.x, s.y], [last.x, last.y]))
+            .fold(0.0, f64::max)
+            < STUCK_M
     }
 }
 
@@ -368,7 +392,13 @@ pub const GOAL_STOP_M: f64 = 0.25;
 /// behind a wall the window cuts), to the reachable free cell of the window's border
 /// nearest the goal: the candidates are tried nearest first, at most
 /// [`BORDER_TRIES`] of them at least [`BORDER_SPACING_M`] apart.
-fn plan(planner: &mut Planner, layers: &Layers, params: &runtime::program::Params, pose: &Pose, goal: [f64; 2]) -> Option<PlannedPath> {
+fn plan(
+    planner: &mut Planner,
+    layers: &Layers,
+    params: &runtime::program::Params,
+    pose: &Pose,
+    goal: [f64; 2],
+) -> Option<PlannedPath> {
     let request = PlanRequest {
         start: Point2::new(pose.x, pose.y),
         goal: Point2::new(goal[0], goal[1]),
@@ -378,7 +408,14 @@ fn plan(planner: &mut Planner, layers: &Layers, params: &runtime::program::Param
         Ok(path) => Some(path),
         Err(PlanError::GoalBlocked { .. } | PlanError::NoConnection { .. }) => {
             for border in border_candidates(layers, goal) {
-                if let Ok(mut path) = planner.plan_layers(layers, params, &PlanRequest { goal: border, ..request }) {
+                if let Ok(mut path) = planner.plan_layers(
+                    layers,
+                    params,
+                    &PlanRequest {
+                        goal: border,
+                        ..request
+                    },
+                ) {
                     path.goal_projected = true;
                     return Some(path);
                 }
@@ -396,10 +433,14 @@ pub const BORDER_SPACING_M: f64 = 1.0;
 
 /// The centres of the window's free border cells, nearest `goal` first, spaced out.
 fn border_candidates(layers: &Layers, goal: [f64; 2]) -> Vec<Point2<f64>> {
-    let Some(blocked) = layers.blocked.as_ref() else { return Vec::new() };
+    let Some(blocked) = layers.blocked.as_ref() else {
+        return Vec::new();
+    };
     let spec = *layers.spat.spec();
     let (w, h) = (spec.width, spec.height);
-    let ring = (0..w).flat_map(|x| [(x, 0), (x, h - 1)]).chain((0..h).flat_map(|y| [(0, y), (w - 1, y)]));
+    let ring = (0..w)
+        .flat_map(|x| [(x, 0), (x, h - 1)])
+        .chain((0..h).flat_map(|y| [(0, y), (w - 1, y)]));
     let mut free: Vec<Point2<f64>> = ring
         .filter(|&(x, y)| blocked.get(x, y) == Some(false) && layers.spat.get(x, y).is_some_and(|c| c < 255))
         .filter_map(|(x, y)| spec.cell_center(x, y))
@@ -410,7 +451,10 @@ fn border_candidates(layers: &Layers, goal: [f64; 2]) -> Vec<Point2<f64>> {
         if chosen.len() == BORDER_TRIES {
             break;
         }
-        if chosen.iter().all(|c| distance([c.x, c.y], [p.x, p.y]) >= BORDER_SPACING_M) {
+        if chosen
+            .iter()
+            .all(|c| distance([c.x, c.y], [p.x, p.y]) >= BORDER_SPACING_M)
+        {
             chosen.push(p);
         }
     }

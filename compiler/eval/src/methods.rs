@@ -2,10 +2,10 @@
 //! parsed rules it keeps, whether it asks the camera for anything, the mode and the
 //! parameter overrides, and which natural-language back end reads the instructions.
 
+use nl::Tuple;
 use runtime::frame::{Overrider, ParamOverrides, ParamValue};
 use serde::Serialize;
 use std::fmt;
-use nl::Tuple;
 use vocab::{Mode, Traversable};
 
 /// Which fields of each parsed rule a method keeps.
@@ -115,23 +115,47 @@ pub const NORMNAV: &str = "normnav";
 
 /// Every method and ablation, in table order.
 pub fn all() -> Vec<Method> {
-    let mut geometric = base("geometric", "Geometric", "LiDAR costmap only: no rule, no camera", Keep::NONE);
+    let mut geometric = base(
+        "geometric",
+        "Geometric",
+        "LiDAR costmap only: no rule, no camera",
+        Keep::NONE,
+    );
     geometric.camera = false;
     let behav = base(
         "behav",
         "BehAV-like",
         "avoidance (traversable no) and speed rules; no side gradient, no traversability override",
-        Keep { side: false, traversable_yes: false, ..Keep::ALL },
+        Keep {
+            side: false,
+            traversable_yes: false,
+            ..Keep::ALL
+        },
     );
     let inf = base(
         "inf",
         "INF-like",
-        "traversability (yes and no) only; no side or speed preference",
-        Keep { side: false, speed: false, ..Keep::ALL },
+        "traversability override only (traversable yes); no avoidance, side or speed preference",
+        Keep {
+            side: false,
+            speed: false,
+            traversable_no: false,
+            ..Keep::ALL
+        },
     );
-    let mut paper = base("normnav-paper", "NORM-Nav (paper mode)", "every field, the paper's equations to the letter", Keep::ALL);
+    let mut paper = base(
+        "normnav-paper",
+        "NORM-Nav (paper mode)",
+        "every field, the paper's equations to the letter",
+        Keep::ALL,
+    );
     paper.mode = Mode::Paper;
-    let normnav = base(NORMNAV, "NORM-Nav", "every field, the costmap conventions (default mode)", Keep::ALL);
+    let normnav = base(
+        NORMNAV,
+        "NORM-Nav",
+        "every field, the costmap conventions (default mode)",
+        Keep::ALL,
+    );
     let mut out = vec![geometric, behav, inf, paper, normnav];
     out.extend(ablations());
     out
@@ -139,7 +163,12 @@ pub fn all() -> Vec<Method> {
 
 fn ablations() -> Vec<Method> {
     let mut out = Vec::new();
-    let mut no_margin = base(NORMNAV_NO_MARGIN, "NORM-Nav, no margin", "default mode with margin 0", Keep::ALL);
+    let mut no_margin = base(
+        NORMNAV_NO_MARGIN,
+        "NORM-Nav, no margin",
+        "default mode with margin 0",
+        Keep::ALL,
+    );
     no_margin.set = vec![("margin", 0.0)];
     no_margin.ablation = true;
     out.push(no_margin);
@@ -152,7 +181,12 @@ fn ablations() -> Vec<Method> {
         m.ablation = true;
         out.push(m);
     }
-    let mut llm = base(NORMNAV_LLM, "NORM-Nav, LLM (replayed)", "default mode, instructions read by the LLM back end from recorded answers", Keep::ALL);
+    let mut llm = base(
+        NORMNAV_LLM,
+        "NORM-Nav, LLM (replayed)",
+        "default mode, instructions read by the LLM back end from recorded answers",
+        Keep::ALL,
+    );
     llm.parser = Parser::LlmReplay;
     llm.ablation = true;
     out.push(llm);
@@ -164,7 +198,13 @@ pub const NORMNAV_NO_MARGIN: &str = "normnav-no-margin";
 /// The LLM ablation's name.
 pub const NORMNAV_LLM: &str = "normnav-llm";
 /// The names of the alpha sweep's runs, in [`ALPHAS`] order (alpha 3 is `normnav`).
-pub const ALPHA_NAMES: [&str; 5] = ["normnav-alpha-0.5", "normnav-alpha-1", "normnav-alpha-2", NORMNAV, "normnav-alpha-5"];
+pub const ALPHA_NAMES: [&str; 5] = [
+    "normnav-alpha-0.5",
+    "normnav-alpha-1",
+    "normnav-alpha-2",
+    NORMNAV,
+    "normnav-alpha-5",
+];
 
 /// Returns the methods named (every one for `None`), or the unknown name.
 pub fn select(names: Option<&[String]>) -> Result<Vec<Method>, String> {
@@ -174,7 +214,8 @@ pub fn select(names: Option<&[String]>) -> Result<Vec<Method>, String> {
     for n in names {
         let m = all.iter().find(|m| m.name == n.as_str()).ok_or_else(|| {
             let known: Vec<&str> = all.iter().map(|m| m.name).collect();
-            let hint = vocab::suggest::closest(n, known.iter().copied()).map_or(String::new(), |k| format!("; did you mean `{k}`?"));
+            let hint = vocab::suggest::closest(n, known.iter().copied())
+                .map_or(String::new(), |k| format!("; did you mean `{k}`?"));
             format!("unknown method `{n}`{hint} (methods: {})", known.join(", "))
         })?;
         if !out.contains(m) {
@@ -185,18 +226,16 @@ pub fn select(names: Option<&[String]>) -> Result<Vec<Method>, String> {
 }
 
 impl Method {
-    /// The runtime's overrides of this method: the SCOUT 2.0's circumscribed radius as
-    /// the planning radius (every method alike, so the rectangular footprint cannot touch
-    /// what the plan keeps clear of), then its mode and parameters.
+    /// The runtime's overrides of this method: its mode and parameters.
     pub fn overrides(&self) -> Result<ParamOverrides, String> {
         let mut o = ParamOverrides::default();
-        let radius = ParamValue::Number(sim::robot::circumscribed_radius());
-        o.set("robot_radius", radius, Overrider::Run).map_err(|e| e.to_string())?;
         for (name, value) in &self.set {
-            o.set(name, ParamValue::Number(*value), Overrider::Run).map_err(|e| e.to_string())?;
+            o.set(name, ParamValue::Number(*value), Overrider::Run)
+                .map_err(|e| e.to_string())?;
         }
         if self.mode == Mode::Paper {
-            o.set("mode", ParamValue::Mode(Mode::Paper), Overrider::Run).map_err(|e| e.to_string())?;
+            o.set("mode", ParamValue::Mode(Mode::Paper), Overrider::Run)
+                .map_err(|e| e.to_string())?;
         }
         Ok(o)
     }

@@ -72,7 +72,12 @@ pub fn render(s: &Scenario, out: &RunOutput, score: &Score, method: &Method) -> 
     }
     canvas.circle(view.px(s.robot.goal), 8.0, GOAL);
     let bfa = score.bfa.map_or("-".to_string(), |b| format!("{:.0}%", b * 100.0));
-    let title = format!("{} / {}: {} BFA {bfa}", s.id, method.name, if score.success { "success" } else { "failure" });
+    let title = format!(
+        "{} / {}: {} BFA {bfa}",
+        s.id,
+        method.name,
+        if score.success { "success" } else { "failure" }
+    );
     canvas.label(4, 4, &title, 2, WHITE, BLACK);
     Image {
         width: canvas.width,
@@ -87,7 +92,9 @@ fn draw_mosaic(canvas: &mut Canvas, view: &View, out: &RunOutput) {
     let side = (r * view.scale).ceil() as i64;
     for iy in 0..m.spec.height {
         for ix in 0..m.spec.width {
-            let Some(Some(v)) = m.cells.get(iy * m.spec.width + ix) else { continue };
+            let Some(Some(v)) = m.cells.get(iy * m.spec.width + ix) else {
+                continue;
+            };
             let corner = [m.spec.origin[0] + ix as f64 * r, m.spec.origin[1] + (iy + 1) as f64 * r];
             let (px, py) = view.px(corner);
             canvas.fill_rect(px as i64, py as i64, side, side, color_of(LayerKind::Cost, *v, true));

@@ -78,9 +78,9 @@ impl Compiler {
         let accepted = output.accepted_dsl();
         let generated = Source::new(format!("{} (accepted rules)", scenario.id), accepted.clone());
         let compilation = compiler::compile::compile(&generated, &self.ctx);
-        let program = compilation.program.ok_or_else(|| {
-            format!("the accepted rules do not compile: {}", diagnostics.join("; "))
-        })?;
+        let program = compilation
+            .program
+            .ok_or_else(|| format!("the accepted rules do not compile: {}", diagnostics.join("; ")))?;
         Ok(Compiled {
             program,
             rules: accepted,
@@ -93,7 +93,10 @@ impl Compiler {
         match method.parser {
             Parser::Offline => Ok(Box::new(OfflineParser::new(&self.ctx.ontology))),
             Parser::LlmReplay => {
-                let dir = self.llm_replay.clone().ok_or("no directory of recorded LLM answers was given")?;
+                let dir = self
+                    .llm_replay
+                    .clone()
+                    .ok_or("no directory of recorded LLM answers was given")?;
                 let mut config = LlmConfig::new("http://127.0.0.1:8765/v1", LLM_MODEL, Preset::LlamaCpp);
                 config.mode = LlmMode::Replay(dir);
                 let backend = LlmBackend::new(config).map_err(|d| d.message)?;

@@ -77,7 +77,8 @@ fn optional(v: Option<f64>, show: impl Fn(f64) -> String) -> String {
 
 /// The table as Markdown (also what the terminal shows).
 pub fn markdown(rows: &[Row]) -> String {
-    let mut text = String::from("| Task | Method | Runs | SR | SPL | FD (m) | BFA |\n|---|---|---:|---:|---:|---:|---:|\n");
+    let mut text =
+        String::from("| Task | Method | Runs | SR | SPL | FD (m) | BFA |\n|---|---|---:|---:|---:|---:|---:|\n");
     for r in rows {
         let _ = writeln!(
             text,
@@ -125,7 +126,13 @@ pub fn runs_csv(runs: &[RunResult]) -> String {
     );
     for r in runs {
         let s = &r.score;
-        let broken: Vec<&str> = s.evaluation.outcomes.iter().filter(|o| !o.held).map(|o| o.predicate.as_str()).collect();
+        let broken: Vec<&str> = s
+            .evaluation
+            .outcomes
+            .iter()
+            .filter(|o| !o.held)
+            .map(|o| o.predicate.as_str())
+            .collect();
         let cells = [
             field(&r.scenario),
             field(&r.file),

@@ -22,7 +22,9 @@ pub fn scenario_files(dir: &Path) -> Result<Vec<PathBuf>, String> {
 fn collect(dir: &Path, files: &mut Vec<PathBuf>) -> Result<(), String> {
     let entries = std::fs::read_dir(dir).map_err(|e| format!("cannot read `{}`: {e}", dir.display()))?;
     for entry in entries {
-        let path = entry.map_err(|e| format!("cannot read `{}`: {e}", dir.display()))?.path();
+        let path = entry
+            .map_err(|e| format!("cannot read `{}`: {e}", dir.display()))?
+            .path();
         if path.is_dir() {
             collect(&path, files)?;
         } else if path.extension().is_some_and(|e| e == "yaml" || e == "yml") {
@@ -42,7 +44,10 @@ pub fn load(texts: &[(String, String)]) -> Result<Vec<SuiteScenario>, Vec<Scenar
                 Some(first) => errors.push(ScenarioError {
                     file: file.clone(),
                     field: "id".to_string(),
-                    message: format!("`{}` is also the id of {}; ids name output files and must be unique", scenario.id, first.file),
+                    message: format!(
+                        "`{}` is also the id of {}; ids name output files and must be unique",
+                        scenario.id, first.file
+                    ),
                 }),
                 None => suite.push(SuiteScenario {
                     file: file.clone(),

@@ -42,7 +42,11 @@ pub fn segments_intersect(a: P2, b: P2, c: P2, d: P2) -> bool {
         return true;
     }
     let on = |p: P2, q: P2, r: P2, side: f64| {
-        side == 0.0 && r[0] >= p[0].min(q[0]) && r[0] <= p[0].max(q[0]) && r[1] >= p[1].min(q[1]) && r[1] <= p[1].max(q[1])
+        side == 0.0
+            && r[0] >= p[0].min(q[0])
+            && r[0] <= p[0].max(q[0])
+            && r[1] >= p[1].min(q[1])
+            && r[1] <= p[1].max(q[1])
     };
     on(a, b, c, d1) || on(a, b, d, d2) || on(c, d, a, d3) || on(c, d, b, d4)
 }
@@ -118,7 +122,12 @@ impl Polygon {
     pub fn bbox(&self) -> Aabb {
         let init = Aabb::new(f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
         self.points.iter().fold(init, |b, p| {
-            Aabb::new(b.min[0].min(p[0]), b.min[1].min(p[1]), b.max[0].max(p[0]), b.max[1].max(p[1]))
+            Aabb::new(
+                b.min[0].min(p[0]),
+                b.min[1].min(p[1]),
+                b.max[0].max(p[0]),
+                b.max[1].max(p[1]),
+            )
         })
     }
 
@@ -143,7 +152,11 @@ impl Polygon {
                 ts.push(t);
             }
         }
-        let low = ts.iter().copied().filter(|t| *t <= 0.0).fold(f64::NEG_INFINITY, f64::max);
+        let low = ts
+            .iter()
+            .copied()
+            .filter(|t| *t <= 0.0)
+            .fold(f64::NEG_INFINITY, f64::max);
         let high = ts.iter().copied().filter(|t| *t > 0.0).fold(f64::INFINITY, f64::min);
         (low.is_finite() && high.is_finite()).then_some((low, high))
     }
@@ -186,7 +199,12 @@ impl Aabb {
 
     /// The four corners, counter-clockwise from `min`.
     pub fn corners(&self) -> [P2; 4] {
-        [self.min, [self.max[0], self.min[1]], self.max, [self.min[0], self.max[1]]]
+        [
+            self.min,
+            [self.max[0], self.min[1]],
+            self.max,
+            [self.min[0], self.max[1]],
+        ]
     }
 
     /// The centre.
@@ -297,7 +315,14 @@ mod tests {
         let (lo, hi) = square().chord([0.5, 1.0], [0.0, 1.0]).unwrap();
         assert!((lo + 1.0).abs() < 1e-12 && (hi - 1.0).abs() < 1e-12);
         // An L shape: the chord stops at the notch.
-        let l = Polygon::new(vec![[0.0, 0.0], [4.0, 0.0], [4.0, 1.0], [1.0, 1.0], [1.0, 3.0], [0.0, 3.0]]);
+        let l = Polygon::new(vec![
+            [0.0, 0.0],
+            [4.0, 0.0],
+            [4.0, 1.0],
+            [1.0, 1.0],
+            [1.0, 3.0],
+            [0.0, 3.0],
+        ]);
         let (lo, hi) = l.chord([2.0, 0.5], [1.0, 0.0]).unwrap();
         assert!((lo + 2.0).abs() < 1e-12 && (hi - 2.0).abs() < 1e-12);
         assert_eq!(l.chord([2.0, 2.0], [1.0, 0.0]), None);

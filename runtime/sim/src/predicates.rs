@@ -68,16 +68,33 @@ impl Evaluation {
 
 /// A predicate resolved against the world, ready to evaluate.
 enum Check<'a> {
-    Side { polygon: Polygon, centre: Option<&'a [[f64; 2]]>, side: RegionSide },
+    Side {
+        polygon: Polygon,
+        centre: Option<&'a [[f64; 2]]>,
+        side: RegionSide,
+    },
     AvoidRegion(Polygon),
     AvoidObject(Aabb),
     Pass(Aabb, PassSide),
-    MaxSpeed { bbox: Aabb, radius: f64, max: f64 },
-    MinSpeed { polygon: Polygon, min: f64 },
-    MaxSpeedIn { polygon: Polygon, max: f64 },
+    MaxSpeed {
+        bbox: Aabb,
+        radius: f64,
+        max: f64,
+    },
+    MinSpeed {
+        polygon: Polygon,
+        min: f64,
+    },
+    MaxSpeedIn {
+        polygon: Polygon,
+        max: f64,
+    },
     NoCollision(&'a World),
     Through(Aabb),
-    Reach { goal: P2, tolerance: f64 },
+    Reach {
+        goal: P2,
+        tolerance: f64,
+    },
 }
 
 /// Evaluates every predicate of the scenario on recorded samples.
@@ -125,7 +142,11 @@ pub fn evaluate(scenario: &Scenario, world: &World, samples: &[Sample]) -> Evalu
 /// Resolves the scenario's predicates (names were checked when it was loaded), adding
 /// `reach_goal` and `no_collision` when missing.
 fn resolve<'a>(s: &'a Scenario, world: &'a World) -> Vec<(String, Check<'a>)> {
-    let mut out: Vec<(String, Check<'a>)> = s.predicates.iter().filter_map(|p| Some((describe(p), check_of(s, world, p)?))).collect();
+    let mut out: Vec<(String, Check<'a>)> = s
+        .predicates
+        .iter()
+        .filter_map(|p| Some((describe(p), check_of(s, world, p)?)))
+        .collect();
     if !s.predicates.iter().any(|p| matches!(p, Predicate::ReachGoal { .. })) {
         let p = Predicate::ReachGoal {
             tolerance_m: crate::scenario::GOAL_TOLERANCE_M,
@@ -156,7 +177,11 @@ fn check_of<'a>(s: &'a Scenario, world: &'a World, p: &'a Predicate) -> Option<C
         Predicate::AvoidObject { object } => Check::AvoidObject(s.object(object)?.aabb()),
         Predicate::PassObject { object, side } => Check::Pass(s.object(object)?.aabb(), *side),
         Predicate::ThroughObject { object } => Check::Through(s.object(object)?.aabb()),
-        Predicate::MaxSpeedNear { object, radius_m, max_mps } => Check::MaxSpeed {
+        Predicate::MaxSpeedNear {
+            object,
+            radius_m,
+            max_mps,
+        } => Check::MaxSpeed {
             bbox: s.object(object)?.aabb(),
             radius: *radius_m,
             max: *max_mps,
@@ -187,7 +212,11 @@ pub fn describe(p: &Predicate) -> String {
         Predicate::AvoidObject { object } => format!("avoid_object({object})"),
         Predicate::PassObject { object, side: s } => format!("pass_object({object}, {})", pass(*s)),
         Predicate::ThroughObject { object } => format!("through_object({object})"),
-        Predicate::MaxSpeedNear { object, radius_m, max_mps } => {
+        Predicate::MaxSpeedNear {
+            object,
+            radius_m,
+            max_mps,
+        } => {
             format!("max_speed_near({object}, {radius_m} m, {max_mps} m/s)")
         }
         Predicate::MinSpeedIn { region, min_mps } => format!("min_speed_in({region}, {min_mps} m/s)"),
@@ -289,7 +318,10 @@ fn pass_verdict(b: &Aabb, side: PassSide, p: &Piece) -> Verdict {
     let left = [-p.dir[1], p.dir[0]];
     let rel = b.corners().map(|c| [c[0] - p.at[0], c[1] - p.at[1]]);
     let along = rel.map(|r| r[0] * p.dir[0] + r[1] * p.dir[1]);
-    let (a0, a1) = (along.iter().copied().fold(f64::INFINITY, f64::min), along.iter().copied().fold(f64::NEG_INFINITY, f64::max));
+    let (a0, a1) = (
+        along.iter().copied().fold(f64::INFINITY, f64::min),
+        along.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    );
     if !(a0 <= 0.0 && 0.0 <= a1) {
         return Verdict::NotApplicable;
     }

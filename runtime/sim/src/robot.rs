@@ -21,13 +21,6 @@ pub fn footprint_at(x: f64, y: f64, yaw: f64) -> OrientedRect {
     }
 }
 
-/// The radius of the circle around the SCOUT 2.0's footprint (0.58 m): planning with it,
-/// the rectangle clears everything the plan clears whatever the heading.
-pub fn circumscribed_radius() -> f64 {
-    let f = Footprint::SCOUT_2_0;
-    (f.length_m / 2.0).hypot(f.width_m / 2.0)
-}
-
 /// The resolution of the grid the shortest path is searched on, m.
 pub const SHORTEST_RESOLUTION_M: f64 = 0.05;
 
@@ -63,7 +56,10 @@ pub fn shortest_path_length(world: &World, start: P2, goal: P2) -> Option<f64> {
         goal: Point2::new(goal[0], goal[1]),
         off_map_goal: OffMapGoal::Refuse,
     };
-    let model = CostModel { neutral: 1.0, factor: 0.0 };
+    let model = CostModel {
+        neutral: 1.0,
+        factor: 0.0,
+    };
     let path = Planner::new().plan(&spat, &blocked, model, &request).ok()?;
     let mut points = smooth(&path, &spat, &blocked);
     // The path runs between cell centres: join the true start and goal to it.

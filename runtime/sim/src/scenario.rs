@@ -395,13 +395,27 @@ impl Scenario {
     /// The region a predicate names: by name, else by class when one region has it.
     pub fn region(&self, name: &str) -> Option<&Region> {
         let by_name = self.world.regions.iter().find(|r| r.name.as_deref() == Some(name));
-        by_name.or_else(|| unique(self.world.regions.iter().filter(|r| r.name.is_none() && r.class == name)))
+        by_name.or_else(|| {
+            unique(
+                self.world
+                    .regions
+                    .iter()
+                    .filter(|r| r.name.is_none() && r.class == name),
+            )
+        })
     }
 
     /// The object a predicate names: by name, else by class when one object has it.
     pub fn object(&self, name: &str) -> Option<&Object> {
         let by_name = self.world.objects.iter().find(|o| o.name.as_deref() == Some(name));
-        by_name.or_else(|| unique(self.world.objects.iter().filter(|o| o.name.is_none() && o.class == name)))
+        by_name.or_else(|| {
+            unique(
+                self.world
+                    .objects
+                    .iter()
+                    .filter(|o| o.name.is_none() && o.class == name),
+            )
+        })
     }
 
     /// The time allowed: `time_limit_s`, else 20 s + 3 x the human path's duration.

@@ -97,7 +97,10 @@ impl Rig {
     pub fn lidar(&mut self, world: &World, pose: &Pose) -> Vec<[f64; 3]> {
         let c = &self.config;
         // The real scan never repeats: each frame starts at another fraction of a step.
-        let (de, da) = (self.rng.f64() * c.elevation_step_deg, self.rng.f64() * c.azimuth_step_deg);
+        let (de, da) = (
+            self.rng.f64() * c.elevation_step_deg,
+            self.rng.f64() * c.azimuth_step_deg,
+        );
         let lidar_from_world = (world_from_base(pose) * self.calib.base_from_lidar()).inverse();
         let width = 360.0 / SECTORS as f64;
         let mut points = Vec::new();
@@ -144,7 +147,8 @@ impl Rig {
     /// The masks a segmenter prompted with `prompt` returns at `pose`: one per visible
     /// thing whose class `answers` maps to a phrase of the prompt, named by that phrase.
     pub fn camera(&self, world: &World, pose: &Pose, answers: &dyn Fn(&str) -> Option<String>) -> Vec<Detection> {
-        let world_from_camera = world_from_base(pose) * self.calib.base_from_lidar() * self.calib.camera_from_lidar().inverse();
+        let world_from_camera =
+            world_from_base(pose) * self.calib.base_from_lidar() * self.calib.camera_from_lidar().inverse();
         let camera_from_world = world_from_camera.inverse();
         let cuboids = world
             .camera
@@ -161,7 +165,10 @@ impl Rig {
             if d.class_name == GROUND {
                 detections.extend(self.ground_masks(world, &world_from_camera, &d.mask, answers));
             } else if let Some(phrase) = answers(&d.class_name) {
-                detections.push(Detection { class_name: phrase, ..d });
+                detections.push(Detection {
+                    class_name: phrase,
+                    ..d
+                });
             }
         }
         detections
@@ -220,7 +227,13 @@ impl Rig {
     }
 
     /// Where the ray through a pixel meets the ground, if it does.
-    fn ground_point(&self, world_from_camera: &Isometry3<f64>, origin: &Vector3<f64>, col: u32, row: u32) -> Option<[f64; 2]> {
+    fn ground_point(
+        &self,
+        world_from_camera: &Isometry3<f64>,
+        origin: &Vector3<f64>,
+        col: u32,
+        row: u32,
+    ) -> Option<[f64; 2]> {
         let ray = self.calib.ray_through(f64::from(col), f64::from(row))?;
         let dir = world_from_camera.rotation * Vector3::from(ray);
         if dir.z >= -1e-12 {

@@ -68,11 +68,18 @@ fn a_polygon_that_crosses_itself() {
 fn an_unknown_region_name() {
     let (field, message) = error(&GOOD.replace("region: road,", "region: avenue,"));
     assert_eq!(field, "predicates[0].region");
-    assert!(message.contains("`avenue`") && message.contains("known: `road`"), "{message}");
+    assert!(
+        message.contains("`avenue`") && message.contains("known: `road`"),
+        "{message}"
+    );
 }
 
 #[test]
 fn the_committed_schema_is_the_generated_one() {
     let committed = include_str!("../../../rules/scenarios/schema.json");
-    assert_eq!(committed, sim::schema::scenario_schema(), "regenerate with `normc eval --print-schema`");
+    assert_eq!(
+        committed,
+        sim::schema::scenario_schema(),
+        "regenerate with `normc eval --print-schema`"
+    );
 }

@@ -53,11 +53,17 @@ fn header(s: &Scenario) -> Check {
         fail("format", format!("is `{}`, expected `{SCENARIO_FORMAT}`", s.format))?;
     }
     if s.version != SCENARIO_VERSION {
-        fail("version", format!("version {} is not supported (expected {SCENARIO_VERSION})", s.version))?;
+        fail(
+            "version",
+            format!("version {} is not supported (expected {SCENARIO_VERSION})", s.version),
+        )?;
     }
     let ok = |c: char| c.is_ascii_alphanumeric() || c == '-' || c == '_';
     if s.id.is_empty() || !s.id.chars().all(ok) {
-        fail("id", format!("`{}` must be letters, digits, `-` or `_` (it names output files)", s.id))?;
+        fail(
+            "id",
+            format!("`{}` must be letters, digits, `-` or `_` (it names output files)", s.id),
+        )?;
     }
     Ok(())
 }
@@ -79,17 +85,26 @@ fn positive(field: &str, v: f64) -> Check {
 fn extent(s: &Scenario) -> Check {
     let [x0, y0, x1, y1] = s.world.extent;
     if ![x0, y0, x1, y1].iter().all(|v| v.is_finite()) || x0 >= x1 || y0 >= y1 {
-        return fail("world.extent", "must be [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
+        return fail(
+            "world.extent",
+            "must be [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax",
+        );
     }
     if (x1 - x0) * (y1 - y0) > 250_000.0 {
-        return fail("world.extent", "is larger than 250,000 m^2 (500 m x 500 m), the simulator's limit");
+        return fail(
+            "world.extent",
+            "is larger than 250,000 m^2 (500 m x 500 m), the simulator's limit",
+        );
     }
     Ok(())
 }
 
 fn polygon(field: &str, points: &[[f64; 2]]) -> Check {
     if points.len() < 3 {
-        return fail(field, format!("a polygon needs at least 3 vertices, found {}", points.len()));
+        return fail(
+            field,
+            format!("a polygon needs at least 3 vertices, found {}", points.len()),
+        );
     }
     for (k, p) in points.iter().enumerate() {
         finite_point(&format!("{field}[{k}]"), *p)?;
@@ -109,7 +124,10 @@ fn polygon(field: &str, points: &[[f64; 2]]) -> Check {
         );
     }
     if poly.signed_area().abs() < 1e-9 {
-        return fail(field, "the polygon has no area (its vertices are collinear or repeated)");
+        return fail(
+            field,
+            "the polygon has no area (its vertices are collinear or repeated)",
+        );
     }
     Ok(())
 }
@@ -137,7 +155,10 @@ fn object(i: usize, o: &super::Object) -> Check {
         );
     }
     if !(o.height.is_finite() && o.height >= 0.0) {
-        return fail(format!("{field}.height"), format!("must be 0 or more metres, found {}", o.height));
+        return fail(
+            format!("{field}.height"),
+            format!("must be 0 or more metres, found {}", o.height),
+        );
     }
     if o.class.trim().is_empty() {
         return fail(format!("{field}.class"), "an object needs a class");
@@ -176,7 +197,12 @@ fn solids(s: &Scenario) -> Vec<(String, Solid)> {
         (format!("wall{name} (world.walls[{i}])"), Solid::Wall(w.polygon()))
     });
     let objects = s.world.objects.iter().enumerate().filter(|(_, o)| !o.traversable);
-    let objects = objects.map(|(i, o)| (format!("object `{}` (world.objects[{i}])", o.label()), Solid::Object(o.aabb())));
+    let objects = objects.map(|(i, o)| {
+        (
+            format!("object `{}` (world.objects[{i}])", o.label()),
+            Solid::Object(o.aabb()),
+        )
+    });
     walls.chain(objects).collect()
 }
 
@@ -225,23 +251,46 @@ fn task(s: &Scenario) -> Check {
 fn human_path(s: &Scenario) -> Check {
     let path = &s.human_path;
     if path.is_empty() {
-        return fail("human_path", "the human reference path is empty: give the operator's [x, y, speed_mps] waypoints");
+        return fail(
+            "human_path",
+            "the human reference path is empty: give the operator's [x, y, speed_mps] waypoints",
+        );
     }
     if path.len() < 2 {
         return fail("human_path", "the human reference path needs at least 2 waypoints");
     }
     for (k, w) in path.iter().enumerate() {
         if !w.iter().all(|v| v.is_finite()) || w[2] < 0.0 {
-            return fail(format!("human_path[{k}]"), "a waypoint is [x, y, speed_mps] with finite numbers and a speed of 0 or more");
+            return fail(
+                format!("human_path[{k}]"),
+                "a waypoint is [x, y, speed_mps] with finite numbers and a speed of 0 or more",
+            );
         }
     }
     let ends = [
-        ("human_path[0]", [path[0][0], path[0][1]], [s.robot.start.x, s.robot.start.y], "start"),
-        ("human_path", [path[path.len() - 1][0], path[path.len() - 1][1]], s.robot.goal, "goal"),
+        (
+            "human_path[0]",
+            [path[0][0], path[0][1]],
+            [s.robot.start.x, s.robot.start.y],
+            "start",
+        ),
+        (
+            "human_path",
+            [path[path.len() - 1][0], path[path.len() - 1][1]],
+            s.robot.goal,
+            "goal",
+        ),
     ];
     for (field, p, q, what) in ends {
         if distance(p, q) > super::GOAL_TOLERANCE_M {
-            return fail(field, format!("the human path must begin at the start and end at the goal: {} is {:.2} m from the {what}", show(p), distance(p, q)));
+            return fail(
+                field,
+                format!(
+                    "the human path must begin at the start and end at the goal: {} is {:.2} m from the {what}",
+                    show(p),
+                    distance(p, q)
+                ),
+            );
         }
     }
     if path.iter().skip(1).all(|w| w[2] == 0.0) {
@@ -272,7 +321,10 @@ fn sentence(field: &str, text: &str) -> Check {
         return fail(field, "an instruction is empty");
     }
     if text.contains(['\n', '[', ']', '#']) {
-        return fail(field, "an instruction is one line without `[`, `]` or `#` (they mean sections and comments)");
+        return fail(
+            field,
+            "an instruction is one line without `[`, `]` or `#` (they mean sections and comments)",
+        );
     }
     Ok(())
 }
@@ -286,7 +338,11 @@ fn unknown(s: &Scenario, what: &str, name: &str) -> String {
     if what.contains("object") {
         known.extend(s.world.objects.iter().map(|o| o.label().to_string()));
     }
-    let known = if known.is_empty() { "none".to_string() } else { known.join("`, `") };
+    let known = if known.is_empty() {
+        "none".to_string()
+    } else {
+        known.join("`, `")
+    };
     format!("no {what} is named `{name}` (a name, or a class only one of them has); known: `{known}`")
 }
 
@@ -309,8 +365,14 @@ fn predicate(s: &Scenario, field: &str, p: &Predicate) -> Check {
             region(r)?;
             positive(&format!("{field}.max_mps"), *max_mps)
         }
-        Predicate::AvoidObject { object: o } | Predicate::PassObject { object: o, .. } | Predicate::ThroughObject { object: o } => object(o),
-        Predicate::MaxSpeedNear { object: o, radius_m, max_mps } => {
+        Predicate::AvoidObject { object: o }
+        | Predicate::PassObject { object: o, .. }
+        | Predicate::ThroughObject { object: o } => object(o),
+        Predicate::MaxSpeedNear {
+            object: o,
+            radius_m,
+            max_mps,
+        } => {
             object(o)?;
             positive(&format!("{field}.radius_m"), *radius_m)?;
             positive(&format!("{field}.max_mps"), *max_mps)
