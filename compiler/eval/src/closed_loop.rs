@@ -407,7 +407,9 @@ fn plan(
     match planner.plan_layers(layers, params, &request) {
         Ok(path) => Some(path),
         Err(PlanError::GoalBlocked { .. } | PlanError::NoConnection { .. }) => {
-            for border in border_candidates(layers, goal) {
+            let reached = reachable(layers, [pose.x, pose.y]);
+            let candidates = border_candidates(layers, goal).into_iter();
+            for border in candidates.filter(|b| reached(b)) {
                 if let Ok(mut path) = planner.plan_layers(
                     layers,
                     params,
@@ -424,6 +426,32 @@ fn plan(
         }
         Err(_) => None,
     }
+}
+
+/// Which cells the planner can reach from `start`: a flood fill over the cells that are
+/// neither blocked nor lethal, 4-connected as A* without corner cutting is. A border
+/// cell out of reach is not searched for (a failed search visits every reachable cell).
+fn reachable(layers: &Layers, start: [f64; 2]) -> impl Fn(&Point2<f64>) -> bool {
+    let spec = *layers.spat.spec();
+    let (w, h) = (spec.width, spec.height);
+    let mut seen = vec![false; w * h];
+    let free = |x: usize, y: usize| {
+        let clear = layers.blocked.as_ref().is_some_and(|b| b.get(x, y) == Some(false));
+        clear && layers.spat.get(x, y).is_some_and(|c| c < 255)
+    };
+    if let Some((sx, sy)) = spec.cell_of(Point2::new(start[0], start[1])) {
+        let mut stack = vec![(sx, sy)];
+        seen[sy * w + sx] = true;
+        while let Some((x, y)) = stack.pop() {
+            for (nx, ny) in [(x.wrapping_sub(1), y), (x + 1, y), (x, y.wrapping_sub(1)), (x, y + 1)] {
+                if nx < w && ny < h && !seen[ny * w + nx] && free(nx, ny) {
+                    seen[ny * w + nx] = true;
+                    stack.push((nx, ny));
+                }
+            }
+        }
+    }
+    move |p: &Point2<f64>| spec.cell_of(*p).is_some_and(|(x, y)| seen[y * w + x])
 }
 
 /// Border cells tried when the goal cannot be reached.
