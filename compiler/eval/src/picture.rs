@@ -97,7 +97,9 @@ fn draw_mosaic(canvas: &mut Canvas, view: &View, out: &RunOutput) {
             };
             let corner = [m.spec.origin[0] + ix as f64 * r, m.spec.origin[1] + (iy + 1) as f64 * r];
             let (px, py) = view.px(corner);
-            canvas.fill_rect(px as i64, py as i64, side, side, color_of(LayerKind::Cost, *v, true));
+            // One pixel of overlap, so rounding leaves no gap between cells.
+            let (x, y) = (px.floor() as i64, py.floor() as i64);
+            canvas.fill_rect(x, y, side + 1, side + 1, color_of(LayerKind::Cost, *v, true));
         }
     }
 }
