@@ -45,21 +45,10 @@ fn replayed_llm() -> LlmBackend {
     LlmBackend::new(config).expect("the replay configuration is valid")
 }
 
-/// Returns the one instruction of an entry's corpus source.
-fn instruction(entry: &CorpusEntry) -> nl::Instruction {
-    let file = nl::instructions::split(&corpus::source(std::slice::from_ref(entry)).text);
-    file.instructions
-        .into_iter()
-        .next()
-        .expect("a corpus entry is one instruction")
-}
-
-/// Parses every entry on its own, as the live run did.
+/// Runs every entry on its own through a back end and the checker (the pipeline), as the
+/// corpus tests do, so the checker's refusals (S201, S202) count.
 fn each(entries: &[CorpusEntry], backend: &mut dyn Backend) -> Vec<SentenceResult> {
-    entries
-        .iter()
-        .map(|e| backend.parse(&[instruction(e)], &ctx()).remove(0))
-        .collect()
+    corpus::evaluate(entries, backend, &ctx()).0
 }
 
 fn scoring(refusals: Refusals) -> Scoring {
