@@ -5,7 +5,7 @@
 //! frame, so objects aggregate and keep their identity across frames.
 
 use crate::args::{Cli, GroundArgs};
-use crate::io::{errln, outln, read_text, write_output, CliError, ExitStatus, Input};
+use crate::io::{errln, outln, read_structured, read_text, write_output, CliError, ExitStatus, Input};
 use perception::cloud::read_cloud_file;
 use perception::http::GroundedSam2Http;
 use perception::pngmask::read_mask_legend;
@@ -189,15 +189,6 @@ fn report(perception: &Perception, frame: &Frame, name: &Path) {
 fn write_frame(frame: &Frame, path: &Path) -> Result<(), CliError> {
     let text = serde_json::to_string_pretty(frame).map_err(|e| CliError::new(e.to_string()))?;
     write_output(Some(path), &(text + "\n"))
-}
-
-/// Reads a YAML or JSON file, refusing nesting no input of normnav needs before the parser
-/// sees it (the parser's time is quadratic in the depth).
-fn read_structured(path: &Path, kind: Input) -> Result<String, CliError> {
-    let text = read_text(path, kind)?;
-    runtime::input::check_nesting(&text, runtime::input::MAX_NESTING)
-        .map_err(|e| CliError::new(format!("`{}`: {e}", path.display())))?;
-    Ok(text)
 }
 
 /// One line of `frames.csv`.

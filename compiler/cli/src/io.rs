@@ -172,6 +172,15 @@ pub fn read_text(path: &Path, kind: Input) -> Result<String, CliError> {
     decode(read_limited(file, kind, &name)?, &name)
 }
 
+/// Reads a YAML or JSON file as [`read_text`] does, refusing nesting no input of normnav
+/// needs before any parser sees it (the YAML parser's time is quadratic in the depth).
+pub fn read_structured(path: &Path, kind: Input) -> Result<String, CliError> {
+    let text = read_text(path, kind)?;
+    runtime::input::check_nesting(&text, runtime::input::MAX_NESTING)
+        .map_err(|e| CliError::new(format!("`{}`: {e}", path.display())))?;
+    Ok(text)
+}
+
 /// Reads at most the limit of `kind`, and fails past it.
 fn read_limited(reader: impl Read, kind: Input, name: &str) -> Result<Vec<u8>, CliError> {
     let limit = limit_of(kind);

@@ -133,9 +133,7 @@ pub fn render(cli: &Cli, args: &RenderArgs) -> Result<ExitStatus, CliError> {
 }
 
 fn load_path(path: &Path) -> Result<Vec<[f64; 2]>, CliError> {
-    let text = read_text(path, Input::Path)?;
-    runtime::input::check_nesting(&text, runtime::input::MAX_NESTING)
-        .map_err(|e| CliError::new(format!("`{}`: {e}", path.display())))?;
+    let text = crate::io::read_structured(path, Input::Path)?;
     let parsed: Result<Vec<[f64; 2]>, String> = if text.trim_start().starts_with('[') {
         serde_json::from_str(&text).map_err(|e| e.to_string())
     } else {

@@ -94,33 +94,32 @@ pub fn dsl(results: &[SentenceResult]) -> Dsl {
         }
         for tuple in &result.rules {
             if let Some(decl) = declaration(tuple).filter(|d| !declared.contains(d)) {
-                let start = out.text.len();
-                out.text.push_str(&decl);
-                out.origins.push(Origin {
-                    span: Span::new(start, out.text.len()),
-                    line,
-                    result: index,
-                });
-                out.text.push('\n');
-                line += 1;
+                out.push_line(&decl, &mut line, index);
                 declared.push(decl);
             }
-            let start = out.text.len();
-            out.text.push_str(&rule_line(tuple, Some(&result.instruction.sentence)));
-            out.origins.push(Origin {
-                span: Span::new(start, out.text.len()),
-                line,
-                result: index,
-            });
-            out.text.push('\n');
-            line += 1;
+            out.push_line(&rule_line(tuple, Some(&result.instruction.sentence)), &mut line, index);
         }
     }
     out
 }
 
+impl Dsl {
+    /// Appends one line generated for result `result`, with its origin.
+    fn push_line(&mut self, text: &str, line: &mut u32, result: usize) {
+        let start = self.text.len();
+        self.text.push_str(text);
+        self.origins.push(Origin {
+            span: Span::new(start, self.text.len()),
+            line: *line,
+            result,
+        });
+        self.text.push('\n');
+        *line += 1;
+    }
+}
+
 /// Returns the class declaration a tuple carries: `class cobblestones: region`.
-fn declaration(tuple: &Tuple) -> Option<String> {
+pub(crate) fn declaration(tuple: &Tuple) -> Option<String> {
     let object = tuple.object.as_deref()?;
     Some(format!("class {object}: {}", tuple.kind?.phrase()))
 }

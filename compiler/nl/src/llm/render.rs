@@ -55,10 +55,9 @@ pub fn raw_rule_line(rule: &RawRule, ontology: &Ontology, scope: Scope, sentence
         raw_rule_body(rule, ontology),
         crate::emit::quote(sentence)
     );
-    let object = rule.object.as_deref().and_then(|o| resolve_object(ontology, o));
-    match (object, declared_kind(rule, ontology)) {
-        (Some(object), Some(kind)) => format!("class {object}: {}\n{line}", kind.phrase()),
-        _ => line,
+    match crate::emit::declaration(&tuple_as_given(rule, ontology, scope)) {
+        Some(decl) => format!("{decl}\n{line}"),
+        None => line,
     }
 }
 
@@ -75,13 +74,12 @@ fn declared_kind(rule: &RawRule, ontology: &Ontology) -> Option<Kind> {
 /// Returns rule lines for tuples, each unknown class's declaration before its first rule.
 pub fn tuple_lines(tuples: &[Tuple], sentence: &str) -> String {
     let mut out = String::new();
-    let mut declared: Vec<&str> = Vec::new();
+    let mut declared: Vec<String> = Vec::new();
     for t in tuples {
-        if let (Some(object), Some(kind)) = (t.object.as_deref(), t.kind) {
-            if !declared.contains(&object) {
-                out.push_str(&format!("class {object}: {}\n", kind.phrase()));
-                declared.push(object);
-            }
+        if let Some(decl) = crate::emit::declaration(t).filter(|d| !declared.contains(d)) {
+            out.push_str(&decl);
+            out.push('\n');
+            declared.push(decl);
         }
         out.push_str(&rule_line(t, sentence));
         out.push('\n');
