@@ -374,3 +374,57 @@ fn planning_on_a_tick_needs_its_planning_space_and_keeps_out_of_it() {
         .filter(|p| (1.0..=2.0).contains(&p[0]))
         .all(|p| p[1] > 0.5));
 }
+
+#[test]
+fn a_blocked_start_escapes_by_the_shortest_way_and_not_through_a_wall() {
+    // A 20 x 20 map: a lethal band (a forbidden region) over x in 0..10; the robot at
+    // (8, 10), inside it, 2 cells from its edge; and a wall of lethal cells at x = 12,
+    // with the cells at x = 11 and 13 blocked (within the robot radius of the wall).
+    let s = spec(20, 20);
+    let (mut spat, mut blocked) = open(20, 20);
+    for y in 0..20 {
+        for x in 0..10 {
+            *spat.get_mut(x, y).expect("on the map") = 255;
+        }
+        *spat.get_mut(12, y).expect("on the map") = 255;
+        *blocked.get_mut(11, y).expect("on the map") = true;
+        *blocked.get_mut(13, y).expect("on the map") = true;
+    }
+    for y in 0..20 {
+        *blocked.get_mut(12, y).expect("on the map") = true;
+        for x in 0..10 {
+            *blocked.get_mut(x, y).expect("on the map") = true;
+        }
+    }
+    let out = runtime::planner::escape::escape(&spat, &blocked, centre(&s, (8, 10)), 1.5).expect("a way out");
+    assert_eq!(out.cells.first(), Some(&[8, 10]));
+    assert_eq!(
+        out.cells.last(),
+        Some(&[10, 10]),
+        "straight out to the nearest free cell"
+    );
+    assert_eq!(out.lethal_cells, 2, "the start and the cell beside it");
+    assert!((out.length_m - 2.0 * R).abs() < 1e-9);
+    // Beside the wall, on a blocked cell: out on the near side, never across the wall.
+    let out = runtime::planner::escape::escape(&spat, &blocked, centre(&s, (13, 5)), 1.5).expect("a way out");
+    assert_eq!(out.cells.last(), Some(&[14, 5]));
+    assert_eq!(out.lethal_cells, 0);
+    // Nothing free within reach: the typed refusal.
+    let (spat, blocked) = (Grid::filled(s, 255u8), Grid::filled(s, true));
+    assert!(matches!(
+        runtime::planner::escape::escape(&spat, &blocked, centre(&s, (3, 3)), 1.5),
+        Err(PlanError::StartBlocked { cell: [3, 3] })
+    ));
+    // A free start is its own way out; bad input gets its reason.
+    let (spat, blocked) = open(20, 20);
+    let out = runtime::planner::escape::escape(&spat, &blocked, centre(&s, (3, 3)), 1.5).expect("free");
+    assert_eq!(out.cells, [[3, 3]]);
+    assert!(matches!(
+        runtime::planner::escape::escape(&spat, &blocked, Point2::new(f64::NAN, 0.0), 1.5),
+        Err(PlanError::NonFinite { .. })
+    ));
+    assert!(matches!(
+        runtime::planner::escape::escape(&spat, &blocked, Point2::new(100.0, 0.0), 1.5),
+        Err(PlanError::StartOffMap { .. })
+    ));
+}

@@ -14,6 +14,7 @@ use nalgebra::Point2;
 use runtime::command::{Platform, Twist};
 use runtime::drive::{DriveConfig, Follower};
 use runtime::frame::{Pose, RollingWindow};
+use runtime::planner::escape::DEFAULT_MAX_ESCAPE_M;
 use runtime::planner::{OffMapGoal, PlanError, PlanRequest, PlannedPath, Planner};
 use runtime::profile::{speed_profile, ProfileConfig, SpeedProfile};
 use runtime::{Layers, Runtime, RuntimeConfig};
@@ -423,6 +424,20 @@ fn plan(
                 }
             }
             None
+        }
+        // A rule or an obstacle appeared under or beside the robot: leave by the
+        // shortest way (`Planner::escape`), then on to the goal from the free cell.
+        Err(PlanError::StartBlocked { .. }) => {
+            let way = planner
+                .escape_path(layers, params, request.start, DEFAULT_MAX_ESCAPE_M)
+                .ok()?;
+            let &[x, y] = way.points.last()?;
+            // The way ends on a free cell, so this plan does not come back here.
+            let from = Pose { x, y, ..*pose };
+            match plan(planner, layers, params, &from, goal) {
+                Some(rest) => Some(way.then(rest)),
+                None => Some(way),
+            }
         }
         Err(_) => None,
     }

@@ -353,7 +353,9 @@ impl Perception {
         let points = self.obstacles();
         stats.obstacles = points.len();
         self.find_instances(detections, &mut stats);
-        stats.tracks = self.tracker.update(self.tick, &self.instances);
+        let classes = &self.classes;
+        let region = |class| classes.kind(class) == Some(Kind::Region);
+        stats.tracks = self.tracker.update_with(self.tick, &self.instances, region);
         self.tick += 1;
         self.stats = stats;
         Ok(Frame {

@@ -12,6 +12,15 @@
 //! `iou_threshold`), greedily from the largest overlap, each track and instance at most
 //! once; an instance matching none starts a track with a new id. A track not seen for
 //! `expire_after` ticks, or whose window holds no box any more, expires.
+//!
+//! Regions (road, grass, a construction zone) are ground that does not move, and the
+//! camera stops seeing the part the robot drives onto or past: a region kept only for
+//! `T` frames would vanish under the robot, so a region whose rule says "never enter" or
+//! "slow down here" would stop applying exactly where it matters. A region's track
+//! keeps `region_window` frames and expires after `region_expire_after` unseen ticks
+//! (both 300, 30 s at 10 Hz, by default). This goes beyond the paper, which aggregates
+//! every object over the same `T`; setting both to `window` and `expire_after` gives
+//! the paper's behaviour.
 
 use std::collections::VecDeque;
 
@@ -25,6 +34,10 @@ pub struct TrackConfig {
     pub expire_after: usize,
     /// Least intersection over union of the BEV boxes for a match (default 0.1).
     pub iou_threshold: f64,
+    /// Frames aggregated per region (default 300; `window` is the paper's behaviour).
+    pub region_window: usize,
+    /// Ticks without a detection after which a region's track expires (default 300).
+    pub region_expire_after: usize,
 }
 
 impl Default for TrackConfig {
@@ -33,15 +46,41 @@ impl Default for TrackConfig {
             window: 10,
             expire_after: 10,
             iou_threshold: 0.1,
+            region_window: 300,
+            region_expire_after: 300,
         }
     }
 }
 
 impl TrackConfig {
+    /// The paper's tracking: regions are kept as long as any other object.
+    pub fn paper() -> Self {
+        let d = Self::default();
+        Self {
+            region_window: d.window,
+            region_expire_after: d.expire_after,
+            ..d
+        }
+    }
+
+    /// `(window, expire_after)` of a track.
+    fn horizon(&self, region: bool) -> (u64, u64) {
+        match region {
+            true => (self.region_window as u64, self.region_expire_after as u64),
+            false => (self.window as u64, self.expire_after as u64),
+        }
+    }
+
     /// Checks that every value is usable.
     pub fn validate(&self) -> Result<(), String> {
-        if self.window == 0 || self.expire_after == 0 {
-            return Err("the aggregation window and expire_after must be at least 1 frame".into());
+        let spans = [
+            self.window,
+            self.expire_after,
+            self.region_window,
+            self.region_expire_after,
+        ];
+        if spans.contains(&0) {
+            return Err("the aggregation windows and expiry times must be at least 1 frame".into());
         }
         if !(0.0..=1.0).contains(&self.iou_threshold) {
             return Err(format!(
@@ -79,14 +118,19 @@ pub struct Track {
     pub last_seen: u64,
     /// Tick of the first detection.
     pub first_seen: u64,
+    /// Whether the track is a region's (kept longer, see the module's documentation).
+    pub region: bool,
     /// `(tick, box, points)` of each frame in the window that saw it.
     window: VecDeque<(u64, [f64; 4], usize)>,
+    /// The union of the window's boxes, kept up to date by [`Tracker::update_with`] (a
+    /// region's window holds up to hundreds of boxes, and matching reads it per pair).
+    union: Option<[f64; 4]>,
 }
 
 impl Track {
     /// The BEV box of every point of the window, `None` when the window is empty.
     pub fn bbox(&self) -> Option<[f64; 4]> {
-        self.window.iter().map(|&(_, b, _)| b).reduce(union)
+        self.union
     }
 
     /// Points aggregated over the window.
@@ -97,6 +141,13 @@ impl Track {
     /// Frames of the window that saw the object.
     pub fn frames(&self) -> usize {
         self.window.len()
+    }
+}
+
+impl Track {
+    /// Recomputes the union after frames left the window.
+    fn refresh(&mut self) {
+        self.union = self.window.iter().map(|&(_, b, _)| b).reduce(union);
     }
 }
 
@@ -141,12 +192,24 @@ impl Tracker {
         self.tracks.clear();
     }
 
-    /// Adds tick `tick`'s instances (ticks must not decrease).
+    /// Adds tick `tick`'s instances (ticks must not decrease), every class tracked as
+    /// an object (none as a region).
     pub fn update(&mut self, tick: u64, instances: &[Instance]) -> TrackStats {
-        let oldest = tick.saturating_sub(self.config.window as u64 - 1);
+        self.update_with(tick, instances, |_| false)
+    }
+
+    /// Adds tick `tick`'s instances (ticks must not decrease); `region(class)` says which
+    /// classes are regions.
+    pub fn update_with(&mut self, tick: u64, instances: &[Instance], region: impl Fn(usize) -> bool) -> TrackStats {
         for track in &mut self.tracks {
+            let (window, _) = self.config.horizon(track.region);
+            let oldest = tick.saturating_sub(window - 1);
+            let before = track.window.len();
             while track.window.front().is_some_and(|&(t, _, _)| t < oldest) {
                 track.window.pop_front();
+            }
+            if track.window.len() != before {
+                track.refresh();
             }
         }
         let mut stats = TrackStats::default();
@@ -156,6 +219,7 @@ impl Tracker {
             match track.and_then(|t| self.tracks.get_mut(t)) {
                 Some(track) => {
                     track.window.push_back(entry);
+                    track.union = Some(track.union.map_or(instance.bbox, |u| union(u, instance.bbox)));
                     track.last_seen = tick;
                     track.score = instance.score;
                     stats.matched += 1;
@@ -167,7 +231,9 @@ impl Tracker {
                         score: instance.score,
                         last_seen: tick,
                         first_seen: tick,
+                        region: region(instance.class),
                         window: VecDeque::from([entry]),
+                        union: Some(instance.bbox),
                     });
                     self.next_id += 1;
                     stats.started += 1;
@@ -175,9 +241,9 @@ impl Tracker {
             }
         }
         let before = self.tracks.len();
-        let expire = self.config.expire_after as u64;
+        let config = self.config;
         self.tracks
-            .retain(|t| !t.window.is_empty() && tick - t.last_seen < expire);
+            .retain(|t| !t.window.is_empty() && tick - t.last_seen < config.horizon(t.region).1);
         stats.expired = before - self.tracks.len();
         stats
     }
@@ -260,6 +326,7 @@ mod tests {
             window: 3,
             expire_after: 2,
             iou_threshold: 0.1,
+            ..TrackConfig::default()
         });
         tracker.update(0, &[instance(0, [0.0, 0.0, 2.0, 1.0])]);
         tracker.update(
@@ -280,6 +347,43 @@ mod tests {
         let stats = tracker.update(5, &[]);
         assert_eq!(stats.expired, 1);
         assert!(tracker.tracks().is_empty());
+    }
+
+    #[test]
+    fn a_region_out_of_view_is_kept_longer_than_an_object() {
+        let config = TrackConfig {
+            window: 2,
+            expire_after: 2,
+            region_window: 5,
+            region_expire_after: 5,
+            ..TrackConfig::default()
+        };
+        let mut tracker = Tracker::new(config);
+        // Class 0 is a region (a lawn), class 1 an object (a bin); both seen at ticks 0 and 1.
+        let seen = [instance(0, [0.0, 0.0, 4.0, 2.0]), instance(1, [5.0, 0.0, 6.0, 1.0])];
+        let region = |class| class == 0;
+        tracker.update_with(0, &seen, region);
+        tracker.update_with(1, &[instance(0, [2.0, 0.0, 6.0, 2.0]), seen[1]], region);
+        tracker.update_with(3, &[], region);
+        let kept: Vec<(usize, Option<[f64; 4]>)> = tracker.tracks().iter().map(|t| (t.class, t.bbox())).collect();
+        assert_eq!(
+            kept,
+            [(0, Some([0.0, 0.0, 6.0, 2.0]))],
+            "the bin expired, the lawn did not"
+        );
+        tracker.update_with(5, &[], region);
+        assert_eq!(
+            tracker.tracks()[0].bbox(),
+            Some([2.0, 0.0, 6.0, 2.0]),
+            "tick 0 left the window"
+        );
+        tracker.update_with(6, &[], region);
+        assert!(tracker.tracks().is_empty(), "unseen for five ticks");
+        // The paper's tracking treats the lawn like the bin.
+        let mut paper = Tracker::new(TrackConfig::paper());
+        paper.update_with(0, &seen, region);
+        paper.update_with(10, &[], region);
+        assert!(paper.tracks().is_empty());
     }
 
     #[test]

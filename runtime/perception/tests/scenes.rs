@@ -170,6 +170,7 @@ fn frames_aggregate_with_their_poses_and_a_parked_car_keeps_its_identity() {
             window: 3,
             expire_after: 2,
             iou_threshold: 0.1,
+            ..TrackConfig::default()
         },
         ..PerceptionConfig::default()
     };

@@ -17,11 +17,13 @@
 //! size allocates only the returned path.
 
 pub mod cost;
+pub mod escape;
 pub mod radix;
 pub mod search;
 pub mod smooth;
 
 pub use cost::CostModel;
+pub use escape::Escape;
 
 use crate::grid::{Grid, GridSpec};
 use crate::output::Layers;
@@ -85,6 +87,22 @@ impl PlannedPath {
     /// Returns the path's points as `Point2`.
     pub fn polyline(&self) -> Vec<Point2<f64>> {
         self.points.iter().map(|&[x, y]| Point2::new(x, y)).collect()
+    }
+
+    /// This path followed by `rest`, which starts where this one ends (an escape from a
+    /// blocked start, then the plan from the free cell): cells and points joined without
+    /// repeating the shared one, costs, lengths and expansions added, the goal `rest`'s.
+    pub fn then(mut self, rest: PlannedPath) -> PlannedPath {
+        let shared = usize::from(self.cells.last() == rest.cells.first());
+        self.cells.extend(rest.cells.into_iter().skip(shared));
+        self.points.extend(rest.points.into_iter().skip(shared));
+        self.cost += rest.cost;
+        self.cost_fixed += rest.cost_fixed;
+        self.length_m += rest.length_m;
+        self.expansions += rest.expansions;
+        self.requested_goal = rest.requested_goal;
+        self.goal_projected = rest.goal_projected;
+        self
     }
 }
 
