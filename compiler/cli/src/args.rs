@@ -426,6 +426,10 @@ pub struct EvalArgs {
     /// Write no pictures.
     #[arg(long)]
     pub no_pictures: bool,
+    /// Record every tick of the run (costmaps, path, pose, speeds) as an MCAP file; the
+    /// selection must be one run: one scenario file and one method.
+    #[arg(long, value_name = "FILE.mcap")]
+    pub record: Option<PathBuf>,
     /// List the methods and exit.
     #[arg(long)]
     pub list_methods: bool,

@@ -36,6 +36,14 @@ pub fn eval(args: &EvalArgs) -> Result<ExitStatus, CliError> {
             return Ok(ExitStatus::Failure);
         }
     };
+    if let Some(record) = &args.record {
+        eval::bench::check_one_run(suite.len(), methods.len(), record).map_err(|e| {
+            CliError::new(e).with_help(format!(
+                "for example `normc eval SCENARIO.yaml --methods normnav --record {} --out DIR`",
+                record.display()
+            ))
+        })?;
+    }
     std::fs::create_dir_all(out).map_err(|e| CliError::new(format!("cannot create `{}`: {e}", out.display())))?;
     let settings = Settings {
         seed: args.seed,
@@ -43,6 +51,7 @@ pub fn eval(args: &EvalArgs) -> Result<ExitStatus, CliError> {
         rig: Default::default(),
         llm_replay: args.llm_replay.clone(),
         pictures: (!args.no_pictures).then(|| out.join("pictures")),
+        record: args.record.clone(),
     };
     let progress = Progress::new(suite.len() * methods.len());
     let runs = run_suite(&suite, &methods, &settings, &|r| progress.done(r)).map_err(CliError::new)?;

@@ -99,3 +99,73 @@ fn a_suite_run_writes_the_table_and_its_files_the_same_for_a_seed() {
     };
     assert_eq!(run("eval-tiny-a", "1"), run("eval-tiny-b", "2"));
 }
+
+#[test]
+fn record_refuses_a_selection_of_several_runs_before_running_anything() {
+    let dir = scratch("eval-record-many");
+    std::fs::write(dir.join("tiny.yaml"), SCENE).unwrap();
+    let out = scratch("eval-record-many-out");
+    let mcap = out.join("run.mcap");
+    let o = normc(&[
+        "eval",
+        dir.join("tiny.yaml").to_str().unwrap(),
+        "--methods",
+        "geometric,normnav",
+        "--record",
+        mcap.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code(&o), 2, "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(
+        err.contains("records one run, and this selection has 2 (1 scenario x 2 methods)"),
+        "{err}"
+    );
+    assert!(err.contains("--methods"), "{err}");
+    assert!(!mcap.exists() && !out.join("table.md").exists());
+}
+
+#[test]
+fn record_writes_one_run_as_mcap_beside_the_usual_files() {
+    let dir = scratch("eval-record-one");
+    std::fs::write(dir.join("tiny.yaml"), SCENE).unwrap();
+    let out = scratch("eval-record-one-out");
+    let mcap = out.join("rec/tiny.mcap");
+    let o = normc(&[
+        "eval",
+        dir.join("tiny.yaml").to_str().unwrap(),
+        "--methods",
+        "normnav",
+        "--record",
+        mcap.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    assert!(out.join("results.json").exists());
+    let bytes = std::fs::read(&mcap).unwrap();
+    let magic = [0x89, b'M', b'C', b'A', b'P', b'0', b'\r', b'\n'];
+    assert_eq!(bytes[..8], magic);
+    assert_eq!(bytes[bytes.len() - 8..], magic);
+    // The channel records sit uncompressed in the summary; the run's tick count is in the metadata.
+    let text = String::from_utf8_lossy(&bytes);
+    for topic in [
+        "/costmap/spatial",
+        "/costmap/kinematic",
+        "/plan",
+        "/robot/pose",
+        "/speed",
+    ] {
+        assert!(text.contains(topic), "{topic}");
+    }
+    let results: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("results.json")).unwrap()).unwrap();
+    let ticks = results["runs"][0]["ticks"].as_u64().unwrap();
+    // The metadata record (never in a compressed chunk) maps `ticks` to the count:
+    // the key and the value each a u32 length and the bytes.
+    let digits = ticks.to_string();
+    let mut entry = b"\x05\0\0\0ticks".to_vec();
+    entry.extend_from_slice(&(digits.len() as u32).to_le_bytes());
+    entry.extend_from_slice(digits.as_bytes());
+    assert!(bytes.windows(entry.len()).any(|w| w == entry), "ticks {ticks}");
+}

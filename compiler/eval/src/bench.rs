@@ -6,6 +6,7 @@ use crate::closed_loop::{End, Run, RunConfig, RunOutput};
 use crate::methods::Method;
 use crate::picture;
 use crate::program::Compiler;
+use crate::record::{self, RunInfo};
 use crate::score::{score, Score};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -37,6 +38,9 @@ pub struct Settings {
     pub llm_replay: Option<PathBuf>,
     /// Where to write one picture per run (`<id>/<method>.png`), if anywhere.
     pub pictures: Option<PathBuf>,
+    /// Where to record every tick of the run as MCAP (`record` module), if anywhere: only
+    /// for a selection of exactly one run (one scenario, one method).
+    pub record: Option<PathBuf>,
 }
 
 /// The result of one run.
@@ -68,6 +72,8 @@ pub struct RunResult {
     pub picture: Option<String>,
     /// Speed over distance: `(s_m, speed_mps, limit_mps)` every 0.25 m.
     pub speed: Vec<[f64; 3]>,
+    /// The speed rules of the programs driven with (`class: speed`, `robot: speed`).
+    pub speed_rules: Vec<String>,
 }
 
 /// Prepared once per scenario.
@@ -86,6 +92,9 @@ pub fn run_suite(
     settings: &Settings,
     progress: &(dyn Fn(&RunResult) + Sync),
 ) -> Result<Vec<RunResult>, String> {
+    if let Some(path) = &settings.record {
+        check_one_run(suite.len(), methods.len(), path)?;
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(settings.jobs)
         .build()
@@ -130,6 +139,21 @@ fn prepare<'a>(item: &'a SuiteScenario, settings: &Settings) -> Result<Prepared<
     })
 }
 
+/// A recording holds one run: refuses any other selection, before anything runs.
+pub fn check_one_run(scenarios: usize, methods: usize, path: &std::path::Path) -> Result<(), String> {
+    if scenarios == 1 && methods == 1 {
+        return Ok(());
+    }
+    Err(format!(
+        "`--record {}` records one run, and this selection has {} ({scenarios} scenario{} x {methods} method{}): \
+         give one scenario file and one method (`--methods NAME`)",
+        path.display(),
+        scenarios * methods,
+        if scenarios == 1 { "" } else { "s" },
+        if methods == 1 { "" } else { "s" },
+    ))
+}
+
 /// The sensor seed of a scenario's runs: the suite seed mixed with the id (FNV-1a).
 pub fn run_seed(seed: u64, id: &str) -> u64 {
     id.bytes().fold(seed ^ 0xcbf2_9ce4_8422_2325, |h, b| {
@@ -142,12 +166,28 @@ fn run_one(p: &Prepared, method: &Method, settings: &Settings) -> Result<RunResu
     let config = RunConfig {
         rig: settings.rig.clone(),
         seed: p.seed,
-        record: false,
     };
     let fault = |e: String| format!("{} with method `{}`: {e}", p.item.file, method.name);
-    let out = Run::new(s, &p.world, method, &p.compiler, &config)
-        .and_then(Run::run)
-        .map_err(fault)?;
+    let run = Run::new(s, &p.world, method, &p.compiler, &config).map_err(fault)?;
+    let out = match &settings.record {
+        None => run.run(),
+        Some(path) => {
+            let info = RunInfo {
+                scenario: s.id.clone(),
+                file: p.item.file.clone(),
+                method: method.name.to_string(),
+                seed: p.seed,
+            };
+            let mut recorder = record::create(path, info).map_err(fault)?;
+            let out = run.observe(&mut recorder).run();
+            let sink = recorder.finish().map_err(fault)?;
+            sink.into_inner()
+                .map_err(|e| format!("cannot write `{}`: {}", path.display(), e.error()))
+                .map_err(fault)?;
+            out
+        }
+    }
+    .map_err(fault)?;
     let score = score(s, &p.world, &out, p.shortest_m);
     let picture = match &settings.pictures {
         Some(dir) => {
@@ -170,6 +210,7 @@ fn run_one(p: &Prepared, method: &Method, settings: &Settings) -> Result<RunResu
         score,
         programs: out.programs,
         diagnostics: out.diagnostics,
+        speed_rules: out.speed_rules,
         picture,
     })
 }

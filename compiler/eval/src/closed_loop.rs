@@ -17,6 +17,7 @@ use runtime::frame::{Pose, RollingWindow};
 use runtime::planner::escape::DEFAULT_MAX_ESCAPE_M;
 use runtime::planner::{OffMapGoal, PlanError, PlanRequest, PlannedPath, Planner};
 use runtime::profile::{speed_profile, ProfileConfig, SpeedProfile};
+use runtime::velocity::SpeedSource;
 use runtime::{Layers, Runtime, RuntimeConfig};
 use serde::Serialize;
 use sim::geometry::distance;
@@ -61,19 +62,37 @@ pub enum End {
     Stuck,
 }
 
-/// What one tick handed the recorder.
-#[derive(Debug, Clone)]
-pub struct TickRecord {
-    /// Simulated time, s.
+/// What one tick shows a [`TickObserver`], borrowed from the loop (nothing is copied).
+#[derive(Debug, Clone, Copy)]
+pub struct TickView<'t> {
+    /// The tick's index, from 0.
+    pub index: usize,
+    /// Simulated time at the tick, s.
     pub t: f64,
-    /// The spatial costmap of the tick.
-    pub spat: runtime::Grid<u8>,
-    /// The path planned, if any.
-    pub path: Vec<[f64; 2]>,
-    /// The robot's pose.
+    /// The layers of the tick (the spatial costmap `spat` and the kinematic one `kin`),
+    /// in the rolling window around the robot, in the world frame.
+    pub layers: &'t Layers,
+    /// The path planned at the tick (`None`: no path was found; the robot halts).
+    pub path: Option<&'t PlannedPath>,
+    /// The robot's pose the tick perceived and planned from.
     pub pose: Pose,
-    /// The speed limit at the robot, m/s (`None`: no rule limits it).
-    pub limit_mps: Option<f64>,
+    /// The translational speed commanded at the tick's first control step, m/s.
+    pub commanded_mps: f64,
+    /// The speed profile's limit at the robot at that step, m/s (0 without a path): the
+    /// kinematic limit of `results.json`'s speed series.
+    pub profile_limit_mps: f64,
+    /// The velocity limiter's limit at the robot's cell (the kinematic costmap, the
+    /// robot-wide rule or the platform's maximum), m/s.
+    pub cell_limit_mps: f64,
+    /// Whether a speed rule sets [`Self::cell_limit_mps`] (else it is the platform's maximum).
+    pub cell_limit_ruled: bool,
+}
+
+/// Hears every tick of a run once its control steps are done (`normc eval --record`).
+/// A run without an observer pays nothing for the possibility.
+pub trait TickObserver {
+    /// Called once per tick, in order; an error ends the run with that error.
+    fn tick(&mut self, tick: &TickView<'_>) -> Result<(), String>;
 }
 
 /// Everything a run produced.
@@ -97,8 +116,9 @@ pub struct RunOutput {
     pub diagnostics: Vec<String>,
     /// Whether an instruction had no recorded LLM answer (the LLM ablation skips the run).
     pub missing_answers: bool,
-    /// Tick records, when asked for.
-    pub records: Vec<TickRecord>,
+    /// The speed rules of the programs driven with (`class: speed`, `robot: speed` for a
+    /// robot-wide rule), without repeats, in the order they first appeared.
+    pub speed_rules: Vec<String>,
 }
 
 /// The settings of a run.
@@ -108,8 +128,6 @@ pub struct RunConfig {
     pub rig: RigConfig,
     /// Seed of the sensor noise.
     pub seed: u64,
-    /// Whether to keep a [`TickRecord`] per tick.
-    pub record: bool,
 }
 
 /// The runtime, the grounding and the program of the current instructions.
@@ -160,7 +178,7 @@ pub struct Run<'a> {
     method: &'a Method,
     compiler: &'a Compiler,
     rig: Rig,
-    record: bool,
+    observer: Option<&'a mut dyn TickObserver>,
     active: Vec<bool>,
     out: RunOutput,
 }
@@ -187,7 +205,7 @@ impl<'a> Run<'a> {
             method,
             compiler,
             rig,
-            record: config.record,
+            observer: None,
             active,
             out: RunOutput {
                 samples: Vec::new(),
@@ -199,9 +217,15 @@ impl<'a> Run<'a> {
                 programs: Vec::new(),
                 diagnostics: Vec::new(),
                 missing_answers: false,
-                records: Vec::new(),
+                speed_rules: Vec::new(),
             },
         })
+    }
+
+    /// Lets `observer` hear every tick of the run.
+    pub fn observe(mut self, observer: &'a mut dyn TickObserver) -> Self {
+        self.observer = Some(observer);
+        self
     }
 
     /// Runs the loop to its end.
@@ -240,26 +264,16 @@ impl<'a> Run<'a> {
             state.stack = self.stack(t)?;
         }
         self.perceive(&mut state.stack, &state.pose)?;
+        let pose = state.pose;
         let stack = &state.stack;
         let layers = stack.runtime.layers().ok_or("the tick produced no layers")?;
         let params = stack.runtime.params();
-        let plan = plan(
-            &mut state.planner,
-            layers,
-            params,
-            &state.pose,
-            self.scenario.robot.goal,
-        );
+        let plan = plan(&mut state.planner, layers, params, &pose, self.scenario.robot.goal);
         let profile = match &plan {
             Some(path) => Some(profile_of(layers, params, &stack.robot, path, state.v)?),
             None => None,
         };
         self.out.mosaic.paint(&layers.spat);
-        if self.record {
-            self.out
-                .records
-                .push(record(t, layers, stack, plan.as_ref(), &state.pose));
-        }
         self.out.ticks += 1;
         self.out.no_path_ticks += usize::from(plan.is_none());
         state.follower.new_path();
@@ -268,11 +282,34 @@ impl<'a> Run<'a> {
             polyline: plan.as_ref().map(PlannedPath::polyline).unwrap_or_default(),
             profile,
         };
+        let first_step = self.out.samples.len();
+        let mut end = None;
         for j in 0..CONTROL_STEPS {
             let tc = t + j as f64 / (TICK_HZ * CONTROL_STEPS as f64);
-            if let Some(end) = self.control(state, &course, t, tc)? {
-                return Ok(Some(end));
+            end = self.control(state, &course, t, tc)?;
+            if end.is_some() {
+                break;
             }
+        }
+        if let Some(observer) = self.observer.as_deref_mut() {
+            let runtime = &state.stack.runtime;
+            let cell_limit = runtime.speed_limit_at_robot();
+            let view = TickView {
+                index: self.out.ticks - 1,
+                t,
+                layers: runtime.layers().ok_or("the tick produced no layers")?,
+                path: plan.as_ref(),
+                pose,
+                // Every tick runs at least one control step, which pushes its sample first.
+                commanded_mps: self.out.samples.get(first_step).map_or(0.0, |s| s.v),
+                profile_limit_mps: self.out.limits.get(first_step).copied().unwrap_or(0.0),
+                cell_limit_mps: cell_limit.map_or(runtime.params().max_speed_mps, |l| l.mps),
+                cell_limit_ruled: cell_limit.is_some_and(|l| !matches!(l.source, SpeedSource::MaxSpeed)),
+            };
+            observer.tick(&view)?;
+        }
+        if end.is_some() {
+            return Ok(end);
         }
         Ok(self.stuck(t).then_some(End::Stuck))
     }
@@ -323,6 +360,11 @@ impl<'a> Run<'a> {
             }
         }
         self.out.programs.push((t, compiled.rules.clone()));
+        for rule in speed_rules(&compiled.program) {
+            if !self.out.speed_rules.contains(&rule) {
+                self.out.speed_rules.push(rule);
+            }
+        }
         Stack::new(&compiled, self.method, &self.rig)
     }
 
@@ -518,16 +560,15 @@ fn profile_of(
     speed_profile(layers, params, robot, &path.grid, &path.polyline(), config).map_err(|e| e.to_string())
 }
 
-fn record(t: f64, layers: &Layers, stack: &Stack, plan: Option<&PlannedPath>, pose: &Pose) -> TickRecord {
-    let limit = stack.runtime.speed_limit_at_robot();
-    let max = stack.runtime.params().max_speed_mps;
-    TickRecord {
-        t,
-        spat: layers.spat.clone(),
-        path: plan.map(|p| p.points.clone()).unwrap_or_default(),
-        pose: *pose,
-        limit_mps: limit.map(|l| l.mps).filter(|v| *v < max),
-    }
+/// The speed rules of a program: `class: speed` per object rule with a speed, then
+/// `robot: speed` for the robot-wide rule.
+pub fn speed_rules(program: &runtime::Program) -> Vec<String> {
+    let objects = program
+        .objects
+        .iter()
+        .filter_map(|o| o.velocity.as_ref().map(|v| format!("{}: {}", o.class, v.speed)));
+    let robot = program.robot.velocity.as_ref().map(|v| format!("robot: {}", v.speed));
+    objects.chain(robot).collect()
 }
 
 /// The spatial costmap over the whole world, each cell as the robot last saw it

@@ -8,6 +8,7 @@ pub mod closed_loop;
 pub mod methods;
 pub mod picture;
 pub mod program;
+pub mod record;
 pub mod report;
 pub mod score;
 pub mod suite;

@@ -21,6 +21,7 @@ fn run(file: &str) -> Vec<RunResult> {
         rig: Default::default(),
         llm_replay: None,
         pictures: None,
+        record: None,
     };
     run_suite(&suite(file), &methods, &settings, &|_| {}).unwrap()
 }
