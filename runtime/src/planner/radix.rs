@@ -9,6 +9,10 @@
 //! with the other entries.
 //!
 //! Ties: entries of equal key leave bucket 0 last in, first out, which is deterministic.
+//!
+//! A coarse heap ([`RadixHeap::coarse`]) buckets by `key >> shift`: entries whose keys
+//! agree above the low `shift` bits count as equal (they leave last in, first out);
+//! the entries keep their exact keys.
 
 /// Bucket count: key equal to the last popped one, or first differing in one of 64 bits.
 const BUCKETS: usize = 65;
@@ -18,23 +22,40 @@ const BUCKETS: usize = 65;
 pub struct RadixHeap {
     last: u64,
     len: usize,
+    shift: u32,
     buckets: Vec<Vec<(u64, u32)>>,
 }
 
 impl Default for RadixHeap {
     fn default() -> Self {
-        Self {
-            last: 0,
-            len: 0,
-            buckets: vec![Vec::new(); BUCKETS],
-        }
+        Self::coarse(0)
     }
 }
 
-/// Returns the bucket of `key` relative to the last popped key.
+impl RadixHeap {
+    /// A heap that orders by `key >> shift` only: entries whose keys agree above the
+    /// low `shift` bits leave in any (deterministic) order.
+    pub fn coarse(shift: u32) -> Self {
+        Self {
+            last: 0,
+            len: 0,
+            shift: shift.min(63),
+            buckets: vec![Vec::new(); BUCKETS],
+        }
+    }
+
+    /// Orders by `key >> shift` from now on; only for an empty heap.
+    pub fn set_shift(&mut self, shift: u32) {
+        debug_assert!(self.is_empty());
+        self.shift = shift.min(63);
+        self.last = 0;
+    }
+}
+
+/// Returns the bucket of a coarse key relative to the last popped one.
 #[inline]
-fn bucket(key: u64, last: u64) -> usize {
-    (u64::BITS - (key ^ last).leading_zeros()) as usize
+fn bucket(coarse: u64, last: u64) -> usize {
+    (u64::BITS - (coarse ^ last).leading_zeros()) as usize
 }
 
 impl RadixHeap {
@@ -61,8 +82,8 @@ impl RadixHeap {
     /// monotone; with a consistent heuristic that never happens).
     #[inline]
     pub fn push(&mut self, key: u64, item: u32) {
-        let key = key.max(self.last);
-        let b = bucket(key, self.last);
+        let key = key.max(self.last << self.shift);
+        let b = bucket(key >> self.shift, self.last);
         // `bucket` returns 0..=64 and there are 65 buckets.
         self.buckets[b].push((key, item));
         self.len += 1;
@@ -83,9 +104,10 @@ impl RadixHeap {
     fn refill(&mut self) -> Option<()> {
         let i = self.buckets.iter().position(|b| !b.is_empty())?;
         let mut moving = std::mem::take(&mut self.buckets[i]);
-        self.last = moving.iter().map(|&(k, _)| k).min()?;
+        let shift = self.shift;
+        self.last = moving.iter().map(|&(k, _)| k >> shift).min()?;
         for &(key, item) in &moving {
-            let b = bucket(key, self.last);
+            let b = bucket(key >> shift, self.last);
             // Every entry of bucket `i` now falls into a lower bucket.
             self.buckets[b].push((key, item));
         }
@@ -115,5 +137,29 @@ mod tests {
         }
         assert_eq!(out, [(3, 3), (3, 1), (5, 0), (6, 6), (7, 5), (9, 2), (1 << 40, 4)]);
         assert!(h.is_empty());
+    }
+
+    #[test]
+    fn a_coarse_heap_orders_by_the_high_bits_and_keeps_exact_keys() {
+        let mut h = RadixHeap::coarse(4);
+        for (k, i) in [(40, 0), (17, 1), (31, 2), (16, 3), (100, 4)] {
+            h.push(k, i);
+        }
+        let mut out = Vec::new();
+        while let Some(e) = h.pop() {
+            out.push(e);
+        }
+        // 16, 17 and 31 share the coarse key 1 and leave, in some order, before 40 and 100.
+        let coarse: Vec<u64> = out.iter().map(|&(k, _)| k >> 4).collect();
+        assert_eq!(coarse, [1, 1, 1, 2, 6]);
+        let mut keys: Vec<u64> = out.iter().map(|&(k, _)| k).collect();
+        keys.sort_unstable();
+        assert_eq!(keys, [16, 17, 31, 40, 100]);
+        // A key below the floor is raised to it, never lost.
+        let mut h = RadixHeap::coarse(4);
+        h.push(40, 0);
+        assert_eq!(h.pop(), Some((40, 0)));
+        h.push(3, 1);
+        assert_eq!(h.pop(), Some((32, 1)));
     }
 }
