@@ -99,7 +99,12 @@ speed profile, tracker and the SCOUT 2.0 model.
 
 Prints the table (task x method: SR, SPL, FD, BFA) and writes into --out: table.md, summary.csv, runs.csv, \
 results.json, and pictures/<scenario>/<method>.png (the costmap as seen, the human path in white, the executed \
-path in orange, red rings where a predicate broke). The same seed gives the same numbers, whatever --jobs.";
+path in orange, red rings where a predicate broke), and figures/: alpha_sweep.png (BFA and SR against the \
+side gradient's alpha, when two or more of normnav-alpha-* and normnav ran), speed/<scenario>.png for every \
+scenario whose program has a speed rule, speed-experiment/<family>.png for scenarios that share a scene (the \
+slow / normal / fast experiment), each with a CSV of the numbers plotted. --record FILE.mcap writes every tick \
+of a one-run selection (one scenario, one method) for Foxglove. The same seed gives the same numbers, \
+whatever --jobs.";
 
 /// The long help of `plan`.
 const PLAN_HELP: &str = "Run one tick on a frame, then plan a path from the robot (or --start) to --goal \

@@ -59,6 +59,7 @@ pub fn eval(args: &EvalArgs) -> Result<ExitStatus, CliError> {
     let rows = report::table(&runs, &methods);
     let table = report::markdown(&rows);
     write_results(out, args.seed, &methods, &rows, &runs, &table)?;
+    eval::figures::write(&out.join("figures"), &suite, &runs, &rows).map_err(CliError::new)?;
     outln(table.trim_end())?;
     Ok(ExitStatus::Clean)
 }

@@ -169,3 +169,55 @@ fn record_writes_one_run_as_mcap_beside_the_usual_files() {
     entry.extend_from_slice(digits.as_bytes());
     assert!(bytes.windows(entry.len()).any(|w| w == entry), "ticks {ticks}");
 }
+
+#[test]
+fn the_figures_plot_the_numbers_of_the_table() {
+    let dir = scratch("eval-figures");
+    let scene = SCENE
+        .replace("id: tiny", "id: tiny-slow")
+        .replace("Avoid the grass.", "Move slowly on the grass.");
+    std::fs::write(dir.join("tiny-slow.yaml"), scene).unwrap();
+    let out = scratch("eval-figures-out");
+    let o = normc(&[
+        "eval",
+        dir.to_str().unwrap(),
+        "--methods",
+        "normnav,normnav-alpha-2",
+        "--no-pictures",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let figures = out.join("figures");
+    for f in ["alpha_sweep.png", "speed/tiny-slow.png", "speed/tiny-slow.csv"] {
+        assert!(figures.join(f).is_file(), "{f}");
+    }
+    // Every point of the sweep is a cell of summary.csv: same task, method, SR and BFA.
+    let summary = std::fs::read_to_string(out.join("summary.csv")).unwrap();
+    let sweep = std::fs::read_to_string(figures.join("alpha_sweep.csv")).unwrap();
+    let lines: Vec<&str> = sweep.lines().skip(1).collect();
+    assert_eq!(lines.len(), 4, "{sweep}");
+    for line in lines {
+        let c: Vec<&str> = line.split(',').collect();
+        let (task, alpha, method, runs, sr, bfa) = (c[0], c[1], c[2], c[3], c[4], c[5]);
+        assert_eq!(alpha, if method == "normnav" { "3" } else { "2" });
+        let row = summary
+            .lines()
+            .find(|l| l.starts_with(&format!("{task},{method},")))
+            .unwrap_or_else(|| panic!("{task} {method} in {summary}"));
+        let r: Vec<&str> = row.split(',').collect();
+        assert_eq!((r[2], r[3], r[6]), (runs, sr, bfa), "{row} vs {line}");
+    }
+    // The speed plot holds results.json's speed series of the normnav run.
+    let results: serde_json::Value = serde_json::from_slice(&std::fs::read(out.join("results.json")).unwrap()).unwrap();
+    let run = results["runs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|r| r["method"] == "normnav")
+        .unwrap();
+    assert_eq!(run["speed_rules"], serde_json::json!(["grass: slow"]));
+    let speed = std::fs::read_to_string(figures.join("speed/tiny-slow.csv")).unwrap();
+    let plotted = speed.lines().filter(|l| l.starts_with("tiny-slow,normnav,")).count();
+    assert_eq!(plotted, run["speed"].as_array().unwrap().len());
+}

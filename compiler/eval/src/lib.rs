@@ -4,7 +4,9 @@
 //! aggregated into its table, and written as Markdown, CSV, JSON and pictures.
 
 pub mod bench;
+pub mod chart;
 pub mod closed_loop;
+pub mod figures;
 pub mod methods;
 pub mod picture;
 pub mod program;

@@ -96,7 +96,7 @@ pub fn markdown(rows: &[Row]) -> String {
 }
 
 /// Quotes a CSV field when it needs it.
-fn field(text: &str) -> String {
+pub fn field(text: &str) -> String {
     if text.contains([',', '"', '\n']) {
         format!("\"{}\"", text.replace('"', "\"\""))
     } else {
@@ -104,7 +104,8 @@ fn field(text: &str) -> String {
     }
 }
 
-fn number(v: Option<f64>) -> String {
+/// A number of a CSV file: four decimals, empty for `None`.
+pub fn number(v: Option<f64>) -> String {
     v.map_or(String::new(), |v| format!("{v:.4}"))
 }
 
