@@ -209,15 +209,19 @@ classes:
     kind: agent
     prompt: "person."
     synonyms: [person, people, human, walker, passerby, crowd, crowds, jogger, runner, visitor, worker,
-      wheelchair user, patient, 行人]
-    plurals: [pedestrians, persons, humans, passersby]
+      wheelchair user, patient, man, woman, lady, gentleman, guy, elderly person, old man, old woman,
+      old lady, elderly, senior, pensioner, nurse, doctor, staff, staff member, employee, shopper,
+      customer, tourist, student, guard, security guard, cleaner, janitor, courier, postman,
+      commuter, spectator, passenger, hiker, picker, operator, 行人, 老人, 护士, 学生, 路人]
+    plurals: [pedestrians, persons, humans, passersby, men, women, gentlemen, elderly people, staff members]
     never_traversable: true
     vulnerable: true
   - name: child
     kind: agent
     prompt: "child."
-    synonyms: [kid, toddler, children, kids, baby, 小孩, 孩子, 儿童]
-    plurals: [children]
+    synonyms: [kid, toddler, children, kids, baby, infant, schoolchild, schoolkid, pupil, boy, girl,
+      youngster, 小孩, 孩子, 儿童]
+    plurals: [children, schoolchildren]
     never_traversable: true
     vulnerable: true
   - name: cyclist
@@ -229,6 +233,6 @@ classes:
   - name: dog
     kind: agent
     prompt: "dog."
-    synonyms: [pet, animal, animals, cat, 狗, 宠物]
+    synonyms: [pet, animal, animals, cat, puppy, bird, pigeon, duck, goose, horse, 狗, 宠物, 猫]
     never_traversable: true
     vulnerable: true

@@ -457,7 +457,7 @@ fn collect_cues(units: &[Unit]) -> Vec<Cue> {
             Kind::Approach => CueKind::Approach,
             _ => continue,
         };
-        let inverted = matches!(kind, CueKind::Side(_)) && held_before(units, pos);
+        let inverted = matches!(kind, CueKind::Side(_)) && (held_before(units, pos) || ego_located(units, pos));
         cues.push(Cue {
             pos,
             kind,
@@ -495,6 +495,21 @@ fn held_before(units: &[Unit], pos: usize) -> bool {
             .is_some_and(|u| matches!(u.kind, Kind::Keep | Kind::Holder));
         holder && next_content(units, h).is_some_and(|o| o < pos && introduces_object(units, h))
     })
+}
+
+/// Returns whether the side at `pos` says where an object named before it is, in the
+/// robot's frame: `your` just before the side (`the cyclists should be kept on your
+/// right`, `pass the bench so that it stays on your left`, `pass the bench on your
+/// left`). Where the object is on the robot's left, the robot passes on its right. A
+/// side with no object before it is the robot's own (`keep to your left`).
+fn ego_located(units: &[Unit], pos: usize) -> bool {
+    let your = pos
+        .checked_sub(1)
+        .and_then(|k| units.get(k))
+        .is_some_and(|u| u.kind == Kind::Det && u.text == "your");
+    your && units
+        .get(..pos)
+        .is_some_and(|before| before.iter().any(|u| matches!(u.kind, Kind::Object(_) | Kind::Pronoun)))
 }
 
 /// Applies each negation to the nearest cue (a following one on ties); returns whether one had no cue.
