@@ -134,6 +134,7 @@ phrases:
     something, whatever, whatsit, thingy]
   # Prepositions of place that introduce an object (`near`, `past`).
   preposition: [near, nearer, past, beside, next to, close to, close by, closer to, at, around,
+    behind, under, underneath, beneath, opposite, across from, outside, outside of,
     toward, towards, alongside, among, amongst, amid, in front of, by the side of, round,
     near to, in the vicinity of, in the presence of, surrounding]
   # Nouns with no object of their own (`area`, `zone`); the head of a new object's name (`charging area`).
