@@ -19,20 +19,20 @@ const BUCKETS: usize = 65;
 
 /// A monotone min-queue of `(key, item)`.
 #[derive(Debug, Clone)]
-pub struct RadixHeap {
+pub struct RadixHeap<T = u32> {
     last: u64,
     len: usize,
     shift: u32,
-    buckets: Vec<Vec<(u64, u32)>>,
+    buckets: Vec<Vec<(u64, T)>>,
 }
 
-impl Default for RadixHeap {
+impl<T: Copy> Default for RadixHeap<T> {
     fn default() -> Self {
         Self::coarse(0)
     }
 }
 
-impl RadixHeap {
+impl<T: Copy> RadixHeap<T> {
     /// A heap that orders by `key >> shift` only: entries whose keys agree above the
     /// low `shift` bits leave in any (deterministic) order.
     pub fn coarse(shift: u32) -> Self {
@@ -58,7 +58,7 @@ fn bucket(coarse: u64, last: u64) -> usize {
     (u64::BITS - (coarse ^ last).leading_zeros()) as usize
 }
 
-impl RadixHeap {
+impl<T: Copy> RadixHeap<T> {
     /// Empties the heap, keeping its buffers.
     pub fn clear(&mut self) {
         for b in &mut self.buckets {
@@ -81,7 +81,7 @@ impl RadixHeap {
     /// Adds an entry. A key below the last popped one is raised to it (the queue is
     /// monotone; with a consistent heuristic that never happens).
     #[inline]
-    pub fn push(&mut self, key: u64, item: u32) {
+    pub fn push(&mut self, key: u64, item: T) {
         let key = key.max(self.last << self.shift);
         let b = bucket(key >> self.shift, self.last);
         // `bucket` returns 0..=64 and there are 65 buckets.
@@ -91,7 +91,7 @@ impl RadixHeap {
 
     /// Removes and returns an entry of the lowest key.
     #[inline]
-    pub fn pop(&mut self) -> Option<(u64, u32)> {
+    pub fn pop(&mut self) -> Option<(u64, T)> {
         if self.buckets[0].is_empty() {
             self.refill()?;
         }

@@ -43,7 +43,8 @@ pub struct Search {
     g: Vec<u64>,
     /// The move (index into `MOVES`) that reached each cell at its best known cost.
     from: Vec<u8>,
-    heap: RadixHeap,
+    /// Queued cells as padded `(x, y)`, so a pop needs no division.
+    heap: RadixHeap<(u32, u32)>,
     /// Low bits of `f` the queue ignores (see [`Search::expand_until`]).
     shift: u32,
 }
@@ -102,8 +103,10 @@ impl Search {
         let s = self.index(start);
         let t = self.index(goal);
         self.g[s] = 0;
-        self.heap
-            .push(h.bound(start.0.abs_diff(goal.0), start.1.abs_diff(goal.1)), s as u32);
+        self.heap.push(
+            h.bound(start.0.abs_diff(goal.0), start.1.abs_diff(goal.1)),
+            (start.0 as u32 + 1, start.1 as u32 + 1),
+        );
         let expansions = self.expand_until(t, w, h)?;
         Ok(Found {
             cells: self.walk_back(t),
@@ -123,21 +126,17 @@ impl Search {
     /// With `shift = 0` this is textbook A*.
     fn expand_until(&mut self, goal: usize, w: &Weights, h: Octile) -> Result<usize, usize> {
         let stride = self.stride;
-        // Division is by the padded width, which is far below `u32::MAX` for any grid
-        // that fits in memory; 32-bit division is the cheaper one.
-        let stride32 = stride as u32;
         let shift = self.shift;
         let (gx, gy) = (goal % stride, goal / stride);
         let offsets = MOVES.map(|(dx, dy)| isize::from(dx) + isize::from(dy) * stride as isize);
         let mut expansions = 0;
-        while let Some((f, node)) = self.heap.pop() {
+        while let Some((f, (x, y))) = self.heap.pop() {
             let best = self.g[goal];
             if best != u64::MAX && f >> shift > best >> shift {
                 break;
             }
-            let u = node as usize;
-            let uy = node / stride32;
-            let (ux, uy) = ((node - uy * stride32) as usize, uy as usize);
+            let (ux, uy) = (x as usize, y as usize);
+            let u = uy * stride + ux;
             let gu = self.g[u];
             if f != gu + h.bound(ux.abs_diff(gx), uy.abs_diff(gy)) {
                 continue;
@@ -166,7 +165,10 @@ impl Search {
                     self.from[v] = k as u8;
                     let vx = ux.wrapping_add_signed(isize::from(dx));
                     let vy = uy.wrapping_add_signed(isize::from(dy));
-                    self.heap.push(gv + h.bound(vx.abs_diff(gx), vy.abs_diff(gy)), v as u32);
+                    // Padded coordinates are below the padded width and height, which
+                    // `load` keeps within `u32`.
+                    self.heap
+                        .push(gv + h.bound(vx.abs_diff(gx), vy.abs_diff(gy)), (vx as u32, vy as u32));
                 }
             }
         }
