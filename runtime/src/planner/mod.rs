@@ -8,8 +8,10 @@
 //!   `cost_factor` x `C_spat` of the cell entered), Nav2 NavFn's model, defaults 50 and 0.8.
 //! - **Search**: A* with the octile heuristic at the cheapest passable cost present in the
 //!   map (admissible and consistent), fixed-point integer costs and a radix heap
-//!   ([`radix`]); ties of equal key are expanded last in, first out and a cell keeps the
-//!   first parent that reached it at its best cost, so equal inputs give equal paths.
+//!   ([`radix`]) ordering by the keys' high bits, with re-expansion so the path stays
+//!   optimal ([`search::queue_shift`]); ties of equal coarse key are expanded last in,
+//!   first out and a cell keeps the first parent that reached it at its best cost, so
+//!   equal inputs give equal paths.
 //! - **Goal**: a goal off a rolling window is projected onto the window (the nearest cell
 //!   of the grid, which lies on its edge); off a fixed map it is refused.
 //!

@@ -27,7 +27,7 @@ pub const QUEUE_FRACTION: u64 = 4;
 /// keys differ by less than a fraction of one move share a bucket, which removes most
 /// of the radix heap's refills; the rare cell expanded out of order is expanded again
 /// (see [`Search::expand_until`]), so the path stays optimal. On the planner
-/// benchmark's 800 x 800 map: 1 % more expansions, 2.4 times faster.
+/// benchmark's 800 x 800 map: 2.6 % more expansions, 102 ms down to about 60 ms.
 pub fn queue_shift(cheapest: u64) -> u32 {
     (cheapest / QUEUE_FRACTION).checked_ilog2().unwrap_or(0)
 }
