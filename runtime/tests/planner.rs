@@ -428,3 +428,64 @@ fn a_blocked_start_escapes_by_the_shortest_way_and_not_through_a_wall() {
         Err(PlanError::StartOffMap { .. })
     ));
 }
+
+#[test]
+fn inflation_costs_keep_the_path_off_the_walls_where_there_is_room() {
+    use runtime::planner::InflationCost;
+    // A corridor 21 cells (1.05 m) tall: walls on rows 0 and 20, their planning-space
+    // rows 1 and 19 blocked; start and goal near the lower wall.
+    let s = spec(60, 21);
+    let (mut spat, mut blocked) = open(60, 21);
+    for x in 0..60 {
+        *spat.get_mut(x, 0).expect("on the map") = 255;
+        *spat.get_mut(x, 20).expect("on the map") = 255;
+        for y in [0, 1, 19, 20] {
+            *blocked.get_mut(x, y).expect("on the map") = true;
+        }
+    }
+    let req = request(&s, (2, 4), (57, 4));
+    let plain = plan(&spat, &blocked, &req).expect("a path");
+    assert!(
+        plain.cells.iter().all(|c| c[1] == 4),
+        "without inflation the path hugs the wall"
+    );
+    let inflation = InflationCost {
+        radius_m: 0.3,
+        scaling: 3.0,
+    };
+    let mut planner = Planner::with_inflation(inflation).expect("valid settings");
+    let inflated = planner
+        .plan(&spat, &blocked, CostModel::default(), &req)
+        .expect("a path");
+    let farthest = inflated.cells.iter().map(|c| c[1]).max().unwrap_or(0);
+    assert!(
+        farthest >= 7,
+        "the path moves to where cells cost free floor again: {farthest}"
+    );
+    assert!(inflated.cost > plain.cost, "the same map costs more near the walls");
+    // Inflation only raises costs: it never closes a connection nor opens one.
+    let mut seed = 7u64;
+    let mut next = || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (seed >> 33) as usize
+    };
+    for _ in 0..200 {
+        let (w, h) = (2 + next() % 12, 2 + next() % 12);
+        let cells: Vec<u8> = (0..w * h)
+            .map(|_| if next() % 4 == 0 { 255 } else { (next() % 200) as u8 })
+            .collect();
+        let (spat, blocked) = grids(w, h, cells, vec![false; w * h]);
+        let req = request(&spec(w, h), (next() % w, next() % h), (next() % w, next() % h));
+        let a = plan(&spat, &blocked, &req);
+        let b = planner.plan(&spat, &blocked, CostModel::default(), &req);
+        assert_eq!(a.is_ok(), b.is_ok(), "{a:?} / {b:?}");
+        if let (Ok(a), Ok(b)) = (a, b) {
+            assert!(b.cost_fixed >= a.cost_fixed);
+        }
+    }
+    assert!(Planner::with_inflation(InflationCost {
+        radius_m: f64::NAN,
+        scaling: 3.0
+    })
+    .is_err());
+}

@@ -377,6 +377,11 @@ pub struct PlanArgs {
     /// Also write the smoothed path (for tracking) into path.json and plan.png.
     #[arg(long)]
     pub smooth: bool,
+    /// Price cells within M metres of an impassable cell higher, falling off as Nav2's
+    /// inflation layer does (cost scaling 3 per metre), so the path keeps off walls and
+    /// obstacles where there is room; 0 (the default) plans with the cost model alone.
+    #[arg(long, value_name = "M", default_value_t = 0.0)]
+    pub inflation: f64,
     /// Limit speeds by the robot's cell only, as the paper does (no look-ahead).
     #[arg(long)]
     pub robot_cell: bool,

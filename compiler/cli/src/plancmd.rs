@@ -10,7 +10,7 @@ use runtime::command::{Platform, SpeedLimitMsg, Twist};
 use runtime::drive::{simulate, DriveConfig, DriveRun};
 use runtime::frame::{Frame, GridSource, Pose};
 use runtime::planner::smooth::smooth;
-use runtime::planner::{OffMapGoal, PlanRequest, PlannedPath, Planner};
+use runtime::planner::{InflationCost, OffMapGoal, PlanRequest, PlannedPath, Planner};
 use runtime::profile::{speed_profile, Lookahead, ProfileConfig, SpeedProfile};
 use runtime::scout::{control_mode_frame, motion_frame, CandumpLog};
 use runtime::tracker::PurePursuit;
@@ -107,7 +107,12 @@ fn make_plan(cli: &Cli, args: &PlanArgs) -> Result<Planned, CliError> {
     let params = rt.params().clone();
     let robot = rt.program().robot.clone();
     let layers = rt.plan().ok_or_else(|| CliError::new("the tick produced no layers"))?;
-    let path = Planner::new()
+    let inflation = InflationCost {
+        radius_m: args.inflation,
+        ..InflationCost::default()
+    };
+    let path = Planner::with_inflation(inflation)
+        .map_err(|e| CliError::new(format!("--inflation: {e}")))?
         .plan_layers(layers, &params, &request)
         .map_err(|e| CliError::new(format!("no path: {e}")))?;
     let smoothed = match (&layers.blocked, args.smooth) {

@@ -15,7 +15,7 @@ use runtime::command::{Platform, Twist};
 use runtime::drive::{DriveConfig, Follower};
 use runtime::frame::{Pose, RollingWindow};
 use runtime::planner::escape::DEFAULT_MAX_ESCAPE_M;
-use runtime::planner::{OffMapGoal, PlanError, PlanRequest, PlannedPath, Planner};
+use runtime::planner::{InflationCost, OffMapGoal, PlanError, PlanRequest, PlannedPath, Planner};
 use runtime::profile::{speed_profile, ProfileConfig, SpeedProfile};
 use runtime::velocity::SpeedSource;
 use runtime::{Layers, Runtime, RuntimeConfig};
@@ -27,6 +27,15 @@ use sim::scenario::{Scenario, Trigger};
 use sim::sensors::{Rig, RigConfig};
 use sim::trajectory::Sample;
 use sim::world::World;
+
+/// The planner's inflation costs for every method: cells within 0.3 m of a blocked or
+/// lethal cell cost more (Nav2's cost scaling, 3 per metre), so a path keeps the
+/// SCOUT 2.0's corners, which reach 0.58 m from its centre against the 0.35 m radius
+/// the planning space removes, off walls and forbidden regions where there is room.
+pub const PLANNER_INFLATION: InflationCost = InflationCost {
+    radius_m: 0.3,
+    scaling: 3.0,
+};
 
 /// Ticks per second (perception, costmaps, replanning).
 pub const TICK_HZ: f64 = 10.0;
@@ -238,7 +247,7 @@ impl<'a> Run<'a> {
         let mut state = State {
             stack,
             follower: Follower::new(&drive).map_err(|e| e.to_string())?,
-            planner: Planner::new(),
+            planner: Planner::with_inflation(PLANNER_INFLATION)?,
             pose: self.scenario.start_pose(),
             v: 0.0,
         };

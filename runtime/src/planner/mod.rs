@@ -20,12 +20,14 @@
 
 pub mod cost;
 pub mod escape;
+pub mod inflation;
 pub mod radix;
 pub mod search;
 pub mod smooth;
 
 pub use cost::CostModel;
 pub use escape::Escape;
+pub use inflation::InflationCost;
 
 use crate::grid::{Grid, GridSpec};
 use crate::output::Layers;
@@ -256,12 +258,55 @@ fn extent(grid: &GridSpec) -> String {
 #[derive(Debug, Clone, Default)]
 pub struct Planner {
     search: Search,
+    inflation: InflationCost,
+    distance: Vec<u16>,
+    /// The grids the search holds, to skip copying and inflating them again when the
+    /// next request is on the same ones (a replan to another goal on the same tick).
+    loaded: Option<(GridSpec, Vec<u8>, Vec<bool>)>,
 }
 
 impl Planner {
-    /// Creates a planner.
+    /// Creates a planner (no inflation costs).
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// Creates a planner that prices cells near impassable ones ([`inflation`]).
+    pub fn with_inflation(inflation: InflationCost) -> Result<Self, String> {
+        inflation.check()?;
+        Ok(Self {
+            inflation,
+            ..Self::default()
+        })
+    }
+
+    /// Copies the grids into the search and adds the inflation costs, unless the search
+    /// already holds these very grids.
+    fn load(&mut self, spat: &Grid<u8>, blocked: &Grid<bool>) {
+        let spec = *spat.spec();
+        let (costs, walls) = (spat.as_slice(), blocked.as_slice());
+        let same = |(s, c, w): &(GridSpec, Vec<u8>, Vec<bool>)| *s == spec && c == costs && w == walls;
+        if self.loaded.as_ref().is_some_and(same) {
+            return;
+        }
+        self.search
+            .load(spec.width, spec.height, |i| match (costs.get(i), walls.get(i)) {
+                (Some(&c), Some(false)) => c,
+                _ => IMPASSABLE,
+            });
+        self.search
+            .inflate(&self.inflation, spec.resolution, &mut self.distance);
+        let (mut c, mut w) = self.loaded.take().map(|(_, c, w)| (c, w)).unwrap_or_default();
+        c.clear();
+        c.extend_from_slice(costs);
+        w.clear();
+        w.extend_from_slice(walls);
+        self.loaded = Some((spec, c, w));
+    }
+
+    /// The inflation costs this planner adds.
+    pub fn inflation(&self) -> InflationCost {
+        self.inflation
     }
 
     /// Plans on a tick's layers with the tick's parameters (`Runtime::params()`); the
@@ -296,12 +341,7 @@ impl Planner {
             });
         }
         let Ends { start, goal, projected } = endpoints(&spec, request)?;
-        let (costs, walls) = (spat.as_slice(), blocked.as_slice());
-        self.search
-            .load(spec.width, spec.height, |i| match (costs.get(i), walls.get(i)) {
-                (Some(&c), Some(false)) => c,
-                _ => IMPASSABLE,
-            });
+        self.load(spat, blocked);
         if self.search.cell(start.0, start.1) == IMPASSABLE {
             return Err(PlanError::StartBlocked {
                 cell: [start.0, start.1],
@@ -320,7 +360,9 @@ impl Planner {
             .search
             .run(start, goal, &weights, heuristic)
             .map_err(|expansions| PlanError::NoConnection { expansions })?;
-        Ok(assemble(&spec, spat, &model, request, projected, found))
+        let search = &self.search;
+        let cost_of = |x: usize, y: usize| Some(search.cell(x, y)).filter(|&c| c != IMPASSABLE);
+        Ok(assemble(&spec, cost_of, &model, request, projected, found))
     }
 }
 
@@ -377,7 +419,7 @@ pub fn nearest_cell(spec: &GridSpec, p: Point2<f64>) -> (usize, usize) {
 /// Builds the path's points, length and exact cost.
 fn assemble(
     spec: &GridSpec,
-    spat: &Grid<u8>,
+    cost_of: impl Fn(usize, usize) -> Option<u8>,
     model: &CostModel,
     request: &PlanRequest,
     projected: bool,
@@ -393,7 +435,7 @@ fn assemble(
         if let [a, b] = pair {
             let len = move_length(spec, *a, *b);
             length_m += len;
-            cost += spat.get(b.0, b.1).and_then(|c| model.move_cost(c, len)).unwrap_or(0.0);
+            cost += cost_of(b.0, b.1).and_then(|c| model.move_cost(c, len)).unwrap_or(0.0);
         }
     }
     PlannedPath {

@@ -75,6 +75,11 @@ impl Search {
         }
     }
 
+    /// Adds inflation costs to the loaded grid (see [`super::inflation`]).
+    pub fn inflate(&mut self, inflation: &super::inflation::InflationCost, resolution: f64, distance: &mut Vec<u16>) {
+        inflation.apply(&mut self.cells, self.stride, resolution, distance);
+    }
+
     /// Returns the byte of an unpadded cell (`IMPASSABLE` outside the loaded grid).
     pub fn cell(&self, ix: usize, iy: usize) -> u8 {
         let i = (iy + 1) * self.stride + ix + 1;
