@@ -118,13 +118,12 @@ impl Scene {
         let origin = world_from_lidar.translation.vector.into();
         let rotation = world_from_lidar.rotation.to_rotation_matrix().into_inner();
         let mut points = Vec::new();
+        // Each azimuth's sine and cosine once per scan, not once per ray.
+        let azimuths: Vec<(f64, f64)> = steps(pattern.azimuth).map(|a| (a.cos(), a.sin())).collect();
         for elevation in steps(pattern.elevation) {
-            for azimuth in steps(pattern.azimuth) {
-                let local = Vector3::new(
-                    elevation.cos() * azimuth.cos(),
-                    elevation.cos() * azimuth.sin(),
-                    elevation.sin(),
-                );
+            let (cos_e, sin_e) = (elevation.cos(), elevation.sin());
+            for &(cos_a, sin_a) in &azimuths {
+                let local = Vector3::new(cos_e * cos_a, cos_e * sin_a, sin_e);
                 let dir = (rotation * local).into();
                 if let Some((t, _)) = self.cast(&origin, &dir).filter(|h| h.0 <= pattern.max_range) {
                     points.push((local * t).into());
