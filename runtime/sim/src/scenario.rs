@@ -28,7 +28,8 @@ pub struct Scenario {
     pub description: String,
     /// The paper's task category.
     pub category: Category,
-    /// Free labels; `speed-experiment` puts the scenario in the speed-over-distance plot.
+    /// Free labels, for people and tools reading the suite (the benchmark's plots are
+    /// chosen from the compiled programs and the scenes, not from tags).
     #[serde(default)]
     pub tags: Vec<String>,
     /// Classes the embedded ontology lacks (open vocabulary), with their kinds.
