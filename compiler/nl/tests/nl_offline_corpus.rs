@@ -120,6 +120,22 @@ fn fifth_heldout_batch_accuracy_is_reported() {
 }
 
 #[test]
+fn sixth_heldout_batch_accuracy_is_reported() {
+    // 89 instructions committed before any back end first ran on them; the first run's
+    // figures are the README's (`heldout_backends.rs` has the LLM side by side).
+    let (entries, results, report) = run("heldout-6.yaml");
+    print_report("held-out (sixth batch)", &report);
+    let scoring = corpus::Scoring {
+        ignore_scope: true,
+        ..corpus::Scoring::default()
+    };
+    let unscoped = corpus::score_by(&entries, &results, scoring);
+    println!("held-out (sixth batch), ignoring the scope:\n{}", unscoped.table());
+    assert!(entries.len() >= 80);
+    insta::assert_yaml_snapshot!("heldout6_tuples", rows(&entries, &results));
+}
+
+#[test]
 fn fourth_heldout_batch_accuracy_is_reported() {
     // 172 instructions in the style of a warehouse operator, a campus visitor and a
     // hospital porter, committed before the parser first ran on it; the first run's
