@@ -123,7 +123,8 @@ pub struct RunOutput {
     pub programs: Vec<(f64, String)>,
     /// The front end's and checker's diagnostics, without repeats.
     pub diagnostics: Vec<String>,
-    /// Whether an instruction had no recorded LLM answer (the LLM ablation skips the run).
+    /// Whether an instruction had no recorded LLM answer (the run drives with the rules
+    /// the other answers gave; the diagnostic, M514, is in `results.json`).
     pub missing_answers: bool,
     /// The speed rules of the programs driven with (`class: speed`, `robot: speed` for a
     /// robot-wide rule), without repeats, in the order they first appeared.

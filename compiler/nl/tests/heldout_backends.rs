@@ -1,11 +1,12 @@
-//! The three back ends side by side on the fourth held-out set (`tests/corpus/heldout-4.yaml`,
-//! 172 instructions written in the style of a warehouse operator, a campus visitor and a
-//! hospital porter, committed before any parser ran on it): the offline parser, the LLM
+//! The three back ends side by side on the fourth and sixth held-out sets
+//! (`tests/corpus/heldout-4.yaml`, 172 instructions, and `heldout-6.yaml`, 89, written in
+//! the style of a warehouse operator, a campus visitor and a hospital porter, each
+//! committed before any parser ran on it): the offline parser, the LLM
 //! back end (the local Qwen2.5-Coder 1.5B through llama.cpp, two repair rounds), and the
 //! combined mode (the offline parser, then the LLM for the sentences it cannot read).
 //!
 //! The LLM's exchanges were recorded once, on the set's first run, into
-//! `tests/fixtures/llm/heldout-4/` (`llm_live.rs` with `NORMC_LLM_RECORD`); here they are
+//! `tests/fixtures/llm/heldout-4/` and `heldout-6/` (`llm_live.rs` with `NORMC_LLM_RECORD`); here they are
 //! replayed (`Mode::Replay`), so the figures are reproduced without a server. A request
 //! that is not recorded gets an error, which counts as a miss. The tables are
 //! snapshotted: a change of the parser or the prompt shows up as a snapshot change, and
@@ -35,11 +36,11 @@ fn ctx() -> Context {
     }
 }
 
-/// The LLM back end answering from the recorded exchanges.
-fn replayed_llm() -> LlmBackend {
+/// The LLM back end answering from the exchanges recorded for one set.
+fn replayed_llm(set: &str) -> LlmBackend {
     let preset = Preset::LlamaCpp;
     let mut config = LlmConfig::new("http://127.0.0.1:8765/v1", preset.default_model(), preset);
-    config.mode = Mode::Replay(root().join("tests/fixtures/llm/heldout-4"));
+    config.mode = Mode::Replay(root().join("tests/fixtures/llm").join(set));
     config.cache_dir = None;
     config.repair_rounds = 2;
     LlmBackend::new(config).expect("the replay configuration is valid")
@@ -70,12 +71,12 @@ fn section(name: &str, report: &Report) -> String {
     )
 }
 
-#[test]
-fn heldout_4_offline_llm_and_combined() {
-    let entries = corpus::load(root().join("tests/corpus/heldout-4.yaml")).expect("the set loads");
+/// The three back ends' tables on one set.
+fn three_back_ends(set: &str) -> String {
+    let entries = corpus::load(root().join(format!("tests/corpus/{set}.yaml"))).expect("the set loads");
     let offline = each(&entries, &mut OfflineParser::default());
-    let llm = each(&entries, &mut replayed_llm());
-    let combined = each(&entries, &mut Combined::new(OfflineParser::default(), replayed_llm()));
+    let llm = each(&entries, &mut replayed_llm(set));
+    let combined = each(&entries, &mut Combined::new(OfflineParser::default(), replayed_llm(set)));
     let text = [
         section(
             "offline parser",
@@ -92,5 +93,15 @@ fn heldout_4_offline_llm_and_combined() {
     ]
     .join("\n");
     println!("{text}");
-    insta::assert_snapshot!("heldout_4_three_back_ends", text);
+    text
+}
+
+#[test]
+fn heldout_4_offline_llm_and_combined() {
+    insta::assert_snapshot!("heldout_4_three_back_ends", three_back_ends("heldout-4"));
+}
+
+#[test]
+fn heldout_6_offline_llm_and_combined() {
+    insta::assert_snapshot!("heldout_6_three_back_ends", three_back_ends("heldout-6"));
 }
