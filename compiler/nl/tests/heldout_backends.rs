@@ -76,7 +76,10 @@ fn three_back_ends(set: &str) -> String {
     let entries = corpus::load(root().join(format!("tests/corpus/{set}.yaml"))).expect("the set loads");
     let offline = each(&entries, &mut OfflineParser::default());
     let llm = each(&entries, &mut replayed_llm(set));
-    let combined = each(&entries, &mut Combined::new(OfflineParser::default(), replayed_llm(set)));
+    let combined = each(
+        &entries,
+        &mut Combined::new(OfflineParser::default(), replayed_llm(set)),
+    );
     let text = [
         section(
             "offline parser",
