@@ -134,6 +134,36 @@ fn a_pronoun_in_the_ego_frame_takes_the_other_side() {
     );
     assert_eq!(rules("keep the kids on your left"), ["offline child: side right"]);
     assert_eq!(rules("pass the cyclists on the left"), ["offline cyclist: side left"]);
+    // `your` after an object says where the object is, whatever the verb.
+    assert_eq!(
+        rules("the cyclists should be kept on your right"),
+        ["offline cyclist: side left"]
+    );
+    assert_eq!(
+        rules("pass the bench so that it stays on your left"),
+        ["offline bench: side right"]
+    );
+    // With no object before it, `your` side is the robot's own, which needs a referent.
+    refused("keep to your left", "T406");
+}
+
+#[test]
+fn a_negated_keep_to_negates_the_side_it_introduces() {
+    assert_eq!(
+        rules("do not keep to the left of the road"),
+        ["offline road: side right"]
+    );
+    assert_eq!(rules("keep to the left of the road"), ["offline road: side left"]);
+    assert_eq!(
+        rules("do not keep to the sidewalk"),
+        ["offline sidewalk: traversable no"]
+    );
+}
+
+#[test]
+fn a_preposition_of_place_between_two_objects_asks_which_is_meant() {
+    refused("keep away from the bin behind the bench", "T409");
+    refused("go slowly past the cart opposite the lift", "T409");
 }
 
 #[test]

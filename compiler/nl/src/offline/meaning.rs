@@ -452,6 +452,9 @@ fn collect_cues(units: &[Unit]) -> Vec<Cue> {
             Kind::Speed(s) => CueKind::Speed(s),
             Kind::Trav(t) => CueKind::Trav(t),
             Kind::Avoid => CueKind::Avoid,
+            // `keep to the left`: the verb of the side phrase, not a use of the region,
+            // so a `not` before it negates the side (`do not keep to the left of the road`).
+            Kind::Use if next_content(units, pos).is_some_and(|q| matches!(units[q].kind, Kind::Side(_))) => continue,
             Kind::Use => CueKind::Use,
             Kind::Locative if moving && (introduces_object(units, pos) || stranded(units, pos)) => CueKind::Use,
             Kind::Approach => CueKind::Approach,
