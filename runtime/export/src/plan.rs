@@ -56,6 +56,8 @@ pub struct PlanSummary {
     pub neutral_cost: f64,
     /// The cost model: weight of `C_spat`.
     pub cost_factor: f64,
+    /// The planner's inflation radius, m (0: none).
+    pub inflation_m: f64,
     /// Cells of the path whose spatial cost is below free space (100): the preferred side.
     pub cells_below_free: usize,
     /// Slowest planned speed before the final stop, m/s.
@@ -81,6 +83,7 @@ pub fn plan_summary(path: &PlannedPath, layers: &Layers, profile: &SpeedProfile)
         expansions: path.expansions,
         neutral_cost: path.neutral_cost,
         cost_factor: path.cost_factor,
+        inflation_m: path.inflation_m,
         cells_below_free: path
             .cells
             .iter()

@@ -82,6 +82,7 @@ impl Planner {
             expansions: 0,
             neutral_cost: model.neutral,
             cost_factor: model.factor,
+            inflation_m: self.inflation().radius_m,
         })
     }
 }

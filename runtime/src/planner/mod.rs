@@ -85,6 +85,9 @@ pub struct PlannedPath {
     pub neutral_cost: f64,
     /// The cost model used.
     pub cost_factor: f64,
+    /// The inflation radius the costs were raised within, metres (0: none; see
+    /// [`inflation`]).
+    pub inflation_m: f64,
 }
 
 impl PlannedPath {
@@ -362,7 +365,9 @@ impl Planner {
             .map_err(|expansions| PlanError::NoConnection { expansions })?;
         let search = &self.search;
         let cost_of = |x: usize, y: usize| Some(search.cell(x, y)).filter(|&c| c != IMPASSABLE);
-        Ok(assemble(&spec, cost_of, &model, request, projected, found))
+        let mut path = assemble(&spec, cost_of, &model, request, projected, found);
+        path.inflation_m = self.inflation.radius_m;
+        Ok(path)
     }
 }
 
@@ -450,6 +455,7 @@ fn assemble(
         expansions: found.expansions,
         neutral_cost: model.neutral,
         cost_factor: model.factor,
+        inflation_m: 0.0,
     }
 }
 
