@@ -11,8 +11,10 @@
 //! way is shorter by that factor: out of a forbidden region, never through a wall
 //! beside the robot), and stops at the first free cell, or gives up past `max_m`.
 
+use super::cost::IMPASSABLE;
+use super::search::Found;
 use super::search::MOVES;
-use super::{move_length, CostModel, PlanError, PlannedPath, Planner};
+use super::{assemble, grid_of, start_cell, CostModel, Goal, PlanError, PlannedPath, Planner};
 use crate::grid::Grid;
 use crate::output::Layers;
 use crate::program::Params;
@@ -59,31 +61,26 @@ impl Planner {
         max_m: f64,
     ) -> Result<PlannedPath, PlanError> {
         let way = self.escape(layers, start, max_m)?;
-        let spec = *layers.spat.spec();
-        let model = CostModel::from_params(params);
-        let cost = way
-            .cells
-            .windows(2)
-            .filter_map(|pair| {
-                let (a, b) = ((pair[0][0], pair[0][1]), (pair[1][0], pair[1][1]));
-                let c = layers.spat.get(b.0, b.1)?;
-                model.move_cost(c, move_length(&spec, a, b))
-            })
-            .sum();
-        Ok(PlannedPath {
-            grid: spec,
-            requested_goal: way.points.last().copied().unwrap_or([start.x, start.y]),
-            goal_projected: false,
-            cells: way.cells,
-            points: way.points,
-            cost,
-            cost_fixed: 0,
-            length_m: way.length_m,
+        let spat = &layers.spat;
+        let cost_of = |x: usize, y: usize| spat.get(x, y).filter(|&c| c != IMPASSABLE);
+        let goal = Goal {
+            requested: way.points.last().copied().unwrap_or([start.x, start.y]),
+            projected: false,
+        };
+        let found = Found {
+            cells: way.cells.iter().map(|&[x, y]| (x, y)).collect(),
+            cost: 0,
             expansions: 0,
-            neutral_cost: model.neutral,
-            cost_factor: model.factor,
-            inflation_m: self.inflation().radius_m,
-        })
+        };
+        let model = CostModel::from_params(params);
+        Ok(assemble(
+            spat.spec(),
+            cost_of,
+            &model,
+            found,
+            goal,
+            self.inflation().radius_m,
+        ))
     }
 }
 
@@ -97,46 +94,27 @@ enum Cell {
 
 /// See [`Planner::escape`].
 pub fn escape(spat: &Grid<u8>, blocked: &Grid<bool>, start: Point2<f64>, max_m: f64) -> Result<Escape, PlanError> {
-    let spec = *spat.spec();
-    if spec.is_empty() {
-        return Err(PlanError::EmptyGrid);
-    }
-    if blocked.spec() != &spec {
-        return Err(PlanError::GridMismatch {
-            spat: spec,
-            blocked: *blocked.spec(),
-        });
-    }
-    if !(start.x.is_finite() && start.y.is_finite()) {
-        return Err(PlanError::NonFinite {
-            end: super::End::Start,
-            point: [start.x, start.y],
-        });
-    }
-    let (sx, sy) = spec.cell_of(start).ok_or(PlanError::StartOffMap {
-        point: [start.x, start.y],
-        grid: spec,
-    })?;
+    let spec = grid_of(spat, blocked)?;
+    let (sx, sy) = start_cell(&spec, start)?;
     let kind = |x: usize, y: usize| match (spat.get(x, y), blocked.get(x, y)) {
-        (Some(255), _) | (None, _) | (_, None) => Cell::Lethal,
+        (Some(IMPASSABLE), _) | (None, _) | (_, None) => Cell::Lethal,
         (Some(_), Some(true)) => Cell::Blocked,
         (Some(_), Some(false)) => Cell::Free,
     };
-    let refused = PlanError::StartBlocked { cell: [sx, sy] };
     let (w, h) = (spec.width, spec.height);
-    // Costs in cell lengths; the search stays within `max_m`, a few hundred cells.
+    // In cell lengths; the search stays within `max_m`, a few hundred cells.
     let limit = max_m.max(0.0) / spec.resolution;
-    let mut dist = HashMap::new();
-    let mut parent = HashMap::new();
+    // Per reached cell: the weighted cost, the length of its way and its parent.
+    let mut reached: HashMap<(usize, usize), Reached> = HashMap::new();
     let mut heap = BinaryHeap::new();
-    dist.insert((sx, sy), 0.0_f64);
+    reached.insert((sx, sy), Reached::default());
     heap.push(Reverse((Key(0.0), sx, sy)));
     while let Some(Reverse((Key(d), x, y))) = heap.pop() {
-        if dist.get(&(x, y)).is_some_and(|&best| d > best) {
+        let Some(&here) = reached.get(&(x, y)).filter(|r| d <= r.cost) else {
             continue;
-        }
+        };
         if kind(x, y) == Cell::Free {
-            return Ok(walk(&spec, &parent, (x, y), &kind));
+            return Ok(walk(&spec, &reached, (x, y), &kind));
         }
         for (k, &(dx, dy)) in MOVES.iter().enumerate() {
             let (nx, ny) = (
@@ -146,55 +124,51 @@ pub fn escape(spat: &Grid<u8>, blocked: &Grid<bool>, start: Point2<f64>, max_m: 
             if nx >= w || ny >= h {
                 continue;
             }
-            let length = if k >= 4 { std::f64::consts::SQRT_2 } else { 1.0 };
+            let step = if k >= 4 { std::f64::consts::SQRT_2 } else { 1.0 };
             let weight = match kind(nx, ny) {
                 Cell::Lethal => LETHAL_WEIGHT,
                 Cell::Blocked | Cell::Free => 1.0,
             };
-            let nd = d + length * weight;
-            if nd > limit * LETHAL_WEIGHT || dist.get(&(nx, ny)).is_some_and(|&best| nd >= best) {
+            let next = Reached {
+                cost: d + step * weight,
+                length: here.length + step,
+                parent: Some((x, y)),
+            };
+            let better = reached.get(&(nx, ny)).is_none_or(|r| next.cost < r.cost);
+            if next.length > limit || !better {
                 continue;
             }
-            if path_length(&parent, (x, y)) + length > limit {
-                continue;
-            }
-            dist.insert((nx, ny), nd);
-            parent.insert((nx, ny), (x, y));
-            heap.push(Reverse((Key(nd), nx, ny)));
+            reached.insert((nx, ny), next);
+            heap.push(Reverse((Key(next.cost), nx, ny)));
         }
     }
-    Err(refused)
+    Err(PlanError::StartBlocked { cell: [sx, sy] })
 }
 
-/// Moves from the start to a cell, in cell lengths, along the parents.
-fn path_length(parent: &HashMap<(usize, usize), (usize, usize)>, mut c: (usize, usize)) -> f64 {
-    let mut length = 0.0;
-    while let Some(&p) = parent.get(&c) {
-        length += if p.0 != c.0 && p.1 != c.1 {
-            std::f64::consts::SQRT_2
-        } else {
-            1.0
-        };
-        c = p;
-    }
-    length
+/// How the escape search reached a cell.
+#[derive(Debug, Clone, Copy, Default)]
+struct Reached {
+    /// Weighted cost from the start, in cell lengths.
+    cost: f64,
+    /// Length of the way from the start, in cell lengths.
+    length: f64,
+    /// The cell it came from (`None` for the start).
+    parent: Option<(usize, usize)>,
 }
 
 /// The way from the start to `end`, along the parents.
 fn walk(
     spec: &crate::grid::GridSpec,
-    parent: &HashMap<(usize, usize), (usize, usize)>,
+    reached: &HashMap<(usize, usize), Reached>,
     end: (usize, usize),
     kind: &impl Fn(usize, usize) -> Cell,
 ) -> Escape {
     let mut cells = vec![end];
-    let mut c = end;
-    while let Some(&p) = parent.get(&c) {
+    while let Some(p) = cells.last().and_then(|c| reached.get(c)).and_then(|r| r.parent) {
         cells.push(p);
-        c = p;
     }
     cells.reverse();
-    let length_m = path_length(parent, end) * spec.resolution;
+    let length_m = reached.get(&end).map_or(0.0, |r| r.length) * spec.resolution;
     let lethal_cells = cells.iter().filter(|&&(x, y)| kind(x, y) == Cell::Lethal).count();
     Escape {
         points: cells

@@ -333,16 +333,7 @@ impl Planner {
         request: &PlanRequest,
     ) -> Result<PlannedPath, PlanError> {
         model.check().map_err(PlanError::BadModel)?;
-        let spec = *spat.spec();
-        if spec.is_empty() {
-            return Err(PlanError::EmptyGrid);
-        }
-        if blocked.spec() != &spec {
-            return Err(PlanError::GridMismatch {
-                spat: spec,
-                blocked: *blocked.spec(),
-            });
-        }
+        let spec = grid_of(spat, blocked)?;
         let Ends { start, goal, projected } = endpoints(&spec, request)?;
         self.load(spat, blocked);
         if self.search.cell(start.0, start.1) == IMPASSABLE {
@@ -365,9 +356,11 @@ impl Planner {
             .map_err(|expansions| PlanError::NoConnection { expansions })?;
         let search = &self.search;
         let cost_of = |x: usize, y: usize| Some(search.cell(x, y)).filter(|&c| c != IMPASSABLE);
-        let mut path = assemble(&spec, cost_of, &model, request, projected, found);
-        path.inflation_m = self.inflation.radius_m;
-        Ok(path)
+        let goal = Goal {
+            requested: [request.goal.x, request.goal.y],
+            projected,
+        };
+        Ok(assemble(&spec, cost_of, &model, found, goal, self.inflation.radius_m))
     }
 }
 
@@ -378,6 +371,35 @@ struct Ends {
     projected: bool,
 }
 
+/// Returns the grid a spatial costmap and a planning space share, or why they do not.
+fn grid_of(spat: &Grid<u8>, blocked: &Grid<bool>) -> Result<GridSpec, PlanError> {
+    let spec = *spat.spec();
+    if spec.is_empty() {
+        return Err(PlanError::EmptyGrid);
+    }
+    if blocked.spec() != &spec {
+        return Err(PlanError::GridMismatch {
+            spat: spec,
+            blocked: *blocked.spec(),
+        });
+    }
+    Ok(spec)
+}
+
+/// Returns the cell of a start point, or why it has none (not finite, off the grid).
+fn start_cell(spec: &GridSpec, start: Point2<f64>) -> Result<(usize, usize), PlanError> {
+    if !(start.x.is_finite() && start.y.is_finite()) {
+        return Err(PlanError::NonFinite {
+            end: End::Start,
+            point: [start.x, start.y],
+        });
+    }
+    spec.cell_of(start).ok_or(PlanError::StartOffMap {
+        point: [start.x, start.y],
+        grid: *spec,
+    })
+}
+
 /// Checks and resolves a request's start and goal cells.
 fn endpoints(spec: &GridSpec, request: &PlanRequest) -> Result<Ends, PlanError> {
     for (end, p) in [(End::Start, request.start), (End::Goal, request.goal)] {
@@ -385,10 +407,7 @@ fn endpoints(spec: &GridSpec, request: &PlanRequest) -> Result<Ends, PlanError> 
             return Err(PlanError::NonFinite { end, point: [p.x, p.y] });
         }
     }
-    let start = spec.cell_of(request.start).ok_or(PlanError::StartOffMap {
-        point: [request.start.x, request.start.y],
-        grid: *spec,
-    })?;
+    let start = start_cell(spec, request.start)?;
     match (spec.cell_of(request.goal), request.off_map_goal) {
         (Some(goal), _) => Ok(Ends {
             start,
@@ -421,14 +440,23 @@ pub fn nearest_cell(spec: &GridSpec, p: Point2<f64>) -> (usize, usize) {
     )
 }
 
-/// Builds the path's points, length and exact cost.
+/// Where a path ends, as requested and as planned.
+struct Goal {
+    /// The goal as requested.
+    requested: [f64; 2],
+    /// Whether it lay off the grid and was projected onto its edge.
+    projected: bool,
+}
+
+/// Builds the path's points, length and exact cost (`cost_of` gives the cost of a
+/// passable cell as the search saw it).
 fn assemble(
     spec: &GridSpec,
     cost_of: impl Fn(usize, usize) -> Option<u8>,
     model: &CostModel,
-    request: &PlanRequest,
-    projected: bool,
     found: search::Found,
+    goal: Goal,
+    inflation_m: f64,
 ) -> PlannedPath {
     let points: Vec<[f64; 2]> = found
         .cells
@@ -445,8 +473,8 @@ fn assemble(
     }
     PlannedPath {
         grid: *spec,
-        requested_goal: [request.goal.x, request.goal.y],
-        goal_projected: projected,
+        requested_goal: goal.requested,
+        goal_projected: goal.projected,
         cells: found.cells.iter().map(|&(x, y)| [x, y]).collect(),
         points,
         cost,
@@ -455,7 +483,7 @@ fn assemble(
         expansions: found.expansions,
         neutral_cost: model.neutral,
         cost_factor: model.factor,
-        inflation_m: 0.0,
+        inflation_m,
     }
 }
 
