@@ -283,6 +283,16 @@ pub struct Context {
     pub options: Options,
 }
 
+impl Context {
+    /// The embedded ontology with the default options.
+    pub fn embedded() -> Self {
+        Self {
+            ontology: Ontology::embedded(),
+            options: Options::default(),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

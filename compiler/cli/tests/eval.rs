@@ -3,6 +3,7 @@
 mod common;
 
 use common::{code, normc, root, scratch, stderr, stdout};
+use std::path::PathBuf;
 
 const SCENE: &str = "format: normnav-scenario
 version: 1
@@ -100,22 +101,29 @@ fn a_suite_run_writes_the_table_and_its_files_the_same_for_a_seed() {
     assert_eq!(run("eval-tiny-a", "1"), run("eval-tiny-b", "2"));
 }
 
-#[test]
-fn record_refuses_a_selection_of_several_runs_before_running_anything() {
-    let dir = scratch("eval-record-many");
+/// Runs `normc eval` on the tiny scene with `methods`, recording to `mcap` (relative to
+/// the output folder); returns the output, the output folder and the recording's path.
+fn eval_recording(name: &str, methods: &str, mcap: &str) -> (std::process::Output, PathBuf, PathBuf) {
+    let dir = scratch(name);
     std::fs::write(dir.join("tiny.yaml"), SCENE).unwrap();
-    let out = scratch("eval-record-many-out");
-    let mcap = out.join("run.mcap");
+    let out = scratch(&format!("{name}-out"));
+    let mcap = out.join(mcap);
     let o = normc(&[
         "eval",
         dir.join("tiny.yaml").to_str().unwrap(),
         "--methods",
-        "geometric,normnav",
+        methods,
         "--record",
         mcap.to_str().unwrap(),
         "--out",
         out.to_str().unwrap(),
     ]);
+    (o, out, mcap)
+}
+
+#[test]
+fn record_refuses_a_selection_of_several_runs_before_running_anything() {
+    let (o, out, mcap) = eval_recording("eval-record-many", "geometric,normnav", "run.mcap");
     assert_eq!(code(&o), 2, "{}", stderr(&o));
     let err = stderr(&o);
     assert!(
@@ -128,20 +136,7 @@ fn record_refuses_a_selection_of_several_runs_before_running_anything() {
 
 #[test]
 fn record_writes_one_run_as_mcap_beside_the_usual_files() {
-    let dir = scratch("eval-record-one");
-    std::fs::write(dir.join("tiny.yaml"), SCENE).unwrap();
-    let out = scratch("eval-record-one-out");
-    let mcap = out.join("rec/tiny.mcap");
-    let o = normc(&[
-        "eval",
-        dir.join("tiny.yaml").to_str().unwrap(),
-        "--methods",
-        "normnav",
-        "--record",
-        mcap.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (o, out, mcap) = eval_recording("eval-record-one", "normnav", "rec/tiny.mcap");
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     assert!(out.join("results.json").exists());
     let bytes = std::fs::read(&mcap).unwrap();

@@ -2,17 +2,13 @@
 //! second or more) on the corpus instructions, and of the whole pipeline (split,
 //! parse, generate rules, compile) on an instruction file made of them.
 
-use compiler::model::{Context, Options};
-use compiler::ontology::Ontology;
+use compiler::model::Context;
 use criterion::{black_box, criterion_group, criterion_main, Criterion, Throughput};
 use nl::{corpus, instructions, pipeline, Backend, OfflineParser};
 use std::path::PathBuf;
 
 fn ctx() -> Context {
-    Context {
-        ontology: Ontology::embedded(),
-        options: Options::default(),
-    }
+    Context::embedded()
 }
 
 fn corpus_entries() -> Vec<corpus::CorpusEntry> {

@@ -69,7 +69,6 @@ impl<A: Backend, B: Backend> Backend for Combined<A, B> {
 mod tests {
     use super::*;
     use crate::Tuple;
-    use compiler::ontology::Ontology;
     use grammar::Span;
     use vocab::{Scope, Speed};
 
@@ -136,10 +135,7 @@ mod tests {
             asked: Vec::new(),
         };
         let mut both = Combined::new(first, second);
-        let ctx = Context {
-            ontology: Ontology::embedded(),
-            options: Default::default(),
-        };
+        let ctx = Context::embedded();
         let sentences = ["fine", "unreadable", "stop here"].map(instruction);
         let out = both.parse(&sentences, &ctx);
         assert_eq!(both.fallback.asked, ["unreadable"]);

@@ -2,8 +2,7 @@
 //! into the program and its grounding prompt: a back end that says what the object is
 //! (`kind`) makes the generated rule file declare it.
 
-use compiler::model::{Context, Options, Source};
-use compiler::ontology::Ontology;
+use compiler::model::{Context, Source};
 use nl::{Backend, Instruction, SentenceResult, Tuple};
 use vocab::{Kind, Scope, Traversable};
 
@@ -40,10 +39,7 @@ fn tuple(object: &str, traversable: Option<Traversable>, kind: Option<Kind>) -> 
 }
 
 fn ctx() -> Context {
-    Context {
-        ontology: Ontology::embedded(),
-        options: Options::default(),
-    }
+    Context::embedded()
 }
 
 #[test]

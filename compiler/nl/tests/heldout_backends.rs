@@ -17,8 +17,7 @@
 //! is given and, for the offline parser, the expected code is reported; for the LLM and the
 //! combined mode, any error (they report M510/M512/S201 rather than T codes).
 
-use compiler::model::{Context, Options};
-use compiler::ontology::Ontology;
+use compiler::model::Context;
 use nl::combined::Combined;
 use nl::corpus::{self, CorpusEntry, Refusals, Report, Scoring};
 use nl::llm::{LlmBackend, LlmConfig, Mode, Preset};
@@ -30,10 +29,7 @@ fn root() -> PathBuf {
 }
 
 fn ctx() -> Context {
-    Context {
-        ontology: Ontology::embedded(),
-        options: Options::default(),
-    }
+    Context::embedded()
 }
 
 /// The LLM back end answering from the exchanges recorded for one set.

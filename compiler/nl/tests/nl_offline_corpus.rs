@@ -2,18 +2,14 @@
 //! held-out paraphrases (reported), through the full pipeline so that the checker's
 //! refusals (S201) count. Per-sentence rules and codes are snapshotted.
 
-use compiler::model::{Context, Options};
-use compiler::ontology::Ontology;
+use compiler::model::Context;
 use nl::corpus::{self, CorpusEntry, Report};
 use nl::{emit, OfflineParser, SentenceResult};
 use serde::Serialize;
 use std::path::PathBuf;
 
 fn ctx() -> Context {
-    Context {
-        ontology: Ontology::embedded(),
-        options: Options::default(),
-    }
+    Context::embedded()
 }
 
 fn corpus_file(name: &str) -> PathBuf {
@@ -104,17 +100,23 @@ fn third_heldout_batch_accuracy_is_reported() {
     insta::assert_yaml_snapshot!("heldout3_tuples", rows(&entries, &results));
 }
 
-#[test]
-fn fifth_heldout_batch_accuracy_is_reported() {
-    let (entries, results, report) = run("heldout-5.yaml");
-    print_report("held-out (fifth batch)", &report);
-    // Written without section headers: a scope cue (`for now`) may rightly give `online`.
+/// Runs a held-out set written without section headers and prints its report, then
+/// the same ignoring the scope (a scope cue such as `for now` may rightly give `online`).
+fn unscoped_report(file: &str, label: &str) -> (Vec<CorpusEntry>, Vec<SentenceResult>) {
+    let (entries, results, report) = run(file);
+    print_report(label, &report);
     let scoring = corpus::Scoring {
         ignore_scope: true,
         ..corpus::Scoring::default()
     };
     let unscoped = corpus::score_by(&entries, &results, scoring);
-    println!("held-out (fifth batch), ignoring the scope:\n{}", unscoped.table());
+    println!("{label}, ignoring the scope:\n{}", unscoped.table());
+    (entries, results)
+}
+
+#[test]
+fn fifth_heldout_batch_accuracy_is_reported() {
+    let (entries, results) = unscoped_report("heldout-5.yaml", "held-out (fifth batch)");
     assert!(entries.len() >= 70);
     insta::assert_yaml_snapshot!("heldout5_tuples", rows(&entries, &results));
 }
@@ -123,14 +125,7 @@ fn fifth_heldout_batch_accuracy_is_reported() {
 fn sixth_heldout_batch_accuracy_is_reported() {
     // 89 instructions committed before any back end first ran on them; the first run's
     // figures are the README's (`heldout_backends.rs` has the LLM side by side).
-    let (entries, results, report) = run("heldout-6.yaml");
-    print_report("held-out (sixth batch)", &report);
-    let scoring = corpus::Scoring {
-        ignore_scope: true,
-        ..corpus::Scoring::default()
-    };
-    let unscoped = corpus::score_by(&entries, &results, scoring);
-    println!("held-out (sixth batch), ignoring the scope:\n{}", unscoped.table());
+    let (entries, results) = unscoped_report("heldout-6.yaml", "held-out (sixth batch)");
     assert!(entries.len() >= 80);
     insta::assert_yaml_snapshot!("heldout6_tuples", rows(&entries, &results));
 }
@@ -140,14 +135,7 @@ fn fourth_heldout_batch_accuracy_is_reported() {
     // 172 instructions in the style of a warehouse operator, a campus visitor and a
     // hospital porter, committed before the parser first ran on it; the first run's
     // figures are the README's (see also `heldout_backends.rs` for the LLM side by side).
-    let (entries, results, report) = run("heldout-4.yaml");
-    print_report("held-out (fourth batch)", &report);
-    let scoring = corpus::Scoring {
-        ignore_scope: true,
-        ..corpus::Scoring::default()
-    };
-    let unscoped = corpus::score_by(&entries, &results, scoring);
-    println!("held-out (fourth batch), ignoring the scope:\n{}", unscoped.table());
+    let (entries, results) = unscoped_report("heldout-4.yaml", "held-out (fourth batch)");
     assert!(entries.len() >= 150);
     insta::assert_yaml_snapshot!("heldout4_tuples", rows(&entries, &results));
 }

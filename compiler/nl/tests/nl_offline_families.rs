@@ -2,16 +2,12 @@
 //! whole pipeline: objects the ontology does not know, conditions, scope cues, pronouns in
 //! the ego frame, vague referents, spelling and case, Chinese, idioms, unsafe requests.
 
-use compiler::model::{Context, Options, Source};
-use compiler::ontology::Ontology;
+use compiler::model::{Context, Source};
 use nl::{emit, pipeline, OfflineParser, SentenceResult};
 use vocab::{Kind, Scope};
 
 fn ctx() -> Context {
-    Context {
-        ontology: Ontology::embedded(),
-        options: Options::default(),
-    }
+    Context::embedded()
 }
 
 fn run(text: &str) -> pipeline::Output {

@@ -9,10 +9,7 @@ use nl::{emit, instructions, pipeline, Backend, OfflineParser};
 use proptest::prelude::*;
 
 fn ctx() -> Context {
-    Context {
-        ontology: Ontology::embedded(),
-        options: Options::default(),
-    }
+    Context::embedded()
 }
 
 fn run(text: &str) -> pipeline::Output {

@@ -142,9 +142,7 @@ impl Track {
     pub fn frames(&self) -> usize {
         self.window.len()
     }
-}
 
-impl Track {
     /// Recomputes the union after frames left the window.
     fn refresh(&mut self) {
         self.union = self.window.iter().map(|&(_, b, _)| b).reduce(union);
