@@ -148,7 +148,9 @@ proptest! {
     fn optimal_cost_equals_dijkstra_and_the_path_recosts_to_it(
         (w, h, cells, blocked) in map(),
         ends in (0usize..196, 0usize..196),
-        neutral in 1.0f64..200.0,
+        // A neutral cost far below the factor spans more keys than the bucket queue
+        // holds, so these cases search with the radix heap (see `search::bucket_span`).
+        neutral in prop_oneof![3 => 1.0f64..200.0, 1 => 0.001f64..0.05],
         factor in 0.0f64..3.0,
     ) {
         let (spat, blocked) = grids(w, h, cells, blocked);

@@ -7,9 +7,10 @@
 //! - **Cost** ([`cost`]): a move costs its length in metres x (`neutral_cost` +
 //!   `cost_factor` x `C_spat` of the cell entered), Nav2 NavFn's model, defaults 50 and 0.8.
 //! - **Search**: A* with the octile heuristic at the cheapest passable cost present in the
-//!   map (admissible and consistent), fixed-point integer costs and a radix heap
-//!   ([`radix`]) ordering by the keys' high bits, with re-expansion so the path stays
-//!   optimal ([`search::queue_shift`]); ties of equal coarse key are expanded last in,
+//!   map (admissible and consistent), fixed-point integer costs and a monotone queue
+//!   ordering by the keys' high bits, with re-expansion so the path stays optimal
+//!   ([`search::queue_shift`]): a ring of buckets ([`buckets`]) for the usual models, a
+//!   radix heap ([`radix`]) when the keys span too many buckets; ties of equal coarse key are expanded last in,
 //!   first out and a cell keeps the first parent that reached it at its best cost, so
 //!   equal inputs give equal paths.
 //! - **Goal**: a goal off a rolling window is projected onto the window (the nearest cell
@@ -18,6 +19,7 @@
 //! The [`Planner`] keeps its buffers between plans, so replanning on a grid of the same
 //! size allocates only the returned path.
 
+pub mod buckets;
 pub mod cost;
 pub mod escape;
 pub mod inflation;

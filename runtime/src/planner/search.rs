@@ -7,6 +7,7 @@
 //! [`RadixHeap`] that orders them by their high bits ([`queue_shift`]); `g` and the
 //! entering direction of every reached cell live in flat arrays reused between plans.
 
+use super::buckets::BucketQueue;
 use super::cost::{Octile, Weights, IMPASSABLE};
 use super::radix::RadixHeap;
 
@@ -25,11 +26,53 @@ pub const QUEUE_FRACTION: u64 = 4;
 /// admissible heuristic (50 per metre) is weak and A* settles most of the map; what it
 /// costs per cell is then mostly the queue. Ordering by `f >> shift` lets cells whose
 /// keys differ by less than a fraction of one move share a bucket, which removes most
-/// of the radix heap's refills; the rare cell expanded out of order is expanded again
-/// (see [`Search::expand_until`]), so the path stays optimal. On the planner
-/// benchmark's 800 x 800 map: 2.6 % more expansions, 102 ms down to about 60 ms.
+/// of the radix heap's refills and keeps the bucket ring short; the rare cell expanded
+/// out of order is expanded again (see [`Search::expand_until`]), so the path stays
+/// optimal. On the planner benchmark's 800 x 800 map: 2.6 % more expansions, 102 ms down
+/// to about 60 ms with the radix heap.
 pub fn queue_shift(cheapest: u64) -> u32 {
     (cheapest / QUEUE_FRACTION).checked_ilog2().unwrap_or(0)
+}
+
+/// The most buckets a [`BucketQueue`] may have; a model whose keys span more (a tiny
+/// neutral cost beside a large factor) is searched with the [`RadixHeap`].
+pub const MAX_BUCKETS: u64 = 1 << 14;
+
+/// Returns how many coarse keys the live entries of a search can span: a cell popped at
+/// coarse key `k` has `f < (k + 1) << shift`, and a neighbour it pushes has at most one
+/// move's weight more `g` and one diagonal step more `h`, so every live key lies below
+/// `k + ((w_max + h.diagonal) >> shift) + 2`.
+pub fn bucket_span(w: &Weights, h: Octile, shift: u32) -> u64 {
+    let heaviest = w.diagonal[..usize::from(IMPASSABLE)].iter().copied().max().unwrap_or(0);
+    ((heaviest + h.diagonal) >> shift) + 2
+}
+
+/// The monotone queue a search pops from.
+trait Queue {
+    fn push(&mut self, key: u64, item: (u32, u32));
+    fn pop(&mut self) -> Option<(u64, (u32, u32))>;
+}
+
+impl Queue for RadixHeap<(u32, u32)> {
+    #[inline]
+    fn push(&mut self, key: u64, item: (u32, u32)) {
+        RadixHeap::push(self, key, item);
+    }
+    #[inline]
+    fn pop(&mut self) -> Option<(u64, (u32, u32))> {
+        RadixHeap::pop(self)
+    }
+}
+
+impl Queue for BucketQueue<(u32, u32)> {
+    #[inline]
+    fn push(&mut self, key: u64, item: (u32, u32)) {
+        BucketQueue::push(self, key, item);
+    }
+    #[inline]
+    fn pop(&mut self) -> Option<(u64, (u32, u32))> {
+        BucketQueue::pop(self)
+    }
 }
 
 /// Reusable buffers and the padded grid of one search.
@@ -45,6 +88,8 @@ pub struct Search {
     from: Vec<u8>,
     /// Queued cells as padded `(x, y)`, so a pop needs no division.
     heap: RadixHeap<(u32, u32)>,
+    /// The same queue as buckets, used when the span of live keys allows (see [`Search::run`]).
+    buckets: Option<BucketQueue<(u32, u32)>>,
     /// Low bits of `f` the queue ignores (see [`Search::expand_until`]).
     shift: u32,
 }
@@ -96,6 +141,10 @@ impl Search {
 
     /// Runs A* from `start` to `goal` (unpadded cells, both passable); without a path,
     /// returns the number of cells expanded (every cell reachable from the start).
+    ///
+    /// The queue is a [`BucketQueue`] when the live keys span at most [`MAX_BUCKETS`]
+    /// coarse values, else the [`RadixHeap`]; both order by `f >> shift`, so the search
+    /// and its result are the same, only the queue's work differs (see [`bucket_span`]).
     pub fn run(&mut self, start: (usize, usize), goal: (usize, usize), w: &Weights, h: Octile) -> Result<Found, usize> {
         let len = self.cells.len();
         self.g.clear();
@@ -103,16 +152,31 @@ impl Search {
         self.from.clear();
         self.from.resize(len, 0);
         self.shift = queue_shift(h.straight);
-        self.heap.clear();
-        self.heap.set_shift(self.shift);
         let s = self.index(start);
         let t = self.index(goal);
         self.g[s] = 0;
-        self.heap.push(
-            h.bound(start.0.abs_diff(goal.0), start.1.abs_diff(goal.1)),
-            (start.0 as u32 + 1, start.1 as u32 + 1),
-        );
-        let expansions = self.expand_until(t, w, h)?;
+        let first = h.bound(start.0.abs_diff(goal.0), start.1.abs_diff(goal.1));
+        let entry = (start.0 as u32 + 1, start.1 as u32 + 1);
+        let span = bucket_span(w, h, self.shift);
+        let expansions = if span <= MAX_BUCKETS {
+            let mut queue = match self.buckets.take() {
+                Some(q) if q.span() >= span => q,
+                _ => BucketQueue::new(self.shift, span),
+            };
+            queue.reset(self.shift);
+            queue.push(first, entry);
+            let found = self.expand_until(&mut queue, t, w, h);
+            self.buckets = Some(queue);
+            found
+        } else {
+            let mut heap = std::mem::take(&mut self.heap);
+            heap.clear();
+            heap.set_shift(self.shift);
+            heap.push(first, entry);
+            let found = self.expand_until(&mut heap, t, w, h);
+            self.heap = heap;
+            found
+        }?;
         Ok(Found {
             cells: self.walk_back(t),
             cost: self.g[t],
@@ -129,13 +193,13 @@ impl Search {
     /// the coarse key popped exceeds the goal's: every entry left then has
     /// `f > g(goal)`, and as `h` never overestimates, no cheaper path is left to find.
     /// With `shift = 0` this is textbook A*.
-    fn expand_until(&mut self, goal: usize, w: &Weights, h: Octile) -> Result<usize, usize> {
+    fn expand_until(&mut self, queue: &mut impl Queue, goal: usize, w: &Weights, h: Octile) -> Result<usize, usize> {
         let stride = self.stride;
         let shift = self.shift;
         let (gx, gy) = (goal % stride, goal / stride);
         let offsets = MOVES.map(|(dx, dy)| isize::from(dx) + isize::from(dy) * stride as isize);
         let mut expansions = 0;
-        while let Some((f, (x, y))) = self.heap.pop() {
+        while let Some((f, (x, y))) = queue.pop() {
             let best = self.g[goal];
             if best != u64::MAX && f >> shift > best >> shift {
                 break;
@@ -172,8 +236,7 @@ impl Search {
                     let vy = uy.wrapping_add_signed(isize::from(dy));
                     // Padded coordinates are below the padded width and height, which
                     // `load` keeps within `u32`.
-                    self.heap
-                        .push(gv + h.bound(vx.abs_diff(gx), vy.abs_diff(gy)), (vx as u32, vy as u32));
+                    queue.push(gv + h.bound(vx.abs_diff(gx), vy.abs_diff(gy)), (vx as u32, vy as u32));
                 }
             }
         }
@@ -212,5 +275,25 @@ impl Search {
         }
         cells.reverse();
         cells
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::planner::CostModel;
+
+    fn span_of(neutral: f64, factor: f64) -> u64 {
+        let w = Weights::new(&CostModel { neutral, factor });
+        let h = Octile::new(&w, 0);
+        bucket_span(&w, h, queue_shift(h.straight))
+    }
+
+    #[test]
+    fn navfn_defaults_use_a_few_dozen_buckets_and_a_tiny_neutral_cost_the_radix_heap() {
+        // Keys span (253 x sqrt 2 + 50 x sqrt 2) / (50 / 4 rounded down to 2^k) + 2 coarse values.
+        assert_eq!(span_of(50.0, 0.8), 54);
+        assert!(span_of(1.0, 3.0) <= MAX_BUCKETS);
+        assert!(span_of(0.01, 3.0) > MAX_BUCKETS);
     }
 }
