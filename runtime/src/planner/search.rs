@@ -75,6 +75,21 @@ impl Queue for BucketQueue<(u32, u32)> {
     }
 }
 
+/// An expanded cell: padded index and coordinates, and its cost from the start.
+struct Cell {
+    u: usize,
+    x: usize,
+    y: usize,
+    g: u64,
+}
+
+/// The goal's padded coordinates and the heuristic towards it.
+struct Aim {
+    gx: usize,
+    gy: usize,
+    h: Octile,
+}
+
 /// Reusable buffers and the padded grid of one search.
 #[derive(Debug, Clone, Default)]
 pub struct Search {
@@ -197,7 +212,6 @@ impl Search {
         let stride = self.stride;
         let shift = self.shift;
         let (gx, gy) = (goal % stride, goal / stride);
-        let offsets = MOVES.map(|(dx, dy)| isize::from(dx) + isize::from(dy) * stride as isize);
         let mut expansions = 0;
         while let Some((f, (x, y))) = queue.pop() {
             let best = self.g[goal];
@@ -217,33 +231,56 @@ impl Search {
                 }
                 continue;
             }
-            for (k, (&off, &(dx, dy))) in offsets.iter().zip(MOVES.iter()).enumerate() {
-                // Cells popped are inside the border, so every neighbour is in the buffer.
-                let v = u.wrapping_add_signed(off);
-                let c = self.cells[v];
-                if c == IMPASSABLE {
-                    continue;
-                }
-                let diagonal = k >= 4;
-                let gv = gu + w.of(c, diagonal);
-                if gv < self.g[v] {
-                    if diagonal && self.cuts_corner(u, dx, dy) {
-                        continue;
-                    }
-                    self.g[v] = gv;
-                    self.from[v] = k as u8;
-                    let vx = ux.wrapping_add_signed(isize::from(dx));
-                    let vy = uy.wrapping_add_signed(isize::from(dy));
-                    // Padded coordinates are below the padded width and height, which
-                    // `load` keeps within `u32`.
-                    queue.push(gv + h.bound(vx.abs_diff(gx), vy.abs_diff(gy)), (vx as u32, vy as u32));
-                }
-            }
+            let at = Cell { u, x: ux, y: uy, g: gu };
+            let aim = Aim { gx, gy, h };
+            self.relax::<1, 0, 0>(queue, &at, w, &aim);
+            self.relax::<0, 1, 1>(queue, &at, w, &aim);
+            self.relax::<-1, 0, 2>(queue, &at, w, &aim);
+            self.relax::<0, -1, 3>(queue, &at, w, &aim);
+            self.relax::<1, 1, 4>(queue, &at, w, &aim);
+            self.relax::<-1, 1, 5>(queue, &at, w, &aim);
+            self.relax::<-1, -1, 6>(queue, &at, w, &aim);
+            self.relax::<1, -1, 7>(queue, &at, w, &aim);
         }
         match self.g[goal] {
             u64::MAX => Err(expansions),
             _ => Ok(expansions),
         }
+    }
+
+    /// Tries the move `(DX, DY)` (index `K` of [`MOVES`]) out of an expanded cell: when it
+    /// reaches a passable neighbour more cheaply than before (and, diagonally, passes no
+    /// blocked corner), records it and queues the neighbour. One call per move, with the
+    /// move as constants, so the eight tries compile to straight-line code.
+    #[inline(always)]
+    fn relax<const DX: isize, const DY: isize, const K: u8>(
+        &mut self,
+        queue: &mut impl Queue,
+        at: &Cell,
+        w: &Weights,
+        aim: &Aim,
+    ) {
+        debug_assert_eq!(MOVES[usize::from(K)], (DX as i8, DY as i8), "move K is (DX, DY)");
+        let diagonal = K >= 4;
+        // Cells popped are inside the border, so every neighbour is in the buffer.
+        let v = at.u.wrapping_add_signed(DX + DY * self.stride as isize);
+        let c = self.cells[v];
+        if c == IMPASSABLE {
+            return;
+        }
+        let gv = at.g + w.of(c, diagonal);
+        if gv >= self.g[v] || (diagonal && self.cuts_corner(at.u, DX as i8, DY as i8)) {
+            return;
+        }
+        self.g[v] = gv;
+        self.from[v] = K;
+        let (vx, vy) = (at.x.wrapping_add_signed(DX), at.y.wrapping_add_signed(DY));
+        // Padded coordinates are below the padded width and height, which `load` keeps
+        // within `u32`.
+        queue.push(
+            gv + aim.h.bound(vx.abs_diff(aim.gx), vy.abs_diff(aim.gy)),
+            (vx as u32, vy as u32),
+        );
     }
 
     /// Returns whether a diagonal move `(dx, dy)` from `u` passes a blocked corner: the
