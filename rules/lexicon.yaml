@@ -137,8 +137,9 @@ phrases:
     behind, under, underneath, beneath, opposite, across from, outside, outside of,
     toward, towards, alongside, among, amongst, amid, in front of, by the side of, round,
     near to, in the vicinity of, in the presence of, surrounding]
-  # Nouns with no object of their own (`area`, `zone`); the head of a new object's name (`charging area`).
-  generic: [area, areas, zone, zones, section, sections, spot, spots, place, places, stretch]
+  # Nouns with no object of their own (`area`, `zone`, `robot`: alone, the robot itself); the head of a new object's name (`charging area`, `delivery robot`).
+  generic: [area, areas, zone, zones, section, sections, spot, spots, place, places, stretch,
+    robot, robots]
   # `is`, `are`: between a subject and what is said of it.
   copula: [is, are, am, was, were, be, been, being, counts as, count as]
   # Scope cues: the rule holds for the current situation (`online`).
@@ -152,7 +153,7 @@ phrases:
     in the evening, at rush hour, in winter, in summer, when it is dark, when it is wet,
     on weekends, at weekends, after hours, during lunch, at lunchtime, during rush hour]
   # Words and phrases with no meaning of their own: subjects, auxiliaries, politeness, hedges, prepositions of place, nouns such as `speed`.
-  glue: [right away, all right, right next to, go ahead and, robot, you,
+  glue: [right away, all right, right next to, go ahead and, you,
     yourself, we, us, i, me, there, here, do, does, did, should, must, shall, will, would, can, could,
     may, might, need, needs, has, had, got, gotta, ought, to, of, for, from, give, about,
     before, please, kindly, pls, plz, always, also, just, only, too,
@@ -167,7 +168,7 @@ phrases:
     instead, everywhere, anywhere, times, time, okey, let us, well, ever, anytime,
     every time, each time, at any time, at all costs, important, necessary, essential,
     crucial, required, mandatory, advisable, best, better, recommended, polite, courteous,
-    expected, robots, present, visible, think about, think of, dream of, a lot, a lot more, lots, a great deal, see, notice, meet, encounter, come across,
+    expected, present, visible, think about, think of, dream of, a lot, a lot more, lots, a great deal, see, notice, meet, encounter, come across,
     detect, reach, arrive at, sense, count, act, behave, like, plenty, enough, whole, entire,
     clear, up ahead, ahead, coming, by, on its way, okay to, ok to]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).

@@ -46,6 +46,15 @@ fn an_unknown_noun_phrase_becomes_the_object_singular_and_lower_case() {
         rules("keep to the right of the gravel path"),
         ["offline sidewalk: side right"]
     );
+    // Another robot is an object of its own; the robot itself is never one.
+    assert_eq!(
+        rules("pass the delivery robot on the left"),
+        ["offline delivery robot: side left"]
+    );
+    assert_eq!(
+        rules("the robot must keep right on the road"),
+        ["offline road: side right"]
+    );
 }
 
 #[test]
@@ -169,6 +178,8 @@ fn a_vague_referent_asks_for_clarification_not_a_robot_wide_rule() {
     refused("pass them on the left", "T406");
     refused("slow down near the thing", "T406");
     refused("avoid the red one", "T406");
+    refused("slow down near the other robots", "T406");
+    refused("keep away from that zone", "T406");
     refused("keep left of the aisle when forklifts are around", "T409");
 }
 

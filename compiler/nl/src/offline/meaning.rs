@@ -178,7 +178,8 @@ pub(crate) fn interpret(units: &[Unit], lex: &Lexicon) -> Result<Vec<Rule>, Vec<
 }
 
 /// Reads `go to the right` as motion, and `follow` as using a region or as unsupported;
-/// a demonstrative with no noun after it (`near those`) as a pronoun; a goal word after
+/// a demonstrative with no noun after it (`near those`) and a lone generic noun after a
+/// preposition (`near the other robots`) as a pronoun; a goal word after
 /// `is` as an adjective (`the gate is open`), and one inside a condition (`when you get to
 /// the lobby`) as a situation no rule can express.
 fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
@@ -189,6 +190,10 @@ fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
             next: next_content(&out, p).and_then(|q| out.get(q)).map(|u| u.kind),
             after: out.get(p + 1).map(|u| u.kind),
             before: p.checked_sub(1).and_then(|q| out.get(q)).map(|u| u.kind),
+            content_before: out
+                .get(..p)
+                .and_then(|b| b.iter().rev().find(|u| u.kind != Kind::Det))
+                .map(|u| u.kind),
         };
         let unit = &mut out[p];
         condition.see(unit.kind);
@@ -223,6 +228,8 @@ struct Around {
     next: Option<Kind>,
     after: Option<Kind>,
     before: Option<Kind>,
+    /// The previous unit that is not a determiner.
+    content_before: Option<Kind>,
 }
 
 /// Returns the meaning a unit has in its place, when that differs from the lexicon's.
@@ -235,6 +242,11 @@ fn reread(unit: &Unit, around: &Around, condition: Condition, lex: &Lexicon) -> 
         // `there are children playing`: a participle after an object describes it.
         Kind::Goal if after_object && unit.text.ends_with("ing") => Some(Kind::Det),
         Kind::Det if DEMONSTRATIVES.contains(&unit.text.as_str()) && !before_noun(around.after) => Some(Kind::Pronoun),
+        // `near the other robots`, `around that area`: a noun of no object of its own where
+        // an object belongs says no more than `it` (a robot-wide rule would be a guess).
+        Kind::Generic if matches!(around.content_before, Some(Kind::Prep | Kind::Avoid | Kind::Approach)) => {
+            Some(Kind::Pronoun)
+        }
         Kind::Goal if around.before == Some(Kind::Copula) => Some(Kind::Det),
         Kind::Goal if condition.inside => Some(Kind::Situation),
         Kind::Goal if unit.text.ends_with(" to") && matches!(around.next, Some(Kind::Side(_))) => Some(Kind::Motion),
