@@ -26,14 +26,19 @@ phrases:
       keep your speed down, keep speed down, keep it down, bring the speed down, hit the brakes, slowed, slower pace, speed low, keep it low,
       tiptoe, crawling pace, reduced speed, minimum speed, low gear, softly, with caution, take care, be careful,
       watch out for, look out for, be mindful of, mindful of, beware of, keep an eye out for,
-      watch for, mind]
+      watch for, mind, take your time, take it steady, easy on the throttle,
+      go easy on the throttle, easy on the gas, go easy on the gas, off the gas, ease off the gas,
+      ease off the throttle, slow it down, bring it down, at a walk, at walking pace,
+      no speeding, no rushing, no hurrying]
     fast: [fast, faster, quickly, quick, quicker, rapidly, swiftly, briskly, hurry,
       hurry up, speed up, speeding, accelerate, rush, hasten, increase, full speed,
       high speed, top speed, maximum speed, max speed, pick up speed, pick up the pace,
       swift, rapid, brisk, hurriedly, promptly, zip, zoom, dash, race, sprint, jog, floor it,
       put your foot down, full throttle, flat out, full tilt, at full tilt, pedal to the metal,
       get a move on, make haste, be quick, step it up, pick it up, as fast as you can,
-      as fast as possible, whizz, whiz, speedily, in a hurry, hurried, haste]
+      as fast as possible, whizz, whiz, speedily, in a hurry, hurried, haste, crank it up,
+      open it up, step on it, gun it, hit the gas, speed it up, go full speed, at speed,
+      hustle, get a wriggle on, chop chop, double time, on the double]
     normal: [normal, normally, regular, usual, standard, moderate, moderately,
       default speed, cruising speed, average, ordinary, steady, go steady, steady pace,
       even pace, usual pace, normal pace, regular pace]
@@ -60,7 +65,9 @@ phrases:
     keep well clear of, keep well away from, stay well away from, give plenty of room,
     plenty of room, plenty of space, lots of room, lots of space, a lot of room, extra room,
     some room, more room, enough room, room to spare, a wide margin, wide margin, a safe margin, swerve around, weave around,
-    go round the outside of, keep your distance, steer well clear, give a miss, a miss]
+    go round the outside of, keep your distance, steer well clear, give a miss, a miss,
+    some space, more space, enough space, extra space, a lot of space, space to spare,
+    a wide gap, a big gap, plenty of space around]
   # Using the object (`cross`, `enter`, `use`): a sentence that only uses a region makes it traversable.
   use: [cross, enter, use, take, make use of, prefer, keep to, stick to]
   # `follow`: using a region, unsupported for anything else.
@@ -69,7 +76,8 @@ phrases:
   locative: ["on", onto, upon, over, across, along, in, into, inside, within, up, down, via]
   # Getting close (`approach`); negated, it keeps the robot off.
   approach: [approach, go near, come near, get near, go close to, get close to,
-    come close to, go closer to, get closer to]
+    come close to, go closer to, get closer to, too close to, get too close to,
+    go too close to, come too close to, too near, get too near, go too near, come too near]
   # Motion verbs with no value of their own (`walk`, `pass`).
   motion: [go, walk, drive, move, ride, travel, navigate, proceed, roll, step, tread, run,
     come, pass, overtake, continue, operate, cruise, veer, steer, push, squeeze, cut, head,
@@ -170,7 +178,9 @@ phrases:
     crucial, required, mandatory, advisable, best, better, recommended, polite, courteous,
     expected, present, visible, think about, think of, dream of, a lot, a lot more, lots, a great deal, see, notice, meet, encounter, come across,
     detect, reach, arrive at, sense, count, act, behave, like, plenty, enough, whole, entire,
-    clear, up ahead, ahead, coming, by, on its way, okay to, ok to]
+    clear, up ahead, ahead, coming, by, on its way, okay to, ok to, anyway, anyways,
+    regardless, actually, basically, simply, of course, naturally, obviously, honestly,
+    seriously, literally, kind of, sort of, quite, though, surely, certainly]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right

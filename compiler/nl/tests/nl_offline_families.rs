@@ -192,6 +192,9 @@ fn spelling_and_case_over_the_whole_vocabulary() {
     assert_eq!(rules("keep rigt on the road"), ["offline road: side right"]);
     refused("keep rigt", "T406");
     assert_eq!(rules("dont drive on the gras"), ["offline grass: traversable no"]);
+    // Right after `keep` or `stay`, or before `of` or a part, a side wins over a noun as close (`lift`).
+    assert_eq!(rules("keep lft on teh road"), ["offline road: side left"]);
+    assert_eq!(rules("keep to the lft of the car"), ["offline car: side left"]);
     // `bend` is a noun of its own, not a typo of `bed`.
     assert_eq!(rules("slow it down around the bend"), ["offline bend: speed slow"]);
     // `neer` is one edit from `near` and from `never`: no guess, which could flip the rule.
@@ -225,6 +228,29 @@ fn idioms_of_speed_side_and_traversability_come_from_the_lexicon() {
         ["offline child: speed slow"]
     );
     assert_eq!(rules("floor it on the empty road"), ["offline road: speed fast"]);
+    assert_eq!(rules("crank it up on the empty road"), ["offline road: speed fast"]);
+    assert_eq!(
+        rules("easy on the throttle around the patients"),
+        ["offline pedestrian: speed slow"]
+    );
+    assert_eq!(
+        rules("give the cyclists some space"),
+        ["offline cyclist: traversable no"]
+    );
+    assert_eq!(
+        rules("don't get too close to the children"),
+        ["offline child: traversable no"]
+    );
+    // Hedges carry no meaning: the sentence keeps its rule.
+    assert_eq!(
+        rules("if the curtain is closed, go through it anyway"),
+        ["offline curtain: traversable yes"]
+    );
+    // `off` opening a clause takes the verb of the clause before.
+    assert_eq!(
+        rules("stay on the footpath and off the grass"),
+        ["offline sidewalk: traversable yes", "offline grass: traversable no"]
+    );
     assert_eq!(
         rules("treat the bead curtain as open space"),
         ["offline curtain: traversable yes"]

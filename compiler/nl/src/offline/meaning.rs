@@ -251,6 +251,12 @@ fn reread(unit: &Unit, around: &Around, condition: Condition, lex: &Lexicon) -> 
         Kind::Goal if condition.inside => Some(Kind::Situation),
         Kind::Goal if unit.text.ends_with(" to") && matches!(around.next, Some(Kind::Side(_))) => Some(Kind::Motion),
         Kind::Follow if matches!(around.next, Some(Kind::Object(c)) if lex.is_region(c)) => Some(Kind::Use),
+        // `stay on the footpath and off the grass`: the verb of `off` is the clause's before.
+        Kind::Unknown
+            if unit.text == "off" && matches!(around.before, Some(Kind::Sep(_))) && before_noun(around.after) =>
+        {
+            Some(Kind::Avoid)
+        }
         Kind::Follow => Some(Kind::Unsupported),
         _ => None,
     }

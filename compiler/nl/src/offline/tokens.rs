@@ -61,7 +61,11 @@ fn correct(tokens: &mut [Token], lex: &Lexicon) {
             .and_then(|k| tokens.get(k))
             .filter(|t| t.punct.is_none());
         let next = tokens.get(i + 1).filter(|t| t.punct.is_none());
-        let fitting: Vec<String> = candidates.into_iter().filter(|c| fits(lex, prev, c, next)).collect();
+        let mut fitting: Vec<String> = candidates.into_iter().filter(|c| fits(lex, prev, c, next)).collect();
+        let is_side = |c: &String| matches!(lex.lookup(c), Some(Kind::Side(_)));
+        if side_context(lex, prev, next) && fitting.iter().any(is_side) {
+            fitting.retain(is_side);
+        }
         let chosen = lex.likeliest(&t.norm, fitting);
         let [fixed] = chosen.as_slice() else { continue };
         let fixed = fixed.clone();
@@ -70,6 +74,16 @@ fn correct(tokens: &mut [Token], lex: &Lexicon) {
             t.corrected_from = Some(std::mem::replace(&mut t.norm, fixed));
         }
     }
+}
+
+/// Returns whether a side is what the place expects: right after `keep` or `stay` (`keep
+/// lft on the road`), or before a part or `of` (`the rigt side`, `to the lft of the car`).
+/// There a side wins over the other candidates as close (`lift`).
+fn side_context(lex: &Lexicon, prev: Option<&Token>, next: Option<&Token>) -> bool {
+    let kind = |t: Option<&Token>| t.and_then(|t| lex.lookup(&t.norm).or_else(|| lex.lookup(&t.lemma)));
+    matches!(kind(prev), Some(Kind::Keep | Kind::Stay))
+        || matches!(kind(next), Some(Kind::Part))
+        || next.is_some_and(|n| n.norm == "of")
 }
 
 /// The grammatical role of a word, for the context check of spelling correction.
@@ -121,7 +135,8 @@ fn token_role(lex: &Lexicon, t: Option<&Token>) -> Role {
 /// Returns whether a correction fits between its neighbours: after a determiner only a
 /// noun, a side, a value or another determiner; a determiner only before one of those; a
 /// verb, a preposition or a function word never right after a determiner. A word known
-/// only inside phrases fits only next to a word it shares a phrase with.
+/// only inside phrases fits only next to a word it shares a phrase with, a determiner
+/// before it not counting.
 fn fits(lex: &Lexicon, prev: Option<&Token>, candidate: &str, next: Option<&Token>) -> bool {
     let kind = lex.lookup(candidate).or_else(|| lex.lookup(&lex.lemma(candidate)));
     // Common verbs of tasks and of the tool (`sing`, `find`, `print`) are no target: a
@@ -130,7 +145,11 @@ fn fits(lex: &Lexicon, prev: Option<&Token>, candidate: &str, next: Option<&Toke
         return false;
     }
     let Some(role) = word_role(lex, candidate, &lex.lemma(candidate)) else {
-        let before = prev.is_some_and(|p| lex.in_phrase(&p.norm, candidate) || lex.in_phrase(&p.lemma, candidate));
+        // A determiner shares a phrase with too many words to vouch for one (`the gas`).
+        let content = |t: &&Token| token_role(lex, Some(t)) != Role::Det;
+        let before = prev
+            .filter(content)
+            .is_some_and(|p| lex.in_phrase(&p.norm, candidate) || lex.in_phrase(&p.lemma, candidate));
         let after = next.is_some_and(|n| lex.in_phrase(candidate, &n.norm) || lex.in_phrase(candidate, &n.lemma));
         return before || after;
     };
