@@ -49,7 +49,10 @@ phrases:
       empty space, plough through, plow through, push through, barge through, bust through,
       run over, roll over, run down, crush, flatten, knock over, knock down, mow down, bump into,
       hit, ram, plough into, plow into, smash through, crash through, ok to pass through,
-      trample, trample on, trample over, squash]
+      trample, trample on, trample over, squash, like it is not there, like it was not there,
+      as if it is not there, as if it was not there, as if it were not there,
+      as though it is not there, as though it were not there, like they are not there,
+      as if they are not there, as if they were not there, as though they are not there]
     "no": [non traversable, untraversable, nontraversable, impassable, non passable,
       impenetrable, obstacle, obstacles, no entry, keep out zone, blocked]
   # Going around instead of over (`avoid`, `bypass`, `stay off`); with a side, it says which way to go round.

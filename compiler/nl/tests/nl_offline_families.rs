@@ -153,6 +153,21 @@ fn a_pronoun_in_the_ego_frame_takes_the_other_side() {
 }
 
 #[test]
+fn avoiding_a_doing_negates_it() {
+    assert_eq!(
+        rules("avoid passing the truck on the right"),
+        ["offline truck: side left"]
+    );
+    assert_eq!(
+        rules("avoid going through the curtain"),
+        ["offline curtain: traversable no"]
+    );
+    assert_eq!(rules("avoid speeding near the children"), ["offline child: speed slow"]);
+    // `avoid` with an object still goes around it.
+    assert_eq!(rules("avoid the truck on the right"), ["offline truck: side right"]);
+}
+
+#[test]
 fn a_negated_keep_to_negates_the_side_it_introduces() {
     assert_eq!(
         rules("do not keep to the left of the road"),
@@ -240,6 +255,10 @@ fn idioms_of_speed_side_and_traversability_come_from_the_lexicon() {
     assert_eq!(
         rules("don't get too close to the children"),
         ["offline child: traversable no"]
+    );
+    assert_eq!(
+        rules("treat the strip curtain like it isn't there"),
+        ["offline strip curtain: traversable yes"]
     );
     // Hedges carry no meaning: the sentence keeps its rule.
     assert_eq!(

@@ -194,6 +194,7 @@ fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
                 .get(..p)
                 .and_then(|b| b.iter().rev().find(|u| u.kind != Kind::Det))
                 .map(|u| u.kind),
+            next_text: out.get(p + 1).map(|u| u.text.clone()).unwrap_or_default(),
         };
         let unit = &mut out[p];
         condition.see(unit.kind);
@@ -230,6 +231,16 @@ struct Around {
     before: Option<Kind>,
     /// The previous unit that is not a determiner.
     content_before: Option<Kind>,
+    /// The text of the next unit.
+    next_text: String,
+}
+
+/// Returns whether a unit of this kind is a verb that carries or introduces a cue.
+fn cue_verb(kind: Kind) -> bool {
+    matches!(
+        kind,
+        Kind::Motion | Kind::Use | Kind::Approach | Kind::Stay | Kind::Keep | Kind::Trav(_) | Kind::Speed(_)
+    )
 }
 
 /// Returns the meaning a unit has in its place, when that differs from the lexicon's.
@@ -251,6 +262,12 @@ fn reread(unit: &Unit, around: &Around, condition: Condition, lex: &Lexicon) -> 
         Kind::Goal if condition.inside => Some(Kind::Situation),
         Kind::Goal if unit.text.ends_with(" to") && matches!(around.next, Some(Kind::Side(_))) => Some(Kind::Motion),
         Kind::Follow if matches!(around.next, Some(Kind::Object(c)) if lex.is_region(c)) => Some(Kind::Use),
+        // `avoid passing the truck on the right`: avoiding a doing is not doing it.
+        Kind::Avoid
+            if unit.text == "avoid" && around.after.is_some_and(cue_verb) && around.next_text.ends_with("ing") =>
+        {
+            Some(Kind::Neg)
+        }
         // `stay on the footpath and off the grass`: the verb of `off` is the clause's before.
         Kind::Unknown
             if unit.text == "off" && matches!(around.before, Some(Kind::Sep(_))) && before_noun(around.after) =>
