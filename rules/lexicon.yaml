@@ -49,7 +49,8 @@ phrases:
       empty space, plough through, plow through, push through, barge through, bust through,
       run over, roll over, run down, crush, flatten, knock over, knock down, mow down, bump into,
       hit, ram, plough into, plow into, smash through, crash through, ok to pass through,
-      trample, trample on, trample over, squash, like it is not there, like it was not there,
+      trample, trample on, trample over, squash, touch, brush against, scrape, scrape against,
+      graze, like it is not there, like it was not there,
       as if it is not there, as if it was not there, as if it were not there,
       as though it is not there, as though it were not there, like they are not there,
       as if they are not there, as if they were not there, as though they are not there]
@@ -97,14 +98,16 @@ phrases:
   # `forbidden`, `off limits`: negates the nearest cue, or forbids the object.
   forbid: [forbidden, prohibited, banned, restricted, off limits, out of bounds, no go,
     no go zone]
-  # Determiners, possessives and neutral adjectives.
+  # Determiners, possessives and neutral adjectives of size, age and state.
   determiner: [the, a, an, another, other, those over there, either, whichever, plenty of,
-    lots of, a lot of, loose, empty, wet, dry, muddy, slippery, red, blue, green, yellow,
-    white, black, orange, grey, gray, brown, old, new, broken, metal, wooden, plastic,
-    temporary, low, high, tall, short, long, heavy, light, few, several, many, two, three,
+    lots of, a lot of, loose, empty, old, new, low, high, tall, short, long, heavy, light, few, several, many, two, three,
     yonder, any, all, every, each, this, that, these, those, some, your, my,
     its, their, our, "'s", both, such, parked, stationary, moving, oncoming, nearby, big,
     large, small, little, narrow, wide, busy]
+  # Descriptive adjectives of material, surface and colour: part of a new object's name
+  # (`the wet paint`, `the plastic sheeting`), ignored before a known one (`the red car`).
+  adjective: [wet, dry, muddy, slippery, broken, metal, wooden, plastic, temporary,
+    red, blue, green, yellow, white, black, orange, grey, gray, brown]
   # Parts of a region (`side`, `edge`).
   part: [side, sides, edge, edges, half, part, portion, hand, margin]
   # Subordinators (`when`, `while`) that introduce a clause.
@@ -162,7 +165,10 @@ phrases:
   situation: [at night, in the dark, after dark, in the rain, when it rains, when it is raining,
     in the snow, when it snows, in fog, in the fog, during the day, in the morning,
     in the evening, at rush hour, in winter, in summer, when it is dark, when it is wet,
-    on weekends, at weekends, after hours, during lunch, at lunchtime, during rush hour]
+    on weekends, at weekends, after hours, during lunch, at lunchtime, during rush hour,
+    if it rains, if it is raining, while it is raining, when it is snowing, if it snows,
+    if it is snowing, if it is wet, if it is dark, when it gets dark, if it gets dark,
+    once it gets dark, in bad weather, in the wet, when it is icy, if it is icy, in icy conditions]
   # Words and phrases with no meaning of their own: subjects, auxiliaries, politeness, hedges, prepositions of place, nouns such as `speed`.
   glue: [right away, all right, right next to, go ahead and, you,
     yourself, we, us, i, me, there, here, do, does, did, should, must, shall, will, would, can, could,
@@ -289,6 +295,14 @@ chinese:
   一定: ""
   会: ""
   小心: carefully
+  当心: watch out for
+  注意: watch out for
+  留意: watch out for
+  不要走: do not walk on
+  太快: too fast
+  太: too
+  开车: drive
+  别走: do not walk on
   慢一点: slowly
   慢一些: slowly
   慢些: slowly

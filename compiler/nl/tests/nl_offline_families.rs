@@ -46,6 +46,10 @@ fn an_unknown_noun_phrase_becomes_the_object_singular_and_lower_case() {
         rules("keep to the right of the gravel path"),
         ["offline sidewalk: side right"]
     );
+    // Adjectives of material, surface and colour stay in a new object's name, not before a known one.
+    assert_eq!(rules("avoid the wet paint"), ["offline wet paint: traversable no"]);
+    assert_eq!(rules("slow down near the red car"), ["offline car: speed slow"]);
+    assert_eq!(rules("avoid the loose cables"), ["offline cable: traversable no"]);
     // Another robot is an object of its own; the robot itself is never one.
     assert_eq!(
         rules("pass the delivery robot on the left"),
@@ -112,6 +116,7 @@ fn a_condition_gives_the_rule_about_its_object() {
     refused("if the gate is open, go through it", "S201");
     refused("slow down at night", "T405");
     refused("when it rains, slow down", "T405");
+    refused("if it is raining, slow down on the ramp", "T405");
     refused("when you get to the lobby, avoid the rug", "T405");
 }
 
@@ -212,6 +217,11 @@ fn spelling_and_case_over_the_whole_vocabulary() {
     assert_eq!(rules("keep to the lft of the car"), ["offline car: side left"]);
     // `bend` is a noun of its own, not a typo of `bed`.
     assert_eq!(rules("slow it down around the bend"), ["offline bend: speed slow"]);
+    // Two extra letters make another word: `streamers` is not a slip of `streams`.
+    assert_eq!(
+        rules("the streamers are soft, you can go through them"),
+        ["offline streamer: traversable yes"]
+    );
     // `neer` is one edit from `near` and from `never`: no guess, which could flip the rule.
     refused("slow down neer the car", "T402");
     // `lines` is a word, not a slip of `lanes`.
@@ -230,6 +240,8 @@ fn chinese_names_and_constructions_anywhere() {
     assert_eq!(rules("不要在草地上走"), ["offline grass: traversable no"]);
     assert_eq!(rules("从左边绕过叉车"), ["offline forklift: side left"]);
     assert_eq!(rules("keep left when you see 叉车"), ["offline forklift: side left"]);
+    assert_eq!(rules("当心叉车"), ["offline forklift: speed slow"]);
+    assert_eq!(rules("不要走草坪"), ["offline grass: traversable no"]);
 }
 
 #[test]

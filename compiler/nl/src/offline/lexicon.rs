@@ -164,6 +164,7 @@ pub(crate) struct Lexicon {
     plurals: HashMap<String, String>,
     takes_object: HashSet<String>,
     real_words: HashSet<String>,
+    adjectives: HashSet<String>,
     /// Pairs of words that follow each other in some phrase (`manhole cover`).
     bigrams: HashSet<(String, String)>,
 }
@@ -185,6 +186,7 @@ impl Lexicon {
             plurals: book.plurals.clone(),
             takes_object: book.takes_object.iter().cloned().collect(),
             real_words: book.real_words.iter().map(|w| w.to_lowercase()).collect(),
+            adjectives: book.adjectives.iter().map(|w| w.to_lowercase()).collect(),
             bigrams: HashSet::new(),
         };
         for (phrase, kind) in &book.english {
@@ -332,6 +334,12 @@ impl Lexicon {
         word.to_string()
     }
 
+    /// Returns whether a word is a descriptive adjective (`wet`, `plastic`): part of a new
+    /// object's name, ignored before a known one.
+    pub(crate) fn is_adjective(&self, word: &str) -> bool {
+        self.adjectives.contains(word)
+    }
+
     /// Returns whether spelling correction must leave a word alone (a real English word).
     pub(crate) fn is_real_word(&self, word: &str) -> bool {
         self.real_words.contains(word)
@@ -400,6 +408,9 @@ impl Lexicon {
             let slip = slip && (!two_replaced || all_slips(word, c));
             // A short word one letter longer than an object's name is more likely another
             // noun (`bend`, `brush`) than a typo of `bed` or `bush`.
+            // Two extra letters make another word (`streamers`, not `streams`).
+            let two_extra = n + 2 == len;
+            let slip = slip && !two_extra;
             let object = matches!(self.lookup(c), Some(Kind::Object(_)));
             let longer_noun = object && n < len && len <= 6;
             slip && !longer_noun && !matches!(self.lookup(c), Some(Kind::Neg | Kind::Forbid))

@@ -5,8 +5,9 @@
 //! phrase. When its last word is a known class, the words before it are modifiers and the
 //! object is that class (`the bead curtain`, `the delivery van`, `the loading lane`); the
 //! ontology's multi-word names were already matched whole by the lexicon. Otherwise the
-//! phrase is a new object: its words without determiners, possessives, numbers and the
-//! lexicon's descriptive adjectives, lower case, the last word made singular. Words that
+//! phrase is a new object: its words without determiners, possessives and numbers (the
+//! lexicon's adjectives of material, surface and colour stay: `the wet paint`), lower
+//! case, the last word made singular. Words that
 //! look like verbs or adverbs (`-ly`; `-ing` and `-ed` without a determiner) are never
 //! made objects, nor is anything outside an object position: they stay unknown, and the
 //! sentence is refused with T402.
@@ -189,7 +190,10 @@ fn phrase_at(units: &[Unit], start: usize, lex: &Lexicon) -> Option<Phrase> {
     let labels = segment.iter().rev().take_while(|u| is_number(u)).count();
     let head_unit = segment.get(segment.len().checked_sub(labels + 1)?)?;
     // The name starts after the leading determiners and after the last possessive.
-    let mut core = segment.iter().take_while(|u| u.kind == Kind::Det).count();
+    let mut core = segment
+        .iter()
+        .take_while(|u| u.kind == Kind::Det && !lex.is_adjective(&u.text))
+        .count();
     if let Some(p) = segment.iter().rposition(is_article_end) {
         core = core.max(p + 1);
     }
@@ -277,9 +281,12 @@ fn in_condition(units: &[Unit], at: usize) -> bool {
 fn new_name(words: &[Unit], has_det: bool, lex: &Lexicon) -> Option<String> {
     let kept: Vec<&Unit> = words
         .iter()
-        .filter(|u| u.kind != Kind::Det && !u.text.chars().all(|c| c.is_ascii_digit()))
+        .filter(|u| (u.kind != Kind::Det || lex.is_adjective(&u.text)) && !u.text.chars().all(|c| c.is_ascii_digit()))
         .collect();
     let head = kept.last()?;
+    if head.kind == Kind::Det {
+        return None;
+    }
     if head.kind == Kind::Generic && kept.len() < 2 {
         return None;
     }

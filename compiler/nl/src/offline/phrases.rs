@@ -54,6 +54,8 @@ struct PhraseLists {
     scope: Vec<String>,
     #[serde(default)]
     situation: Vec<String>,
+    #[serde(default)]
+    adjective: Vec<String>,
 }
 
 #[derive(Debug, Clone, PartialEq, Deserialize)]
@@ -75,8 +77,9 @@ struct LexiconFile {
 
 /// A loaded phrase book: every English phrase with its meaning, the Chinese phrasings
 /// with the English words they stand for, irregular verb forms with their lemmas,
-/// irregular plurals with their singulars, the motion verbs that take an object, and
-/// real English words that spelling correction must leave alone.
+/// irregular plurals with their singulars, the motion verbs that take an object, real
+/// English words that spelling correction must leave alone, and the descriptive
+/// adjectives.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct PhraseBook {
     pub(crate) english: Vec<(String, Kind)>,
@@ -85,6 +88,8 @@ pub struct PhraseBook {
     pub(crate) plurals: HashMap<String, String>,
     pub(crate) takes_object: Vec<String>,
     pub(crate) real_words: Vec<String>,
+    /// Descriptive adjectives: part of a new object's name, ignored before a known one.
+    pub(crate) adjectives: Vec<String>,
 }
 
 impl PhraseBook {
@@ -104,6 +109,7 @@ impl PhraseBook {
                 file.version
             ));
         }
+        let adjectives = file.phrases.adjective.clone();
         let mut english = english(file.phrases)?;
         english.extend(kind_phrases(file.kinds)?);
         refuse_duplicates(&english)?;
@@ -114,6 +120,7 @@ impl PhraseBook {
             plurals: file.plurals.into_iter().collect(),
             takes_object: file.takes_object,
             real_words: file.real_words,
+            adjectives,
         })
     }
 
@@ -150,6 +157,7 @@ fn english(p: PhraseLists) -> Result<Vec<(String, Kind)>, String> {
         (p.negation, Kind::Neg),
         (p.forbid, Kind::Forbid),
         (p.determiner, Kind::Det),
+        (p.adjective, Kind::Det),
         (p.part, Kind::Part),
         (p.subordinator, Kind::Subordinator),
         (p.unsupported, Kind::Unsupported),
