@@ -13,7 +13,7 @@ phrases:
     left: [left, leftmost, lefthand]
     right: [right, rightmost, righthand]
     middle: [middle, mid, centre, center, centred, centered, central, centrally,
-      centreline, centerline, midline]
+      centreline, centerline, midline, centre line, center line, middle line, crown]
   # Speed classes.
   speed:
     slow: [slow, slowly, slower, slow down, slow up, ease off, ease up, decelerate, brake,

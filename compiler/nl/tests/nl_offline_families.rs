@@ -158,6 +158,28 @@ fn a_pronoun_in_the_ego_frame_takes_the_other_side() {
 }
 
 #[test]
+fn while_before_a_cue_adds_a_constraint_and_following_a_side_keeps_to_it() {
+    assert_eq!(
+        rules("keep right on the sidewalk while avoiding the puddles"),
+        ["offline sidewalk: side right", "offline puddle: traversable no"]
+    );
+    // After a motion it is a condition: the rule is about its object.
+    assert_eq!(
+        rules("slow down while passing the patients"),
+        ["offline pedestrian: speed slow"]
+    );
+    assert_eq!(
+        rules("follow the left edge of the path"),
+        ["offline sidewalk: side left"]
+    );
+    assert_eq!(
+        rules("drive down the centre line of the aisle"),
+        ["offline corridor: side middle"]
+    );
+    refused("follow the nurse", "T405");
+}
+
+#[test]
 fn avoiding_a_doing_negates_it() {
     assert_eq!(
         rules("avoid passing the truck on the right"),

@@ -262,6 +262,19 @@ fn reread(unit: &Unit, around: &Around, condition: Condition, lex: &Lexicon) -> 
         Kind::Goal if condition.inside => Some(Kind::Situation),
         Kind::Goal if unit.text.ends_with(" to") && matches!(around.next, Some(Kind::Side(_))) => Some(Kind::Motion),
         Kind::Follow if matches!(around.next, Some(Kind::Object(c)) if lex.is_region(c)) => Some(Kind::Use),
+        // `follow the left edge of the path`: following a side is keeping to it.
+        Kind::Follow if matches!(around.next, Some(Kind::Side(_))) => Some(Kind::Stay),
+        // `keep right on the sidewalk while avoiding the puddles`: `while` before a cue in
+        // `-ing` adds a constraint; a condition it is only after a motion (`while passing`).
+        Kind::Subordinator
+            if matches!(unit.text.as_str(), "while" | "whilst")
+                && around.next_text.ends_with("ing")
+                && around
+                    .after
+                    .is_some_and(|k| k == Kind::Avoid || (cue_verb(k) && k != Kind::Motion)) =>
+        {
+            Some(Kind::Sep(SepWord::And))
+        }
         // `avoid passing the truck on the right`: avoiding a doing is not doing it.
         Kind::Avoid
             if unit.text == "avoid" && around.after.is_some_and(cue_verb) && around.next_text.ends_with("ing") =>
