@@ -1,12 +1,14 @@
-//! The three back ends side by side on the fourth and sixth held-out sets
-//! (`tests/corpus/heldout-4.yaml`, 172 instructions, and `heldout-6.yaml`, 89, written in
-//! the style of a warehouse operator, a campus visitor and a hospital porter, each
-//! committed before any parser ran on it): the offline parser, the LLM
+//! The three back ends side by side on the fourth, sixth and seventh held-out sets
+//! (`tests/corpus/heldout-4.yaml`, 172 instructions, `heldout-6.yaml`, 89, and
+//! `heldout-7.yaml`, 174, by an author who did not see the parser, written in the style
+//! of a warehouse operator, a campus visitor and a hospital porter, each committed
+//! before any parser ran on it): the offline parser, the LLM
 //! back end (the local Qwen2.5-Coder 1.5B through llama.cpp, two repair rounds), and the
 //! combined mode (the offline parser, then the LLM for the sentences it cannot read).
 //!
 //! The LLM's exchanges were recorded once, on the set's first run, into
-//! `tests/fixtures/llm/heldout-4/` and `heldout-6/` (`llm_live.rs` with `NORMC_LLM_RECORD`); here they are
+//! `tests/fixtures/llm/heldout-4/`, `heldout-6/` and `heldout-7/` (`llm_live.rs` with
+//! `NORMC_LLM_RECORD`); here they are
 //! replayed (`Mode::Replay`), so the figures are reproduced without a server. A request
 //! that is not recorded gets an error, which counts as a miss. The tables are
 //! snapshotted: a change of the parser or the prompt shows up as a snapshot change, and
@@ -103,4 +105,9 @@ fn heldout_4_offline_llm_and_combined() {
 #[test]
 fn heldout_6_offline_llm_and_combined() {
     insta::assert_snapshot!("heldout_6_three_back_ends", three_back_ends("heldout-6"));
+}
+
+#[test]
+fn heldout_7_offline_llm_and_combined() {
+    insta::assert_snapshot!("heldout_7_three_back_ends", three_back_ends("heldout-7"));
 }
