@@ -14,8 +14,14 @@ pub fn rule_line(tuple: &Tuple, sentence: &str) -> String {
 }
 
 /// Resolves the object a model named through the ontology, as the checker would,
-/// after dropping articles: `the Vehicles` -> `car`. Unknown names stay, normalised.
-pub fn resolve_object(ontology: &Ontology, written: &str) -> Option<String> {
+/// after dropping articles: `the Vehicles` -> `car`. A name the ontology does not know is
+/// read as the offline parser reads a noun phrase (convention 14): when its last words are
+/// a known name, the words before are modifiers (`forklift aisle` -> `corridor`,
+/// `pvc strip curtain` -> `strip curtain`), unless the model gives it a kind of its own
+/// that differs from that class's (`rope barrier` as a soft obstacle stays itself);
+/// otherwise it stays, normalised, with its last word singular (`golf buggies` ->
+/// `golf buggy`).
+pub fn resolve_object(ontology: &Ontology, written: &str, kind: Option<Kind>) -> Option<String> {
     let name = normalize(written);
     let bare = ["the ", "a ", "an ", "any ", "all "]
         .iter()
@@ -25,14 +31,33 @@ pub fn resolve_object(ontology: &Ontology, written: &str) -> Option<String> {
     if name.is_empty() || bare == "robot" || bare == "null" {
         return None;
     }
-    let known = ontology.resolve(&name).or_else(|| ontology.resolve(&bare));
-    Some(known.map_or(bare, |(class, _)| class.name.clone()))
+    if let Some((class, _)) = ontology.resolve(&name).or_else(|| ontology.resolve(&bare)) {
+        return Some(class.name.clone());
+    }
+    let words: Vec<&str> = bare.split(' ').collect();
+    let tail = (1..words.len()).find_map(|k| ontology.resolve(&words[k..].join(" ")));
+    if let Some((class, _)) = tail.filter(|(c, _)| kind.is_none_or(|k| k == c.kind)) {
+        return Some(class.name.clone());
+    }
+    let (head, last) = bare.rsplit_once(' ').map_or(("", bare.as_str()), |(h, l)| (h, l));
+    let one = crate::offline::singular(last);
+    Some(if head.is_empty() { one } else { format!("{head} {one}") })
+}
+
+/// Returns the kind a raw rule says its object is (`soft obstacle`, `soft_obstacle`).
+fn stated_kind(rule: &RawRule) -> Option<Kind> {
+    Kind::from_phrase(&rule.kind.as_deref()?.replace('_', " "))
+}
+
+/// Resolves a raw rule's object (see [`resolve_object`]).
+fn rule_object(rule: &RawRule, ontology: &Ontology) -> Option<String> {
+    resolve_object(ontology, rule.object.as_deref()?, stated_kind(rule))
 }
 
 /// Returns the rule body of a raw rule as the model wrote it (object resolved, values
 /// trimmed and lower-cased), so the checker types it: `car: side left`.
 pub fn raw_rule_body(rule: &RawRule, ontology: &Ontology) -> String {
-    let target = rule.object.as_deref().and_then(|o| resolve_object(ontology, o));
+    let target = rule_object(rule, ontology);
     let lower = |v: &Option<String>| v.as_ref().map(|s| s.trim().to_lowercase());
     let fields: Vec<String> = [
         (Field::Side, lower(&rule.side)),
@@ -64,11 +89,11 @@ pub fn raw_rule_line(rule: &RawRule, ontology: &Ontology, scope: Scope, sentence
 /// Returns the kind a raw rule gives its object when the ontology does not know the object
 /// and the kind is one of the kinds' phrases (`soft obstacle`, `soft_obstacle`).
 fn declared_kind(rule: &RawRule, ontology: &Ontology) -> Option<Kind> {
-    let object = rule.object.as_deref().and_then(|o| resolve_object(ontology, o))?;
+    let object = rule_object(rule, ontology)?;
     if ontology.resolve(&object).is_some() {
         return None;
     }
-    Kind::from_phrase(&rule.kind.as_deref()?.replace('_', " "))
+    stated_kind(rule)
 }
 
 /// Returns rule lines for tuples, each unknown class's declaration before its first rule.
@@ -93,7 +118,7 @@ pub fn tuple_lines(tuples: &[Tuple], sentence: &str) -> String {
 pub fn tuple_as_given(rule: &RawRule, ontology: &Ontology, scope: Scope) -> Tuple {
     let word = |v: &Option<String>| v.as_ref().map(|s| s.trim().to_lowercase());
     Tuple {
-        object: rule.object.as_deref().and_then(|o| resolve_object(ontology, o)),
+        object: rule_object(rule, ontology),
         side: word(&rule.side).and_then(|w| Side::from_word(&w)),
         speed: word(&rule.speed).and_then(|w| Speed::from_word(&w)),
         traversable: word(&rule.traversable).and_then(|w| Traversable::from_word(&w)),
@@ -177,7 +202,7 @@ mod tests {
                 Scope::Offline,
                 "stay off the cobblestones"
             ),
-            "class cobblestones: region\noffline cobblestones: traversable no from \"stay off the cobblestones\""
+            "class cobblestone: region\noffline cobblestone: traversable no from \"stay off the cobblestones\""
         );
         let soft = tuple_as_given(&raw("fly screen", "soft_obstacle"), &o, Scope::Offline);
         assert_eq!(soft.kind, Some(Kind::SoftObstacle));
@@ -193,8 +218,24 @@ mod tests {
     #[test]
     fn resolves_objects_through_the_ontology() {
         let o = Ontology::embedded();
-        assert_eq!(resolve_object(&o, "The Vehicles").as_deref(), Some("car"));
-        assert_eq!(resolve_object(&o, "gazebo").as_deref(), Some("gazebo"));
-        assert_eq!(resolve_object(&o, "robot"), None);
+        assert_eq!(resolve_object(&o, "The Vehicles", None).as_deref(), Some("car"));
+        assert_eq!(resolve_object(&o, "gazebo", None).as_deref(), Some("gazebo"));
+        assert_eq!(resolve_object(&o, "robot", None), None);
+        // Convention 14: a known name at the end is the class; otherwise the last word singular.
+        assert_eq!(
+            resolve_object(&o, "the forklift aisle", None).as_deref(),
+            Some("corridor")
+        );
+        assert_eq!(
+            resolve_object(&o, "PVC strip curtain", None).as_deref(),
+            Some("strip curtain")
+        );
+        assert_eq!(resolve_object(&o, "golf buggies", None).as_deref(), Some("golf buggy"));
+        let soft = Some(Kind::SoftObstacle);
+        assert_eq!(
+            resolve_object(&o, "rope barrier", soft).as_deref(),
+            Some("rope barrier")
+        );
+        assert_eq!(resolve_object(&o, "rope barrier", None).as_deref(), Some("wall"));
     }
 }

@@ -28,6 +28,15 @@ use meaning::Rule;
 use vocab::Scope;
 use vocab::Traversable;
 
+/// Returns the singular of a noun as the offline parser makes it (the embedded lexicon's
+/// irregular plurals, then the regular rules), so the LLM back end names a new object the
+/// same way (`golf buggies` is `golf buggy`).
+pub(crate) fn singular(word: &str) -> String {
+    static PLURALS: std::sync::OnceLock<std::collections::HashMap<String, String>> = std::sync::OnceLock::new();
+    let plurals = PLURALS.get_or_init(|| PhraseBook::embedded().plurals);
+    lexicon::singular_with(plurals, word)
+}
+
 /// The deterministic offline back end.
 #[derive(Debug, Clone)]
 pub struct OfflineParser {
