@@ -13,7 +13,9 @@ phrases:
     left: [left, leftmost, lefthand]
     right: [right, rightmost, righthand]
     middle: [middle, mid, centre, center, centred, centered, central, centrally,
-      centreline, centerline, midline, centre line, center line, middle line, crown]
+      centreline, centerline, midline, centre line, center line, middle line, crown,
+      dead centre, dead center, dead middle, bang in the middle, smack in the middle,
+      right in the middle, right down the middle, slap bang in the middle]
   # Speed classes.
   speed:
     slow: [slow, slowly, slower, slow down, slow up, ease off, ease up, decelerate, brake,
@@ -29,7 +31,10 @@ phrases:
       watch for, mind, take your time, take it steady, easy on the throttle,
       go easy on the throttle, easy on the gas, go easy on the gas, off the gas, ease off the gas,
       ease off the throttle, slow it down, bring it down, at a walk, at walking pace,
-      no speeding, no rushing, no hurrying]
+      no speeding, no rushing, no hurrying, dawdle, dawdling, keep the pace down,
+      keep your pace down, cut your speed, drop your speed, drop speed, knock your speed down,
+      lower your speed, tread lightly, tread carefully, go gently, keep the speed low,
+      at a gentle pace, at a slow pace, go steady on]
     fast: [fast, faster, quickly, quick, quicker, rapidly, swiftly, briskly, hurry,
       hurry up, speed up, speeding, accelerate, rush, hasten, increase, full speed,
       high speed, top speed, maximum speed, max speed, pick up speed, pick up the pace,
@@ -38,7 +43,10 @@ phrases:
       get a move on, make haste, be quick, step it up, pick it up, as fast as you can,
       as fast as possible, whizz, whiz, speedily, in a hurry, hurried, haste, crank it up,
       open it up, step on it, gun it, hit the gas, speed it up, go full speed, at speed,
-      hustle, get a wriggle on, chop chop, double time, on the double]
+      hustle, get a wriggle on, chop chop, double time, on the double, tear, tear along,
+      tear past, go flying, flying, belt, belt along, shift it, make it snappy, barrel,
+      barrelling, barreling, bomb along, fly, hurtle, hurtling, speed along, speed past,
+      speed through, speed across, speed down, speed by, whip along]
     normal: [normal, normally, regular, usual, standard, moderate, moderately,
       default speed, cruising speed, average, ordinary, steady, go steady, steady pace,
       even pace, usual pace, normal pace, regular pace]
@@ -71,9 +79,12 @@ phrases:
     some room, more room, enough room, room to spare, a wide margin, wide margin, a safe margin, swerve around, weave around,
     go round the outside of, keep your distance, steer well clear, give a miss, a miss,
     some space, more space, enough space, extra space, a lot of space, space to spare,
-    a wide gap, a big gap, plenty of space around]
+    a wide gap, a big gap, plenty of space around, keep well back from, stay well back from,
+    keep back from, stay back from, hang back from, steer wide of, swing wide of,
+    swing wide around, swing wide, go wide around, go wide of, give a wide birth]
   # Using the object (`cross`, `enter`, `use`): a sentence that only uses a region makes it traversable.
-  use: [cross, enter, use, take, make use of, prefer, keep to, stick to]
+  use: [cross, enter, use, take, make use of, prefer, keep to, stick to, tight to, set foot on,
+    set foot in]
   # `follow`: using a region, unsupported for anything else.
   follow: [follow]
   # Prepositions that put the robot on the object (`on`, `along`, `over`).
@@ -81,7 +92,8 @@ phrases:
   # Getting close (`approach`); negated, it keeps the robot off.
   approach: [approach, go near, come near, get near, go close to, get close to,
     come close to, go closer to, get closer to, too close to, get too close to,
-    go too close to, come too close to, too near, get too near, go too near, come too near]
+    go too close to, come too close to, too near, get too near, go too near, come too near,
+    go anywhere near, get anywhere near, come anywhere near]
   # Motion verbs with no value of their own (`walk`, `pass`).
   motion: [go, walk, drive, move, ride, travel, navigate, proceed, roll, step, tread, run,
     come, pass, overtake, continue, operate, cruise, veer, steer, push, squeeze, cut, head,

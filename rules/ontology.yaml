@@ -212,7 +212,9 @@ classes:
       wheelchair user, patient, man, woman, lady, gentleman, guy, elderly person, old man, old woman,
       old lady, elderly, senior, pensioner, nurse, doctor, staff, staff member, employee, shopper,
       customer, tourist, student, guard, security guard, cleaner, janitor, courier, postman,
-      commuter, spectator, passenger, hiker, picker, operator, 行人, 老人, 护士, 学生, 路人]
+      commuter, spectator, passenger, hiker, picker, operator, folk, folks, old folks,
+      old people, resident, guest, traveller, traveler, porter, steward, attendant, teenager,
+      adult, 行人, 老人, 护士, 学生, 路人]
     plurals: [pedestrians, persons, humans, passersby, men, women, gentlemen, elderly people, staff members]
     never_traversable: true
     vulnerable: true

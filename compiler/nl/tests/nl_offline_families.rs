@@ -278,6 +278,23 @@ fn idioms_of_speed_side_and_traversability_come_from_the_lexicon() {
     );
     assert_eq!(rules("floor it on the empty road"), ["offline road: speed fast"]);
     assert_eq!(rules("crank it up on the empty road"), ["offline road: speed fast"]);
+    assert_eq!(rules("don't tear past the kids"), ["offline child: speed slow"]);
+    assert_eq!(rules("don't dawdle on the road"), ["offline road: speed normal"]);
+    assert_eq!(
+        rules("drop your speed around the forklifts"),
+        ["offline forklift: speed slow"]
+    );
+    assert_eq!(rules("keep well back from the cars"), ["offline car: traversable no"]);
+    assert_eq!(rules("don't set foot on the lawn"), ["offline grass: traversable no"]);
+    assert_eq!(
+        rules("don't go anywhere near the pond"),
+        ["offline water: traversable no"]
+    );
+    assert_eq!(rules("keep dead centre on the path"), ["offline sidewalk: side middle"]);
+    assert_eq!(
+        rules("keep tight to the right of the corridor"),
+        ["offline corridor: side right"]
+    );
     assert_eq!(
         rules("easy on the throttle around the patients"),
         ["offline pedestrian: speed slow"]
