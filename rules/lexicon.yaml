@@ -11,7 +11,7 @@ phrases:
   # Sides: the robot's side of an object, or the part of a region it keeps to.
   side:
     left: [left, leftmost, lefthand]
-    right: [right, rightmost, righthand]
+    right: [right, rightmost, righthand, rite]
     middle: [middle, mid, centre, center, centred, centered, central, centrally,
       centreline, centerline, midline, centre line, center line, middle line, crown,
       dead centre, dead center, dead middle, bang in the middle, smack in the middle,
@@ -105,7 +105,7 @@ phrases:
   # Holding an object on one side (`have`, `leave`, `with`): the robot takes the other side.
   holder: [have, leave, hold, put, with]
   # Negations: each applies to the nearest cue.
-  negation: [not, "no", never, no need to, without, nor, under no circumstances,
+  negation: [not, "no", never, dnt, no need to, without, nor, under no circumstances,
     at no point, in no case, by no means, refrain from]
   # `forbidden`, `off limits`: negates the nearest cue, or forbids the object.
   forbid: [forbidden, prohibited, banned, restricted, off limits, out of bounds, no go,
@@ -114,7 +114,7 @@ phrases:
   determiner: [the, a, an, another, other, those over there, either, whichever, plenty of,
     lots of, a lot of, loose, empty, old, new, low, high, tall, short, long, heavy, light, few, several, many, two, three,
     yonder, any, all, every, each, this, that, these, those, some, your, my,
-    its, their, our, "'s", both, such, parked, stationary, moving, oncoming, nearby, big,
+    its, their, our, "'s", both, da, ur, such, parked, stationary, moving, oncoming, nearby, big,
     large, small, little, narrow, wide, busy]
   # Descriptive adjectives of material, surface and colour: part of a new object's name
   # (`the wet paint`, `the plastic sheeting`), ignored before a known one (`the red car`).
@@ -201,7 +201,11 @@ phrases:
     detect, reach, arrive at, sense, count, act, behave, like, plenty, enough, whole, entire,
     clear, up ahead, ahead, coming, by, on its way, okay to, ok to, anyway, anyways,
     regardless, actually, basically, simply, of course, naturally, obviously, honestly,
-    seriously, literally, kind of, sort of, quite, though, surely, certainly]
+    seriously, literally, kind of, sort of, quite, though, surely, certainly, thx, thanx,
+    ty, cheers, lol, haha, k, kk, u, r, ya, yeah, yep, mate, buddy, pal, great, nice, good,
+    cool, perfect, lovely, brilliant, it would be great if, it would be nice if,
+    i would appreciate it if, do not forget to, never forget to, under any circumstances,
+    in any circumstances, for any reason, whatever happens]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right

@@ -239,6 +239,17 @@ fn spelling_and_case_over_the_whole_vocabulary() {
     assert_eq!(rules("keep to the lft of the car"), ["offline car: side left"]);
     // `bend` is a noun of its own, not a typo of `bed`.
     assert_eq!(rules("slow it down around the bend"), ["offline bend: speed slow"]);
+    // Text-speak and sign-offs carry no meaning and never join a name.
+    assert_eq!(rules("pls keep left on the road thx"), ["offline road: side left"]);
+    assert_eq!(rules("avoid the puddles lol"), ["offline puddle: traversable no"]);
+    assert_eq!(rules("u should slow down near da kids"), ["offline child: speed slow"]);
+    assert_eq!(rules("dnt drive on the lawn"), ["offline grass: traversable no"]);
+    assert_eq!(rules("keep rite on the sidewalk"), ["offline sidewalk: side right"]);
+    // A comma after `never` does not end its clause.
+    assert_eq!(
+        rules("never, ever drive on the grass"),
+        ["offline grass: traversable no"]
+    );
     // Two extra letters make another word: `streamers` is not a slip of `streams`.
     assert_eq!(
         rules("the streamers are soft, you can go through them"),

@@ -195,6 +195,10 @@ fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
                 .and_then(|b| b.iter().rev().find(|u| u.kind != Kind::Det))
                 .map(|u| u.kind),
             next_text: out.get(p + 1).map(|u| u.text.clone()).unwrap_or_default(),
+            after_never: out
+                .get(..p)
+                .and_then(|b| b.iter().rev().find(|u| u.kind != Kind::Glue))
+                .is_some_and(|u| u.kind == Kind::Neg && u.text == "never"),
         };
         let unit = &mut out[p];
         condition.see(unit.kind);
@@ -233,6 +237,8 @@ struct Around {
     content_before: Option<Kind>,
     /// The text of the next unit.
     next_text: String,
+    /// The previous unit that is not glue is `never`.
+    after_never: bool,
 }
 
 /// Returns whether a unit of this kind is a verb that carries or introduces a cue.
@@ -281,6 +287,8 @@ fn reread(unit: &Unit, around: &Around, condition: Condition, lex: &Lexicon) -> 
         {
             Some(Kind::Neg)
         }
+        // `never, ever drive on the grass`: a comma after `never` does not end its clause.
+        Kind::Sep(SepWord::Comma) if around.after_never => Some(Kind::Glue),
         // `stay on the footpath and off the grass`: the verb of `off` is the clause's before.
         Kind::Unknown
             if unit.text == "off" && matches!(around.before, Some(Kind::Sep(_))) && before_noun(around.after) =>
