@@ -81,7 +81,8 @@ phrases:
     some space, more space, enough space, extra space, a lot of space, space to spare,
     a wide gap, a big gap, plenty of space around, keep well back from, stay well back from,
     keep back from, stay back from, hang back from, steer wide of, swing wide of,
-    swing wide around, swing wide, go wide around, go wide of, give a wide birth]
+    swing wide around, swing wide, go wide around, go wide of, give a wide birth, them room,
+    it room, them space, it space, them plenty of space, it plenty of space]
   # Using the object (`cross`, `enter`, `use`): a sentence that only uses a region makes it traversable.
   use: [cross, enter, use, take, make use of, prefer, keep to, stick to, tight to, set foot on,
     set foot in]
@@ -105,7 +106,7 @@ phrases:
   # Holding an object on one side (`have`, `leave`, `with`): the robot takes the other side.
   holder: [have, leave, hold, put, with]
   # Negations: each applies to the nearest cue.
-  negation: [not, "no", never, dnt, no need to, without, nor, under no circumstances,
+  negation: [not, "no", never, dnt, neither, no need to, without, nor, under no circumstances,
     at no point, in no case, by no means, refrain from]
   # `forbidden`, `off limits`: negates the nearest cue, or forbids the object.
   forbid: [forbidden, prohibited, banned, restricted, off limits, out of bounds, no go,
@@ -123,7 +124,8 @@ phrases:
   # Parts of a region (`side`, `edge`).
   part: [side, sides, edge, edges, half, part, portion, hand, margin]
   # Subordinators (`when`, `while`) that introduce a clause.
-  subordinator: [when, whenever, while, whilst, if, as, once]
+  subordinator: [when, whenever, while, whilst, if, as, once, as soon as, the moment,
+    every time you, each time you, unless]
   # Behaviour the rule language cannot express (stop, wait, yield, follow a person, reverse): the instruction gives no rule (T405).
   unsupported: [stop, halt, wait, pause, freeze, stand still, stay still, keep still,
     yield, give way, give priority, give right of way, right of way, have priority,
@@ -205,7 +207,9 @@ phrases:
     ty, cheers, lol, haha, k, kk, u, r, ya, yeah, yep, mate, buddy, pal, great, nice, good,
     cool, perfect, lovely, brilliant, it would be great if, it would be nice if,
     i would appreciate it if, do not forget to, never forget to, under any circumstances,
-    in any circumstances, for any reason, whatever happens]
+    in any circumstances, for any reason, whatever happens, unless told otherwise,
+    unless i say otherwise, unless instructed otherwise, until told otherwise,
+    until i say otherwise]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right
