@@ -45,7 +45,7 @@ phrases:
       open it up, step on it, gun it, hit the gas, speed it up, go full speed, at speed,
       hustle, get a wriggle on, chop chop, double time, on the double, tear, tear along,
       tear past, go flying, flying, belt, belt along, shift it, make it snappy, barrel,
-      barrelling, barreling, bomb along, fly, hurtle, hurtling, speed along, speed past,
+      barrelling, barreling, bomb along, fly past, fly by, fly along, fly down, hurtle, hurtling, speed along, speed past,
       speed through, speed across, speed down, speed by, whip along]
     normal: [normal, normally, regular, usual, standard, moderate, moderately,
       default speed, cruising speed, average, ordinary, steady, go steady, steady pace,
@@ -61,7 +61,9 @@ phrases:
       graze, like it is not there, like it was not there,
       as if it is not there, as if it was not there, as if it were not there,
       as though it is not there, as though it were not there, like they are not there,
-      as if they are not there, as if they were not there, as though they are not there]
+      as if they are not there, as if they were not there, as though they are not there,
+      will not hurt you, will not hurt, will not damage you, does not block you, do not block you,
+      will not block you, harmless, no obstacle, not a real obstacle, not really an obstacle]
     "no": [non traversable, untraversable, nontraversable, impassable, non passable,
       impenetrable, obstacle, obstacles, no entry, keep out zone, blocked]
   # Going around instead of over (`avoid`, `bypass`, `stay off`); with a side, it says which way to go round.
@@ -81,7 +83,8 @@ phrases:
     some space, more space, enough space, extra space, a lot of space, space to spare,
     a wide gap, a big gap, plenty of space around, keep well back from, stay well back from,
     keep back from, stay back from, hang back from, steer wide of, swing wide of,
-    swing wide around, swing wide, go wide around, go wide of, give a wide birth, them room,
+    swing wide around, swing wide, go wide around, go wide of, give a wide birth,
+    keep the wheels off, keep your wheels off, keep the robot off, them room,
     it room, them space, it space, them plenty of space, it plenty of space]
   # Using the object (`cross`, `enter`, `use`): a sentence that only uses a region makes it traversable.
   use: [cross, enter, use, take, make use of, prefer, keep to, stick to, tight to, set foot on,

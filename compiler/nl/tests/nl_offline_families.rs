@@ -322,6 +322,14 @@ fn idioms_of_speed_side_and_traversability_come_from_the_lexicon() {
         rules("treat the strip curtain like it isn't there"),
         ["offline strip curtain: traversable yes"]
     );
+    assert_eq!(
+        rules("the long grass won't hurt you, go through it"),
+        ["offline tall grass: traversable yes"]
+    );
+    assert_eq!(
+        rules("keep the wheels off the grass"),
+        ["offline grass: traversable no"]
+    );
     // Hedges carry no meaning: the sentence keeps its rule.
     assert_eq!(
         rules("if the curtain is closed, go through it anyway"),
