@@ -10,8 +10,8 @@ version: 1
 phrases:
   # Sides: the robot's side of an object, or the part of a region it keeps to.
   side:
-    left: [left, leftmost, lefthand]
-    right: [right, rightmost, righthand, rite]
+    left: [left, leftmost, lefthand, left of centre, left of center]
+    right: [right, rightmost, righthand, rite, right of centre, right of center]
     middle: [middle, mid, centre, center, centred, centered, central, centrally,
       centreline, centerline, midline, centre line, center line, middle line, crown,
       dead centre, dead center, dead middle, bang in the middle, smack in the middle,
@@ -100,7 +100,7 @@ phrases:
     go anywhere near, get anywhere near, come anywhere near]
   # Motion verbs with no value of their own (`walk`, `pass`).
   motion: [go, walk, drive, move, ride, travel, navigate, proceed, roll, step, tread, run,
-    come, pass, overtake, continue, operate, cruise, veer, steer, push, squeeze, cut, head,
+    come, pass, overtake, continue, operate, cruise, veer, steer, push, squeeze, cut, head, pull,
     glide, scoot, wander, stroll, amble, march, trundle, get]
   # Staying somewhere (`stay`, `hug`).
   stay: [stay, remain, stick, hug, maintain, favour, favor, lean, bias, drift, tend]
@@ -212,7 +212,7 @@ phrases:
     i would appreciate it if, do not forget to, never forget to, under any circumstances,
     in any circumstances, for any reason, whatever happens, unless told otherwise,
     unless i say otherwise, unless instructed otherwise, until told otherwise,
-    until i say otherwise]
+    until i say otherwise, end up, ends up, ended up, wind up, finish up]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right
@@ -324,6 +324,8 @@ chinese:
   不要走: do not walk on
   太快: too fast
   太: too
+  自行车道: bike lane
+  非机动车道: bike lane
   开车: drive
   别走: do not walk on
   慢一点: slowly

@@ -245,6 +245,11 @@ fn spelling_and_case_over_the_whole_vocabulary() {
     assert_eq!(rules("u should slow down near da kids"), ["offline child: speed slow"]);
     assert_eq!(rules("dnt drive on the lawn"), ["offline grass: traversable no"]);
     assert_eq!(rules("keep rite on the sidewalk"), ["offline sidewalk: side right"]);
+    // `end up` says where the object is, it is no part of its name.
+    assert_eq!(
+        rules("make sure the pedestrians end up on your left"),
+        ["offline pedestrian: side right"]
+    );
     // A comma after `never` does not end its clause.
     assert_eq!(
         rules("never, ever drive on the grass"),
@@ -274,6 +279,7 @@ fn chinese_names_and_constructions_anywhere() {
     assert_eq!(rules("从左边绕过叉车"), ["offline forklift: side left"]);
     assert_eq!(rules("keep left when you see 叉车"), ["offline forklift: side left"]);
     assert_eq!(rules("当心叉车"), ["offline forklift: speed slow"]);
+    assert_eq!(rules("靠左行驶在自行车道"), ["offline bike lane: side left"]);
     assert_eq!(rules("不要走草坪"), ["offline grass: traversable no"]);
 }
 
