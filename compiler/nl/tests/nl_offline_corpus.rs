@@ -140,6 +140,15 @@ fn seventh_heldout_batch_accuracy_is_reported() {
 }
 
 #[test]
+fn eighth_heldout_batch_accuracy_is_reported() {
+    // 164 instructions by an author who did not see the parser, committed before any back
+    // end first ran on them; the first run's figures are the README's.
+    let (entries, results) = unscoped_report("heldout-8.yaml", "held-out (eighth batch)");
+    assert!(entries.len() >= 150);
+    insta::assert_yaml_snapshot!("heldout8_tuples", rows(&entries, &results));
+}
+
+#[test]
 fn fourth_heldout_batch_accuracy_is_reported() {
     // 172 instructions in the style of a warehouse operator, a campus visitor and a
     // hospital porter, committed before the parser first ran on it; the first run's
