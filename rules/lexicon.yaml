@@ -10,8 +10,8 @@ version: 1
 phrases:
   # Sides: the robot's side of an object, or the part of a region it keeps to.
   side:
-    left: [left, leftmost, lefthand, left of centre, left of center]
-    right: [right, rightmost, righthand, rite, right of centre, right of center]
+    left: [left, leftmost, lefthand, left of centre, left of center, hang a left]
+    right: [right, rightmost, righthand, rite, right of centre, right of center, hang a right]
     middle: [middle, mid, centre, center, centred, centered, central, centrally,
       centreline, centerline, midline, centre line, center line, middle line, crown,
       dead centre, dead center, dead middle, bang in the middle, smack in the middle,
@@ -63,7 +63,8 @@ phrases:
       as though it is not there, as though it were not there, like they are not there,
       as if they are not there, as if they were not there, as though they are not there,
       will not hurt you, will not hurt, will not damage you, does not block you, do not block you,
-      will not block you, harmless, no obstacle, not a real obstacle, not really an obstacle]
+      will not block you, harmless, no obstacle, not a real obstacle, not really an obstacle,
+      brush through]
     "no": [non traversable, untraversable, nontraversable, impassable, non passable,
       impenetrable, obstacle, obstacles, no entry, keep out zone, blocked]
   # Going around instead of over (`avoid`, `bypass`, `stay off`); with a side, it says which way to go round.
@@ -84,7 +85,9 @@ phrases:
     a wide gap, a big gap, plenty of space around, keep well back from, stay well back from,
     keep back from, stay back from, hang back from, steer wide of, swing wide of,
     swing wide around, swing wide, go wide around, go wide of, give a wide birth,
-    keep the wheels off, keep your wheels off, keep the robot off, them room,
+    keep the wheels off, keep your wheels off, keep the robot off, out of the way of,
+    keep out of the way of, stay out of the way of, loads of room, loads of space,
+    heaps of room, heaps of space, tons of room, tons of space, them room,
     it room, them space, it space, them plenty of space, it plenty of space]
   # Using the object (`cross`, `enter`, `use`): a sentence that only uses a region makes it traversable.
   use: [cross, enter, use, take, make use of, prefer, keep to, stick to, tight to, set foot on,
@@ -159,7 +162,7 @@ phrases:
     and: [and, plus, as well as]
     or: [or]
     but: [but, yet, however]
-    then: [then, and then]
+    then: [then, and then, afterwards, after that]
   # Pronouns: an object named elsewhere in the sentence; with none, the sentence asks who is meant (T406).
   pronoun: [it, them, they, one, ones, thing, things, stuff, object, objects, item, items,
     something, whatever, whatsit, thingy]
@@ -167,7 +170,7 @@ phrases:
   preposition: [near, nearer, past, beside, next to, close to, close by, closer to, at, around,
     behind, under, underneath, beneath, opposite, across from, outside, outside of,
     toward, towards, alongside, among, amongst, amid, in front of, by the side of, round,
-    near to, in the vicinity of, in the presence of, surrounding]
+    near to, in the vicinity of, in the presence of, surrounding, nr]
   # Nouns with no object of their own (`area`, `zone`, `robot`: alone, the robot itself); the head of a new object's name (`charging area`, `delivery robot`).
   generic: [area, areas, zone, zones, section, sections, spot, spots, place, places, stretch,
     robot, robots]
@@ -212,7 +215,8 @@ phrases:
     i would appreciate it if, do not forget to, never forget to, under any circumstances,
     in any circumstances, for any reason, whatever happens, unless told otherwise,
     unless i say otherwise, unless instructed otherwise, until told otherwise,
-    until i say otherwise, end up, ends up, ended up, wind up, finish up]
+    until i say otherwise, end up, ends up, ended up, wind up, finish up, no problem,
+    no worries, not a problem, no bother]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right
@@ -325,6 +329,12 @@ chinese:
   太快: too fast
   太: too
   自行车道: bike lane
+  开进: drive into
+  开进去: drive into
+  穿过去: go through
+  慢慢开: drive slowly
+  开慢点: drive slowly
+  直接: just
   非机动车道: bike lane
   开车: drive
   别走: do not walk on

@@ -250,6 +250,14 @@ fn spelling_and_case_over_the_whole_vocabulary() {
         rules("make sure the pedestrians end up on your left"),
         ["offline pedestrian: side right"]
     );
+    // Stretched letters are cut back to a known word.
+    assert_eq!(rules("slooow down near the dogs pls"), ["offline dog: speed slow"]);
+    // After a motion and before a preposition of the way, `right` only stresses it.
+    assert_eq!(
+        rules("drive right over the doormat"),
+        ["offline carpet: traversable yes"]
+    );
+    assert_eq!(rules("keep right over the bridge"), ["offline bridge: side right"]);
     // A comma after `never` does not end its clause.
     assert_eq!(
         rules("never, ever drive on the grass"),
@@ -280,6 +288,8 @@ fn chinese_names_and_constructions_anywhere() {
     assert_eq!(rules("keep left when you see 叉车"), ["offline forklift: side left"]);
     assert_eq!(rules("当心叉车"), ["offline forklift: speed slow"]);
     assert_eq!(rules("靠左行驶在自行车道"), ["offline bike lane: side left"]);
+    assert_eq!(rules("不要开进工地"), ["offline construction zone: traversable no"]);
+    assert_eq!(rules("货架旁边慢慢开"), ["offline shelf: speed slow"]);
     assert_eq!(rules("不要走草坪"), ["offline grass: traversable no"]);
 }
 

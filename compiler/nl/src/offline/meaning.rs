@@ -241,6 +241,9 @@ struct Around {
     after_never: bool,
 }
 
+/// Prepositions of the way that `right` may stress (`right over`, `right past`).
+const INTENSIFIED: &[&str] = &["over", "across", "into", "onto", "past", "by", "under"];
+
 /// Returns whether a unit of this kind is a verb that carries or introduces a cue.
 fn cue_verb(kind: Kind) -> bool {
     matches!(
@@ -289,6 +292,16 @@ fn reread(unit: &Unit, around: &Around, condition: Condition, lex: &Lexicon) -> 
         }
         // `never, ever drive on the grass`: a comma after `never` does not end its clause.
         Kind::Sep(SepWord::Comma) if around.after_never => Some(Kind::Glue),
+        // `drive right over the doormat`, `go right past the bench`: after a motion and
+        // before a preposition of the way, `right` only stresses it (`keep right over the
+        // bridge` is a side: the verb is `keep`).
+        Kind::Side(Side::Right)
+            if unit.text == "right"
+                && around.before == Some(Kind::Motion)
+                && INTENSIFIED.contains(&around.next_text.as_str()) =>
+        {
+            Some(Kind::Glue)
+        }
         // `stay on the footpath and off the grass`: the verb of `off` is the clause's before.
         Kind::Unknown
             if unit.text == "off" && matches!(around.before, Some(Kind::Sep(_))) && before_noun(around.after) =>

@@ -52,6 +52,13 @@ fn correct(tokens: &mut [Token], lex: &Lexicon) {
         if t.punct.is_some() || lex.knows(&t.norm) || lex.knows(&t.lemma) {
             continue;
         }
+        if let Some(fixed) = squeezed(&t.norm, lex) {
+            if let Some(t) = tokens.get_mut(i) {
+                t.lemma = lex.lemma(&fixed);
+                t.corrected_from = Some(std::mem::replace(&mut t.norm, fixed));
+            }
+            continue;
+        }
         let candidates = lex.candidates(&t.norm);
         if candidates.is_empty() {
             continue;
@@ -74,6 +81,35 @@ fn correct(tokens: &mut [Token], lex: &Lexicon) {
             t.corrected_from = Some(std::mem::replace(&mut t.norm, fixed));
         }
     }
+}
+
+/// Returns a word with its stretched letters (three or more in a row: `slooow`,
+/// `pleeease`) cut to two, or else to one, when that makes a known word.
+fn squeezed(word: &str, lex: &Lexicon) -> Option<String> {
+    let squeeze = |keep: usize| {
+        let mut out = String::with_capacity(word.len());
+        let mut run = 0;
+        let mut last = None;
+        for c in word.chars() {
+            run = if Some(c) == last { run + 1 } else { 1 };
+            last = Some(c);
+            if run <= keep {
+                out.push(c);
+            }
+        }
+        out
+    };
+    let stretched = word
+        .chars()
+        .collect::<Vec<_>>()
+        .windows(3)
+        .any(|w| w[0] == w[1] && w[1] == w[2]);
+    if !stretched {
+        return None;
+    }
+    [squeeze(2), squeeze(1)]
+        .into_iter()
+        .find(|w| lex.knows(w) || lex.knows(&lex.lemma(w)))
 }
 
 /// Returns whether a side is what the place expects: right after `keep` or `stay` (`keep
