@@ -112,7 +112,7 @@ phrases:
   # Holding an object on one side (`have`, `leave`, `with`): the robot takes the other side.
   holder: [have, leave, hold, put, with]
   # Negations: each applies to the nearest cue.
-  negation: [not, "no", never, dnt, neither, no need to, without, nor, under no circumstances,
+  negation: [not, "no", never, dnt, neither, instead of, rather than, no need to, without, nor, under no circumstances,
     at no point, in no case, by no means, refrain from]
   # `forbidden`, `off limits`: negates the nearest cue, or forbids the object.
   forbid: [forbidden, prohibited, banned, restricted, off limits, out of bounds, no go,

@@ -180,6 +180,18 @@ fn while_before_a_cue_adds_a_constraint_and_following_a_side_keeps_to_it() {
 }
 
 #[test]
+fn instead_of_and_rather_than_negate_the_object_they_introduce() {
+    assert_eq!(
+        rules("use the sidewalk instead of the road"),
+        ["offline sidewalk: traversable yes", "offline road: traversable no"]
+    );
+    assert_eq!(
+        rules("take the ramp rather than the stairs"),
+        ["offline ramp: traversable yes", "offline stairs: traversable no"]
+    );
+}
+
+#[test]
 fn avoiding_a_doing_negates_it() {
     assert_eq!(
         rules("avoid passing the truck on the right"),

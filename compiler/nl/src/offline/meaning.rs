@@ -415,6 +415,16 @@ fn split(units: &[Unit]) -> Vec<Clause> {
             pending_sep = Some(strongest(pending_sep, sep));
             continue;
         }
+        // `use the sidewalk instead of the road`: a contrast opens a clause of its own,
+        // which it negates (as `, not the road` does).
+        if unit.kind == Kind::Neg && CONTRASTS.contains(&unit.text.as_str()) && !current.is_empty() {
+            clauses.push(Clause {
+                units: std::mem::take(&mut current),
+                sep_before,
+                topic: false,
+            });
+            pending_sep = Some(SepWord::Comma);
+        }
         if current.is_empty() {
             sep_before = pending_sep.take();
         }
@@ -429,6 +439,9 @@ fn split(units: &[Unit]) -> Vec<Clause> {
     }
     clauses
 }
+
+/// Negations that contrast one object with another (`instead of`, `rather than`).
+const CONTRASTS: &[&str] = &["instead of", "rather than"];
 
 /// Of two separators in a row (`, and`), keeps sentence ends, then words over commas.
 fn strongest(a: Option<SepWord>, b: SepWord) -> SepWord {
