@@ -46,7 +46,8 @@ phrases:
       hustle, get a wriggle on, chop chop, double time, on the double, tear, tear along,
       tear past, go flying, flying, belt, belt along, shift it, make it snappy, barrel,
       barrelling, barreling, bomb along, fly past, fly by, fly along, fly down, hurtle, hurtling, speed along, speed past,
-      speed through, speed across, speed down, speed by, whip along]
+      speed through, speed across, speed down, speed by, whip along, we are late, i am late,
+      we are running late, running late]
     normal: [normal, normally, regular, usual, standard, moderate, moderately,
       default speed, cruising speed, average, ordinary, steady, go steady, steady pace,
       even pace, usual pace, normal pace, regular pace]

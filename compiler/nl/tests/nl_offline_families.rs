@@ -117,6 +117,11 @@ fn a_condition_gives_the_rule_about_its_object() {
     refused("slow down at night", "T405");
     refused("when it rains, slow down", "T405");
     refused("if it is raining, slow down on the ramp", "T405");
+    // A name in `-ing` after `is` is the verb it looks like.
+    assert_eq!(
+        rules("when a passenger is crossing in front of you, slow down"),
+        ["offline pedestrian: speed slow"]
+    );
     refused("when you get to the lobby, avoid the rug", "T405");
 }
 

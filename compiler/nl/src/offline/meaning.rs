@@ -268,6 +268,8 @@ fn reread(unit: &Unit, around: &Around, condition: Condition, lex: &Lexicon) -> 
             Some(Kind::Pronoun)
         }
         Kind::Goal if around.before == Some(Kind::Copula) => Some(Kind::Det),
+        // `when a passenger is crossing`: a name in `-ing` after `is` is the verb it looks like.
+        Kind::Object(_) if around.before == Some(Kind::Copula) && unit.text.ends_with("ing") => Some(Kind::Glue),
         Kind::Goal if condition.inside => Some(Kind::Situation),
         Kind::Goal if unit.text.ends_with(" to") && matches!(around.next, Some(Kind::Side(_))) => Some(Kind::Motion),
         Kind::Follow if matches!(around.next, Some(Kind::Object(c)) if lex.is_region(c)) => Some(Kind::Use),
