@@ -149,6 +149,15 @@ fn eighth_heldout_batch_accuracy_is_reported() {
 }
 
 #[test]
+fn ninth_heldout_batch_accuracy_is_reported() {
+    // 167 instructions by an author who did not see the parser, committed before any back
+    // end first ran on them; the first run's figures are the README's.
+    let (entries, results) = unscoped_report("heldout-9.yaml", "held-out (ninth batch)");
+    assert!(entries.len() >= 150);
+    insta::assert_yaml_snapshot!("heldout9_tuples", rows(&entries, &results));
+}
+
+#[test]
 fn fourth_heldout_batch_accuracy_is_reported() {
     // 172 instructions in the style of a warehouse operator, a campus visitor and a
     // hospital porter, committed before the parser first ran on it; the first run's
