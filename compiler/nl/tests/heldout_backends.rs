@@ -1,14 +1,14 @@
-//! The three back ends side by side on the fourth, sixth, seventh and eighth held-out
-//! sets (`tests/corpus/heldout-4.yaml`, 172 instructions, `heldout-6.yaml`, 89, and
-//! `heldout-7.yaml`, 174, and `heldout-8.yaml`, 164, the last two by authors who did not
-//! see the parser, written in the style
+//! The three back ends side by side on the fourth, sixth, seventh, eighth and ninth
+//! held-out sets (`tests/corpus/heldout-4.yaml`, 172 instructions, `heldout-6.yaml`, 89,
+//! `heldout-7.yaml`, 174, `heldout-8.yaml`, 164, and `heldout-9.yaml`, 167, the last three
+//! by authors who did not see the parser, written in the style
 //! of a warehouse operator, a campus visitor and a hospital porter, each committed
 //! before any parser ran on it): the offline parser, the LLM
 //! back end (the local Qwen2.5-Coder 1.5B through llama.cpp, two repair rounds), and the
 //! combined mode (the offline parser, then the LLM for the sentences it cannot read).
 //!
 //! The LLM's exchanges were recorded once, on the set's first run, into
-//! `tests/fixtures/llm/heldout-4/`, `heldout-6/`, `heldout-7/` and `heldout-8/` (`llm_live.rs` with
+//! `tests/fixtures/llm/heldout-4/`, `heldout-6/` to `heldout-9/` (`llm_live.rs` with
 //! `NORMC_LLM_RECORD`); here they are
 //! replayed (`Mode::Replay`), so the figures are reproduced without a server. A request
 //! that is not recorded gets an error, which counts as a miss. The tables are
@@ -116,4 +116,9 @@ fn heldout_7_offline_llm_and_combined() {
 #[test]
 fn heldout_8_offline_llm_and_combined() {
     insta::assert_snapshot!("heldout_8_three_back_ends", three_back_ends("heldout-8"));
+}
+
+#[test]
+fn heldout_9_offline_llm_and_combined() {
+    insta::assert_snapshot!("heldout_9_three_back_ends", three_back_ends("heldout-9"));
 }
