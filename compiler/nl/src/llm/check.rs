@@ -82,6 +82,9 @@ fn problems(text: Option<String>, problems: Vec<String>, diagnostics: Vec<Diagno
 }
 
 fn judge_rules(rules: &[RawRule], sentence: &str, scope: Scope, ctx: &Context) -> Verdict {
+    let stated = crate::offline::states_kind(sentence);
+    let kept: Vec<RawRule> = rules.iter().map(|r| unstated_kind_dropped(r, stated)).collect();
+    let rules = kept.as_slice();
     let tuples: Vec<Tuple> = rules
         .iter()
         .map(|r| render::tuple_as_given(r, &ctx.ontology, scope))
@@ -106,6 +109,22 @@ fn judge_rules(rules: &[RawRule], sentence: &str, scope: Scope, ctx: &Context) -
         .collect();
     let compilation = compile(&Source::new("<model answer>", text.clone()), ctx);
     finish(compilation, text, scope, tuples, ctx)
+}
+
+/// Drops the kind the model gave an object it makes traversable when the sentence does
+/// not say what the object is: `drive through the ticket gates` answered with `ticket gate`
+/// as a region would make a solid thing free. Without the kind, the checker's rule for
+/// undeclared objects refuses it (S201), as it does for the offline parser.
+fn unstated_kind_dropped(rule: &RawRule, stated: bool) -> RawRule {
+    let yes = rule
+        .traversable
+        .as_deref()
+        .is_some_and(|t| t.trim().eq_ignore_ascii_case("yes"));
+    let mut out = rule.clone();
+    if yes && !stated {
+        out.kind = None;
+    }
+    out
 }
 
 fn judge_text(answer: &str, sentence: &str, scope: Scope, ctx: &Context) -> Verdict {
@@ -372,6 +391,36 @@ mod tests {
             None
         );
         assert!(off_sentence(Some("bus"), "slow down but carefully", &o).is_some());
+    }
+
+    #[test]
+    fn a_kind_the_sentence_does_not_state_cannot_make_an_unknown_object_free() {
+        let ctx = Context::embedded();
+        let rule = |kind: &str| RawRule {
+            object: Some("ticket gates".into()),
+            side: None,
+            speed: None,
+            traversable: Some("yes".into()),
+            scope: None,
+            kind: Some(kind.into()),
+        };
+        let unstated = judge(
+            &Answer::Rules(vec![rule("region")]),
+            "drive through the ticket gates",
+            Scope::Offline,
+            &ctx,
+        );
+        assert!(
+            matches!(&unstated, Verdict::Problems { diagnostics, .. } if diagnostics.iter().any(|d| d.code == "S201")),
+            "{unstated:?}"
+        );
+        let stated = judge(
+            &Answer::Rules(vec![rule("soft obstacle")]),
+            "the ticket gates are soft, drive through them",
+            Scope::Offline,
+            &ctx,
+        );
+        assert!(matches!(stated, Verdict::Accepted { .. }), "{stated:?}");
     }
 
     #[test]

@@ -28,6 +28,18 @@ use meaning::Rule;
 use vocab::Scope;
 use vocab::Traversable;
 
+/// Returns whether a sentence says what kind its object is (the lexicon's `kinds`: `is a
+/// soft obstacle`, `is soft`, `is a region`), read with the embedded lexicon. The LLM back
+/// end keeps a kind its model gives an unknown object made traversable only then, as the
+/// offline parser declares one only then (convention 14).
+pub(crate) fn states_kind(sentence: &str) -> bool {
+    static LEXICON: std::sync::OnceLock<Lexicon> = std::sync::OnceLock::new();
+    let lex = LEXICON.get_or_init(|| Lexicon::new(&Ontology::embedded(), &PhraseBook::embedded()));
+    lex.units(&tokens::tokenize(sentence, lex))
+        .iter()
+        .any(|u| matches!(u.kind, lexicon::Kind::Class(_)))
+}
+
 /// Returns the singular of a noun as the offline parser makes it (the embedded lexicon's
 /// irregular plurals, then the regular rules), so the LLM back end names a new object the
 /// same way (`golf buggies` is `golf buggy`).
