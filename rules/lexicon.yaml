@@ -31,7 +31,7 @@ phrases:
       watch for, mind, take your time, take it steady, easy on the throttle,
       go easy on the throttle, easy on the gas, go easy on the gas, off the gas, ease off the gas,
       ease off the throttle, slow it down, bring it down, at a walk, at walking pace,
-      no speeding, no rushing, no hurrying, dawdle, dawdling, keep the pace down,
+      no speeding, no rushing, no hurrying, do not speed, never speed, dawdle, dawdling, keep the pace down,
       keep your pace down, cut your speed, drop your speed, drop speed, knock your speed down,
       lower your speed, tread lightly, tread carefully, go gently, keep the speed low,
       at a gentle pace, at a slow pace, go steady on]
@@ -116,7 +116,7 @@ phrases:
   negation: [not, "no", never, dnt, neither, instead of, rather than, no need to, without, nor, under no circumstances,
     at no point, in no case, by no means, refrain from]
   # `forbidden`, `off limits`: negates the nearest cue, or forbids the object.
-  forbid: [forbidden, prohibited, banned, restricted, off limits, out of bounds, no go,
+  forbid: [forbidden, prohibited, banned, restricted, off limits, out of bounds, no go, verboten,
     no go zone]
   # Determiners, possessives and neutral adjectives of size, age and state.
   determiner: [the, a, an, another, other, those over there, either, whichever, plenty of,
@@ -214,7 +214,10 @@ phrases:
     ty, cheers, lol, haha, k, kk, u, r, ya, yeah, yep, mate, buddy, pal, great, nice, good,
     cool, perfect, lovely, brilliant, it would be great if, it would be nice if,
     i would appreciate it if, do not forget to, never forget to, under any circumstances,
-    in any circumstances, for any reason, whatever happens, unless told otherwise,
+    in any circumstances, for any reason, whatever happens, dear, ja, por favor, gracias,
+    danke, bitte, erm, er, hmm, maybe, perhaps, it is icy, it is wet, it is slippery,
+    it is raining, it is snowing, it is dark, it is late, it is quicker, it is faster,
+    it is shorter, it is empty, it is quiet, it is busy, it is shallow, unless told otherwise,
     unless i say otherwise, unless instructed otherwise, until told otherwise,
     until i say otherwise, end up, ends up, ended up, wind up, finish up, no problem,
     no worries, not a problem, no bother]
@@ -329,6 +332,9 @@ chinese:
   不要走: do not walk on
   太快: too fast
   太: too
+  离: keep away from
+  远一点: a bit
+  远点: a bit
   自行车道: bike lane
   开进: drive into
   开进去: drive into

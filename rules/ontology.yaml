@@ -236,5 +236,6 @@ classes:
     kind: agent
     prompt: "dog."
     synonyms: [pet, animal, animals, cat, puppy, bird, pigeon, duck, goose, horse, 狗, 宠物, 猫]
+    plurals: [geese, mice, sheep, deer, oxen]
     never_traversable: true
     vulnerable: true

@@ -117,6 +117,11 @@ fn a_condition_gives_the_rule_about_its_object() {
     refused("slow down at night", "T405");
     refused("when it rains, slow down", "T405");
     refused("if it is raining, slow down on the ramp", "T405");
+    refused("when it's snowing, keep to the middle of the path", "T405");
+    // A reason (`it's icy`) is no condition and no object.
+    assert_eq!(rules("go slowly on the ramp, it's icy"), ["offline ramp: speed slow"]);
+    assert_eq!(rules("go slowly past the geese"), ["offline dog: speed slow"]);
+    assert_eq!(rules("don't speed in the aisle"), ["offline corridor: speed slow"]);
     // A name in `-ing` after `is` is the verb it looks like.
     assert_eq!(
         rules("when a passenger is crossing in front of you, slow down"),

@@ -302,6 +302,10 @@ fn expand(word: &str) -> Vec<String> {
         "arent" => return owned(&["are", "not"]),
         "let's" | "lets" => return owned(&["let", "us"]),
         "i'm" => return owned(&["i", "am"]),
+        // `it's icy`, `there's a child`: `'s` after a pronoun is `is`, never a possessive.
+        "it's" | "that's" | "there's" | "here's" | "what's" | "he's" | "she's" | "who's" => {
+            return vec![word.trim_end_matches("'s").to_string(), "is".to_string()];
+        }
         _ => {}
     }
     for (suffix, replacement) in [
