@@ -310,9 +310,28 @@ impl Lexicon {
         self.bigrams.contains(&(a.to_string(), b.to_string()))
     }
 
-    /// Returns the singular of an English noun (see [`singular_with`]).
+    /// Returns the singular of an English noun: irregular plurals from the lexicon, then the
+    /// regular rules (`-ies` -> `-y`, `-ches` / `-shes` / `-sses` / `-xes` / `-zzes` drop `-es`,
+    /// other `-s` dropped except after `s`, `u` and `i`).
     pub(crate) fn singular(&self, word: &str) -> String {
-        singular_with(&self.plurals, word)
+        if let Some(one) = self.plurals.get(word) {
+            return one.clone();
+        }
+        if !word.is_ascii() || word.len() <= 3 {
+            return word.to_string();
+        }
+        if let Some(stem) = word.strip_suffix("ies").filter(|s| s.len() >= 2) {
+            return format!("{stem}y");
+        }
+        for suffix in ["ches", "shes", "sses", "xes", "zzes"] {
+            if word.ends_with(suffix) {
+                return word.get(..word.len() - 2).unwrap_or(word).to_string();
+            }
+        }
+        if word.ends_with('s') && !["ss", "us", "is"].iter().any(|e| word.ends_with(e)) {
+            return word.get(..word.len() - 1).unwrap_or(word).to_string();
+        }
+        word.to_string()
     }
 
     /// Returns whether a word is a descriptive adjective (`wet`, `plastic`): part of a new
@@ -549,30 +568,6 @@ fn is_swap(a: &str, b: &str) -> bool {
 /// Returns whether a character is a CJK ideograph.
 pub(crate) fn is_cjk(c: char) -> bool {
     matches!(c, '\u{4e00}'..='\u{9fff}' | '\u{3400}'..='\u{4dbf}' | '\u{f900}'..='\u{faff}')
-}
-
-/// Returns the singular of an English noun: irregular plurals from the lexicon, then the
-/// regular rules (`-ies` -> `-y`, `-ches` / `-shes` / `-sses` / `-xes` / `-zzes` drop `-es`,
-/// other `-s` dropped except after `s`, `u` and `i`).
-pub(crate) fn singular_with(plurals: &HashMap<String, String>, word: &str) -> String {
-    if let Some(one) = plurals.get(word) {
-        return one.clone();
-    }
-    if !word.is_ascii() || word.len() <= 3 {
-        return word.to_string();
-    }
-    if let Some(stem) = word.strip_suffix("ies").filter(|s| s.len() >= 2) {
-        return format!("{stem}y");
-    }
-    for suffix in ["ches", "shes", "sses", "xes", "zzes"] {
-        if word.ends_with(suffix) {
-            return word.get(..word.len() - 2).unwrap_or(word).to_string();
-        }
-    }
-    if word.ends_with('s') && !["ss", "us", "is"].iter().any(|e| word.ends_with(e)) {
-        return word.get(..word.len() - 1).unwrap_or(word).to_string();
-    }
-    word.to_string()
 }
 
 #[cfg(test)]

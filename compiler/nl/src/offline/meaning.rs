@@ -185,25 +185,29 @@ pub(crate) fn interpret(units: &[Unit], lex: &Lexicon) -> Result<Vec<Rule>, Vec<
 fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     let mut out = units.to_vec();
     let mut condition = Condition::default();
+    // What the units before say, as reread: kept as the loop goes instead of searched back.
+    let mut content_before = None;
+    let mut after_never = false;
     for p in 0..out.len() {
         let around = Around {
             next: next_content(&out, p).and_then(|q| out.get(q)).map(|u| u.kind),
             after: out.get(p + 1).map(|u| u.kind),
             before: p.checked_sub(1).and_then(|q| out.get(q)).map(|u| u.kind),
-            content_before: out
-                .get(..p)
-                .and_then(|b| b.iter().rev().find(|u| u.kind != Kind::Det))
-                .map(|u| u.kind),
-            next_text: out.get(p + 1).map(|u| u.text.clone()).unwrap_or_default(),
-            after_never: out
-                .get(..p)
-                .and_then(|b| b.iter().rev().find(|u| u.kind != Kind::Glue))
-                .is_some_and(|u| u.kind == Kind::Neg && u.text == "never"),
+            content_before,
+            // Rereading changes kinds only, so the texts are the input's.
+            next_text: units.get(p + 1).map_or("", |u| u.text.as_str()),
+            after_never,
         };
         let unit = &mut out[p];
         condition.see(unit.kind);
         if let Some(kind) = reread(unit, &around, condition, lex) {
             unit.kind = kind;
+        }
+        if unit.kind != Kind::Det {
+            content_before = Some(unit.kind);
+        }
+        if unit.kind != Kind::Glue {
+            after_never = unit.kind == Kind::Neg && unit.text == "never";
         }
     }
     out
@@ -229,14 +233,14 @@ impl Condition {
 }
 
 /// The kinds of a unit's neighbours: the next content unit, the next and the previous unit.
-struct Around {
+struct Around<'a> {
     next: Option<Kind>,
     after: Option<Kind>,
     before: Option<Kind>,
     /// The previous unit that is not a determiner.
     content_before: Option<Kind>,
     /// The text of the next unit.
-    next_text: String,
+    next_text: &'a str,
     /// The previous unit that is not glue is `never`.
     after_never: bool,
 }
@@ -253,7 +257,7 @@ fn cue_verb(kind: Kind) -> bool {
 }
 
 /// Returns the meaning a unit has in its place, when that differs from the lexicon's.
-fn reread(unit: &Unit, around: &Around, condition: Condition, lex: &Lexicon) -> Option<Kind> {
+fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon) -> Option<Kind> {
     let after_object = matches!(around.before, Some(Kind::Object(_)));
     match unit.kind {
         // `whenever a bed is being wheeled past`: what the condition's object does only
@@ -300,7 +304,7 @@ fn reread(unit: &Unit, around: &Around, condition: Condition, lex: &Lexicon) -> 
         Kind::Side(Side::Right)
             if unit.text == "right"
                 && around.before == Some(Kind::Motion)
-                && INTENSIFIED.contains(&around.next_text.as_str()) =>
+                && INTENSIFIED.contains(&around.next_text) =>
         {
             Some(Kind::Glue)
         }

@@ -28,13 +28,18 @@ use meaning::Rule;
 use vocab::Scope;
 use vocab::Traversable;
 
+/// The embedded lexicon, built once, for the LLM back end's readings below.
+fn embedded_lexicon() -> &'static Lexicon {
+    static LEXICON: std::sync::OnceLock<Lexicon> = std::sync::OnceLock::new();
+    LEXICON.get_or_init(|| Lexicon::new(&Ontology::embedded(), &PhraseBook::embedded()))
+}
+
 /// Returns whether a sentence says what kind its object is (the lexicon's `kinds`: `is a
 /// soft obstacle`, `is soft`, `is a region`), read with the embedded lexicon. The LLM back
 /// end keeps a kind its model gives an unknown object made traversable only then, as the
 /// offline parser declares one only then (convention 14).
 pub(crate) fn states_kind(sentence: &str) -> bool {
-    static LEXICON: std::sync::OnceLock<Lexicon> = std::sync::OnceLock::new();
-    let lex = LEXICON.get_or_init(|| Lexicon::new(&Ontology::embedded(), &PhraseBook::embedded()));
+    let lex = embedded_lexicon();
     lex.units(&tokens::tokenize(sentence, lex))
         .iter()
         .any(|u| matches!(u.kind, lexicon::Kind::Class(_)))
@@ -44,9 +49,7 @@ pub(crate) fn states_kind(sentence: &str) -> bool {
 /// irregular plurals, then the regular rules), so the LLM back end names a new object the
 /// same way (`golf buggies` is `golf buggy`).
 pub(crate) fn singular(word: &str) -> String {
-    static PLURALS: std::sync::OnceLock<std::collections::HashMap<String, String>> = std::sync::OnceLock::new();
-    let plurals = PLURALS.get_or_init(|| PhraseBook::embedded().plurals);
-    lexicon::singular_with(plurals, word)
+    embedded_lexicon().singular(word)
 }
 
 /// The deterministic offline back end.
