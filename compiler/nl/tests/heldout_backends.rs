@@ -98,27 +98,35 @@ fn three_back_ends(set: &str) -> String {
     text
 }
 
+/// Snapshots the three back ends' tables on held-out set `n` as `heldout_{n}_three_back_ends`.
+fn snapshot(n: u32) {
+    insta::assert_snapshot!(
+        format!("heldout_{n}_three_back_ends"),
+        three_back_ends(&format!("heldout-{n}"))
+    );
+}
+
 #[test]
 fn heldout_4_offline_llm_and_combined() {
-    insta::assert_snapshot!("heldout_4_three_back_ends", three_back_ends("heldout-4"));
+    snapshot(4);
 }
 
 #[test]
 fn heldout_6_offline_llm_and_combined() {
-    insta::assert_snapshot!("heldout_6_three_back_ends", three_back_ends("heldout-6"));
+    snapshot(6);
 }
 
 #[test]
 fn heldout_7_offline_llm_and_combined() {
-    insta::assert_snapshot!("heldout_7_three_back_ends", three_back_ends("heldout-7"));
+    snapshot(7);
 }
 
 #[test]
 fn heldout_8_offline_llm_and_combined() {
-    insta::assert_snapshot!("heldout_8_three_back_ends", three_back_ends("heldout-8"));
+    snapshot(8);
 }
 
 #[test]
 fn heldout_9_offline_llm_and_combined() {
-    insta::assert_snapshot!("heldout_9_three_back_ends", three_back_ends("heldout-9"));
+    snapshot(9);
 }

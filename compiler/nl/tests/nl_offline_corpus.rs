@@ -114,47 +114,45 @@ fn unscoped_report(file: &str, label: &str) -> (Vec<CorpusEntry>, Vec<SentenceRe
     (entries, results)
 }
 
+/// Reports held-out set `n` (`tests/corpus/heldout-{n}.yaml`, at least `min` entries,
+/// with no section headers) and snapshots every answer as `heldout{n}_tuples`.
+fn heldout_set(n: u32, ordinal: &str, min: usize) {
+    let (entries, results) = unscoped_report(&format!("heldout-{n}.yaml"), &format!("held-out ({ordinal} batch)"));
+    assert!(entries.len() >= min);
+    insta::assert_yaml_snapshot!(format!("heldout{n}_tuples"), rows(&entries, &results));
+}
+
 #[test]
 fn fifth_heldout_batch_accuracy_is_reported() {
-    let (entries, results) = unscoped_report("heldout-5.yaml", "held-out (fifth batch)");
-    assert!(entries.len() >= 70);
-    insta::assert_yaml_snapshot!("heldout5_tuples", rows(&entries, &results));
+    heldout_set(5, "fifth", 70);
 }
 
 #[test]
 fn sixth_heldout_batch_accuracy_is_reported() {
     // 89 instructions committed before any back end first ran on them; the first run's
     // figures are the README's (`heldout_backends.rs` has the LLM side by side).
-    let (entries, results) = unscoped_report("heldout-6.yaml", "held-out (sixth batch)");
-    assert!(entries.len() >= 80);
-    insta::assert_yaml_snapshot!("heldout6_tuples", rows(&entries, &results));
+    heldout_set(6, "sixth", 80);
 }
 
 #[test]
 fn seventh_heldout_batch_accuracy_is_reported() {
     // 174 instructions by an author who did not see the parser, committed before any back
     // end first ran on them; the first run's figures are the README's.
-    let (entries, results) = unscoped_report("heldout-7.yaml", "held-out (seventh batch)");
-    assert!(entries.len() >= 150);
-    insta::assert_yaml_snapshot!("heldout7_tuples", rows(&entries, &results));
+    heldout_set(7, "seventh", 150);
 }
 
 #[test]
 fn eighth_heldout_batch_accuracy_is_reported() {
     // 164 instructions by an author who did not see the parser, committed before any back
     // end first ran on them; the first run's figures are the README's.
-    let (entries, results) = unscoped_report("heldout-8.yaml", "held-out (eighth batch)");
-    assert!(entries.len() >= 150);
-    insta::assert_yaml_snapshot!("heldout8_tuples", rows(&entries, &results));
+    heldout_set(8, "eighth", 150);
 }
 
 #[test]
 fn ninth_heldout_batch_accuracy_is_reported() {
     // 167 instructions by an author who did not see the parser, committed before any back
     // end first ran on them; the first run's figures are the README's.
-    let (entries, results) = unscoped_report("heldout-9.yaml", "held-out (ninth batch)");
-    assert!(entries.len() >= 150);
-    insta::assert_yaml_snapshot!("heldout9_tuples", rows(&entries, &results));
+    heldout_set(9, "ninth", 150);
 }
 
 #[test]
@@ -162,7 +160,5 @@ fn fourth_heldout_batch_accuracy_is_reported() {
     // 172 instructions in the style of a warehouse operator, a campus visitor and a
     // hospital porter, committed before the parser first ran on it; the first run's
     // figures are the README's (see also `heldout_backends.rs` for the LLM side by side).
-    let (entries, results) = unscoped_report("heldout-4.yaml", "held-out (fourth batch)");
-    assert!(entries.len() >= 150);
-    insta::assert_yaml_snapshot!("heldout4_tuples", rows(&entries, &results));
+    heldout_set(4, "fourth", 150);
 }
