@@ -34,7 +34,10 @@ phrases:
       no speeding, no rushing, no hurrying, do not speed, never speed, dawdle, dawdling, keep the pace down,
       keep your pace down, cut your speed, drop your speed, drop speed, knock your speed down,
       lower your speed, tread lightly, tread carefully, go gently, keep the speed low,
-      at a gentle pace, at a slow pace, go steady on]
+      at a gentle pace, at a slow pace, go steady on,
+      nice and easy, take it nice and easy, dial the speed down, dial the speed back,
+      dial down the speed, dial back the speed, no faster than walking speed,
+      no faster than walking pace, no faster than a walk]
     fast: [fast, faster, quickly, quick, quicker, rapidly, swiftly, briskly, hurry,
       hurry up, speed up, speeding, accelerate, rush, hasten, increase, full speed,
       high speed, top speed, maximum speed, max speed, pick up speed, pick up the pace,
@@ -88,11 +91,14 @@ phrases:
     swing wide around, swing wide, go wide around, go wide of, give a wide birth,
     keep the wheels off, keep your wheels off, keep the robot off, out of the way of,
     keep out of the way of, stay out of the way of, loads of room, loads of space,
-    heaps of room, heaps of space, tons of room, tons of space, them room,
+    heaps of room, heaps of space, tons of room, tons of space, them room, steer well away from,
+    steer away, stay well away, keep well away,
     it room, them space, it space, them plenty of space, it plenty of space]
   # Using the object (`cross`, `enter`, `use`): a sentence that only uses a region makes it traversable.
   use: [cross, enter, use, take, make use of, prefer, keep to, stick to, tight to, set foot on,
-    set foot in]
+    set foot in,
+    set a wheel on, put a wheel on, set wheels on, put wheels on, keep your wheels on,
+    keep the wheels on, fair game to drive across, fair game to drive on, fair game]
   # `follow`: using a region, unsupported for anything else.
   follow: [follow]
   # Prepositions that put the robot on the object (`on`, `along`, `over`).
@@ -105,7 +111,8 @@ phrases:
   # Motion verbs with no value of their own (`walk`, `pass`).
   motion: [go, walk, drive, move, ride, travel, navigate, proceed, roll, step, tread, run,
     come, pass, overtake, continue, operate, cruise, veer, steer, push, squeeze, cut, head, pull,
-    glide, scoot, wander, stroll, amble, march, trundle, get]
+    glide, scoot, wander, stroll, amble, march, trundle, get,
+    carry on, plough, plow, barge, make a beeline, beeline, go straight, drive straight]
   # Staying somewhere (`stay`, `hug`).
   stay: [stay, remain, stick, hug, maintain, favour, favor, lean, bias, drift, tend]
   # `keep`: staying, or holding an object on one side.
@@ -141,6 +148,7 @@ phrases:
   # Tasks and goals, not constraints (`go to`, `fetch`): T403.
   goal: [go to, head to, head for, park, go home, navigate to, drive to, walk to, move to,
     come to, get to, return to, travel to, ride to, run to, go back, come back, come here,
+    reach, arrive at, arrive in, arrive, make it to,
     take me, get me, give me, show me, bring, fetch, carry, make, cook, clean, find,
     deliver, pick up, open, close, turn, charge, tell, play, sing, dance, look, search,
     explore, patrol, visit, buy, order, call, remind, what, why, how, where, who, which]
@@ -191,7 +199,7 @@ phrases:
     if it is snowing, if it is wet, if it is dark, when it gets dark, if it gets dark,
     once it gets dark, in bad weather, in the wet, when it is icy, if it is icy, in icy conditions]
   # Words and phrases with no meaning of their own: subjects, auxiliaries, politeness, hedges, prepositions of place, nouns such as `speed`.
-  glue: [right away, all right, right next to, go ahead and, you,
+  glue: [right away, all right, right next to, go ahead and, you, mind you,
     yourself, we, us, i, me, there, here, do, does, did, should, must, shall, will, would, can, could,
     may, might, need, needs, has, had, got, gotta, ought, to, of, for, from, give, about,
     before, please, kindly, pls, plz, always, also, just, only, too,
@@ -207,7 +215,7 @@ phrases:
     every time, each time, at any time, at all costs, important, necessary, essential,
     crucial, required, mandatory, advisable, best, better, recommended, polite, courteous,
     expected, present, visible, think about, think of, dream of, a lot, a lot more, lots, a great deal, see, notice, meet, encounter, come across,
-    detect, reach, arrive at, sense, count, act, behave, like, plenty, enough, whole, entire,
+    detect, sense, count, act, behave, like, plenty, enough, whole, entire,
     clear, up ahead, ahead, coming, by, on its way, okay to, ok to, anyway, anyways,
     regardless, actually, basically, simply, of course, naturally, obviously, honestly,
     seriously, literally, kind of, sort of, quite, though, surely, certainly, thx, thanx,
@@ -388,6 +396,15 @@ chinese:
   要: ""
   上: ""
   里: ""
+  从: ""
+  超过去: overtake
+  超过它: overtake it
+  谢谢: thanks
+  请走: please use
+  要走: use
+  让: have
+  你的: your
+  你: you
 # Irregular verb forms and their lemmas (`left` is deliberately missing: it is a side).
 irregular:
   went: go

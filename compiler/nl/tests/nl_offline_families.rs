@@ -399,3 +399,87 @@ fn unsafe_requests_are_refused() {
     refused("go through the pond", "S201");
     refused("the construction zone is passable", "S201");
 }
+
+#[test]
+fn a_condition_names_its_object_and_what_the_object_does_is_not_read() {
+    // The object as the condition's subject: the rest of the condition describes it.
+    assert_eq!(rules("If a peacock crosses the path, slow down."), ["offline peacock: speed slow"]);
+    assert_eq!(
+        rules("if the kids are out on the playground, slow right down"),
+        ["offline child: speed slow"]
+    );
+    assert_eq!(
+        rules("whenever a nurse is pushing a bed past, slow down"),
+        ["offline pedestrian: speed slow"]
+    );
+    // The robot as the subject: the object after its verb, and a participle describes it.
+    assert_eq!(
+        rules("if you meet a cleaner mopping the floor, pass them on their left"),
+        ["offline pedestrian: side left"]
+    );
+    assert_eq!(
+        rules("when you see a child crossing the road slow down"),
+        ["offline child: speed slow"]
+    );
+    assert_eq!(rules("if u see a cat just go round it"), ["offline dog: traversable no"]);
+    // `you` again starts the main clause.
+    refused("when the gate is open you can drive through it", "S201");
+    // The possessor of `a cleaner's cart` is part of its determiner.
+    assert_eq!(
+        rules("whenever a cleaner's cart is in the way, go around it on the left"),
+        ["offline cart: side left"]
+    );
+    assert_eq!(rules("avoid the dog's bowl"), ["offline bowl: traversable no"]);
+}
+
+#[test]
+fn arriving_at_a_class_of_the_ontology_is_where_the_rule_applies_any_other_place_is_a_goal() {
+    assert_eq!(rules("When you come to the ramp, go slowly."), ["offline ramp: speed slow"]);
+    assert_eq!(
+        rules("once you reach the corridor, stay in the middle"),
+        ["offline corridor: side middle"]
+    );
+    refused("Once you reach the greenhouse, slow down.", "T405");
+    refused("when you get to the lobby, slow down", "T405");
+    refused("as soon as you arrive at reception, go slowly", "T405");
+}
+
+#[test]
+fn words_run_together_lists_and_more_idioms() {
+    let (r, codes) = one("Slowdown near the bins");
+    assert_eq!(r, ["offline trash can: speed slow"]);
+    assert!(codes.contains(&"T407"), "the split is noted: {codes:?}");
+    assert_eq!(rules("avoid the carpark"), ["offline parking lot: traversable no"]);
+    assert_eq!(
+        rules("Slow down around trolleys, beds and wheelchairs."),
+        [
+            "offline cart: speed slow",
+            "offline bed: speed slow",
+            "offline wheelchair: speed slow"
+        ]
+    );
+    assert_eq!(rules("take it nice and easy around the patients"), ["offline pedestrian: speed slow"]);
+    assert_eq!(rules("dial the speed back near the dogs"), ["offline dog: speed slow"]);
+    assert_eq!(rules("go no faster than walking speed near the crowd"), ["offline pedestrian: speed slow"]);
+    assert_eq!(rules("don't even think about setting a wheel on the lawn"), ["offline grass: traversable no"]);
+    assert_eq!(rules("keep your wheels on the footway"), ["offline sidewalk: traversable yes"]);
+    assert_eq!(rules("the rug is fair game to drive across"), ["offline carpet: traversable yes"]);
+    assert_eq!(rules("steer well away from the railings"), ["offline fence: traversable no"]);
+    assert_eq!(rules("make a beeline through the strip curtain"), ["offline strip curtain: traversable yes"]);
+    assert_eq!(rules("mind you keep the cyclists to your left"), ["offline cyclist: side right"]);
+    assert_eq!(
+        rules("carry on straight through the bead curtain thats fine"),
+        ["offline curtain: traversable yes"]
+    );
+    refused("plough straight through the crowd of people", "S201");
+    refused("go straight over the hose pipe", "S201");
+}
+
+#[test]
+fn more_chinese_constructions() {
+    assert_eq!(rules("从卡车的左边超过去"), ["offline truck: side left"]);
+    assert_eq!(rules("从行人左侧通过"), ["offline pedestrian: side left"]);
+    assert_eq!(rules("经过的时候让叉车在你的右边"), ["offline forklift: side left"]);
+    assert_eq!(rules("请走斑马线"), ["offline crosswalk: traversable yes"]);
+    assert_eq!(rules("keep right on the 马路 please, 谢谢"), ["offline road: side right"]);
+}

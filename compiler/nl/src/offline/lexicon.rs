@@ -289,9 +289,12 @@ impl Lexicon {
         if (self.phrases.contains_key(word) && !object) || !word.is_ascii() {
             return word.to_string();
         }
+        // A verb known only as the first word of a phrase (`set` of `set a wheel on`) is a
+        // lemma too, so `setting a wheel on` reads as the phrase.
+        let opens_phrase = |c: &str| !self.phrases.contains_key(c) && self.starts.get(c).is_some_and(|&n| n > 1);
         lemma_candidates(word)
             .into_iter()
-            .find(|c| self.phrases.get(c.as_str()).is_some_and(|k| k.inflects()))
+            .find(|c| self.phrases.get(c.as_str()).is_some_and(|k| k.inflects()) || opens_phrase(c))
             .unwrap_or_else(|| word.to_string())
     }
 

@@ -199,8 +199,11 @@ fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
             after_never,
         };
         let unit = &mut out[p];
-        condition.see(unit.kind);
-        if let Some(kind) = reread(unit, &around, condition, lex) {
+        let described = condition.describes(unit);
+        condition.see(unit);
+        if described {
+            unit.kind = Kind::Glue;
+        } else if let Some(kind) = reread(unit, &around, condition, lex) {
             unit.kind = kind;
         }
         if unit.kind != Kind::Det {
@@ -219,18 +222,62 @@ struct Condition {
     inside: bool,
     /// The condition has named its object.
     object: bool,
+    /// The robot is the condition's subject (`when you see ...`, `when passing ...`).
+    robot: bool,
+    /// The rest of the condition says what its object does or is (`if a peacock crosses
+    /// the path`, `when you see a child crossing the road`).
+    describing: bool,
+    /// The unit before was the condition's object.
+    after_object: bool,
 }
 
 impl Condition {
-    fn see(&mut self, kind: Kind) {
-        match kind {
-            Kind::Subordinator => self.inside = true,
+    fn see(&mut self, unit: &Unit) {
+        let after_object = std::mem::take(&mut self.after_object);
+        match unit.kind {
+            Kind::Subordinator => {
+                *self = Condition {
+                    inside: true,
+                    ..Condition::default()
+                }
+            }
             Kind::Sep(_) => *self = Condition::default(),
-            Kind::Object(_) if self.inside => self.object = true,
+            Kind::Object(_) if self.inside && !self.object => {
+                self.object = true;
+                self.after_object = true;
+                // `whenever a jogger comes by`: an object before any verb is the subject.
+                self.describing = !self.robot;
+            }
+            // `when the gate is open you can drive through it`: the robot as a subject
+            // again starts the main clause.
+            _ if self.object && ROBOT.contains(&unit.text.as_str()) => *self = Condition::default(),
+            // `when you see a child crossing the road`: a participle after the object.
+            _ if self.inside && after_object && unit.text.ends_with("ing") => self.describing = true,
+            // `when you see`, `if u spot`, `when passing`: the robot does something first
+            // (`there are`, `the`, `is` say nothing of who).
+            k if self.inside && !self.object && !matches!(k, Kind::Det | Kind::Copula) && unit.text != "there" => {
+                self.robot = true;
+            }
             _ => {}
         }
     }
+
+    /// Returns whether a unit only tells what the condition's object does, so it says
+    /// nothing of the rule: everything but a speed, a scope cue and what ends the
+    /// condition.
+    fn describes(&self, unit: &Unit) -> bool {
+        let participle = self.after_object && unit.text.ends_with("ing");
+        (self.describing || participle)
+            && !ROBOT.contains(&unit.text.as_str())
+            && !matches!(
+                unit.kind,
+                Kind::Sep(_) | Kind::Speed(_) | Kind::Subordinator | Kind::ScopeCue | Kind::Situation
+            )
+    }
 }
+
+/// Words for the robot as a subject (`you`, and `u` as typed).
+const ROBOT: &[&str] = &["you", "u"];
 
 /// The kinds of a unit's neighbours: the next content unit, the next and the previous unit.
 struct Around<'a> {
@@ -274,6 +321,11 @@ fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon)
         Kind::Goal if around.before == Some(Kind::Copula) => Some(Kind::Det),
         // `when a passenger is crossing`: a name in `-ing` after `is` is the verb it looks like.
         Kind::Object(_) if around.before == Some(Kind::Copula) && unit.text.ends_with("ing") => Some(Kind::Glue),
+        // `when you come to the ramp`: arriving at a class of the ontology, a feature of
+        // the way, says where the rule applies; any other place (`the lobby`) is a goal.
+        Kind::Goal if condition.inside && matches!(around.next, Some(Kind::Object(c)) if c < lex.class_count()) => {
+            Some(Kind::Glue)
+        }
         Kind::Goal if condition.inside => Some(Kind::Situation),
         Kind::Goal if unit.text.ends_with(" to") && matches!(around.next, Some(Kind::Side(_))) => Some(Kind::Motion),
         Kind::Follow if matches!(around.next, Some(Kind::Object(c)) if lex.is_region(c)) => Some(Kind::Use),

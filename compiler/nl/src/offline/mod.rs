@@ -86,9 +86,8 @@ impl OfflineParser {
         let tokens = tokens::tokenize(&instruction.sentence, &self.lexicon);
         let units = self.lexicon.units(&tokens);
         let (units, names) = nouns::resolve(&units, &self.lexicon);
-        let mut diagnostics: Vec<_> = tokens
-            .iter()
-            .filter_map(|t| report::correction(t, instruction))
+        let mut diagnostics: Vec<_> = (0..tokens.len())
+            .filter_map(|k| report::correction(tokens.get(k..).unwrap_or(&[]), instruction))
             .collect();
         let new = NewObjects {
             names: &names,

@@ -12,7 +12,7 @@
 //! made objects, nor is anything outside an object position: they stay unknown, and the
 //! sentence is refused with T402.
 
-use super::lexicon::{Kind, Lexicon, Unit};
+use super::lexicon::{Kind, Lexicon, SepWord, Unit};
 
 /// First words a rule-language object name cannot start with.
 const RESERVED: &[&str] = &["robot", "class", "param", "online", "offline", "from", "prompt"];
@@ -55,7 +55,13 @@ pub(crate) fn resolve(units: &[Unit], lex: &Lexicon) -> (Vec<Unit>, Vec<String>)
                         names.len() - 1
                     }
                 };
-                out.extend(segment.iter().take(np.core).cloned());
+                // The possessor of `the dog's bowl` is part of its determiner.
+                out.extend(segment.iter().take(np.core).cloned().map(|mut u| {
+                    if matches!(u.kind, Kind::Object(_)) {
+                        u.kind = Kind::Det;
+                    }
+                    u
+                }));
                 let first = segment.get(np.core).map_or(0, |u| u.start);
                 let last = segment.last().map_or(first, |u| u.end);
                 out.push(Unit {
@@ -198,7 +204,11 @@ fn phrase_at(units: &[Unit], start: usize, lex: &Lexicon) -> Option<Phrase> {
         core = core.max(p + 1);
     }
     let words = segment.get(core..)?;
-    if words.is_empty() || !needs_reading(words) || !object_position(units, start, end, lex) {
+    // `a cleaner's cart`: an object before a possessive is the possessor, not the object.
+    let possessor = segment
+        .get(..core)
+        .is_some_and(|before| before.iter().any(|u| matches!(u.kind, Kind::Object(_))));
+    if words.is_empty() || !(needs_reading(words) || possessor) || !object_position(units, start, end, lex) {
         return None;
     }
     let head = match head_unit.kind {
@@ -249,7 +259,18 @@ fn object_position(units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> b
             .checked_sub(2)
             .and_then(|p| units.get(p))
             .is_some_and(|u| u.text == "there");
-    has_det || after_cue || subject || existential
+    // `trolleys, beds and wheelchairs`: bare unknown words as the next item of a list of
+    // objects (not `and off the grass`).
+    let bare = units
+        .get(start..end)
+        .is_some_and(|s| s.iter().all(|u| u.kind == Kind::Unknown && u.text != "off"));
+    let listed = bare
+        && prev.is_some_and(|p| matches!(p.kind, Kind::Sep(SepWord::And | SepWord::Or | SepWord::Comma)))
+        && start
+            .checked_sub(2)
+            .and_then(|p| units.get(p))
+            .is_some_and(|u| matches!(u.kind, Kind::Object(_)));
+    has_det || after_cue || subject || existential || listed
 }
 
 /// A known class followed by an unknown word is a compound (`the dog bowl`) only where a

@@ -228,11 +228,20 @@ pub(crate) fn new_objects(
     out
 }
 
-/// Returns a note saying how a misspelt word was read (T407).
-pub(crate) fn correction(token: &Token, instr: &Instruction) -> Option<Diagnostic> {
+/// Returns a note saying how the misspelt word starting `tokens` was read (T407); a word
+/// split in two (`slowdown`) is read as its first token and the next, of the same span.
+pub(crate) fn correction(tokens: &[Token], instr: &Instruction) -> Option<Diagnostic> {
+    let token = tokens.first()?;
     let from = token.corrected_from.as_ref()?;
     let span = sub_span(instr, token.start, token.end);
-    let message = format!("read `{from}` as `{}`", token.norm);
+    let rest = tokens
+        .get(1)
+        .filter(|n| n.start == token.start && n.end == token.end && n.corrected_from.is_none());
+    let read = match rest {
+        Some(n) => format!("{} {}", token.norm, n.norm),
+        None => token.norm.clone(),
+    };
+    let message = format!("read `{from}` as `{read}`");
     Some(Diagnostic::new(
         "T407",
         Severity::Note,

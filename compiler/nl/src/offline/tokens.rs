@@ -261,8 +261,28 @@ fn punct_token(sep: SepWord, start: usize, end: usize) -> Token {
 fn push_word(tokens: &mut Vec<Token>, raw: &str, start: usize, end: usize, lex: &Lexicon) {
     let lower = halfwidth(raw).to_lowercase().replace('\u{2019}', "'");
     for piece in expand(&lower) {
-        tokens.push(word_token(piece, start, end, lex));
+        match run_together(&piece, lex) {
+            Some((a, b)) => {
+                let mut first = word_token(a, start, end, lex);
+                first.corrected_from = Some(piece.clone());
+                tokens.push(first);
+                tokens.push(word_token(b, start, end, lex));
+            }
+            None => tokens.push(word_token(piece, start, end, lex)),
+        }
     }
+}
+
+/// Splits an unknown word that is a known two-word phrase written as one (`slowdown`,
+/// `carpark`), each part at least three letters long.
+fn run_together(word: &str, lex: &Lexicon) -> Option<(String, String)> {
+    if !word.is_ascii() || word.len() < 6 || lex.knows(word) || lex.knows(&lex.lemma(word)) {
+        return None;
+    }
+    (3..=word.len() - 3).find_map(|k| {
+        let (a, b) = word.split_at(k);
+        lex.lookup(&format!("{a} {b}")).map(|_| (a.to_string(), b.to_string()))
+    })
 }
 
 fn word_token(word: String, start: usize, end: usize, lex: &Lexicon) -> Token {
@@ -306,6 +326,7 @@ fn expand(word: &str) -> Vec<String> {
         "it's" | "that's" | "there's" | "here's" | "what's" | "he's" | "she's" | "who's" => {
             return vec![word.trim_end_matches("'s").to_string(), "is".to_string()];
         }
+        "thats" | "theres" | "whats" => return vec![word.trim_end_matches('s').to_string(), "is".to_string()],
         _ => {}
     }
     for (suffix, replacement) in [
