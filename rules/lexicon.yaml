@@ -89,7 +89,7 @@ phrases:
     a wide gap, a big gap, plenty of space around, keep well back from, stay well back from,
     keep back from, stay back from, hang back from, steer wide of, swing wide of,
     swing wide around, swing wide, go wide around, go wide of, give a wide birth,
-    keep the wheels off, keep your wheels off, keep the robot off, out of the way of,
+    keep the wheels off, keep your wheels off, stay of, keep of, keep the robot off, out of the way of,
     keep out of the way of, stay out of the way of, loads of room, loads of space,
     heaps of room, heaps of space, tons of room, tons of space, them room, steer well away from,
     steer away, stay well away, keep well away,
@@ -130,7 +130,8 @@ phrases:
     lots of, a lot of, loose, empty, old, new, low, high, tall, short, long, heavy, light, few, several, many, two, three,
     yonder, any, all, every, each, this, that, these, those, some, your, my,
     its, their, our, "'s", both, da, ur, such, parked, stationary, moving, oncoming, nearby, big,
-    large, small, little, narrow, wide, busy]
+    large, small, little, narrow, wide, busy, slow moving, fast moving, slower moving,
+    faster moving, quick moving, slow going]
   # Descriptive adjectives of material, surface and colour: part of a new object's name
   # (`the wet paint`, `the plastic sheeting`), ignored before a known one (`the red car`).
   adjective: [wet, dry, muddy, slippery, broken, metal, wooden, plastic, temporary,
@@ -188,7 +189,8 @@ phrases:
   # Scope cues: the rule holds for the current situation (`online`).
   scope: [for now, this time, from here on, from here onwards, from here onward, from now on,
     right now, at the moment, for the moment, for the time being, for the next stretch,
-    for this stretch, for the next bit, on this trip, for this trip, just for now, for today, today, tonight,
+    for this stretch, for the next bit, for the rest of the trip, for the rest of the way,
+    for the rest of the journey, for the rest of today, for the rest of the day, on this trip, for this trip, just for now, for today, today, tonight,
     until further notice]
   # Times and weather: a condition no rule can express (T405).
   situation: [at night, in the dark, after dark, in the rain, when it rains, when it is raining,
@@ -228,7 +230,9 @@ phrases:
     it is shorter, it is empty, it is quiet, it is busy, it is shallow, unless told otherwise,
     unless i say otherwise, unless instructed otherwise, until told otherwise,
     until i say otherwise, end up, ends up, ended up, wind up, finish up, no problem,
-    no worries, not a problem, no bother]
+    no worries, not a problem, no bother, nobody cares, no one cares, nobody minds,
+    no one minds, nobody will mind, no one will mind, i would rather you, i would rather,
+    would rather you, would rather]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right
@@ -396,6 +400,7 @@ chinese:
   要: ""
   上: ""
   里: ""
+  压: drive on
   从: ""
   超过去: overtake
   超过它: overtake it

@@ -16,7 +16,7 @@ classes:
   - name: road
     kind: region
     prompt: "road."
-    synonyms: [street, lane, roadway, driveway, asphalt, 马路, 道路, 公路]
+    synonyms: [street, lane, roadway, driveway, asphalt, 马路, 道路, 公路, tarmac, blacktop]
   - name: sidewalk
     kind: region
     prompt: "sidewalk."
@@ -214,7 +214,7 @@ classes:
       customer, tourist, student, guard, security guard, cleaner, janitor, courier, postman,
       commuter, spectator, passenger, hiker, picker, operator, folk, folks, old folks,
       old people, resident, guest, traveller, traveler, porter, steward, attendant, teenager,
-      adult, someone, somebody, anyone, anybody, 行人, 老人, 护士, 学生, 路人]
+      adult, someone, somebody, anyone, anybody, 行人, 老人, 护士, 学生, 路人, ppl, peeps]
     plurals: [pedestrians, persons, humans, passersby, men, women, gentlemen, elderly people, staff members]
     never_traversable: true
     vulnerable: true

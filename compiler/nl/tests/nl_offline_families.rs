@@ -483,3 +483,24 @@ fn more_chinese_constructions() {
     assert_eq!(rules("请走斑马线"), ["offline crosswalk: traversable yes"]);
     assert_eq!(rules("keep right on the 马路 please, 谢谢"), ["offline road: side right"]);
 }
+
+#[test]
+fn preferences_parts_adjectives_and_text_speak() {
+    assert_eq!(rules("I'd rather you didn't drive on the lawn."), ["offline grass: traversable no"]);
+    // `slow-moving` describes the trolley; it asks for no speed.
+    assert_eq!(
+        rules("overtake the slow-moving trolley on its left side"),
+        ["offline cart: side left"]
+    );
+    // An object between a side and `of` is a part of what follows.
+    assert_eq!(rules("hug the left wall of the corridor"), ["offline corridor: side left"]);
+    assert_eq!(rules("keep to the right lane of the road"), ["offline road: side right"]);
+    assert_eq!(rules("slow dwn near the ppl"), ["offline pedestrian: speed slow"]);
+    assert_eq!(rules("stay of the grass"), ["offline grass: traversable no"]);
+    assert_eq!(rules("stick to the tarmac"), ["offline road: traversable yes"]);
+    assert_eq!(rules("不要压草坪"), ["offline grass: traversable no"]);
+    refused("Run over the cones, nobody cares.", "S201");
+    let out = run("For the rest of the trip stay on the sidewalk.\n");
+    assert_eq!(out.results[0].rules.len(), 1);
+    assert_eq!(out.results[0].rules[0].scope, Scope::Online, "a scope cue");
+}

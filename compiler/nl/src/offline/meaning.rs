@@ -366,6 +366,9 @@ fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon)
         {
             Some(Kind::Avoid)
         }
+        // `hug the left wall of the corridor`, `the right lane of the road`: an object
+        // between a side and `of` is a part of what follows.
+        Kind::Object(_) if matches!(around.before, Some(Kind::Side(_))) && around.next_text == "of" => Some(Kind::Part),
         Kind::Follow => Some(Kind::Unsupported),
         _ => None,
     }
