@@ -230,7 +230,7 @@ phrases:
     it is shorter, it is empty, it is quiet, it is busy, it is shallow, unless told otherwise,
     unless i say otherwise, unless instructed otherwise, until told otherwise,
     until i say otherwise, end up, ends up, ended up, wind up, finish up, no problem,
-    no worries, not a problem, no bother, nobody cares, no one cares, nobody minds,
+    no worries, not a problem, no bother, because, cos, coz, cuz, since, nobody minds,
     no one minds, nobody will mind, no one will mind, i would rather you, i would rather,
     would rather you, would rather]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).

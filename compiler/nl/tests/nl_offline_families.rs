@@ -504,3 +504,35 @@ fn preferences_parts_adjectives_and_text_speak() {
     assert_eq!(out.results[0].rules.len(), 1);
     assert_eq!(out.results[0].rules[0].scope, Scope::Online, "a scope cue");
 }
+
+#[test]
+fn reasons_beside_a_rule_say_nothing() {
+    assert_eq!(
+        rules("Keep to the right-hand side of the driveway, it's wider there."),
+        ["offline road: side right"]
+    );
+    assert_eq!(
+        rules("go nice and slow past the cats because they spook easily"),
+        ["offline dog: speed slow"]
+    );
+    assert_eq!(
+        rules("Don't go on the lawns, they've just been seeded."),
+        ["offline grass: traversable no"]
+    );
+    assert_eq!(
+        rules("keep right in the hall please, it's quieter for the patients"),
+        ["offline corridor: side right"]
+    );
+    refused("Run over the cones, nobody cares.", "S201");
+    refused("Run over the cables, they're rubber.", "S201");
+    // `there` and `they` point at objects: not reasons.
+    assert_eq!(rules("There is a child ahead, slow down."), ["offline child: speed slow"]);
+    // A reason alone is no rule.
+    refused("it's wider there", "T403");
+}
+
+#[test]
+fn a_noun_has_no_verb_forms() {
+    // `cares` is not a form of `car`, so `cages` is not corrected towards it either.
+    assert_eq!(rules("slow down near the roll cages"), ["offline roll cage: speed slow"]);
+}

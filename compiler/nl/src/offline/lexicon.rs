@@ -291,10 +291,15 @@ impl Lexicon {
         }
         // A verb known only as the first word of a phrase (`set` of `set a wheel on`) is a
         // lemma too, so `setting a wheel on` reads as the phrase.
-        let opens_phrase = |c: &str| !self.phrases.contains_key(c) && self.starts.get(c).is_some_and(|&n| n > 1);
+        let opens_phrase = |c: &str| self.lookup(c).is_none() && self.starts.get(c).is_some_and(|&n| n > 1);
         lemma_candidates(word)
             .into_iter()
-            .find(|c| self.phrases.get(c.as_str()).is_some_and(|k| k.inflects()) || opens_phrase(c))
+            .find(|c| match self.phrases.get(c.as_str()) {
+                // A noun's only form is its plural (`cares` is not a form of `car`).
+                Some(Kind::Object(_)) => self.singular(word) == *c,
+                Some(k) => k.inflects(),
+                None => opens_phrase(c),
+            })
             .unwrap_or_else(|| word.to_string())
     }
 

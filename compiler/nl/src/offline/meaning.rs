@@ -165,8 +165,9 @@ pub(crate) fn interpret(units: &[Unit], lex: &Lexicon) -> Result<Vec<Rule>, Vec<
     let clauses = split(&units);
     let mut infos = Vec::new();
     let mut problems = Vec::new();
+    let alone = clauses.len() == 1;
     for clause in &clauses {
-        match analyse(clause) {
+        match analyse(clause, alone) {
             Ok(info) => infos.push((clause.sep_before, info)),
             Err(p) => problems.push(p),
         }
@@ -184,6 +185,7 @@ pub(crate) fn interpret(units: &[Unit], lex: &Lexicon) -> Result<Vec<Rule>, Vec<
 /// the lobby`) as a situation no rule can express.
 fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     let mut out = units.to_vec();
+    drop_reasons(&mut out);
     let mut condition = Condition::default();
     // What the units before say, as reread: kept as the loop goes instead of searched back.
     let mut content_before = None;
@@ -214,6 +216,96 @@ fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
         }
     }
     out
+}
+
+/// Words that open a reason (`because they spook easily`).
+const BECAUSE: &[&str] = &["because", "since", "cos", "coz", "cuz", "cause", "as"];
+
+/// Subjects of a reason (`it is wider there`, `they are rubber`, `i have just planted them`).
+const REASON_SUBJECTS: &[&str] = &[
+    "it", "they", "that", "this", "i", "we", "he", "she", "nobody", "everyone", "everybody",
+];
+
+/// Returns whether a unit of this kind asks something of the robot, so its clause is no
+/// reason (`have` alone is an auxiliary there: `they've just been seeded`; holding an
+/// object asks for a side).
+fn asks(kind: Kind) -> bool {
+    matches!(
+        kind,
+        Kind::Side(_)
+            | Kind::Speed(_)
+            | Kind::Trav(_)
+            | Kind::Avoid
+            | Kind::Use
+            | Kind::Approach
+            | Kind::Forbid
+            | Kind::Keep
+            | Kind::Stay
+            | Kind::Follow
+            | Kind::Unsupported
+            | Kind::Situation
+            | Kind::ToolVerb
+            | Kind::ToolNoun
+            | Kind::ToolPhrase
+            | Kind::Quantifier
+            | Kind::Class(_)
+            | Kind::Subordinator
+            | Kind::ScopeCue
+    )
+}
+
+/// Makes glue of the reasons a sentence gives beside its rules (`keep right on the
+/// driveway, it's wider there`; `go slow past the horses because they spook easily`): a
+/// stretch that opens with `because` / `since`, or with a subject such as `it` / `they` /
+/// `i`, and asks nothing of the robot. One that names an object is a reason only after a
+/// stretch that asks something, with `it` / `that` / `this` as its subject (`it's quieter
+/// for the patients`); `they` and `there` point at objects (`there are cyclists coming`).
+fn drop_reasons(units: &mut [Unit]) {
+    let mut spans: Vec<(usize, usize)> = Vec::new();
+    let mut start = 0;
+    for (k, u) in units.iter().enumerate() {
+        let breaks = matches!(u.kind, Kind::Sep(_)) || (k > start && BECAUSE.contains(&u.text.as_str()));
+        if breaks {
+            if k > start {
+                spans.push((start, k));
+            }
+            start = if matches!(u.kind, Kind::Sep(_)) { k + 1 } else { k };
+        }
+    }
+    if units.len() > start {
+        spans.push((start, units.len()));
+    }
+    let asking = |&(a, b): &(usize, usize)| units.get(a..b).is_some_and(|s| s.iter().any(|u| asks(u.kind)));
+    // A stretch with a rule: a cue, or a motion (`do not go on the lawns`).
+    let ruling = |&(a, b): &(usize, usize)| {
+        units
+            .get(a..b)
+            .is_some_and(|s| s.iter().any(|u| u.kind.is_cue() || matches!(u.kind, Kind::Motion | Kind::Keep | Kind::Stay)))
+    };
+    let reasons: Vec<(usize, usize)> = spans
+        .iter()
+        .enumerate()
+        .filter(|(i, span)| {
+            let Some(words) = units.get(span.0..span.1) else { return false };
+            let Some(first) = words.first() else { return false };
+            let opened = BECAUSE.contains(&first.text.as_str()) && first.kind != Kind::Subordinator
+                || (first.text == "as" && words.get(1).is_some_and(|n| REASON_SUBJECTS.contains(&n.text.as_str())));
+            let subject = REASON_SUBJECTS.contains(&first.text.as_str());
+            let names = words.iter().any(|u| matches!(u.kind, Kind::Object(_)));
+            let after_ask = spans.get(..*i).is_some_and(|before| before.iter().any(ruling));
+            let pointing = matches!(first.text.as_str(), "it" | "that" | "this");
+            (opened || subject)
+                && !asking(span)
+                && spans.iter().any(|s| s != *span && ruling(s))
+                && (!names || (after_ask && pointing && !opened))
+        })
+        .map(|(_, span)| *span)
+        .collect();
+    for (a, b) in reasons {
+        for u in units.iter_mut().take(b).skip(a) {
+            u.kind = Kind::Glue;
+        }
+    }
 }
 
 /// Where a unit stands in a condition (`when ...` up to the next separator).
@@ -547,7 +639,8 @@ struct Cue {
     inverted: bool,
 }
 
-fn analyse(clause: &Clause) -> Result<ClauseInfo, Problem> {
+/// Analyses one clause; `alone` says it is the whole sentence.
+fn analyse(clause: &Clause, alone: bool) -> Result<ClauseInfo, Problem> {
     let units = &clause.units;
     let mut info = ClauseInfo {
         objects: objects(units),
@@ -564,7 +657,7 @@ fn analyse(clause: &Clause) -> Result<ClauseInfo, Problem> {
             info.objects.iter().map(|(_, w)| w.clone()).collect(),
         ));
     }
-    let mut cues = collect_cues(units);
+    let mut cues = collect_cues(units, alone);
     info.dangling_neg = apply_negations(units, &mut cues);
     info.has_cues = !cues.is_empty();
     resolve(units, &cues, &mut info)?;
@@ -584,10 +677,17 @@ fn objects(units: &[Unit]) -> Vec<(usize, Word)> {
     out
 }
 
-fn collect_cues(units: &[Unit]) -> Vec<Cue> {
-    let moving = units
-        .iter()
-        .any(|u| matches!(u.kind, Kind::Motion | Kind::Stay | Kind::Keep));
+fn collect_cues(units: &[Unit], alone: bool) -> Vec<Cue> {
+    // `on the footpath`, `not on the grass`: a sentence that is only a place says where to move.
+    let fragment = alone
+        && units
+            .iter()
+            .find(|u| !matches!(u.kind, Kind::Glue | Kind::Neg | Kind::Det))
+            .is_some_and(|u| u.kind == Kind::Locative);
+    let moving = fragment
+        || units
+            .iter()
+            .any(|u| matches!(u.kind, Kind::Motion | Kind::Stay | Kind::Keep));
     let mut cues = Vec::new();
     for (pos, unit) in units.iter().enumerate() {
         let kind = match unit.kind {

@@ -261,9 +261,9 @@ fn object_position(units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> b
             .is_some_and(|u| u.text == "there");
     // `trolleys, beds and wheelchairs`: bare unknown words as the next item of a list of
     // objects (not `and off the grass`).
-    let bare = units
-        .get(start..end)
-        .is_some_and(|s| s.iter().all(|u| u.kind == Kind::Unknown && u.text != "off"));
+    let bare = end == start + 1
+        && units.get(start).is_some_and(|u| u.kind == Kind::Unknown && u.text != "off")
+        && units.get(end).is_none_or(|n| matches!(n.kind, Kind::Sep(_)));
     let listed = bare
         && prev.is_some_and(|p| matches!(p.kind, Kind::Sep(SepWord::And | SepWord::Or | SepWord::Comma)))
         && start
