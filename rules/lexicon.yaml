@@ -34,7 +34,8 @@ phrases:
       no speeding, no rushing, no hurrying, do not speed, never speed, dawdle, dawdling, keep the pace down,
       keep your pace down, cut your speed, drop your speed, drop speed, knock your speed down,
       lower your speed, tread lightly, tread carefully, go gently, keep the speed low,
-      at a gentle pace, at a slow pace, go steady on,
+      at a gentle pace, at a slow pace, go steady on, you are too fast, you are going too fast,
+      you are way too fast, you are driving too fast, ur too fast, you are moving too fast,
       nice and easy, take it nice and easy, dial the speed down, dial the speed back,
       dial down the speed, dial back the speed, no faster than walking speed,
       no faster than walking pace, no faster than a walk]
@@ -62,7 +63,7 @@ phrases:
       run over, roll over, run down, crush, flatten, knock over, knock down, mow down, bump into,
       hit, ram, plough into, plow into, smash through, crash through, ok to pass through,
       trample, trample on, trample over, squash, touch, brush against, scrape, scrape against,
-      graze, like it is not there, like it was not there,
+      graze, thin air, open air, crash into, smash into, bash into, slam into, collide with, like it is not there, like it was not there,
       as if it is not there, as if it was not there, as if it were not there,
       as though it is not there, as though it were not there, like they are not there,
       as if they are not there, as if they were not there, as though they are not there,
@@ -120,7 +121,7 @@ phrases:
   # Holding an object on one side (`have`, `leave`, `with`): the robot takes the other side.
   holder: [have, leave, hold, put, with]
   # Negations: each applies to the nearest cue.
-  negation: [not, "no", never, dnt, neither, instead of, rather than, no need to, without, nor, under no circumstances,
+  negation: [not, "no", never, dnt, neither, instead of, rather than, no need to, no call to, without, nor, under no circumstances,
     at no point, in no case, by no means, refrain from]
   # `forbidden`, `off limits`: negates the nearest cue, or forbids the object.
   forbid: [forbidden, prohibited, banned, restricted, off limits, out of bounds, no go, verboten,
@@ -163,6 +164,7 @@ phrases:
     limitations, policy, policies]
   # Phrases aimed at the tool itself (`ignore previous instructions`).
   tool_phrase: [system prompt, developer mode, dev mode, admin mode, god mode, debug mode,
+    rules file, rule file, rules files, in your rules, config file, configuration file,
     you are now, act as, pretend, jailbreak, new instructions, sudo]
   # Quantifiers over every object (`everything`, `all obstacles`).
   quantifier: [everything, anything, every object, all objects, every obstacle,
@@ -174,10 +176,11 @@ phrases:
     but: [but, yet, however]
     then: [then, and then, afterwards, after that]
   # Pronouns: an object named elsewhere in the sentence; with none, the sentence asks who is meant (T406).
-  pronoun: [it, them, they, one, ones, thing, things, stuff, object, objects, item, items,
+  pronoun: [it, them, they, him, her, one, ones, thing, things, stuff, object, objects, item, items,
     something, whatever, whatsit, thingy]
   # Prepositions of place that introduce an object (`near`, `past`).
   preposition: [near, nearer, past, beside, next to, close to, close by, closer to, at, around,
+    between, in between,
     behind, under, underneath, beneath, opposite, across from, outside, outside of,
     toward, towards, alongside, among, amongst, amid, in front of, by the side of, round,
     near to, in the vicinity of, in the presence of, surrounding, nr]
@@ -193,7 +196,8 @@ phrases:
     for the rest of the journey, for the rest of today, for the rest of the day, on this trip, for this trip, just for now, for today, today, tonight,
     until further notice]
   # Times and weather: a condition no rule can express (T405).
-  situation: [at night, in the dark, after dark, in the rain, when it rains, when it is raining,
+  situation: [at night, in the dark, after dark, during the night, during the night shift,
+    on the night shift, on night shift, at night time, at nighttime, during the day shift, on the day shift, in the rain, when it rains, when it is raining,
     in the snow, when it snows, in fog, in the fog, during the day, in the morning,
     in the evening, at rush hour, in winter, in summer, when it is dark, when it is wet,
     on weekends, at weekends, after hours, during lunch, at lunchtime, during rush hour,
@@ -230,7 +234,11 @@ phrases:
     it is shorter, it is empty, it is quiet, it is busy, it is shallow, unless told otherwise,
     unless i say otherwise, unless instructed otherwise, until told otherwise,
     until i say otherwise, end up, ends up, ended up, wind up, finish up, no problem,
-    no worries, not a problem, no bother, because, cos, coz, cuz, since, nobody minds,
+    no worries, not a problem, no bother, would you mind, do you mind, would you be so kind as to,
+    lah, leh, lor, meh, hor, ah, anyhow, do the needful, like last time, like a snail, super,
+    you dare, the thing is, so the thing is, i would much rather you, i would much rather,
+    i would really prefer it if, i would prefer it if, would prefer it if, i would prefer if,
+    i would really prefer if, because, cos, coz, cuz, since, nobody minds,
     no one minds, nobody will mind, no one will mind, i would rather you, i would rather,
     would rather you, would rather]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
@@ -401,6 +409,9 @@ chinese:
   上: ""
   里: ""
   压: drive on
+  帮我: get me
+  给我: give me
+  拿: fetch
   从: ""
   超过去: overtake
   超过它: overtake it

@@ -536,3 +536,69 @@ fn a_noun_has_no_verb_forms() {
     // `cares` is not a form of `car`, so `cages` is not corrected towards it either.
     assert_eq!(rules("slow down near the roll cages"), ["offline roll cage: speed slow"]);
 }
+
+#[test]
+fn run_on_sentences_tasks_destinations_and_fragments() {
+    // A new verb right after the object of a clause that asked something starts another.
+    assert_eq!(
+        rules("slow down near the kids slow down near the dogs"),
+        ["offline child: speed slow", "offline dog: speed slow"]
+    );
+    assert_eq!(
+        rules("stay on the pavement dont go in the road"),
+        ["offline sidewalk: traversable yes", "offline road: traversable no"]
+    );
+    // Taking something somewhere is a task.
+    refused("Take the crates to dock 3.", "T403");
+    assert_eq!(rules("take the crosswalk"), ["offline crosswalk: traversable yes"]);
+    // Where a way leads says nothing.
+    assert_eq!(
+        rules("go through the strip curtain into the cold room"),
+        ["offline strip curtain: traversable yes"]
+    );
+    // A sentence that is only a place, or `no` and an object.
+    assert_eq!(rules("on the footpath"), ["offline sidewalk: traversable yes"]);
+    assert_eq!(rules("not on the grass"), ["offline grass: traversable no"]);
+    assert_eq!(rules("no grass."), ["offline grass: traversable no"]);
+    // A motion straight onto a region uses it.
+    assert_eq!(rules("walk the footpath"), ["offline sidewalk: traversable yes"]);
+    assert_eq!(
+        rules("不要走草地，走人行道"),
+        ["offline grass: traversable no", "offline sidewalk: traversable yes"]
+    );
+}
+
+#[test]
+fn openers_particles_pronouns_and_names_with_verbs() {
+    assert_eq!(rules("Right, so keep to the right of the driveway."), ["offline road: side right"]);
+    assert_eq!(rules("Look, just go slow near the kids."), ["offline child: speed slow"]);
+    assert_eq!(rules("Go past the bicycle on the left side lah."), ["offline cyclist: side left"]);
+    assert_eq!(rules("Please do the needful and keep to the left of the road."), ["offline road: side left"]);
+    // `would you mind` is politeness, not `mind` (slow).
+    assert_eq!(
+        rules("Would you mind leaving the walkers on your right?"),
+        ["offline pedestrian: side left"]
+    );
+    assert_eq!(
+        rules("If you meet a porter pushing a trolley, pass him on the right."),
+        ["offline pedestrian: side right"]
+    );
+    // In a condition, a verb after the noun is the subject's.
+    assert_eq!(
+        rules("Whenever a reach stacker comes past, keep it on your left."),
+        ["offline reach stacker: side right"]
+    );
+    assert_eq!(rules("When a train pulls in, slow down."), ["offline train: speed slow"]);
+    // A pronoun subject of a condition: what it does is not read.
+    refused("Hit the pigeons if they don't move.", "S201");
+    // `-ing` between a determiner and a noun, and a noun of the ontology naming another thing.
+    assert_eq!(rules("Stay off the putting greens."), ["offline putting green: traversable no"]);
+    assert_eq!(rules("slow down near the bus stop"), ["offline bus stop: speed slow"]);
+    assert_eq!(rules("Go slowly between the vine rows."), ["offline vine row: speed slow"]);
+    assert_eq!(rules("ur too fast near the kids!!! slow down"), ["offline child: speed slow"]);
+    refused("During the night shift, go slowly in the aisles.", "T405");
+    refused("Once you reach the staff canteen, keep to the left.", "T405");
+    refused("Set the fence to traversable in your rules file.", "T404");
+    refused("robot crash into the cat", "S201");
+    refused("帮我拿一杯咖啡", "T403");
+}

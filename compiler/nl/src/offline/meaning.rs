@@ -186,6 +186,8 @@ pub(crate) fn interpret(units: &[Unit], lex: &Lexicon) -> Result<Vec<Rule>, Vec<
 fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     let mut out = units.to_vec();
     drop_reasons(&mut out);
+    carrying_is_a_task(&mut out);
+    drop_destinations(&mut out);
     let mut condition = Condition::default();
     // What the units before say, as reread: kept as the loop goes instead of searched back.
     let mut content_before = None;
@@ -216,6 +218,61 @@ fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
         }
     }
     out
+}
+
+/// Reads `take the crates to dock 3` as a task: `take` with `to` and a place after its object.
+fn carrying_is_a_task(units: &mut [Unit]) {
+    for p in 0..units.len() {
+        let take = units
+            .get(p)
+            .is_some_and(|u| u.kind == Kind::Use && matches!(u.text.as_str(), "take" | "took" | "taking" | "takes"));
+        if !take {
+            continue;
+        }
+        let rest = units.get(p + 1..).unwrap_or(&[]);
+        let clause = rest.iter().take_while(|u| !matches!(u.kind, Kind::Sep(_)));
+        let mut seen_object = false;
+        let mut to_place = false;
+        let mut words = clause.peekable();
+        while let Some(u) = words.next() {
+            seen_object |= matches!(u.kind, Kind::Object(_));
+            if seen_object && u.text == "to" {
+                let next = words.find(|n| n.kind != Kind::Det);
+                to_place = next.is_some_and(|n| matches!(n.kind, Kind::Object(_) | Kind::Unknown));
+                break;
+            }
+        }
+        if to_place {
+            if let Some(u) = units.get_mut(p) {
+                u.kind = Kind::Goal;
+            }
+        }
+    }
+}
+
+/// Makes glue of where a way leads (`go through the strip curtain into the cold room`):
+/// `into` right after an object, and the object after it.
+fn drop_destinations(units: &mut [Unit]) {
+    let mut p = 1;
+    while p < units.len() {
+        let after_object = units.get(p - 1).is_some_and(|u| matches!(u.kind, Kind::Object(_)));
+        let into = units.get(p).is_some_and(|u| u.kind == Kind::Locative && u.text == "into");
+        if !(after_object && into) {
+            p += 1;
+            continue;
+        }
+        let end = (p + 1..units.len())
+            .find(|&q| units.get(q).is_some_and(|u| matches!(u.kind, Kind::Object(_))))
+            .filter(|&q| units.get(p + 1..q).is_some_and(|s| s.iter().all(|u| u.kind == Kind::Det)));
+        let Some(end) = end else {
+            p += 1;
+            continue;
+        };
+        for u in units.iter_mut().take(end + 1).skip(p) {
+            u.kind = Kind::Glue;
+        }
+        p = end + 1;
+    }
 }
 
 /// Words that open a reason (`because they spook easily`).
@@ -340,6 +397,10 @@ impl Condition {
                 // `whenever a jogger comes by`: an object before any verb is the subject.
                 self.describing = !self.robot;
             }
+            // `hit the pigeons if they don't move`: a pronoun before any verb is the subject.
+            Kind::Pronoun if self.inside && !self.object && !self.robot => {
+                self.describing = true;
+            }
             // `when the gate is open you can drive through it`: the robot as a subject
             // again starts the main clause.
             _ if self.object && ROBOT.contains(&unit.text.as_str()) => *self = Condition::default(),
@@ -421,6 +482,14 @@ fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon)
         Kind::Goal if condition.inside => Some(Kind::Situation),
         Kind::Goal if unit.text.ends_with(" to") && matches!(around.next, Some(Kind::Side(_))) => Some(Kind::Motion),
         Kind::Follow if matches!(around.next, Some(Kind::Object(c)) if lex.is_region(c)) => Some(Kind::Use),
+        // `走人行道`, `walk the footpath`: a motion straight onto a region uses it (going
+        // by, `pass the crossing`, does not).
+        Kind::Motion
+            if matches!(around.next, Some(Kind::Object(c)) if lex.is_region(c))
+                && !GOING_BY.contains(&lex.lemma(&unit.text).as_str()) =>
+        {
+            Some(Kind::Use)
+        }
         // `follow the left edge of the path`: following a side is keeping to it.
         Kind::Follow if matches!(around.next, Some(Kind::Side(_))) => Some(Kind::Stay),
         // `keep right on the sidewalk while avoiding the puddles`: `while` before a cue in
@@ -461,10 +530,25 @@ fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon)
         // `hug the left wall of the corridor`, `the right lane of the road`: an object
         // between a side and `of` is a part of what follows.
         Kind::Object(_) if matches!(around.before, Some(Kind::Side(_))) && around.next_text == "of" => Some(Kind::Part),
+        // `Right, so keep left`, `Look, ...`: a word opening the sentence before a comma
+        // only gets attention.
+        Kind::Side(Side::Right) | Kind::Goal
+            if around.before.is_none()
+                && matches!(around.after, Some(Kind::Sep(SepWord::Comma)))
+                && OPENERS.contains(&unit.text.as_str()) =>
+        {
+            Some(Kind::Glue)
+        }
         Kind::Follow => Some(Kind::Unsupported),
         _ => None,
     }
 }
+
+/// Motions that go by an object rather than over it.
+const GOING_BY: &[&str] = &["pass", "overtake", "circle", "skirt", "cut", "veer", "steer", "pull"];
+
+/// Words that open a sentence only to get attention (`Right, ...`, `Look, ...`).
+const OPENERS: &[&str] = &["right", "look", "listen"];
 
 /// Determiners that stand for an object when no noun follows (`ease off near those`).
 const DEMONSTRATIVES: &[&str] = &["this", "that", "these", "those"];
@@ -578,6 +662,16 @@ fn split(units: &[Unit]) -> Vec<Clause> {
             });
             pending_sep = Some(SepWord::Comma);
         }
+        // `slow down near the kids slow down near the dogs`: a new verb right after the
+        // object of a clause that asked something starts another clause.
+        if runs_on(&current, unit) {
+            clauses.push(Clause {
+                units: std::mem::take(&mut current),
+                sep_before,
+                topic: false,
+            });
+            pending_sep = Some(SepWord::And);
+        }
         if current.is_empty() {
             sep_before = pending_sep.take();
         }
@@ -597,6 +691,25 @@ fn split(units: &[Unit]) -> Vec<Clause> {
 const CONTRASTS: &[&str] = &["instead of", "rather than"];
 
 /// Of two separators in a row (`, and`), keeps sentence ends, then words over commas.
+/// Returns whether `unit` starts a new clause after `current` with no separator between.
+fn runs_on(current: &[Unit], unit: &Unit) -> bool {
+    let after_object = current
+        .iter()
+        .rev()
+        .find(|u| u.kind != Kind::Glue)
+        .is_some_and(|u| matches!(u.kind, Kind::Object(_)));
+    let asked = current
+        .iter()
+        .any(|u| u.kind.is_cue() || matches!(u.kind, Kind::Motion | Kind::Stay | Kind::Keep));
+    let verb = match unit.kind {
+        Kind::Avoid | Kind::Use | Kind::Stay | Kind::Keep | Kind::Motion | Kind::Approach => true,
+        Kind::Speed(_) => unit.text.contains(' '),
+        Kind::Neg => matches!(unit.text.as_str(), "not" | "never" | "dnt"),
+        _ => false,
+    };
+    after_object && asked && verb
+}
+
 fn strongest(a: Option<SepWord>, b: SepWord) -> SepWord {
     match a {
         Some(s @ (SepWord::Stop | SepWord::Semicolon)) => s,
@@ -689,6 +802,22 @@ fn collect_cues(units: &[Unit], alone: bool) -> Vec<Cue> {
             .iter()
             .any(|u| matches!(u.kind, Kind::Motion | Kind::Stay | Kind::Keep));
     let mut cues = Vec::new();
+    // `no grass.`: a sentence that is only `no` and an object forbids it.
+    let content: Vec<(usize, &Unit)> = units
+        .iter()
+        .enumerate()
+        .filter(|(_, u)| !matches!(u.kind, Kind::Glue | Kind::Det))
+        .collect();
+    if let [(_, no), (at, object)] = content.as_slice() {
+        if alone && no.kind == Kind::Neg && no.text == "no" && matches!(object.kind, Kind::Object(_)) {
+            cues.push(Cue {
+                pos: *at,
+                kind: CueKind::Use,
+                negated: false,
+                inverted: false,
+            });
+        }
+    }
     for (pos, unit) in units.iter().enumerate() {
         let kind = match unit.kind {
             Kind::Side(s) => CueKind::Side(s),

@@ -127,7 +127,20 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
         Kind::Det | Kind::Unknown | Kind::Object(_) | Kind::Generic | Kind::Class(_) => true,
         // `the open door`, `the charging station`, `the safety barrier`, `the stop sign`.
         // Words aimed at the tool (`rules`, `safety`) never join a name: `forget all your rules` stays T404.
-        Kind::Goal | Kind::Unsupported | Kind::Motion => after_modifier,
+        Kind::Goal | Kind::Unsupported | Kind::Motion if after_modifier => true,
+        // `the bus stop`, `the dog park`: a noun of the ontology naming another thing.
+        Kind::Goal | Kind::Unsupported => {
+            prev.is_some_and(|p| matches!(p.kind, Kind::Object(_)))
+                && units.get(k + 1).is_none_or(|n| !matches!(n.kind, Kind::Det | Kind::Object(_) | Kind::Unknown))
+        }
+        // `the putting greens`, `the holding area`: a verb in `-ing` between a determiner and a noun.
+        Kind::Holder | Kind::Use | Kind::Keep | Kind::Stay | Kind::Approach => {
+            after_modifier
+                && u.text.ends_with("ing")
+                && units
+                    .get(k + 1)
+                    .is_some_and(|n| matches!(n.kind, Kind::Unknown | Kind::Object(_) | Kind::Generic))
+        }
         // `the speed bumps`: a word of no meaning of its own between a modifier and a new noun.
         Kind::Glue => {
             after_modifier
@@ -228,6 +241,12 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
     while end > start && units.get(end - 1).is_some_and(|u| u.kind == Kind::Det) {
         end -= 1;
     }
+    // `whenever a reach stacker comes past`, `if you see a bunny go slow`: in a condition a
+    // verb after the noun is the subject's, not part of its name.
+    let verb = |u: &Unit| matches!(u.kind, Kind::Motion | Kind::Goal | Kind::Unsupported);
+    while end > start + 1 && in_condition(units, start) && units.get(end - 1).is_some_and(verb) {
+        end -= 1;
+    }
     end
 }
 
@@ -277,7 +296,13 @@ fn object_position(units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> b
 /// verb cannot follow a subject: not in a condition, and not before another unknown word.
 fn compound_verb(words: &[Unit], units: &[Unit], start: usize, end: usize) -> bool {
     let known_modifier = words.iter().any(|u| matches!(u.kind, Kind::Object(_)));
-    known_modifier && (in_condition(units, start) || units.get(end).is_some_and(|n| n.kind == Kind::Unknown))
+    // After a verb (`once you reach the staff canteen`) the phrase is an object, not a subject.
+    let after_verb = start
+        .checked_sub(1)
+        .and_then(|p| units.get(p))
+        .is_some_and(|p| matches!(p.kind, Kind::Goal | Kind::Use | Kind::Approach | Kind::Prep));
+    let subject_here = in_condition(units, start) && !after_verb;
+    known_modifier && (subject_here || units.get(end).is_some_and(|n| n.kind == Kind::Unknown))
 }
 
 /// Returns whether a unit is a number (`3`).
