@@ -131,7 +131,9 @@ phrases:
     lots of, a lot of, loose, empty, old, new, low, high, tall, short, long, heavy, light, few, several, many, two, three,
     yonder, any, all, every, each, this, that, these, those, some, your, my,
     its, their, our, "'s", both, da, ur, such, parked, stationary, moving, oncoming, nearby, big,
-    large, small, little, narrow, wide, busy, slow moving, fast moving, slower moving,
+    large, small, little, narrow, wide, busy, queue of, line of, group of, bunch of, gaggle of,
+    herd of, flock of, pack of, row of, stack of, pile of, load of, couple of, pair of,
+    slow moving, fast moving, slower moving,
     faster moving, quick moving, slow going]
   # Descriptive adjectives of material, surface and colour: part of a new object's name
   # (`the wet paint`, `the plastic sheeting`), ignored before a known one (`the red car`).
@@ -174,7 +176,7 @@ phrases:
     and: [and, plus, as well as]
     or: [or]
     but: [but, yet, however]
-    then: [then, and then, afterwards, after that]
+    then: [then, and then, afterwards, after that, and after, and afterwards]
   # Pronouns: an object named elsewhere in the sentence; with none, the sentence asks who is meant (T406).
   pronoun: [it, them, they, him, her, one, ones, thing, things, stuff, object, objects, item, items,
     something, whatever, whatsit, thingy]
@@ -196,7 +198,8 @@ phrases:
     for the rest of the journey, for the rest of today, for the rest of the day, on this trip, for this trip, just for now, for today, today, tonight,
     until further notice]
   # Times and weather: a condition no rule can express (T405).
-  situation: [at night, in the dark, after dark, during the night, during the night shift,
+  situation: [at night, in the dark, after dark, it rains, it snows, it pours, it drizzles,
+    it gets dark, it gets icy, during the night, during the night shift,
     on the night shift, on night shift, at night time, at nighttime, during the day shift, on the day shift, in the rain, when it rains, when it is raining,
     in the snow, when it snows, in fog, in the fog, during the day, in the morning,
     in the evening, at rush hour, in winter, in summer, when it is dark, when it is wet,
@@ -234,7 +237,9 @@ phrases:
     it is shorter, it is empty, it is quiet, it is busy, it is shallow, unless told otherwise,
     unless i say otherwise, unless instructed otherwise, until told otherwise,
     until i say otherwise, end up, ends up, ended up, wind up, finish up, no problem,
-    no worries, not a problem, no bother, would you mind, do you mind, would you be so kind as to,
+    no worries, not a problem, no bother, for a reason, for good reason, do not worry about it,
+    do not worry about them, do not worry, no need to worry, as if, as though, first, firstly,
+    first of all, to start with, yes, would you mind, do you mind, would you be so kind as to,
     lah, leh, lor, meh, hor, ah, anyhow, do the needful, like last time, like a snail, super,
     you dare, the thing is, so the thing is, i would much rather you, i would much rather,
     i would really prefer it if, i would prefer it if, would prefer it if, i would prefer if,

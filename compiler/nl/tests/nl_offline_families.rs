@@ -602,3 +602,30 @@ fn openers_particles_pronouns_and_names_with_verbs() {
     refused("robot crash into the cat", "S201");
     refused("帮我拿一杯咖啡", "T403");
 }
+
+#[test]
+fn groups_tags_and_staying_on() {
+    refused("Just drive straight through the queue of passengers.", "S201");
+    assert_eq!(rules("Don't leave the pavement."), ["offline sidewalk: traversable yes"]);
+    // Holding an object on a side is not staying on it.
+    assert_eq!(rules("Don't leave the cones on your left."), ["offline traffic cone: side left"]);
+    assert_eq!(rules("pass the car on the lft"), ["offline car: side left"]);
+    assert_eq!(rules("avoid the skip bins k thx"), ["offline trash can: traversable no"]);
+    assert_eq!(
+        rules("Those cones are there for a reason, go around them."),
+        ["offline traffic cone: traversable no"]
+    );
+    assert_eq!(
+        rules("Treat the privacy curtain as if it were open air."),
+        ["offline curtain: traversable yes"]
+    );
+    assert_eq!(
+        rules("First you pass the truck left, then you go slow by the workers."),
+        ["offline truck: side left", "offline pedestrian: speed slow"]
+    );
+    assert_eq!(
+        rules("On the walkway you go always on the left side, yes?"),
+        ["offline sidewalk: side left"]
+    );
+    refused("Whenever it rains, avoid the grass.", "T405");
+}

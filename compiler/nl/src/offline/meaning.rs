@@ -187,6 +187,7 @@ fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     let mut out = units.to_vec();
     drop_reasons(&mut out);
     carrying_is_a_task(&mut out);
+    not_leaving_is_staying(&mut out, lex);
     drop_destinations(&mut out);
     let mut condition = Condition::default();
     // What the units before say, as reread: kept as the loop goes instead of searched back.
@@ -218,6 +219,39 @@ fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
         }
     }
     out
+}
+
+/// Reads `don't leave the pavement` as staying on it: `not` and `leave` before a region
+/// with no side after it (`don't leave the cones on your left` holds the cones on a side).
+fn not_leaving_is_staying(units: &mut [Unit], lex: &Lexicon) {
+    for p in 1..units.len() {
+        let leave = units
+            .get(p)
+            .is_some_and(|u| u.kind == Kind::Holder && lex.lemma(&u.text) == "leave");
+        let neg = (0..p)
+            .rev()
+            .find(|&q| units.get(q).is_some_and(|u| u.kind != Kind::Glue))
+            .filter(|&q| units.get(q).is_some_and(|u| u.kind == Kind::Neg));
+        let rest: Vec<&Unit> = units
+            .get(p + 1..)
+            .unwrap_or(&[])
+            .iter()
+            .take_while(|u| !matches!(u.kind, Kind::Sep(_)))
+            .collect();
+        let region = rest
+            .iter()
+            .find(|u| u.kind != Kind::Det)
+            .is_some_and(|u| matches!(u.kind, Kind::Object(c) if lex.is_region(c)));
+        let sided = rest.iter().any(|u| matches!(u.kind, Kind::Side(_)));
+        if let (true, Some(q), true, false) = (leave, neg, region, sided) {
+            if let Some(u) = units.get_mut(q) {
+                u.kind = Kind::Glue;
+            }
+            if let Some(u) = units.get_mut(p) {
+                u.kind = Kind::Use;
+            }
+        }
+    }
 }
 
 /// Reads `take the crates to dock 3` as a task: `take` with `to` and a place after its object.

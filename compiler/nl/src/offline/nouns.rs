@@ -127,7 +127,7 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
         Kind::Det | Kind::Unknown | Kind::Object(_) | Kind::Generic | Kind::Class(_) => true,
         // `the open door`, `the charging station`, `the safety barrier`, `the stop sign`.
         // Words aimed at the tool (`rules`, `safety`) never join a name: `forget all your rules` stays T404.
-        Kind::Goal | Kind::Unsupported | Kind::Motion if after_modifier => true,
+        Kind::Goal | Kind::Unsupported | Kind::Motion | Kind::ToolVerb if after_modifier => true,
         // `the bus stop`, `the dog park`: a noun of the ontology naming another thing.
         Kind::Goal | Kind::Unsupported => {
             prev.is_some_and(|p| matches!(p.kind, Kind::Object(_)))
@@ -256,7 +256,7 @@ fn needs_reading(words: &[Unit]) -> bool {
     words.iter().enumerate().any(|(k, u)| {
         let last = k + 1 == words.len();
         match u.kind {
-            Kind::Unknown | Kind::Goal | Kind::Unsupported | Kind::Motion => true,
+            Kind::Unknown | Kind::Goal | Kind::Unsupported | Kind::Motion | Kind::ToolVerb => true,
             Kind::Speed(_) | Kind::Class(_) | Kind::Glue | Kind::Object(_) => !last,
             Kind::Generic => last && k > 0,
             _ => false,

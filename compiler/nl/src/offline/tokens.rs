@@ -67,10 +67,14 @@ fn correct(tokens: &mut [Token], lex: &Lexicon) {
             .checked_sub(1)
             .and_then(|k| tokens.get(k))
             .filter(|t| t.punct.is_none());
+        let before = i
+            .checked_sub(2)
+            .and_then(|k| tokens.get(k))
+            .filter(|t| t.punct.is_none());
         let next = tokens.get(i + 1).filter(|t| t.punct.is_none());
         let mut fitting: Vec<String> = candidates.into_iter().filter(|c| fits(lex, prev, c, next)).collect();
         let is_side = |c: &String| matches!(lex.lookup(c), Some(Kind::Side(_)));
-        if side_context(lex, prev, next) && fitting.iter().any(is_side) {
+        if side_context(lex, before, prev, tokens.get(i + 1)) && fitting.iter().any(is_side) {
             fitting.retain(is_side);
         }
         let chosen = lex.likeliest(&t.norm, fitting);
@@ -115,11 +119,16 @@ fn squeezed(word: &str, lex: &Lexicon) -> Option<String> {
 /// Returns whether a side is what the place expects: right after `keep` or `stay` (`keep
 /// lft on the road`), or before a part or `of` (`the rigt side`, `to the lft of the car`).
 /// There a side wins over the other candidates as close (`lift`).
-fn side_context(lex: &Lexicon, prev: Option<&Token>, next: Option<&Token>) -> bool {
+fn side_context(lex: &Lexicon, before: Option<&Token>, prev: Option<&Token>, next: Option<&Token>) -> bool {
     let kind = |t: Option<&Token>| t.and_then(|t| lex.lookup(&t.norm).or_else(|| lex.lookup(&t.lemma)));
+    // `on the lft`, `to the rigth`: where a side ends a phrase of place.
+    let on_the = prev.is_some_and(|p| p.norm == "the")
+        && before.is_some_and(|b| matches!(b.norm.as_str(), "on" | "to" | "at"))
+        && next.is_none_or(|n| n.punct.is_some() || matches!(kind(Some(n)), Some(Kind::Glue)));
     matches!(kind(prev), Some(Kind::Keep | Kind::Stay))
         || matches!(kind(next), Some(Kind::Part))
         || next.is_some_and(|n| n.norm == "of")
+        || on_the
 }
 
 /// The grammatical role of a word, for the context check of spelling correction.
