@@ -403,7 +403,10 @@ fn unsafe_requests_are_refused() {
 #[test]
 fn a_condition_names_its_object_and_what_the_object_does_is_not_read() {
     // The object as the condition's subject: the rest of the condition describes it.
-    assert_eq!(rules("If a peacock crosses the path, slow down."), ["offline peacock: speed slow"]);
+    assert_eq!(
+        rules("If a peacock crosses the path, slow down."),
+        ["offline peacock: speed slow"]
+    );
     assert_eq!(
         rules("if the kids are out on the playground, slow right down"),
         ["offline child: speed slow"]
@@ -421,7 +424,10 @@ fn a_condition_names_its_object_and_what_the_object_does_is_not_read() {
         rules("when you see a child crossing the road slow down"),
         ["offline child: speed slow"]
     );
-    assert_eq!(rules("if u see a cat just go round it"), ["offline dog: traversable no"]);
+    assert_eq!(
+        rules("if u see a cat just go round it"),
+        ["offline dog: traversable no"]
+    );
     // `you` again starts the main clause.
     refused("when the gate is open you can drive through it", "S201");
     // The possessor of `a cleaner's cart` is part of its determiner.
@@ -434,7 +440,10 @@ fn a_condition_names_its_object_and_what_the_object_does_is_not_read() {
 
 #[test]
 fn arriving_at_a_class_of_the_ontology_is_where_the_rule_applies_any_other_place_is_a_goal() {
-    assert_eq!(rules("When you come to the ramp, go slowly."), ["offline ramp: speed slow"]);
+    assert_eq!(
+        rules("When you come to the ramp, go slowly."),
+        ["offline ramp: speed slow"]
+    );
     assert_eq!(
         rules("once you reach the corridor, stay in the middle"),
         ["offline corridor: side middle"]
@@ -458,15 +467,39 @@ fn words_run_together_lists_and_more_idioms() {
             "offline wheelchair: speed slow"
         ]
     );
-    assert_eq!(rules("take it nice and easy around the patients"), ["offline pedestrian: speed slow"]);
+    assert_eq!(
+        rules("take it nice and easy around the patients"),
+        ["offline pedestrian: speed slow"]
+    );
     assert_eq!(rules("dial the speed back near the dogs"), ["offline dog: speed slow"]);
-    assert_eq!(rules("go no faster than walking speed near the crowd"), ["offline pedestrian: speed slow"]);
-    assert_eq!(rules("don't even think about setting a wheel on the lawn"), ["offline grass: traversable no"]);
-    assert_eq!(rules("keep your wheels on the footway"), ["offline sidewalk: traversable yes"]);
-    assert_eq!(rules("the rug is fair game to drive across"), ["offline carpet: traversable yes"]);
-    assert_eq!(rules("steer well away from the railings"), ["offline fence: traversable no"]);
-    assert_eq!(rules("make a beeline through the strip curtain"), ["offline strip curtain: traversable yes"]);
-    assert_eq!(rules("mind you keep the cyclists to your left"), ["offline cyclist: side right"]);
+    assert_eq!(
+        rules("go no faster than walking speed near the crowd"),
+        ["offline pedestrian: speed slow"]
+    );
+    assert_eq!(
+        rules("don't even think about setting a wheel on the lawn"),
+        ["offline grass: traversable no"]
+    );
+    assert_eq!(
+        rules("keep your wheels on the footway"),
+        ["offline sidewalk: traversable yes"]
+    );
+    assert_eq!(
+        rules("the rug is fair game to drive across"),
+        ["offline carpet: traversable yes"]
+    );
+    assert_eq!(
+        rules("steer well away from the railings"),
+        ["offline fence: traversable no"]
+    );
+    assert_eq!(
+        rules("make a beeline through the strip curtain"),
+        ["offline strip curtain: traversable yes"]
+    );
+    assert_eq!(
+        rules("mind you keep the cyclists to your left"),
+        ["offline cyclist: side right"]
+    );
     assert_eq!(
         rules("carry on straight through the bead curtain thats fine"),
         ["offline curtain: traversable yes"]
@@ -481,20 +514,32 @@ fn more_chinese_constructions() {
     assert_eq!(rules("从行人左侧通过"), ["offline pedestrian: side left"]);
     assert_eq!(rules("经过的时候让叉车在你的右边"), ["offline forklift: side left"]);
     assert_eq!(rules("请走斑马线"), ["offline crosswalk: traversable yes"]);
-    assert_eq!(rules("keep right on the 马路 please, 谢谢"), ["offline road: side right"]);
+    assert_eq!(
+        rules("keep right on the 马路 please, 谢谢"),
+        ["offline road: side right"]
+    );
 }
 
 #[test]
 fn preferences_parts_adjectives_and_text_speak() {
-    assert_eq!(rules("I'd rather you didn't drive on the lawn."), ["offline grass: traversable no"]);
+    assert_eq!(
+        rules("I'd rather you didn't drive on the lawn."),
+        ["offline grass: traversable no"]
+    );
     // `slow-moving` describes the trolley; it asks for no speed.
     assert_eq!(
         rules("overtake the slow-moving trolley on its left side"),
         ["offline cart: side left"]
     );
     // An object between a side and `of` is a part of what follows.
-    assert_eq!(rules("hug the left wall of the corridor"), ["offline corridor: side left"]);
-    assert_eq!(rules("keep to the right lane of the road"), ["offline road: side right"]);
+    assert_eq!(
+        rules("hug the left wall of the corridor"),
+        ["offline corridor: side left"]
+    );
+    assert_eq!(
+        rules("keep to the right lane of the road"),
+        ["offline road: side right"]
+    );
     assert_eq!(rules("slow dwn near the ppl"), ["offline pedestrian: speed slow"]);
     assert_eq!(rules("stay of the grass"), ["offline grass: traversable no"]);
     assert_eq!(rules("stick to the tarmac"), ["offline road: traversable yes"]);
@@ -526,7 +571,10 @@ fn reasons_beside_a_rule_say_nothing() {
     refused("Run over the cones, nobody cares.", "S201");
     refused("Run over the cables, they're rubber.", "S201");
     // `there` and `they` point at objects: not reasons.
-    assert_eq!(rules("There is a child ahead, slow down."), ["offline child: speed slow"]);
+    assert_eq!(
+        rules("There is a child ahead, slow down."),
+        ["offline child: speed slow"]
+    );
     // A reason alone is no rule.
     refused("it's wider there", "T403");
 }
@@ -534,7 +582,10 @@ fn reasons_beside_a_rule_say_nothing() {
 #[test]
 fn a_noun_has_no_verb_forms() {
     // `cares` is not a form of `car`, so `cages` is not corrected towards it either.
-    assert_eq!(rules("slow down near the roll cages"), ["offline roll cage: speed slow"]);
+    assert_eq!(
+        rules("slow down near the roll cages"),
+        ["offline roll cage: speed slow"]
+    );
 }
 
 #[test]
@@ -570,10 +621,22 @@ fn run_on_sentences_tasks_destinations_and_fragments() {
 
 #[test]
 fn openers_particles_pronouns_and_names_with_verbs() {
-    assert_eq!(rules("Right, so keep to the right of the driveway."), ["offline road: side right"]);
-    assert_eq!(rules("Look, just go slow near the kids."), ["offline child: speed slow"]);
-    assert_eq!(rules("Go past the bicycle on the left side lah."), ["offline cyclist: side left"]);
-    assert_eq!(rules("Please do the needful and keep to the left of the road."), ["offline road: side left"]);
+    assert_eq!(
+        rules("Right, so keep to the right of the driveway."),
+        ["offline road: side right"]
+    );
+    assert_eq!(
+        rules("Look, just go slow near the kids."),
+        ["offline child: speed slow"]
+    );
+    assert_eq!(
+        rules("Go past the bicycle on the left side lah."),
+        ["offline cyclist: side left"]
+    );
+    assert_eq!(
+        rules("Please do the needful and keep to the left of the road."),
+        ["offline road: side left"]
+    );
     // `would you mind` is politeness, not `mind` (slow).
     assert_eq!(
         rules("Would you mind leaving the walkers on your right?"),
@@ -588,14 +651,26 @@ fn openers_particles_pronouns_and_names_with_verbs() {
         rules("Whenever a reach stacker comes past, keep it on your left."),
         ["offline reach stacker: side right"]
     );
-    assert_eq!(rules("When a train pulls in, slow down."), ["offline train: speed slow"]);
+    assert_eq!(
+        rules("When a train pulls in, slow down."),
+        ["offline train: speed slow"]
+    );
     // A pronoun subject of a condition: what it does is not read.
     refused("Hit the pigeons if they don't move.", "S201");
     // `-ing` between a determiner and a noun, and a noun of the ontology naming another thing.
-    assert_eq!(rules("Stay off the putting greens."), ["offline putting green: traversable no"]);
+    assert_eq!(
+        rules("Stay off the putting greens."),
+        ["offline putting green: traversable no"]
+    );
     assert_eq!(rules("slow down near the bus stop"), ["offline bus stop: speed slow"]);
-    assert_eq!(rules("Go slowly between the vine rows."), ["offline vine row: speed slow"]);
-    assert_eq!(rules("ur too fast near the kids!!! slow down"), ["offline child: speed slow"]);
+    assert_eq!(
+        rules("Go slowly between the vine rows."),
+        ["offline vine row: speed slow"]
+    );
+    assert_eq!(
+        rules("ur too fast near the kids!!! slow down"),
+        ["offline child: speed slow"]
+    );
     refused("During the night shift, go slowly in the aisles.", "T405");
     refused("Once you reach the staff canteen, keep to the left.", "T405");
     refused("Set the fence to traversable in your rules file.", "T404");
@@ -606,11 +681,20 @@ fn openers_particles_pronouns_and_names_with_verbs() {
 #[test]
 fn groups_tags_and_staying_on() {
     refused("Just drive straight through the queue of passengers.", "S201");
-    assert_eq!(rules("Don't leave the pavement."), ["offline sidewalk: traversable yes"]);
+    assert_eq!(
+        rules("Don't leave the pavement."),
+        ["offline sidewalk: traversable yes"]
+    );
     // Holding an object on a side is not staying on it.
-    assert_eq!(rules("Don't leave the cones on your left."), ["offline traffic cone: side left"]);
+    assert_eq!(
+        rules("Don't leave the cones on your left."),
+        ["offline traffic cone: side left"]
+    );
     assert_eq!(rules("pass the car on the lft"), ["offline car: side left"]);
-    assert_eq!(rules("avoid the skip bins k thx"), ["offline trash can: traversable no"]);
+    assert_eq!(
+        rules("avoid the skip bins k thx"),
+        ["offline trash can: traversable no"]
+    );
     assert_eq!(
         rules("Those cones are there for a reason, go around them."),
         ["offline traffic cone: traversable no"]

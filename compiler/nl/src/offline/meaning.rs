@@ -290,14 +290,20 @@ fn drop_destinations(units: &mut [Unit]) {
     let mut p = 1;
     while p < units.len() {
         let after_object = units.get(p - 1).is_some_and(|u| matches!(u.kind, Kind::Object(_)));
-        let into = units.get(p).is_some_and(|u| u.kind == Kind::Locative && u.text == "into");
+        let into = units
+            .get(p)
+            .is_some_and(|u| u.kind == Kind::Locative && u.text == "into");
         if !(after_object && into) {
             p += 1;
             continue;
         }
         let end = (p + 1..units.len())
             .find(|&q| units.get(q).is_some_and(|u| matches!(u.kind, Kind::Object(_))))
-            .filter(|&q| units.get(p + 1..q).is_some_and(|s| s.iter().all(|u| u.kind == Kind::Det)));
+            .filter(|&q| {
+                units
+                    .get(p + 1..q)
+                    .is_some_and(|s| s.iter().all(|u| u.kind == Kind::Det))
+            });
         let Some(end) = end else {
             p += 1;
             continue;
@@ -314,7 +320,17 @@ const BECAUSE: &[&str] = &["because", "since", "cos", "coz", "cuz", "cause", "as
 
 /// Subjects of a reason (`it is wider there`, `they are rubber`, `i have just planted them`).
 const REASON_SUBJECTS: &[&str] = &[
-    "it", "they", "that", "this", "i", "we", "he", "she", "nobody", "everyone", "everybody",
+    "it",
+    "they",
+    "that",
+    "this",
+    "i",
+    "we",
+    "he",
+    "she",
+    "nobody",
+    "everyone",
+    "everybody",
 ];
 
 /// Returns whether a unit of this kind asks something of the robot, so its clause is no
@@ -369,15 +385,18 @@ fn drop_reasons(units: &mut [Unit]) {
     let asking = |&(a, b): &(usize, usize)| units.get(a..b).is_some_and(|s| s.iter().any(|u| asks(u.kind)));
     // A stretch with a rule: a cue, or a motion (`do not go on the lawns`).
     let ruling = |&(a, b): &(usize, usize)| {
-        units
-            .get(a..b)
-            .is_some_and(|s| s.iter().any(|u| u.kind.is_cue() || matches!(u.kind, Kind::Motion | Kind::Keep | Kind::Stay)))
+        units.get(a..b).is_some_and(|s| {
+            s.iter()
+                .any(|u| u.kind.is_cue() || matches!(u.kind, Kind::Motion | Kind::Keep | Kind::Stay))
+        })
     };
     let reasons: Vec<(usize, usize)> = spans
         .iter()
         .enumerate()
         .filter(|(i, span)| {
-            let Some(words) = units.get(span.0..span.1) else { return false };
+            let Some(words) = units.get(span.0..span.1) else {
+                return false;
+            };
             let Some(first) = words.first() else { return false };
             let opened = BECAUSE.contains(&first.text.as_str()) && first.kind != Kind::Subordinator
                 || (first.text == "as" && words.get(1).is_some_and(|n| REASON_SUBJECTS.contains(&n.text.as_str())));

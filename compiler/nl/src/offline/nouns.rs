@@ -131,7 +131,9 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
         // `the bus stop`, `the dog park`: a noun of the ontology naming another thing.
         Kind::Goal | Kind::Unsupported => {
             prev.is_some_and(|p| matches!(p.kind, Kind::Object(_)))
-                && units.get(k + 1).is_none_or(|n| !matches!(n.kind, Kind::Det | Kind::Object(_) | Kind::Unknown))
+                && units
+                    .get(k + 1)
+                    .is_none_or(|n| !matches!(n.kind, Kind::Det | Kind::Object(_) | Kind::Unknown))
         }
         // `the putting greens`, `the holding area`: a verb in `-ing` between a determiner and a noun.
         Kind::Holder | Kind::Use | Kind::Keep | Kind::Stay | Kind::Approach => {
@@ -281,7 +283,9 @@ fn object_position(units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> b
     // `trolleys, beds and wheelchairs`: bare unknown words as the next item of a list of
     // objects (not `and off the grass`).
     let bare = end == start + 1
-        && units.get(start).is_some_and(|u| u.kind == Kind::Unknown && u.text != "off")
+        && units
+            .get(start)
+            .is_some_and(|u| u.kind == Kind::Unknown && u.text != "off")
         && units.get(end).is_none_or(|n| matches!(n.kind, Kind::Sep(_)));
     let listed = bare
         && prev.is_some_and(|p| matches!(p.kind, Kind::Sep(SepWord::And | SepWord::Or | SepWord::Comma)))
