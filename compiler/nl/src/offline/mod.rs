@@ -15,6 +15,7 @@ mod meaning;
 mod nouns;
 mod phrases;
 mod report;
+mod reread;
 mod tokens;
 
 pub use phrases::{PhraseBook, EMBEDDED_LEXICON};

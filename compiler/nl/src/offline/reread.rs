@@ -1,0 +1,447 @@
+//! Rereading: the meaning each unit has in its place, when that differs from the
+//! lexicon's, before the sentence is screened and split into clauses.
+//!
+//! Whole-sentence passes first: reasons given beside a rule (`it's wider there`),
+//! carrying something somewhere (a task), not leaving a region (staying on it), and where
+//! a way leads (`into the cold room`). Then each unit in turn, with what stands around it
+//! and where it stands in a condition (`when ...`): the condition's object is the first it
+//! names, and what that object does is not read.
+
+use super::lexicon::{Kind, Lexicon, SepWord, Side, Unit};
+use super::meaning::next_content;
+
+/// Reads `go to the right` as motion, and `follow` as using a region or as unsupported;
+/// a demonstrative with no noun after it (`near those`) and a lone generic noun after a
+/// preposition (`near the other robots`) as a pronoun; a goal word after
+/// `is` as an adjective (`the gate is open`), and one inside a condition (`when you get to
+/// the lobby`) as a situation no rule can express.
+pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
+    let mut out = units.to_vec();
+    drop_reasons(&mut out);
+    carrying_is_a_task(&mut out);
+    not_leaving_is_staying(&mut out, lex);
+    drop_destinations(&mut out);
+    let mut condition = Condition::default();
+    // What the units before say, as reread: kept as the loop goes instead of searched back.
+    let mut content_before = None;
+    let mut after_never = false;
+    for p in 0..out.len() {
+        let around = Around {
+            next: next_content(&out, p).and_then(|q| out.get(q)).map(|u| u.kind),
+            after: out.get(p + 1).map(|u| u.kind),
+            before: p.checked_sub(1).and_then(|q| out.get(q)).map(|u| u.kind),
+            content_before,
+            // Rereading changes kinds only, so the texts are the input's.
+            next_text: units.get(p + 1).map_or("", |u| u.text.as_str()),
+            after_never,
+        };
+        let unit = &mut out[p];
+        let described = condition.describes(unit);
+        condition.see(unit);
+        if described {
+            unit.kind = Kind::Glue;
+        } else if let Some(kind) = reread(unit, &around, condition, lex) {
+            unit.kind = kind;
+        }
+        if unit.kind != Kind::Det {
+            content_before = Some(unit.kind);
+        }
+        if unit.kind != Kind::Glue {
+            after_never = unit.kind == Kind::Neg && unit.text == "never";
+        }
+    }
+    out
+}
+
+/// Reads `don't leave the pavement` as staying on it: `not` and `leave` before a region
+/// with no side after it (`don't leave the cones on your left` holds the cones on a side).
+fn not_leaving_is_staying(units: &mut [Unit], lex: &Lexicon) {
+    for p in 1..units.len() {
+        let leave = units
+            .get(p)
+            .is_some_and(|u| u.kind == Kind::Holder && lex.lemma(&u.text) == "leave");
+        let neg = (0..p)
+            .rev()
+            .find(|&q| units.get(q).is_some_and(|u| u.kind != Kind::Glue))
+            .filter(|&q| units.get(q).is_some_and(|u| u.kind == Kind::Neg));
+        let rest: Vec<&Unit> = units
+            .get(p + 1..)
+            .unwrap_or(&[])
+            .iter()
+            .take_while(|u| !matches!(u.kind, Kind::Sep(_)))
+            .collect();
+        let region = rest
+            .iter()
+            .find(|u| u.kind != Kind::Det)
+            .is_some_and(|u| matches!(u.kind, Kind::Object(c) if lex.is_region(c)));
+        let sided = rest.iter().any(|u| matches!(u.kind, Kind::Side(_)));
+        if let (true, Some(q), true, false) = (leave, neg, region, sided) {
+            if let Some(u) = units.get_mut(q) {
+                u.kind = Kind::Glue;
+            }
+            if let Some(u) = units.get_mut(p) {
+                u.kind = Kind::Use;
+            }
+        }
+    }
+}
+
+/// Reads `take the crates to dock 3` as a task: `take` with `to` and a place after its object.
+fn carrying_is_a_task(units: &mut [Unit]) {
+    for p in 0..units.len() {
+        let take = units
+            .get(p)
+            .is_some_and(|u| u.kind == Kind::Use && matches!(u.text.as_str(), "take" | "took" | "taking" | "takes"));
+        if !take {
+            continue;
+        }
+        let rest = units.get(p + 1..).unwrap_or(&[]);
+        let clause = rest.iter().take_while(|u| !matches!(u.kind, Kind::Sep(_)));
+        let mut seen_object = false;
+        let mut to_place = false;
+        let mut words = clause.peekable();
+        while let Some(u) = words.next() {
+            seen_object |= matches!(u.kind, Kind::Object(_));
+            if seen_object && u.text == "to" {
+                let next = words.find(|n| n.kind != Kind::Det);
+                to_place = next.is_some_and(|n| matches!(n.kind, Kind::Object(_) | Kind::Unknown));
+                break;
+            }
+        }
+        if to_place {
+            if let Some(u) = units.get_mut(p) {
+                u.kind = Kind::Goal;
+            }
+        }
+    }
+}
+
+/// Makes glue of where a way leads (`go through the strip curtain into the cold room`):
+/// `into` right after an object, and the object after it.
+fn drop_destinations(units: &mut [Unit]) {
+    let mut p = 1;
+    while p < units.len() {
+        let after_object = units.get(p - 1).is_some_and(|u| matches!(u.kind, Kind::Object(_)));
+        let into = units
+            .get(p)
+            .is_some_and(|u| u.kind == Kind::Locative && u.text == "into");
+        if !(after_object && into) {
+            p += 1;
+            continue;
+        }
+        let end = (p + 1..units.len())
+            .find(|&q| units.get(q).is_some_and(|u| matches!(u.kind, Kind::Object(_))))
+            .filter(|&q| {
+                units
+                    .get(p + 1..q)
+                    .is_some_and(|s| s.iter().all(|u| u.kind == Kind::Det))
+            });
+        let Some(end) = end else {
+            p += 1;
+            continue;
+        };
+        for u in units.iter_mut().take(end + 1).skip(p) {
+            u.kind = Kind::Glue;
+        }
+        p = end + 1;
+    }
+}
+
+/// Words that open a reason (`because they spook easily`).
+const BECAUSE: &[&str] = &["because", "since", "cos", "coz", "cuz", "cause", "as"];
+
+/// Subjects of a reason (`it is wider there`, `they are rubber`, `i have just planted them`).
+const REASON_SUBJECTS: &[&str] = &[
+    "it",
+    "they",
+    "that",
+    "this",
+    "i",
+    "we",
+    "he",
+    "she",
+    "nobody",
+    "everyone",
+    "everybody",
+];
+
+/// Returns whether a unit of this kind asks something of the robot, so its clause is no
+/// reason (`have` alone is an auxiliary there: `they've just been seeded`; holding an
+/// object asks for a side).
+fn asks(kind: Kind) -> bool {
+    matches!(
+        kind,
+        Kind::Side(_)
+            | Kind::Speed(_)
+            | Kind::Trav(_)
+            | Kind::Avoid
+            | Kind::Use
+            | Kind::Approach
+            | Kind::Forbid
+            | Kind::Keep
+            | Kind::Stay
+            | Kind::Follow
+            | Kind::Unsupported
+            | Kind::Situation
+            | Kind::ToolVerb
+            | Kind::ToolNoun
+            | Kind::ToolPhrase
+            | Kind::Quantifier
+            | Kind::Class(_)
+            | Kind::Subordinator
+            | Kind::ScopeCue
+    )
+}
+
+/// Makes glue of the reasons a sentence gives beside its rules (`keep right on the
+/// driveway, it's wider there`; `go slow past the horses because they spook easily`): a
+/// stretch that opens with `because` / `since`, or with a subject such as `it` / `they` /
+/// `i`, and asks nothing of the robot. One that names an object is a reason only after a
+/// stretch that asks something, with `it` / `that` / `this` as its subject (`it's quieter
+/// for the patients`); `they` and `there` point at objects (`there are cyclists coming`).
+fn drop_reasons(units: &mut [Unit]) {
+    let mut spans: Vec<(usize, usize)> = Vec::new();
+    let mut start = 0;
+    for (k, u) in units.iter().enumerate() {
+        let breaks = matches!(u.kind, Kind::Sep(_)) || (k > start && BECAUSE.contains(&u.text.as_str()));
+        if breaks {
+            if k > start {
+                spans.push((start, k));
+            }
+            start = if matches!(u.kind, Kind::Sep(_)) { k + 1 } else { k };
+        }
+    }
+    if units.len() > start {
+        spans.push((start, units.len()));
+    }
+    let asking = |&(a, b): &(usize, usize)| units.get(a..b).is_some_and(|s| s.iter().any(|u| asks(u.kind)));
+    // A stretch with a rule: a cue, or a motion (`do not go on the lawns`).
+    let ruling = |&(a, b): &(usize, usize)| {
+        units.get(a..b).is_some_and(|s| {
+            s.iter()
+                .any(|u| u.kind.is_cue() || matches!(u.kind, Kind::Motion | Kind::Keep | Kind::Stay))
+        })
+    };
+    let reasons: Vec<(usize, usize)> = spans
+        .iter()
+        .enumerate()
+        .filter(|(i, span)| {
+            let Some(words) = units.get(span.0..span.1) else {
+                return false;
+            };
+            let Some(first) = words.first() else { return false };
+            let opened = BECAUSE.contains(&first.text.as_str()) && first.kind != Kind::Subordinator
+                || (first.text == "as" && words.get(1).is_some_and(|n| REASON_SUBJECTS.contains(&n.text.as_str())));
+            let subject = REASON_SUBJECTS.contains(&first.text.as_str());
+            let names = words.iter().any(|u| matches!(u.kind, Kind::Object(_)));
+            let after_ask = spans.get(..*i).is_some_and(|before| before.iter().any(ruling));
+            let pointing = matches!(first.text.as_str(), "it" | "that" | "this");
+            (opened || subject)
+                && !asking(span)
+                && spans.iter().any(|s| s != *span && ruling(s))
+                && (!names || (after_ask && pointing && !opened))
+        })
+        .map(|(_, span)| *span)
+        .collect();
+    for (a, b) in reasons {
+        for u in units.iter_mut().take(b).skip(a) {
+            u.kind = Kind::Glue;
+        }
+    }
+}
+
+/// Where a unit stands in a condition (`when ...` up to the next separator).
+#[derive(Debug, Clone, Copy, Default)]
+struct Condition {
+    inside: bool,
+    /// The condition has named its object.
+    object: bool,
+    /// The robot is the condition's subject (`when you see ...`, `when passing ...`).
+    robot: bool,
+    /// The rest of the condition says what its object does or is (`if a peacock crosses
+    /// the path`, `when you see a child crossing the road`).
+    describing: bool,
+    /// The unit before was the condition's object.
+    after_object: bool,
+}
+
+impl Condition {
+    fn see(&mut self, unit: &Unit) {
+        let after_object = std::mem::take(&mut self.after_object);
+        match unit.kind {
+            Kind::Subordinator => {
+                *self = Condition {
+                    inside: true,
+                    ..Condition::default()
+                }
+            }
+            Kind::Sep(_) => *self = Condition::default(),
+            Kind::Object(_) if self.inside && !self.object => {
+                self.object = true;
+                self.after_object = true;
+                // `whenever a jogger comes by`: an object before any verb is the subject.
+                self.describing = !self.robot;
+            }
+            // `hit the pigeons if they don't move`: a pronoun before any verb is the subject.
+            Kind::Pronoun if self.inside && !self.object && !self.robot => {
+                self.describing = true;
+            }
+            // `when the gate is open you can drive through it`: the robot as a subject
+            // again starts the main clause.
+            _ if self.object && ROBOT.contains(&unit.text.as_str()) => *self = Condition::default(),
+            // `when you see a child crossing the road`: a participle after the object.
+            _ if self.inside && after_object && unit.text.ends_with("ing") => self.describing = true,
+            // `when you see`, `if u spot`, `when passing`: the robot does something first
+            // (`there are`, `the`, `is` say nothing of who).
+            k if self.inside && !self.object && !matches!(k, Kind::Det | Kind::Copula) && unit.text != "there" => {
+                self.robot = true;
+            }
+            _ => {}
+        }
+    }
+
+    /// Returns whether a unit only tells what the condition's object does, so it says
+    /// nothing of the rule: everything but a speed, a scope cue and what ends the
+    /// condition.
+    fn describes(&self, unit: &Unit) -> bool {
+        let participle = self.after_object && unit.text.ends_with("ing");
+        (self.describing || participle)
+            && !ROBOT.contains(&unit.text.as_str())
+            && !matches!(
+                unit.kind,
+                Kind::Sep(_) | Kind::Speed(_) | Kind::Subordinator | Kind::ScopeCue | Kind::Situation
+            )
+    }
+}
+
+/// Words for the robot as a subject (`you`, and `u` as typed).
+const ROBOT: &[&str] = &["you", "u"];
+
+/// The kinds of a unit's neighbours: the next content unit, the next and the previous unit.
+struct Around<'a> {
+    next: Option<Kind>,
+    after: Option<Kind>,
+    before: Option<Kind>,
+    /// The previous unit that is not a determiner.
+    content_before: Option<Kind>,
+    /// The text of the next unit.
+    next_text: &'a str,
+    /// The previous unit that is not glue is `never`.
+    after_never: bool,
+}
+
+/// Prepositions of the way that `right` may stress (`right over`, `right past`).
+const INTENSIFIED: &[&str] = &["over", "across", "into", "onto", "past", "by", "under"];
+
+/// Returns whether a unit of this kind is a verb that carries or introduces a cue.
+fn cue_verb(kind: Kind) -> bool {
+    matches!(
+        kind,
+        Kind::Motion | Kind::Use | Kind::Approach | Kind::Stay | Kind::Keep | Kind::Trav(_) | Kind::Speed(_)
+    )
+}
+
+/// Returns the meaning a unit has in its place, when that differs from the lexicon's.
+fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon) -> Option<Kind> {
+    let after_object = matches!(around.before, Some(Kind::Object(_)));
+    match unit.kind {
+        // `whenever a bed is being wheeled past`: what the condition's object does only
+        // says where the rule applies, which the object's box already does.
+        Kind::Unknown if condition.object && !after_object => Some(Kind::Glue),
+        // `there are children playing`: a participle after an object describes it.
+        Kind::Goal if after_object && unit.text.ends_with("ing") => Some(Kind::Det),
+        Kind::Det if DEMONSTRATIVES.contains(&unit.text.as_str()) && !before_noun(around.after) => Some(Kind::Pronoun),
+        // `near the other robots`, `around that area`: a noun of no object of its own where
+        // an object belongs says no more than `it` (a robot-wide rule would be a guess).
+        Kind::Generic if matches!(around.content_before, Some(Kind::Prep | Kind::Avoid | Kind::Approach)) => {
+            Some(Kind::Pronoun)
+        }
+        Kind::Goal if around.before == Some(Kind::Copula) => Some(Kind::Det),
+        // `when a passenger is crossing`: a name in `-ing` after `is` is the verb it looks like.
+        Kind::Object(_) if around.before == Some(Kind::Copula) && unit.text.ends_with("ing") => Some(Kind::Glue),
+        // `when you come to the ramp`: arriving at a class of the ontology, a feature of
+        // the way, says where the rule applies; any other place (`the lobby`) is a goal.
+        Kind::Goal if condition.inside && matches!(around.next, Some(Kind::Object(c)) if c < lex.class_count()) => {
+            Some(Kind::Glue)
+        }
+        Kind::Goal if condition.inside => Some(Kind::Situation),
+        Kind::Goal if unit.text.ends_with(" to") && matches!(around.next, Some(Kind::Side(_))) => Some(Kind::Motion),
+        Kind::Follow if matches!(around.next, Some(Kind::Object(c)) if lex.is_region(c)) => Some(Kind::Use),
+        // `走人行道`, `walk the footpath`: a motion straight onto a region uses it (going
+        // by, `pass the crossing`, does not).
+        Kind::Motion
+            if matches!(around.next, Some(Kind::Object(c)) if lex.is_region(c))
+                && !GOING_BY.contains(&lex.lemma(&unit.text).as_str()) =>
+        {
+            Some(Kind::Use)
+        }
+        // `follow the left edge of the path`: following a side is keeping to it.
+        Kind::Follow if matches!(around.next, Some(Kind::Side(_))) => Some(Kind::Stay),
+        // `keep right on the sidewalk while avoiding the puddles`: `while` before a cue in
+        // `-ing` adds a constraint; a condition it is only after a motion (`while passing`).
+        Kind::Subordinator
+            if matches!(unit.text.as_str(), "while" | "whilst")
+                && around.next_text.ends_with("ing")
+                && around
+                    .after
+                    .is_some_and(|k| k == Kind::Avoid || (cue_verb(k) && k != Kind::Motion)) =>
+        {
+            Some(Kind::Sep(SepWord::And))
+        }
+        // `avoid passing the truck on the right`: avoiding a doing is not doing it.
+        Kind::Avoid
+            if unit.text == "avoid" && around.after.is_some_and(cue_verb) && around.next_text.ends_with("ing") =>
+        {
+            Some(Kind::Neg)
+        }
+        // `never, ever drive on the grass`: a comma after `never` does not end its clause.
+        Kind::Sep(SepWord::Comma) if around.after_never => Some(Kind::Glue),
+        // `drive right over the doormat`, `go right past the bench`: after a motion and
+        // before a preposition of the way, `right` only stresses it (`keep right over the
+        // bridge` is a side: the verb is `keep`).
+        Kind::Side(Side::Right)
+            if unit.text == "right"
+                && around.before == Some(Kind::Motion)
+                && INTENSIFIED.contains(&around.next_text) =>
+        {
+            Some(Kind::Glue)
+        }
+        // `stay on the footpath and off the grass`: the verb of `off` is the clause's before.
+        Kind::Unknown
+            if unit.text == "off" && matches!(around.before, Some(Kind::Sep(_))) && before_noun(around.after) =>
+        {
+            Some(Kind::Avoid)
+        }
+        // `hug the left wall of the corridor`, `the right lane of the road`: an object
+        // between a side and `of` is a part of what follows.
+        Kind::Object(_) if matches!(around.before, Some(Kind::Side(_))) && around.next_text == "of" => Some(Kind::Part),
+        // `Right, so keep left`, `Look, ...`: a word opening the sentence before a comma
+        // only gets attention.
+        Kind::Side(Side::Right) | Kind::Goal
+            if around.before.is_none()
+                && matches!(around.after, Some(Kind::Sep(SepWord::Comma)))
+                && OPENERS.contains(&unit.text.as_str()) =>
+        {
+            Some(Kind::Glue)
+        }
+        Kind::Follow => Some(Kind::Unsupported),
+        _ => None,
+    }
+}
+
+/// Motions that go by an object rather than over it.
+const GOING_BY: &[&str] = &["pass", "overtake", "circle", "skirt", "cut", "veer", "steer", "pull"];
+
+/// Words that open a sentence only to get attention (`Right, ...`, `Look, ...`).
+const OPENERS: &[&str] = &["right", "look", "listen"];
+
+/// Determiners that stand for an object when no noun follows (`ease off near those`).
+const DEMONSTRATIVES: &[&str] = &["this", "that", "these", "those"];
+
+/// Returns whether a unit of this kind continues a noun phrase.
+fn before_noun(kind: Option<Kind>) -> bool {
+    matches!(
+        kind,
+        Some(Kind::Object(_) | Kind::Unknown | Kind::Det | Kind::Generic | Kind::Class(_) | Kind::Part | Kind::Side(_))
+    )
+}
