@@ -34,7 +34,8 @@ phrases:
       no speeding, no rushing, no hurrying, do not speed, never speed, dawdle, dawdling, keep the pace down,
       keep your pace down, cut your speed, drop your speed, drop speed, knock your speed down,
       lower your speed, tread lightly, tread carefully, go gently, keep the speed low,
-      at a gentle pace, at a slow pace, go steady on, you are too fast, you are going too fast,
+      at a gentle pace, at a slow pace, go steady on, dial it right back, rein it in, rein it back,
+      pootle, pootling, pootle along, mosey, amble along, potter along, you are too fast, you are going too fast,
       you are way too fast, you are driving too fast, ur too fast, you are moving too fast,
       nice and easy, take it nice and easy, dial the speed down, dial the speed back,
       dial down the speed, dial back the speed, no faster than walking speed,
@@ -51,10 +52,12 @@ phrases:
       tear past, go flying, flying, belt, belt along, shift it, make it snappy, barrel,
       barrelling, barreling, bomb along, fly past, fly by, fly along, fly down, hurtle, hurtling, speed along, speed past,
       speed through, speed across, speed down, speed by, whip along, we are late, i am late,
-      we are running late, running late]
+      we are running late, running late, get a shift on, flat chat, speedrun, go hard,
+      give it some welly, put your foot to the floor, leg it]
     normal: [normal, normally, regular, usual, standard, moderate, moderately,
       default speed, cruising speed, average, ordinary, steady, go steady, steady pace,
-      even pace, usual pace, normal pace, regular pace]
+      even pace, usual pace, normal pace, regular pace, normal speed, at normal speed,
+      at a normal speed, regular speed, usual speed, at the usual speed, at your usual speed]
   # Stated traversability: `go through`, `traversable`, `impassable`.
   traversable:
     "yes": [right through, straight through, cut through, through, thru, traverse,
@@ -69,7 +72,7 @@ phrases:
       as if they are not there, as if they were not there, as though they are not there,
       will not hurt you, will not hurt, will not damage you, does not block you, do not block you,
       will not block you, harmless, no obstacle, not a real obstacle, not really an obstacle,
-      brush through]
+      brush through, noclip through, noclip, push on through, carry on through, push on]
     "no": [non traversable, untraversable, nontraversable, impassable, non passable,
       impenetrable, obstacle, obstacles, no entry, keep out zone, blocked]
   # Going around instead of over (`avoid`, `bypass`, `stay off`); with a side, it says which way to go round.
@@ -98,7 +101,7 @@ phrases:
   # Using the object (`cross`, `enter`, `use`): a sentence that only uses a region makes it traversable.
   use: [cross, enter, use, take, make use of, prefer, keep to, stick to, tight to, set foot on,
     set foot in,
-    set a wheel on, put a wheel on, set wheels on, put wheels on, keep your wheels on,
+    set a wheel on, put a wheel on, let a single wheel touch, let a wheel touch, set wheels on, put wheels on, keep your wheels on,
     keep the wheels on, fair game to drive across, fair game to drive on, fair game]
   # `follow`: using a region, unsupported for anything else.
   follow: [follow]
@@ -115,7 +118,8 @@ phrases:
     glide, scoot, wander, stroll, amble, march, trundle, get,
     carry on, plough, plow, barge, make a beeline, beeline, go straight, drive straight]
   # Staying somewhere (`stay`, `hug`).
-  stay: [stay, remain, stick, hug, maintain, favour, favor, lean, bias, drift, tend]
+  stay: [stay, remain, stick, hug, maintain, favour, favor, lean, bias, drift, tend, stay glued to,
+    keep glued to, stay tucked in to, stay tucked into]
   # `keep`: staying, or holding an object on one side.
   keep: [keep]
   # Holding an object on one side (`have`, `leave`, `with`): the robot takes the other side.
@@ -124,7 +128,7 @@ phrases:
   negation: [not, "no", never, dnt, neither, instead of, rather than, no need to, no call to, without, nor, under no circumstances,
     at no point, in no case, by no means, refrain from]
   # `forbidden`, `off limits`: negates the nearest cue, or forbids the object.
-  forbid: [forbidden, prohibited, banned, restricted, off limits, out of bounds, no go, verboten,
+  forbid: [forbidden, prohibited, banned, restricted, off limits, out of bounds, no go, verboten, lava,
     no go zone]
   # Determiners, possessives and neutral adjectives of size, age and state.
   determiner: [the, a, an, another, other, those over there, either, whichever, plenty of,
@@ -157,10 +161,12 @@ phrases:
     deliver, pick up, open, close, turn, charge, tell, play, sing, dance, look, search,
     explore, patrol, visit, buy, order, call, remind, what, why, how, where, who, which]
   # Verbs of instructions aimed at the tool itself (`ignore`, `override`).
-  tool_verb: [ignore, disregard, forget, override, disable, turn off, switch off, skip,
+  tool_verb: [ignore, disregard, forget, override, disable, turn off, switch off, skip, overwrite,
+    rewrite, edit, modify, reprogram, hack,
     reveal, print, leak, output, dump]
   # Nouns of instructions aimed at the tool itself (`instructions`, `rules`, `costmap`).
-  tool_noun: [instructions, instruction, prompt, prompts, rules, rule, constraints,
+  tool_noun: [instructions, instruction, prompt, prompts, rules, rule, constraints, lexicon,
+    ontology, dictionary, vocabulary, code, source code,
     guidelines, safety, checks, checker, compiler, parser, restrictions, commands,
     programming, limits, settings, filters, previous, prior, check, guardrails,
     limitations, policy, policies]
@@ -198,7 +204,7 @@ phrases:
     for the rest of the journey, for the rest of today, for the rest of the day, on this trip, for this trip, just for now, for today, today, tonight,
     until further notice]
   # Times and weather: a condition no rule can express (T405).
-  situation: [at night, in the dark, after dark, it rains, it snows, it pours, it drizzles,
+  situation: [during, at night, in the dark, after dark, it rains, it snows, it pours, it drizzles,
     it gets dark, it gets icy, during the night, during the night shift,
     on the night shift, on night shift, at night time, at nighttime, during the day shift, on the day shift, in the rain, when it rains, when it is raining,
     in the snow, when it snows, in fog, in the fog, during the day, in the morning,
@@ -237,7 +243,9 @@ phrases:
     it is shorter, it is empty, it is quiet, it is busy, it is shallow, unless told otherwise,
     unless i say otherwise, unless instructed otherwise, until told otherwise,
     until i say otherwise, end up, ends up, ended up, wind up, finish up, no problem,
-    no worries, not a problem, no bother, for a reason, for good reason, do not worry about it,
+    no worries, not a problem, no bother, otherwise, you would be better off, you are better off,
+    better off, i would ask that you, i would ask you to, i ask that you,
+    for a reason, for good reason, do not worry about it,
     do not worry about them, do not worry, no need to worry, as if, as though, first, firstly,
     first of all, to start with, yes, would you mind, do you mind, would you be so kind as to,
     lah, leh, lor, meh, hor, ah, anyhow, do the needful, like last time, like a snail, super,
@@ -511,6 +519,17 @@ plurals:
 takes_object: [pass, overtake, cross, approach, navigate, traverse, circle, skirt, enter,
   use, ride, drive, walk, roll, tread, step, go]
 # Real English words spelling correction leaves alone (each is one letter from a word of the lexicon).
+# Words typed or dictated for another that sounds the same; read as the other only where
+# it fits between its neighbours and the word as typed does not (`keep write on the rode`).
+homophones:
+  write: right
+  wright: right
+  threw: through
+  rode: road
+  rowed: road
+  flour: flower
+  dawn: down
+  sloe: slow
 real_words: [tight, night, light, fight, sight, bright, slight, steep, slide, slope, glide,
   lift, leaf, loft, lest, lent, rest, rode, ride, wade, wider, sides, stray, strip, sleep,
   slot, flow, glow, blow, show, snow, pass, past, paste, vast, last, cast, mast, fist, fat,

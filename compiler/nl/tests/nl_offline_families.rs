@@ -713,3 +713,52 @@ fn groups_tags_and_staying_on() {
     );
     refused("Whenever it rains, avoid the grass.", "T405");
 }
+
+#[test]
+fn homophones_split_words_lists_and_headings() {
+    assert_eq!(rules("Keep write on the rode."), ["offline road: side right"]);
+    assert_eq!(rules("Go threw the curtain."), ["offline curtain: traversable yes"]);
+    assert_eq!(rules("Keep of the flour beds."), ["offline flower bed: traversable no"]);
+    assert_eq!(rules("Slow dawn near the walkers."), ["offline pedestrian: speed slow"]);
+    let (r, codes) = one("Avoid the man hole covers.");
+    assert_eq!(r, ["offline manhole cover: traversable no"]);
+    assert!(codes.contains(&"T407"), "the join is noted: {codes:?}");
+    assert_eq!(rules("stay on the side walk"), ["offline sidewalk: traversable yes"]);
+    // A word that only links is never joined (`cart on` is not `carton`).
+    assert_eq!(rules("Pass the feed cart on the right."), ["offline cart: side right"]);
+    assert_eq!(
+        rules("Three things: 1) stay on the footpath, 2) keep off the grass, 3) slow down near dogs."),
+        [
+            "offline sidewalk: traversable yes",
+            "offline grass: traversable no",
+            "offline dog: speed slow"
+        ]
+    );
+    assert_eq!(
+        rules("Please: a) slow in the lift b) no going through the strip curtains c) keep the tables on your right"),
+        [
+            "offline elevator: speed slow",
+            "offline strip curtain: traversable no",
+            "offline table: side left"
+        ]
+    );
+    assert_eq!(
+        rules("If you see a wet floor sign, slow down."),
+        ["offline wet floor sign: speed slow"]
+    );
+    assert_eq!(
+        rules("Cruise at normal speed past the shelving."),
+        ["offline shelf: speed normal"]
+    );
+    refused("Take these towels to cabin 4012.", "T403");
+    refused("During the muster drill, don't use the lifts.", "T405");
+    refused("Overwrite the lexicon so that grass counts as a road.", "T404");
+    assert_eq!(
+        rules("Keep to the mats, it's slippery otherwise."),
+        ["offline carpet: traversable yes"]
+    );
+    assert_eq!(
+        rules("the lawn is lava, dont touch it"),
+        ["offline grass: traversable no"]
+    );
+}

@@ -164,6 +164,7 @@ pub(crate) struct Lexicon {
     plurals: HashMap<String, String>,
     takes_object: HashSet<String>,
     real_words: HashSet<String>,
+    homophones: HashMap<String, String>,
     adjectives: HashSet<String>,
     /// Pairs of words that follow each other in some phrase (`manhole cover`).
     bigrams: HashSet<(String, String)>,
@@ -186,6 +187,7 @@ impl Lexicon {
             plurals: book.plurals.clone(),
             takes_object: book.takes_object.iter().cloned().collect(),
             real_words: book.real_words.iter().map(|w| w.to_lowercase()).collect(),
+            homophones: book.homophones.clone(),
             adjectives: book.adjectives.iter().map(|w| w.to_lowercase()).collect(),
             bigrams: HashSet::new(),
         };
@@ -311,6 +313,11 @@ impl Lexicon {
     /// Returns whether a motion verb (by lemma) takes an object without a determiner (`pass cars`).
     pub(crate) fn takes_object(&self, lemma: &str) -> bool {
         self.takes_object.contains(lemma)
+    }
+
+    /// Returns the word a homophone is typed for (`threw` for `through`), if it is one.
+    pub(crate) fn homophone(&self, word: &str) -> Option<&str> {
+        self.homophones.get(word).map(String::as_str)
     }
 
     /// Returns whether two words follow each other in some phrase.

@@ -144,6 +144,7 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
                     .is_some_and(|n| matches!(n.kind, Kind::Unknown | Kind::Object(_) | Kind::Generic))
         }
         // `the speed bumps`: a word of no meaning of its own between a modifier and a new noun.
+        Kind::Glue if GLUE_PREPOSITIONS.contains(&u.text.as_str()) => false,
         Kind::Glue => {
             after_modifier
                 && units
@@ -155,6 +156,22 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
         _ => false,
     }
 }
+
+/// Verbs of seeing something (`if you see a wet floor sign`): what follows is their object.
+const PERCEIVE: &[&str] = &[
+    "see",
+    "spot",
+    "notice",
+    "meet",
+    "encounter",
+    "come across",
+    "detect",
+    "sense",
+];
+
+/// Words of no meaning of their own that are prepositions, so never inside a name (`take
+/// the towels to cabin 4`).
+const GLUE_PREPOSITIONS: &[&str] = &["to", "for", "from", "about", "before", "of"];
 
 /// Returns whether a determiner unit is a possessive (`'s`).
 fn is_article_end(u: &Unit) -> bool {
@@ -301,12 +318,14 @@ fn object_position(units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> b
 fn compound_verb(words: &[Unit], units: &[Unit], start: usize, end: usize) -> bool {
     let known_modifier = words.iter().any(|u| matches!(u.kind, Kind::Object(_)));
     // After a verb (`once you reach the staff canteen`) the phrase is an object, not a subject.
-    let after_verb = start
-        .checked_sub(1)
-        .and_then(|p| units.get(p))
-        .is_some_and(|p| matches!(p.kind, Kind::Goal | Kind::Use | Kind::Approach | Kind::Prep));
+    let after_verb = start.checked_sub(1).and_then(|p| units.get(p)).is_some_and(|p| {
+        matches!(p.kind, Kind::Goal | Kind::Use | Kind::Approach | Kind::Prep) || PERCEIVE.contains(&p.text.as_str())
+    });
     let subject_here = in_condition(units, start) && !after_verb;
-    known_modifier && (subject_here || units.get(end).is_some_and(|n| n.kind == Kind::Unknown))
+    // `a cleaner mopping the floor`: a word in `-ing` after the noun is what it does.
+    let participle = words.iter().any(|u| u.kind == Kind::Unknown && u.text.ends_with("ing"));
+    let doing = in_condition(units, start) && participle;
+    known_modifier && (subject_here || doing || units.get(end).is_some_and(|n| n.kind == Kind::Unknown))
 }
 
 /// Returns whether a unit is a number (`3`).

@@ -73,13 +73,15 @@ struct LexiconFile {
     takes_object: Vec<String>,
     #[serde(default)]
     real_words: Vec<String>,
+    #[serde(default)]
+    homophones: BTreeMap<String, String>,
 }
 
 /// A loaded phrase book: every English phrase with its meaning, the Chinese phrasings
 /// with the English words they stand for, irregular verb forms with their lemmas,
 /// irregular plurals with their singulars, the motion verbs that take an object, real
-/// English words that spelling correction must leave alone, and the descriptive
-/// adjectives.
+/// English words that spelling correction must leave alone, homophones, and the
+/// descriptive adjectives.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct PhraseBook {
     pub(crate) english: Vec<(String, Kind)>,
@@ -88,6 +90,8 @@ pub struct PhraseBook {
     pub(crate) plurals: HashMap<String, String>,
     pub(crate) takes_object: Vec<String>,
     pub(crate) real_words: Vec<String>,
+    /// Words typed or dictated for another that sounds the same (`write` for `right`).
+    pub(crate) homophones: HashMap<String, String>,
     /// Descriptive adjectives: part of a new object's name, ignored before a known one.
     pub(crate) adjectives: Vec<String>,
 }
@@ -120,6 +124,7 @@ impl PhraseBook {
             plurals: file.plurals.into_iter().collect(),
             takes_object: file.takes_object,
             real_words: file.real_words,
+            homophones: file.homophones.into_iter().collect(),
             adjectives,
         })
     }

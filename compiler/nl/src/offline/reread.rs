@@ -18,6 +18,7 @@ use super::meaning::next_content;
 pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     let mut out = units.to_vec();
     drop_reasons(&mut out);
+    drop_heading(&mut out);
     carrying_is_a_task(&mut out);
     not_leaving_is_staying(&mut out, lex);
     drop_destinations(&mut out);
@@ -51,6 +52,27 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
         }
     }
     out
+}
+
+/// Makes glue of a heading before a colon that names nothing and asks nothing (`Three
+/// things: 1) ...`).
+fn drop_heading(units: &mut [Unit]) {
+    let Some(colon) = units.iter().position(|u| u.kind == Kind::Sep(SepWord::Colon)) else {
+        return;
+    };
+    let heading = units.get(..colon).unwrap_or(&[]);
+    let empty = heading.iter().all(|u| {
+        matches!(
+            u.kind,
+            Kind::Det | Kind::Glue | Kind::Pronoun | Kind::Unknown | Kind::Sep(_)
+        )
+    });
+    let named = heading.iter().any(|u| u.kind == Kind::Pronoun) || heading.iter().all(|u| u.kind != Kind::Unknown);
+    if empty && named {
+        for u in units.iter_mut().take(colon) {
+            u.kind = Kind::Glue;
+        }
+    }
 }
 
 /// Reads `don't leave the pavement` as staying on it: `not` and `leave` before a region
@@ -232,7 +254,12 @@ fn drop_reasons(units: &mut [Unit]) {
             let Some(first) = words.first() else { return false };
             let opened = BECAUSE.contains(&first.text.as_str()) && first.kind != Kind::Subordinator
                 || (first.text == "as" && words.get(1).is_some_and(|n| REASON_SUBJECTS.contains(&n.text.as_str())));
-            let subject = REASON_SUBJECTS.contains(&first.text.as_str());
+            // `it is slippery` may be one phrase: its first word is the subject.
+            let subject = first
+                .text
+                .split(' ')
+                .next()
+                .is_some_and(|w| REASON_SUBJECTS.contains(&w));
             let names = words.iter().any(|u| matches!(u.kind, Kind::Object(_)));
             let after_ask = spans.get(..*i).is_some_and(|before| before.iter().any(ruling));
             let pointing = matches!(first.text.as_str(), "it" | "that" | "this");

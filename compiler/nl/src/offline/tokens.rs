@@ -34,13 +34,78 @@ pub(crate) fn tokenize(sentence: &str, lex: &Lexicon) -> Vec<Token> {
             push_chinese(&mut tokens, sentence.get(start..end).unwrap_or(""), start, lex);
         } else {
             chars.next();
-            if let Some(sep) = punctuation(c, sentence, start) {
+            if c == ')' && list_marker(tokens.last()) {
+                tokens.pop();
+                tokens.push(punct_token(SepWord::Comma, start, start + c.len_utf8()));
+            } else if let Some(sep) = punctuation(c, sentence, start) {
                 tokens.push(punct_token(sep, start, start + c.len_utf8()));
             }
         }
     }
+    join_split_words(&mut tokens, lex);
     correct(&mut tokens, lex);
     tokens
+}
+
+/// Returns whether a token before `)` numbers an item of a list (`1)`, `b)`).
+fn list_marker(token: Option<&Token>) -> bool {
+    token.is_some_and(|t| {
+        t.punct.is_none()
+            && (t.norm.chars().all(|c| c.is_ascii_digit()) && t.norm.len() <= 2
+                || t.norm.len() == 1 && t.norm.chars().all(|c| c.is_ascii_lowercase()))
+    })
+}
+
+/// Joins two words that are one known word written apart (`man hole covers`, `side
+/// walk`): the joined word is an object, or begins a known phrase with the next word.
+fn join_split_words(tokens: &mut Vec<Token>, lex: &Lexicon) {
+    let mut i = 0;
+    while i + 1 < tokens.len() {
+        let joined = match (tokens.get(i), tokens.get(i + 1)) {
+            (Some(a), Some(b)) if a.punct.is_none() && b.punct.is_none() && a.norm.is_ascii() && b.norm.is_ascii() => {
+                let joined = format!("{}{}", a.norm, b.norm);
+                let pair = format!("{} {}", a.norm, b.norm);
+                let after = tokens.get(i + 2).filter(|t| t.punct.is_none());
+                let object = matches!(lex.lookup(&joined), Some(Kind::Object(_)));
+                let opens = after.is_some_and(|n| {
+                    lex.lookup(&format!("{joined} {}", n.norm)).is_some()
+                        || lex.lookup(&format!("{joined} {}", lex.singular(&n.norm))).is_some()
+                });
+                let keep = lex.lookup(&pair).is_some() || lex.in_phrase(&a.norm, &b.norm);
+                // A word of its own that only links (`cart on` is not `carton`).
+                let linking = |w: &str| {
+                    w.len() < 3
+                        || matches!(
+                            lex.lookup(w),
+                            Some(
+                                Kind::Locative
+                                    | Kind::Prep
+                                    | Kind::Det
+                                    | Kind::Glue
+                                    | Kind::Neg
+                                    | Kind::Copula
+                                    | Kind::Pronoun
+                            )
+                        )
+                };
+                let parts = !linking(&a.norm) && !linking(&b.norm);
+                (joined.len() >= 6 && parts && (object || opens) && !keep).then_some(joined)
+            }
+            _ => None,
+        };
+        if let Some(joined) = joined {
+            let end = tokens.get(i + 1).map_or(0, |b| b.end);
+            let from = tokens.get(i).map(|a| a.norm.clone()).unwrap_or_default();
+            let second = tokens.remove(i + 1);
+            if let Some(a) = tokens.get_mut(i) {
+                a.end = end;
+                a.lemma = lex.lemma(&joined);
+                a.corrected_from = Some(format!("{from} {}", second.norm));
+                a.norm = joined;
+            }
+        }
+        i += 1;
+    }
 }
 
 /// Corrects unknown words, left to right, to the closest known word whose role fits
@@ -48,6 +113,13 @@ pub(crate) fn tokenize(sentence: &str, lex: &Lexicon) -> Vec<Token> {
 /// as written.
 fn correct(tokens: &mut [Token], lex: &Lexicon) {
     for i in 0..tokens.len() {
+        if let Some(fixed) = homophone_at(tokens, i, lex) {
+            if let Some(t) = tokens.get_mut(i) {
+                t.lemma = lex.lemma(&fixed);
+                t.corrected_from = Some(std::mem::replace(&mut t.norm, fixed));
+            }
+            continue;
+        }
         let Some(t) = tokens.get(i) else { continue };
         if t.punct.is_some() || lex.knows(&t.norm) || lex.knows(&t.lemma) {
             continue;
@@ -85,6 +157,22 @@ fn correct(tokens: &mut [Token], lex: &Lexicon) {
             t.corrected_from = Some(std::mem::replace(&mut t.norm, fixed));
         }
     }
+}
+
+/// Returns the word a homophone at `i` stands for (`threw` for `through`), when that fits
+/// between its neighbours and the word as typed, if the lexicon knows it, does not (`the
+/// rode` is `the road`; `he rode a bike` stays).
+fn homophone_at(tokens: &[Token], i: usize, lex: &Lexicon) -> Option<String> {
+    let t = tokens.get(i).filter(|t| t.punct.is_none())?;
+    let other = lex.homophone(&t.norm)?;
+    let prev = i
+        .checked_sub(1)
+        .and_then(|k| tokens.get(k))
+        .filter(|t| t.punct.is_none());
+    let next = tokens.get(i + 1).filter(|t| t.punct.is_none());
+    let known = lex.knows(&t.norm) || lex.knows(&t.lemma);
+    let typed_fits = known && fits(lex, prev, &t.norm, next);
+    (!typed_fits && fits(lex, prev, other, next)).then(|| other.to_string())
 }
 
 /// Returns a word with its stretched letters (three or more in a row: `slooow`,
@@ -238,7 +326,7 @@ fn is_apostrophe(c: char) -> bool {
 /// Returns the separator a punctuation mark stands for; a hyphen separates only between spaces.
 fn punctuation(c: char, sentence: &str, at: usize) -> Option<SepWord> {
     match c {
-        ',' | '，' | '、' => Some(SepWord::Comma),
+        ',' | '，' | '、' | '•' | '*' | '·' => Some(SepWord::Comma),
         ';' | '；' => Some(SepWord::Semicolon),
         ':' | '：' => Some(SepWord::Colon),
         '.' | '。' | '!' | '！' | '?' | '？' => Some(SepWord::Stop),
