@@ -376,10 +376,10 @@ fn word_flags_forgive_case_and_dashes() {
 fn a_lexicon_file_extends_the_offline_parser() {
     let dir = scratch("lexicon");
     let embedded = std::fs::read_to_string(root().join("rules/lexicon.yaml")).unwrap();
-    let grown = embedded.replacen("slow: [slow,", "slow: [slow, mosey,", 1);
+    let grown = embedded.replacen("slow: [slow,", "slow: [slow, lollygag,", 1);
     let lexicon = dir.join("lexicon.yaml");
     std::fs::write(&lexicon, grown).unwrap();
-    let sentence = "mosey near the car\n";
+    let sentence = "lollygag near the car\n";
     let o = normc_stdin(&["parse", "--input", "nl", "-"], Some(sentence));
     assert!(!stdout(&o).contains("\"speed\":\"slow\""), "{}", stdout(&o));
     let o = normc_stdin(
