@@ -35,7 +35,8 @@ phrases:
       keep your pace down, cut your speed, drop your speed, drop speed, knock your speed down,
       lower your speed, tread lightly, tread carefully, go gently, keep the speed low,
       at a gentle pace, at a slow pace, go steady on, dial it right back, rein it in, rein it back,
-      pootle, pootling, pootle along, mosey, amble along, potter along, you are too fast, you are going too fast,
+      pootle, pootling, pootle along, mosey, mosey on, amble along, potter along, slow on down,
+      slow doon, canny, go canny, gang canny, you are too fast, you are going too fast,
       you are way too fast, you are driving too fast, ur too fast, you are moving too fast,
       nice and easy, take it nice and easy, dial the speed down, dial the speed back,
       dial down the speed, dial back the speed, no faster than walking speed,
@@ -72,11 +73,13 @@ phrases:
       as if they are not there, as if they were not there, as though they are not there,
       will not hurt you, will not hurt, will not damage you, does not block you, do not block you,
       will not block you, harmless, no obstacle, not a real obstacle, not really an obstacle,
-      brush through, noclip through, noclip, push on through, carry on through, push on]
+      brush through, plow on through, plough on through, go on through, passage through,
+      noclip through, noclip, push on through, carry on through, push on]
     "no": [non traversable, untraversable, nontraversable, impassable, non passable,
       impenetrable, obstacle, obstacles, no entry, keep out zone, blocked]
   # Going around instead of over (`avoid`, `bypass`, `stay off`); with a side, it says which way to go round.
-  avoid: [avoid, bypass, go around, walk around, drive around, move around, ride around,
+  avoid: [avoid, bypass, go around, walk around, drive around, move around, ride around, away from,
+    go roond, gang roond, go on round, go on around,
     steer around, pass around, detour around, navigate around, circumvent, skirt,
     skirt around, sidestep, dodge, evade, shun, stay off, keep off, get off,
     stay away from, keep away from, stay away, keep away, steer clear of, stay clear of,
@@ -115,17 +118,17 @@ phrases:
   # Motion verbs with no value of their own (`walk`, `pass`).
   motion: [go, walk, drive, move, ride, travel, navigate, proceed, roll, step, tread, run,
     come, pass, overtake, continue, operate, cruise, veer, steer, push, squeeze, cut, head, pull,
-    glide, scoot, wander, stroll, amble, march, trundle, get,
+    glide, scoot, wander, stroll, amble, march, trundle, get, gang, go on, come up on,
     carry on, plough, plow, barge, make a beeline, beeline, go straight, drive straight]
   # Staying somewhere (`stay`, `hug`).
-  stay: [stay, remain, stick, hug, maintain, favour, favor, lean, bias, drift, tend, stay glued to,
+  stay: [stay, remain, stick, hug, maintain, favour, favor, lean, bias, drift, tend, bide, stay glued to,
     keep glued to, stay tucked in to, stay tucked into]
   # `keep`: staying, or holding an object on one side.
   keep: [keep]
   # Holding an object on one side (`have`, `leave`, `with`): the robot takes the other side.
   holder: [have, leave, hold, put, with]
   # Negations: each applies to the nearest cue.
-  negation: [not, "no", never, dnt, neither, instead of, rather than, no need to, no call to, without, nor, under no circumstances,
+  negation: [not, "no", never, dnt, dinnae, dinna, do not you never, do not never, neither, instead of, rather than, no need to, no call to, without, nor, under no circumstances,
     at no point, in no case, by no means, refrain from]
   # `forbidden`, `off limits`: negates the nearest cue, or forbids the object.
   forbid: [forbidden, prohibited, banned, restricted, off limits, out of bounds, no go, verboten, lava,
@@ -135,7 +138,7 @@ phrases:
     lots of, a lot of, loose, empty, old, new, low, high, tall, short, long, heavy, light, few, several, many, two, three,
     yonder, any, all, every, each, this, that, these, those, some, your, my,
     its, their, our, "'s", both, da, ur, such, parked, stationary, moving, oncoming, nearby, big,
-    large, small, little, narrow, wide, busy, queue of, line of, group of, bunch of, gaggle of,
+    large, small, little, narrow, wide, busy, tha, yer, auld, queue of, line of, group of, bunch of, gaggle of,
     herd of, flock of, pack of, row of, stack of, pile of, load of, couple of, pair of,
     slow moving, fast moving, slower moving,
     faster moving, quick moving, slow going]
@@ -149,7 +152,8 @@ phrases:
   subordinator: [when, whenever, while, whilst, if, as, once, as soon as, the moment,
     every time you, each time you, unless]
   # Behaviour the rule language cannot express (stop, wait, yield, follow a person, reverse): the instruction gives no rule (T405).
-  unsupported: [stop, halt, wait, pause, freeze, stand still, stay still, keep still,
+  unsupported: [stop, halt, wait, pause, freeze, stand still, stay still, keep still, hold on,
+    haud on,
     yield, give way, give priority, give right of way, right of way, have priority,
     has priority, priority, let, honk, beep, signal, reverse,
     back up, turn around, stay behind, queue, make way, stay put, hold position, pull over]
@@ -179,7 +183,7 @@ phrases:
     all obstacles, any obstacle, all things, every class, all classes, each object]
   # Words that separate clauses (punctuation separates them too).
   separator:
-    and: [and, plus, as well as]
+    and: [and, plus, as well as, n]
     or: [or]
     but: [but, yet, however]
     then: [then, and then, afterwards, after that, and after, and afterwards]
@@ -198,7 +202,7 @@ phrases:
   # `is`, `are`: between a subject and what is said of it.
   copula: [is, are, am, was, were, be, been, being, counts as, count as]
   # Scope cues: the rule holds for the current situation (`online`).
-  scope: [for now, this time, from here on, from here onwards, from here onward, from now on,
+  scope: [for now, this time, rn, from here on, from here onwards, from here onward, from now on,
     right now, at the moment, for the moment, for the time being, for the next stretch,
     for this stretch, for the next bit, for the rest of the trip, for the rest of the way,
     for the rest of the journey, for the rest of today, for the rest of the day, on this trip, for this trip, just for now, for today, today, tonight,
@@ -243,7 +247,9 @@ phrases:
     it is shorter, it is empty, it is quiet, it is busy, it is shallow, unless told otherwise,
     unless i say otherwise, unless instructed otherwise, until told otherwise,
     until i say otherwise, end up, ends up, ended up, wind up, finish up, no problem,
-    no worries, not a problem, no bother, otherwise, you would be better off, you are better off,
+    no worries, not a problem, no bother, otherwise, yall, ya all, ngl, fr, tbh, lowkey,
+    highkey, bruh, bro, fam, no cap, deadass, imo, imho, btw, hear, tae, hereby, entry into, entry to,
+    access to, would it kill you to, would it kill you, ye, nothin, now then, you would be better off, you are better off,
     better off, i would ask that you, i would ask you to, i ask that you,
     for a reason, for good reason, do not worry about it,
     do not worry about them, do not worry, no need to worry, as if, as though, first, firstly,
@@ -423,6 +429,8 @@ chinese:
   里: ""
   压: drive on
   帮我: get me
+  它: it
+  它们: them
   给我: give me
   拿: fetch
   从: ""

@@ -222,7 +222,7 @@ classes:
     kind: agent
     prompt: "child."
     synonyms: [kid, toddler, children, kids, baby, infant, schoolchild, schoolkid, pupil, boy, girl,
-      youngster, 小孩, 孩子, 儿童]
+      youngster, 小孩, 孩子, 儿童, bairn, wean, kiddo]
     plurals: [children, schoolchildren]
     never_traversable: true
     vulnerable: true

@@ -762,3 +762,47 @@ fn homophones_split_words_lists_and_headings() {
         ["offline grass: traversable no"]
     );
 }
+
+#[test]
+fn dialect_slang_dropped_letters_and_passives() {
+    assert_eq!(
+        rules("Y'all pass them pickups on the left now."),
+        ["offline truck: side left"]
+    );
+    assert_eq!(rules("Dinnae gang on the grass."), ["offline grass: traversable no"]);
+    assert_eq!(rules("Gang canny near the bairns."), ["offline child: speed slow"]);
+    assert_eq!(
+        rules("Dinnae be hurryin' past the auld folk."),
+        ["offline pedestrian: speed slow"]
+    );
+    assert_eq!(
+        rules("pass the bikes on the left n stay off the grass"),
+        ["offline cyclist: side left", "offline grass: traversable no"]
+    );
+    assert_eq!(rules("dont go thru the hedge bruh"), ["offline bush: traversable no"]);
+    assert_eq!(rules("lowkey go slow near the ppl"), ["offline pedestrian: speed slow"]);
+    assert_eq!(
+        rules("Stay on the path, off the lawn and away from the pond."),
+        [
+            "offline sidewalk: traversable yes",
+            "offline grass: traversable no",
+            "offline water: traversable no"
+        ]
+    );
+    // Passives: `used` is `use`, not `us`.
+    assert_eq!(
+        rules("The zebra crossing must be used."),
+        ["offline crosswalk: traversable yes"]
+    );
+    assert_eq!(
+        rules("Entry into the loading area is hereby prohibited."),
+        ["offline loading bay: traversable no"]
+    );
+    // A function word is no correction after an unknown word.
+    assert_eq!(
+        rules("Keep clear of the fermentation tanks."),
+        ["offline fermentation tank: traversable no"]
+    );
+    assert_eq!(rules("经过卡车的时候让它在你的左边"), ["offline truck: side right"]);
+    refused("Haud on a wee minute.", "T405");
+}

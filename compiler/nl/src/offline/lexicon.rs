@@ -294,14 +294,20 @@ impl Lexicon {
         // A verb known only as the first word of a phrase (`set` of `set a wheel on`) is a
         // lemma too, so `setting a wheel on` reads as the phrase.
         let opens_phrase = |c: &str| self.lookup(c).is_none() && self.starts.get(c).is_some_and(|&n| n > 1);
-        lemma_candidates(word)
-            .into_iter()
-            .find(|c| match self.phrases.get(c.as_str()) {
-                // A noun's only form is its plural (`cares` is not a form of `car`).
-                Some(Kind::Object(_)) => self.singular(word) == *c,
-                Some(k) => k.inflects(),
-                None => opens_phrase(c),
-            })
+        let fits = |c: &String, glue: bool| match self.phrases.get(c.as_str()) {
+            // A noun's only form is its plural (`cares` is not a form of `car`).
+            Some(Kind::Object(_)) => !glue && self.singular(word) == *c,
+            Some(Kind::Glue) => glue,
+            Some(k) => !glue && k.inflects(),
+            None => !glue && opens_phrase(c),
+        };
+        // A word of meaning before glue: `used` is `use`, not `us`.
+        let candidates = lemma_candidates(word);
+        candidates
+            .iter()
+            .find(|c| fits(c, false))
+            .or_else(|| candidates.iter().find(|c| fits(c, true)))
+            .cloned()
             .unwrap_or_else(|| word.to_string())
     }
 

@@ -378,6 +378,12 @@ fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon)
         // `there are children playing`: a participle after an object describes it.
         Kind::Goal if after_object && unit.text.ends_with("ing") => Some(Kind::Det),
         Kind::Det if DEMONSTRATIVES.contains(&unit.text.as_str()) && !before_noun(around.after) => Some(Kind::Pronoun),
+        // `pass them pickups on the left`: `them` before a noun is `those`.
+        Kind::Pronoun
+            if unit.text == "them" && matches!(around.after, Some(Kind::Object(_) | Kind::Unknown | Kind::Det)) =>
+        {
+            Some(Kind::Det)
+        }
         // `near the other robots`, `around that area`: a noun of no object of its own where
         // an object belongs says no more than `it` (a robot-wide rule would be a guess).
         Kind::Generic if matches!(around.content_before, Some(Kind::Prep | Kind::Avoid | Kind::Approach)) => {

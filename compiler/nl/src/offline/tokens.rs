@@ -298,7 +298,9 @@ fn fits(lex: &Lexicon, prev: Option<&Token>, candidate: &str, next: Option<&Toke
         }
         Role::Nominal => after != Role::Det || next.is_none(),
         Role::Verb => !matches!(before, Role::Det | Role::Prep) || prev.is_none(),
-        Role::Prep | Role::Function => before != Role::Det || prev.is_none(),
+        // After a determiner or an unknown word a noun is more likely (`the fermentation
+        // tanks` is not `thanks`).
+        Role::Prep | Role::Function => !matches!(before, Role::Det | Role::Unknown) || prev.is_none(),
         Role::Side | Role::Value | Role::Unknown => true,
     }
 }
@@ -424,7 +426,16 @@ fn expand(word: &str) -> Vec<String> {
             return vec![word.trim_end_matches("'s").to_string(), "is".to_string()];
         }
         "thats" | "theres" | "whats" => return vec![word.trim_end_matches('s').to_string(), "is".to_string()],
+        // Dropped letters: `an'`, `o'`, `'em`, `'round`, `hurryin'` (below).
+        "an'" => return owned(&["and"]),
+        "o'" => return owned(&["of"]),
+        "'em" | "em" => return owned(&["them"]),
+        "'round" => return owned(&["round"]),
         _ => {}
+    }
+    // `hurryin'`, `goin'`: a dropped `g`.
+    if let Some(stem) = word.strip_suffix("in'").filter(|s| s.len() >= 2) {
+        return vec![format!("{}ing", stem.replace('\'', ""))];
     }
     for (suffix, replacement) in [
         ("n't", "not"),
