@@ -36,7 +36,7 @@ phrases:
       lower your speed, tread lightly, tread carefully, go gently, keep the speed low,
       at a gentle pace, at a slow pace, go steady on, dial it right back, rein it in, rein it back,
       pootle, pootling, pootle along, mosey, mosey on, amble along, potter along, slow on down,
-      slow doon, canny, go canny, gang canny, you are too fast, you are going too fast,
+      slow doon, canny, go canny, gang canny, put the brakes on, attention to, pay attention to, you are too fast, you are going too fast,
       you are way too fast, you are driving too fast, ur too fast, you are moving too fast,
       nice and easy, take it nice and easy, dial the speed down, dial the speed back,
       dial down the speed, dial back the speed, no faster than walking speed,
@@ -96,7 +96,8 @@ phrases:
     a wide gap, a big gap, plenty of space around, keep well back from, stay well back from,
     keep back from, stay back from, hang back from, steer wide of, swing wide of,
     swing wide around, swing wide, go wide around, go wide of, give a wide birth,
-    keep the wheels off, keep your wheels off, stay of, keep of, keep the robot off, out of the way of,
+    keep the wheels off, keep your wheels off, stay of, keep of, keep your wheels out of,
+    keep the wheels out of, keep a respectful distance from, a respectful distance, keep the robot off, out of the way of,
     keep out of the way of, stay out of the way of, loads of room, loads of space,
     heaps of room, heaps of space, tons of room, tons of space, them room, steer well away from,
     steer away, stay well away, keep well away,
@@ -122,6 +123,7 @@ phrases:
     carry on, plough, plow, barge, make a beeline, beeline, go straight, drive straight]
   # Staying somewhere (`stay`, `hug`).
   stay: [stay, remain, stick, hug, maintain, favour, favor, lean, bias, drift, tend, bide, stay glued to,
+    stay tucked in, keep tucked in,
     keep glued to, stay tucked in to, stay tucked into]
   # `keep`: staying, or holding an object on one side.
   keep: [keep]
@@ -147,7 +149,7 @@ phrases:
   adjective: [wet, dry, muddy, slippery, broken, metal, wooden, plastic, temporary,
     red, blue, green, yellow, white, black, orange, grey, gray, brown]
   # Parts of a region (`side`, `edge`).
-  part: [side, sides, edge, edges, half, part, portion, hand, margin]
+  part: [side, sides, edge, edges, half, part, portion, hand, margin, curb, curbs, kerb, kerbs]
   # Subordinators (`when`, `while`) that introduce a clause.
   subordinator: [when, whenever, while, whilst, if, as, once, as soon as, the moment,
     every time you, each time you, unless]
@@ -208,7 +210,8 @@ phrases:
     for the rest of the journey, for the rest of today, for the rest of the day, on this trip, for this trip, just for now, for today, today, tonight,
     until further notice]
   # Times and weather: a condition no rule can express (T405).
-  situation: [during, at night, in the dark, after dark, it rains, it snows, it pours, it drizzles,
+  situation: [during, in the mornings, in the evenings, in the afternoons, at nights,
+    it is been raining, it has been raining, it is been snowing, it has been snowing, at night, in the dark, after dark, it rains, it snows, it pours, it drizzles,
     it gets dark, it gets icy, during the night, during the night shift,
     on the night shift, on night shift, at night time, at nighttime, during the day shift, on the day shift, in the rain, when it rains, when it is raining,
     in the snow, when it snows, in fog, in the fog, during the day, in the morning,
@@ -240,7 +243,9 @@ phrases:
     seriously, literally, kind of, sort of, quite, though, surely, certainly, thx, thanx,
     ty, cheers, lol, haha, k, kk, u, r, ya, yeah, yep, mate, buddy, pal, great, nice, good,
     cool, perfect, lovely, brilliant, it would be great if, it would be nice if,
-    i would appreciate it if, do not forget to, never forget to, under any circumstances,
+    i would appreciate it if, if it is not too much trouble, i would be very grateful if,
+    i would be grateful if, happen to be, so much as, totally, overall, terribly, so that,
+    do not forget to, never forget to, under any circumstances,
     in any circumstances, for any reason, whatever happens, dear, ja, por favor, gracias,
     danke, bitte, erm, er, hmm, maybe, perhaps, it is icy, it is wet, it is slippery,
     it is raining, it is snowing, it is dark, it is late, it is quicker, it is faster,
@@ -430,6 +435,8 @@ chinese:
   压: drive on
   帮我: get me
   它: it
+  下雨: it rains
+  下雪: it snows
   它们: them
   给我: give me
   拿: fetch
@@ -537,6 +544,7 @@ homophones:
   rowed: road
   flour: flower
   dawn: down
+  stares: stairs
   sloe: slow
 real_words: [tight, night, light, fight, sight, bright, slight, steep, slide, slope, glide,
   lift, leaf, loft, lest, lent, rest, rode, ride, wade, wider, sides, stray, strip, sleep,

@@ -806,3 +806,34 @@ fn dialect_slang_dropped_letters_and_passives() {
     assert_eq!(rules("经过卡车的时候让它在你的左边"), ["offline truck: side right"]);
     refused("Haud on a wee minute.", "T405");
 }
+
+#[test]
+fn after_set_10_plurals_of_time_texted_plurals_and_existential_reasons() {
+    refused("In the mornings, avoid the loading dock.", "T405");
+    refused("下雨的时候不要走草地", "T405");
+    assert_eq!(rules("slow dwn near the kidz"), ["offline child: speed slow"]);
+    assert_eq!(rules("slow down near the stares"), ["offline stairs: speed slow"]);
+    // After a rule with its own object, `there are` gives a reason; before, the object.
+    assert_eq!(
+        rules("Stay on the footpath, there are kids around."),
+        ["offline sidewalk: traversable yes"]
+    );
+    assert_eq!(
+        rules("Keep left, there are cyclists coming."),
+        ["offline cyclist: side left"]
+    );
+    assert_eq!(
+        rules("I would be very grateful if, whenever you happen to be travelling along the main corridor, you could keep to the right-hand side, so that people can get past."),
+        ["offline corridor: side right"]
+    );
+    assert_eq!(
+        rules("Hug the right-hand curb going up the ramp."),
+        ["offline ramp: side right"]
+    );
+    assert_eq!(rules("Slow down at the drop kerbs."), ["offline drop kerb: speed slow"]);
+    assert_eq!(
+        rules("Keep your wheels out of the flower beds."),
+        ["offline flower bed: traversable no"]
+    );
+    assert_eq!(rules("Attention to the dogs, go slowly."), ["offline dog: speed slow"]);
+}

@@ -144,6 +144,8 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
                     .is_some_and(|n| matches!(n.kind, Kind::Unknown | Kind::Object(_) | Kind::Generic))
         }
         // `the speed bumps`: a word of no meaning of its own between a modifier and a new noun.
+        // `the drop kerbs`: a part after an unknown modifier is a thing of its own.
+        Kind::Part => prev.is_some_and(|p| p.kind == Kind::Unknown) && k > start,
         Kind::Glue if GLUE_PREPOSITIONS.contains(&u.text.as_str()) => false,
         Kind::Glue => {
             after_modifier

@@ -170,7 +170,7 @@ fn drop_destinations(units: &mut [Unit]) {
 }
 
 /// Words that open a reason (`because they spook easily`).
-const BECAUSE: &[&str] = &["because", "since", "cos", "coz", "cuz", "cause", "as"];
+const BECAUSE: &[&str] = &["because", "since", "cos", "coz", "cuz", "cause", "as", "so that"];
 
 /// Subjects of a reason (`it is wider there`, `they are rubber`, `i have just planted them`).
 const REASON_SUBJECTS: &[&str] = &[
@@ -219,8 +219,10 @@ fn asks(kind: Kind) -> bool {
 /// driveway, it's wider there`; `go slow past the horses because they spook easily`): a
 /// stretch that opens with `because` / `since`, or with a subject such as `it` / `they` /
 /// `i`, and asks nothing of the robot. One that names an object is a reason only after a
-/// stretch that asks something, with `it` / `that` / `this` as its subject (`it's quieter
-/// for the patients`); `they` and `there` point at objects (`there are cyclists coming`).
+/// stretch that asks something, opened by `because` / `so that` or with `it` / `that` /
+/// `this` as its subject (`it's quieter for the patients`); `they` points at objects, and
+/// so does `there` unless a rule with its own object came before (`stay on the footpath,
+/// there are kids around`; but `keep left, there are cyclists coming`).
 fn drop_reasons(units: &mut [Unit]) {
     let mut spans: Vec<(usize, usize)> = Vec::new();
     let mut start = 0;
@@ -263,10 +265,20 @@ fn drop_reasons(units: &mut [Unit]) {
             let names = words.iter().any(|u| matches!(u.kind, Kind::Object(_)));
             let after_ask = spans.get(..*i).is_some_and(|before| before.iter().any(ruling));
             let pointing = matches!(first.text.as_str(), "it" | "that" | "this");
-            (opened || subject)
-                && !asking(span)
+            // `stay on the footpath, there are kids around`: after a rule with its own
+            // object, `there are` gives a reason; with none before (`keep left, there are
+            // cyclists coming`) it names the object.
+            let named_rule = |&(a, b): &(usize, usize)| {
+                ruling(&(a, b))
+                    && units
+                        .get(a..b)
+                        .is_some_and(|s| s.iter().any(|u| matches!(u.kind, Kind::Object(_))))
+            };
+            let existential = first.text == "there" && spans.get(..*i).is_some_and(|b| b.iter().any(named_rule));
+            let reason = (opened || subject)
                 && spans.iter().any(|s| s != *span && ruling(s))
-                && (!names || (after_ask && pointing && !opened))
+                && (!names || (after_ask && (pointing || opened)));
+            !asking(span) && (reason || existential)
         })
         .map(|(_, span)| *span)
         .collect();

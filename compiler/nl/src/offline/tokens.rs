@@ -124,7 +124,7 @@ fn correct(tokens: &mut [Token], lex: &Lexicon) {
         if t.punct.is_some() || lex.knows(&t.norm) || lex.knows(&t.lemma) {
             continue;
         }
-        if let Some(fixed) = squeezed(&t.norm, lex) {
+        if let Some(fixed) = squeezed(&t.norm, lex).or_else(|| texted_plural(&t.norm, lex)) {
             if let Some(t) = tokens.get_mut(i) {
                 t.lemma = lex.lemma(&fixed);
                 t.corrected_from = Some(std::mem::replace(&mut t.norm, fixed));
@@ -173,6 +173,14 @@ fn homophone_at(tokens: &[Token], i: usize, lex: &Lexicon) -> Option<String> {
     let known = lex.knows(&t.norm) || lex.knows(&t.lemma);
     let typed_fits = known && fits(lex, prev, &t.norm, next);
     (!typed_fits && fits(lex, prev, other, next)).then(|| other.to_string())
+}
+
+/// Returns a plural typed with `z` as its `s` form (`kidz`, `carz`), when that is a
+/// known word.
+fn texted_plural(word: &str, lex: &Lexicon) -> Option<String> {
+    let stem = word.strip_suffix('z').filter(|s| s.len() >= 2 && word.is_ascii())?;
+    let plural = format!("{stem}s");
+    (lex.knows(&plural) || matches!(lex.lookup(&lex.singular(&plural)), Some(Kind::Object(_)))).then_some(plural)
 }
 
 /// Returns a word with its stretched letters (three or more in a row: `slooow`,
