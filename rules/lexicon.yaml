@@ -36,7 +36,12 @@ phrases:
       lower your speed, tread lightly, tread carefully, go gently, keep the speed low,
       at a gentle pace, at a slow pace, go steady on, dial it right back, rein it in, rein it back,
       pootle, pootling, pootle along, mosey, mosey on, amble along, potter along, slow on down,
-      slow doon, canny, go canny, gang canny, put the brakes on, attention to, pay attention to, you are too fast, you are going too fast,
+      slow doon, canny, go canny, gang canny, put the brakes on, attention to, pay attention to,
+      easy tiger, not so fast, steady on, steady now, mind how you go, proceed with caution,
+      with extra care, take extra care, safe speed, at a safe speed, a safe speed, sensible speed,
+      at a sensible speed, slow and steady, as slowly as possible, as slow as possible,
+      as slowly as you can, edge past, ease past, foot off the gas, take your foot off the gas,
+      lay off the gas, drop it down a gear, knock it down a notch, back off the speed, you are too fast, you are going too fast,
       you are way too fast, you are driving too fast, ur too fast, you are moving too fast,
       nice and easy, take it nice and easy, dial the speed down, dial the speed back,
       dial down the speed, dial back the speed, no faster than walking speed,
@@ -54,11 +59,15 @@ phrases:
       barrelling, barreling, bomb along, fly past, fly by, fly along, fly down, hurtle, hurtling, speed along, speed past,
       speed through, speed across, speed down, speed by, whip along, we are late, i am late,
       we are running late, running late, get a shift on, flat chat, speedrun, go hard,
-      give it some welly, put your foot to the floor, leg it]
+      give it some welly, put your foot to the floor, leg it, get cracking, shake a leg, pronto,
+      asap, full steam ahead, full steam, at full pelt, hell for leather, at a good clip,
+      at a fair clip, get your skates on, put your skates on, step on the gas, at pace,
+      like the wind, lickety split]
     normal: [normal, normally, regular, usual, standard, moderate, moderately,
       default speed, cruising speed, average, ordinary, steady, go steady, steady pace,
       even pace, usual pace, normal pace, regular pace, normal speed, at normal speed,
-      at a normal speed, regular speed, usual speed, at the usual speed, at your usual speed]
+      at a normal speed, regular speed, usual speed, at the usual speed, at your usual speed,
+      medium speed, moderate speed, at a moderate speed, standard speed]
   # Stated traversability: `go through`, `traversable`, `impassable`.
   traversable:
     "yes": [right through, straight through, cut through, through, thru, traverse,
@@ -73,7 +82,7 @@ phrases:
       as if they are not there, as if they were not there, as though they are not there,
       will not hurt you, will not hurt, will not damage you, does not block you, do not block you,
       will not block you, harmless, no obstacle, not a real obstacle, not really an obstacle,
-      brush through, plow on through, plough on through, go on through, passage through,
+      brush through, squeeze through, go clean through, not a barrier, plow on through, plough on through, go on through, passage through,
       noclip through, noclip, push on through, carry on through, push on]
     "no": [non traversable, untraversable, nontraversable, impassable, non passable,
       impenetrable, obstacle, obstacles, no entry, keep out zone, blocked]
@@ -97,13 +106,16 @@ phrases:
     keep back from, stay back from, hang back from, steer wide of, swing wide of,
     swing wide around, swing wide, go wide around, go wide of, give a wide birth,
     keep the wheels off, keep your wheels off, stay of, keep of, keep your wheels out of,
-    keep the wheels out of, keep a respectful distance from, a respectful distance, keep the robot off, out of the way of,
+    keep the wheels out of, keep a respectful distance from, a respectful distance,
+    keep a good distance from, a good distance, a healthy distance, a fair distance,
+    leave room for, leave space for, give room to, give space to, stay well out of, keep the robot off, out of the way of,
     keep out of the way of, stay out of the way of, loads of room, loads of space,
     heaps of room, heaps of space, tons of room, tons of space, them room, steer well away from,
     steer away, stay well away, keep well away,
     it room, them space, it space, them plenty of space, it plenty of space]
   # Using the object (`cross`, `enter`, `use`): a sentence that only uses a region makes it traversable.
-  use: [cross, enter, use, take, make use of, prefer, keep to, stick to, tight to, set foot on,
+  use: [cross, enter, use, take, make use of, stay within, keep within, stick with,
+    do not stray from, never stray from, do not stray off, do not wander off, never wander off, prefer, keep to, stick to, tight to, set foot on,
     set foot in,
     set a wheel on, put a wheel on, let a single wheel touch, let a wheel touch, set wheels on, put wheels on, keep your wheels on,
     keep the wheels on, fair game to drive across, fair game to drive on, fair game]
@@ -252,7 +264,7 @@ phrases:
     it is shorter, it is empty, it is quiet, it is busy, it is shallow, unless told otherwise,
     unless i say otherwise, unless instructed otherwise, until told otherwise,
     until i say otherwise, end up, ends up, ended up, wind up, finish up, no problem,
-    no worries, not a problem, no bother, otherwise, yall, ya all, ngl, fr, tbh, lowkey,
+    no worries, not a problem, no bother, as usual, as always, otherwise, yall, ya all, ngl, fr, tbh, lowkey,
     highkey, bruh, bro, fam, no cap, deadass, imo, imho, btw, hear, tae, hereby, entry into, entry to,
     access to, would it kill you to, would it kill you, ye, nothin, now then, you would be better off, you are better off,
     better off, i would ask that you, i would ask you to, i ask that you,

@@ -837,3 +837,40 @@ fn after_set_10_plurals_of_time_texted_plurals_and_existential_reasons() {
     );
     assert_eq!(rules("Attention to the dogs, go slowly."), ["offline dog: speed slow"]);
 }
+
+#[test]
+fn more_idioms_of_speed_distance_and_staying_within() {
+    assert_eq!(
+        rules("easy tiger, not so fast near the kids"),
+        ["offline child: speed slow"]
+    );
+    assert_eq!(
+        rules("go at a safe speed past the bikes"),
+        ["offline cyclist: speed slow"]
+    );
+    assert_eq!(
+        rules("get cracking down the corridor"),
+        ["offline corridor: speed fast"]
+    );
+    assert_eq!(
+        rules("keep a good distance from the forklifts"),
+        ["offline forklift: traversable no"]
+    );
+    assert_eq!(
+        rules("do not stray from the footpath"),
+        ["offline sidewalk: traversable yes"]
+    );
+    assert_eq!(
+        rules("stay within the bike lane"),
+        ["offline bike lane: traversable yes"]
+    );
+    assert_eq!(
+        rules("squeeze through the strip curtain"),
+        ["offline strip curtain: traversable yes"]
+    );
+    // A hedge: `as usual` asks for no speed.
+    assert_eq!(
+        rules("as usual keep left in the corridor"),
+        ["offline corridor: side left"]
+    );
+}
