@@ -163,6 +163,13 @@ fn tenth_heldout_batch_accuracy_is_reported() {
 }
 
 #[test]
+fn eleventh_heldout_batch_accuracy_is_reported() {
+    // 202 instructions by an author who did not see the parser, committed before any back
+    // end first ran on them; the first run's figures are the README's.
+    heldout_set(11, "eleventh", 200);
+}
+
+#[test]
 fn fourth_heldout_batch_accuracy_is_reported() {
     // 172 instructions in the style of a warehouse operator, a campus visitor and a
     // hospital porter, committed before the parser first ran on it; the first run's
