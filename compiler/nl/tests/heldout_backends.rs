@@ -1,7 +1,7 @@
-//! The three back ends side by side on the fourth and the sixth to tenth held-out sets
+//! The three back ends side by side on the fourth and the sixth to eleventh held-out sets
 //! (`tests/corpus/heldout-4.yaml`, 172 instructions, `heldout-6.yaml`, 89,
-//! `heldout-7.yaml`, 174, `heldout-8.yaml`, 164, `heldout-9.yaml`, 167, and
-//! `heldout-10.yaml`, 210, the last four
+//! `heldout-7.yaml`, 174, `heldout-8.yaml`, 164, `heldout-9.yaml`, 167,
+//! `heldout-10.yaml`, 210, and `heldout-11.yaml`, 202, the last five
 //! by authors who did not see the parser, written in the style
 //! of a warehouse operator, a campus visitor and a hospital porter, each committed
 //! before any parser ran on it): the offline parser, the LLM
@@ -9,7 +9,7 @@
 //! combined mode (the offline parser, then the LLM for the sentences it cannot read).
 //!
 //! The LLM's exchanges were recorded once, on the set's first run, into
-//! `tests/fixtures/llm/heldout-4/`, `heldout-6/` to `heldout-10/` (`llm_live.rs` with
+//! `tests/fixtures/llm/heldout-4/`, `heldout-6/` to `heldout-11/` (`llm_live.rs` with
 //! `NORMC_LLM_RECORD`); here they are
 //! replayed (`Mode::Replay`), so the figures are reproduced without a server. A request
 //! that is not recorded gets an error, which counts as a miss. The tables are
@@ -135,4 +135,9 @@ fn heldout_9_offline_llm_and_combined() {
 #[test]
 fn heldout_10_offline_llm_and_combined() {
     snapshot(10);
+}
+
+#[test]
+fn heldout_11_offline_llm_and_combined() {
+    snapshot(11);
 }
