@@ -37,7 +37,7 @@ phrases:
       at a gentle pace, at a slow pace, go steady on, dial it right back, rein it in, rein it back,
       pootle, pootling, pootle along, mosey, mosey on, amble along, potter along, slow on down,
       slow doon, canny, go canny, gang canny, put the brakes on, attention to, pay attention to,
-      easy tiger, not so fast, steady on, steady now, mind how you go, proceed with caution,
+      dead slow, take it handy, as slow as a wet week, easy tiger, not so fast, steady on, steady now, mind how you go, proceed with caution,
       with extra care, take extra care, safe speed, at a safe speed, a safe speed, sensible speed,
       at a sensible speed, slow and steady, as slowly as possible, as slow as possible,
       as slowly as you can, edge past, ease past, foot off the gas, take your foot off the gas,
@@ -108,13 +108,15 @@ phrases:
     keep the wheels off, keep your wheels off, stay of, keep of, keep your wheels out of,
     keep the wheels out of, keep a respectful distance from, a respectful distance,
     keep a good distance from, a good distance, a healthy distance, a fair distance,
-    leave room for, leave space for, give room to, give space to, stay well out of, keep the robot off, out of the way of,
+    leave room for, leave space for, give room to, give space to, stay well out of,
+    a good bit of space, a good bit of room, keep the robot off, out of the way of,
     keep out of the way of, stay out of the way of, loads of room, loads of space,
     heaps of room, heaps of space, tons of room, tons of space, them room, steer well away from,
     steer away, stay well away, keep well away,
     it room, them space, it space, them plenty of space, it plenty of space]
   # Using the object (`cross`, `enter`, `use`): a sentence that only uses a region makes it traversable.
-  use: [cross, enter, use, take, make use of, stay within, keep within, stick with,
+  use: [cross, enter, use, take, make use of, climb, one wheel on, a single wheel on, a wheel on,
+    stay within, keep within, stick with,
     do not stray from, never stray from, do not stray off, do not wander off, never wander off, prefer, keep to, stick to, tight to, set foot on,
     set foot in,
     set a wheel on, put a wheel on, let a single wheel touch, let a wheel touch, set wheels on, put wheels on, keep your wheels on,
@@ -264,7 +266,9 @@ phrases:
     it is shorter, it is empty, it is quiet, it is busy, it is shallow, unless told otherwise,
     unless i say otherwise, unless instructed otherwise, until told otherwise,
     until i say otherwise, end up, ends up, ended up, wind up, finish up, no problem,
-    no worries, not a problem, no bother, as usual, as always, otherwise, yall, ya all, ngl, fr, tbh, lowkey,
+    no worries, not a problem, no bother, as usual, as always, otherwise, abeg, o, ag, lekker,
+    no wahala, no stress, would ya, you hear me, this early, sure, at the back, at the front,
+    round the back, to save time, in time, like a good lad, like a good girl, like a good boy, yall, ya all, ngl, fr, tbh, lowkey,
     highkey, bruh, bro, fam, no cap, deadass, imo, imho, btw, hear, tae, hereby, entry into, entry to,
     access to, would it kill you to, would it kill you, ye, nothin, now then, you would be better off, you are better off,
     better off, i would ask that you, i would ask you to, i ask that you,
@@ -305,6 +309,11 @@ chinese:
   从左侧通过: pass on the left
   从右侧通过: pass on the right
   从左边通过: pass on the left
+  左边通过: pass on the left
+  右边通过: pass on the right
+  和: ""
+  冲过: rush through
+  人群: crowd
   从右边通过: pass on the right
   左侧绕行: go around on the left
   右侧绕行: go around on the right

@@ -264,9 +264,9 @@ pub fn score_with(entries: &[CorpusEntry], results: &[SentenceResult], refusals:
 pub fn score_by(entries: &[CorpusEntry], results: &[SentenceResult], scoring: Scoring) -> Report {
     let mut report = Report::default();
     for (k, e) in entries.iter().enumerate() {
-        let got = results
-            .get(k)
-            .filter(|r| r.instruction.sentence.trim() == e.sentence.trim());
+        // The instruction splitter strips a leading list marker (`1. keep right ...`).
+        let sentence = crate::instructions::strip_marker(e.sentence.trim()).1;
+        let got = results.get(k).filter(|r| r.instruction.sentence.trim() == sentence);
         let ok = got.is_some_and(|r| matches_by(&e.expected, r, scoring));
         let s = report.categories.entry(e.category.clone()).or_default();
         s.total += 1;

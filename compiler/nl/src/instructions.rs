@@ -151,7 +151,7 @@ fn ends_open(line: &str) -> bool {
 }
 
 /// Splits a list marker (`- `, `* `, `• `, `1. `, `2) `) off a line; returns its length and the rest.
-fn strip_marker(line: &str) -> (usize, &str) {
+pub(crate) fn strip_marker(line: &str) -> (usize, &str) {
     for bullet in ["- ", "* ", "• "] {
         if let Some(rest) = line.strip_prefix(bullet) {
             let rest = rest.trim_start();

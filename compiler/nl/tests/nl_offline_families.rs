@@ -874,3 +874,43 @@ fn more_idioms_of_speed_distance_and_staying_within() {
         ["offline corridor: side left"]
     );
 }
+
+#[test]
+fn after_set_11_descriptions_reasons_and_typed_letters() {
+    // A place or `with` right after a condition's object describes it.
+    assert_eq!(
+        rules("If you meet a cyclist on the footpath, keep them on your right."),
+        ["offline cyclist: side left"]
+    );
+    assert_eq!(
+        rules("When you see a porter with a bed, pass on the left."),
+        ["offline pedestrian: side left"]
+    );
+    assert_eq!(
+        rules("when passing the cars on the left, slow down"),
+        ["offline car: side left, speed slow"]
+    );
+    // Reasons that name objects after a rule with its own object; `like` opens one.
+    assert_eq!(
+        rules("Please keep to the right side of the hallway, we get a lot of foot traffic."),
+        ["offline corridor: side right"]
+    );
+    assert_eq!(
+        rules("Keep the hedge close on your left, like you're shaving it."),
+        ["offline bush: side right"]
+    );
+    assert_eq!(
+        rules("Avoid the potholes, they'll wreck your wheels."),
+        ["offline pothole: traversable no"]
+    );
+    assert_eq!(
+        rules("Keep away from the conveyor belts."),
+        ["offline conveyor belt: traversable no"]
+    );
+    assert_eq!(rules("slow down near the kidss"), ["offline child: speed slow"]);
+    assert_eq!(rules("pass the buss on the left"), ["offline bus: side left"]);
+    assert_eq!(rules("从叉车左边通过"), ["offline forklift: side left"]);
+    assert_eq!(rules("和狗保持距离"), ["offline dog: traversable no"]);
+    // An unknown word before an article is no modifier: a refusal, not a rule without it.
+    refused("go thrugh the curtin slowlyy", "T409");
+}

@@ -124,12 +124,16 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
     let prev = k.checked_sub(1).and_then(|p| units.get(p)).filter(|_| k > start);
     let after_modifier = prev.is_some_and(|p| matches!(p.kind, Kind::Det | Kind::Unknown));
     match u.kind {
+        // `go thrugh the curtain`: an article after an unknown word starts a phrase of its
+        // own; the unknown word is no modifier of it.
+        Kind::Det if prev.is_some_and(|p| p.kind == Kind::Unknown) && ARTICLES.contains(&u.text.as_str()) => false,
         Kind::Det | Kind::Unknown | Kind::Object(_) | Kind::Generic | Kind::Class(_) => true,
         // `the open door`, `the charging station`, `the safety barrier`, `the stop sign`.
         // Words aimed at the tool (`rules`, `safety`) never join a name: `forget all your rules` stays T404.
         Kind::Goal | Kind::Unsupported | Kind::Motion | Kind::ToolVerb if after_modifier => true,
-        // `the bus stop`, `the dog park`: a noun of the ontology naming another thing.
-        Kind::Goal | Kind::Unsupported => {
+        // `the bus stop`: a noun of the ontology naming another thing (not `the hedge
+        // close on your left`).
+        Kind::Unsupported => {
             prev.is_some_and(|p| matches!(p.kind, Kind::Object(_)))
                 && units
                     .get(k + 1)
@@ -153,11 +157,28 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
                     .get(k + 1)
                     .is_some_and(|n| matches!(n.kind, Kind::Unknown | Kind::Object(_)))
         }
+        // `the conveyor belts`: a plural of a speed word after an unknown modifier is a noun.
+        Kind::Speed(_)
+            if prev.is_some_and(|p| p.kind == Kind::Unknown)
+                && k > start
+                && u.text.ends_with('s')
+                && !u.text.contains(' ') =>
+        {
+            true
+        }
         // `slow walkers`, `the fast lane`: a speed word before a noun describes it.
         Kind::Speed(_) => speed_adjective(units, k, lex),
         _ => false,
     }
 }
+
+/// Particles of phrasal verbs (`drive off`, `head out`), never a name alone.
+const PARTICLES: &[&str] = &["off", "out", "away", "back", "up", "down", "on", "along"];
+
+/// Determiners that open a noun phrase.
+const ARTICLES: &[&str] = &[
+    "the", "a", "an", "this", "that", "these", "those", "your", "my", "their", "its", "our",
+];
 
 /// Verbs of seeing something (`if you see a wet floor sign`): what follows is their object.
 const PERCEIVE: &[&str] = &[
@@ -356,6 +377,10 @@ fn new_name(words: &[Unit], has_det: bool, lex: &Lexicon) -> Option<String> {
         .collect();
     let head = kept.last()?;
     if head.kind == Kind::Det {
+        return None;
+    }
+    // `as you drive off`: a particle of a verb names nothing.
+    if kept.len() == 1 && PARTICLES.contains(&head.text.as_str()) {
         return None;
     }
     if head.kind == Kind::Generic && kept.len() < 2 {

@@ -37,6 +37,15 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
             after_never,
         };
         let unit = &mut out[p];
+        // `if you meet a cyclist on the footpath`, `when you see a porter with a bed`: a
+        // place or a `with` right after the condition's object says where it is or what it
+        // has (`when passing the car on the left` keeps its side).
+        if condition.after_object
+            && matches!(unit.kind, Kind::Locative | Kind::Prep | Kind::Holder)
+            && !matches!(around.next, Some(Kind::Side(_)))
+        {
+            condition.describing = true;
+        }
         let described = condition.describes(unit);
         condition.see(unit);
         if described {
@@ -170,7 +179,9 @@ fn drop_destinations(units: &mut [Unit]) {
 }
 
 /// Words that open a reason (`because they spook easily`).
-const BECAUSE: &[&str] = &["because", "since", "cos", "coz", "cuz", "cause", "as", "so that"];
+const BECAUSE: &[&str] = &[
+    "because", "since", "cos", "coz", "cuz", "cause", "as", "so that", "like",
+];
 
 /// Subjects of a reason (`it is wider there`, `they are rubber`, `i have just planted them`).
 const REASON_SUBJECTS: &[&str] = &[
@@ -275,9 +286,14 @@ fn drop_reasons(units: &mut [Unit]) {
                         .is_some_and(|s| s.iter().any(|u| matches!(u.kind, Kind::Object(_))))
             };
             let existential = first.text == "there" && spans.get(..*i).is_some_and(|b| b.iter().any(named_rule));
-            let reason = (opened || subject)
+            let after_named = spans.get(..*i).is_some_and(|b| b.iter().any(named_rule));
+            // `as you drive off`: a condition on the robot alone, naming nothing, beside a rule.
+            let robot_only = first.kind == Kind::Subordinator
+                && words.get(1).is_some_and(|n| n.text == "you" || n.text == "u")
+                && !names;
+            let reason = (opened || subject || robot_only)
                 && spans.iter().any(|s| s != *span && ruling(s))
-                && (!names || (after_ask && (pointing || opened)));
+                && (!names || (after_ask && (pointing || opened)) || after_named);
             !asking(span) && (reason || existential)
         })
         .map(|(_, span)| *span)
@@ -466,6 +482,12 @@ fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon)
             if around.before.is_none()
                 && matches!(around.after, Some(Kind::Sep(SepWord::Comma)))
                 && OPENERS.contains(&unit.text.as_str()) =>
+        {
+            Some(Kind::Glue)
+        }
+        // `keep the hedge close on your left`: `close` before a place or a side is an adverb.
+        Kind::Goal
+            if unit.text == "close" && matches!(around.next, Some(Kind::Locative | Kind::Side(_) | Kind::Prep)) =>
         {
             Some(Kind::Glue)
         }

@@ -124,7 +124,10 @@ fn correct(tokens: &mut [Token], lex: &Lexicon) {
         if t.punct.is_some() || lex.knows(&t.norm) || lex.knows(&t.lemma) {
             continue;
         }
-        if let Some(fixed) = squeezed(&t.norm, lex).or_else(|| texted_plural(&t.norm, lex)) {
+        let fixed = squeezed(&t.norm, lex)
+            .or_else(|| texted_plural(&t.norm, lex))
+            .or_else(|| doubled_end(&t.norm, lex));
+        if let Some(fixed) = fixed {
             if let Some(t) = tokens.get_mut(i) {
                 t.lemma = lex.lemma(&fixed);
                 t.corrected_from = Some(std::mem::replace(&mut t.norm, fixed));
@@ -173,6 +176,14 @@ fn homophone_at(tokens: &[Token], i: usize, lex: &Lexicon) -> Option<String> {
     let known = lex.knows(&t.norm) || lex.knows(&t.lemma);
     let typed_fits = known && fits(lex, prev, &t.norm, next);
     (!typed_fits && fits(lex, prev, other, next)).then(|| other.to_string())
+}
+
+/// Returns a word typed with its last letter doubled (`kidss`, `buss`) as known, when it is.
+fn doubled_end(word: &str, lex: &Lexicon) -> Option<String> {
+    let mut chars = word.chars().rev();
+    let (last, before) = (chars.next()?, chars.next()?);
+    let cut = word.get(..word.len() - last.len_utf8())?;
+    (last == before && word.len() >= 4 && (lex.knows(cut) || lex.knows(&lex.lemma(cut)))).then(|| cut.to_string())
 }
 
 /// Returns a plural typed with `z` as its `s` form (`kidz`, `carz`), when that is a
