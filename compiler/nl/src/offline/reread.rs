@@ -235,74 +235,98 @@ fn asks(kind: Kind) -> bool {
 /// so does `there` unless a rule with its own object came before (`stay on the footpath,
 /// there are kids around`; but `keep left, there are cyclists coming`).
 fn drop_reasons(units: &mut [Unit]) {
-    let mut spans: Vec<(usize, usize)> = Vec::new();
-    let mut start = 0;
-    for (k, u) in units.iter().enumerate() {
-        let breaks = matches!(u.kind, Kind::Sep(_)) || (k > start && BECAUSE.contains(&u.text.as_str()));
-        if breaks {
-            if k > start {
-                spans.push((start, k));
-            }
-            start = if matches!(u.kind, Kind::Sep(_)) { k + 1 } else { k };
-        }
-    }
-    if units.len() > start {
-        spans.push((start, units.len()));
-    }
-    let asking = |&(a, b): &(usize, usize)| units.get(a..b).is_some_and(|s| s.iter().any(|u| asks(u.kind)));
-    // A stretch with a rule: a cue, or a motion (`do not go on the lawns`).
-    let ruling = |&(a, b): &(usize, usize)| {
-        units.get(a..b).is_some_and(|s| {
-            s.iter()
-                .any(|u| u.kind.is_cue() || matches!(u.kind, Kind::Motion | Kind::Keep | Kind::Stay))
-        })
-    };
-    let reasons: Vec<(usize, usize)> = spans
-        .iter()
-        .enumerate()
-        .filter(|(i, span)| {
-            let Some(words) = units.get(span.0..span.1) else {
-                return false;
-            };
-            let Some(first) = words.first() else { return false };
-            let opened = BECAUSE.contains(&first.text.as_str()) && first.kind != Kind::Subordinator
-                || (first.text == "as" && words.get(1).is_some_and(|n| REASON_SUBJECTS.contains(&n.text.as_str())));
-            // `it is slippery` may be one phrase: its first word is the subject.
-            let subject = first
-                .text
-                .split(' ')
-                .next()
-                .is_some_and(|w| REASON_SUBJECTS.contains(&w));
-            let names = words.iter().any(|u| matches!(u.kind, Kind::Object(_)));
-            let after_ask = spans.get(..*i).is_some_and(|before| before.iter().any(ruling));
-            let pointing = matches!(first.text.as_str(), "it" | "that" | "this");
-            // `stay on the footpath, there are kids around`: after a rule with its own
-            // object, `there are` gives a reason; with none before (`keep left, there are
-            // cyclists coming`) it names the object.
-            let named_rule = |&(a, b): &(usize, usize)| {
-                ruling(&(a, b))
-                    && units
-                        .get(a..b)
-                        .is_some_and(|s| s.iter().any(|u| matches!(u.kind, Kind::Object(_))))
-            };
-            let existential = first.text == "there" && spans.get(..*i).is_some_and(|b| b.iter().any(named_rule));
-            let after_named = spans.get(..*i).is_some_and(|b| b.iter().any(named_rule));
-            // `as you drive off`: a condition on the robot alone, naming nothing, beside a rule.
-            let robot_only = first.kind == Kind::Subordinator
-                && words.get(1).is_some_and(|n| n.text == "you" || n.text == "u")
-                && !names;
-            let reason = (opened || subject || robot_only)
-                && spans.iter().any(|s| s != *span && ruling(s))
-                && (!names || (after_ask && (pointing || opened)) || after_named);
-            !asking(span) && (reason || existential)
-        })
-        .map(|(_, span)| *span)
+    let all = stretches(units);
+    let reasons: Vec<&Stretch> = (0..all.len())
+        .filter(|&i| is_reason(units, &all, i))
+        .filter_map(|i| all.get(i))
         .collect();
-    for (a, b) in reasons {
-        for u in units.iter_mut().take(b).skip(a) {
+    for r in reasons {
+        for u in units.iter_mut().take(r.end).skip(r.start) {
             u.kind = Kind::Glue;
         }
     }
+}
+
+/// A stretch of a sentence between separators (or from a `because`), and what it says.
+struct Stretch {
+    start: usize,
+    end: usize,
+    /// Asks something of the robot in a way no reason does (see [`asks`]).
+    asks: bool,
+    /// Has a rule: a cue, or a motion (`do not go on the lawns`).
+    rules: bool,
+    /// Names an object.
+    names: bool,
+}
+
+/// Cuts a sentence into stretches at separators and before `because` / `since` / ...
+fn stretches(units: &[Unit]) -> Vec<Stretch> {
+    let mut bounds = Vec::new();
+    let mut start = 0;
+    for (k, u) in units.iter().enumerate() {
+        let sep = matches!(u.kind, Kind::Sep(_));
+        if sep || (k > start && BECAUSE.contains(&u.text.as_str())) {
+            if k > start {
+                bounds.push((start, k));
+            }
+            start = if sep { k + 1 } else { k };
+        }
+    }
+    if units.len() > start {
+        bounds.push((start, units.len()));
+    }
+    bounds
+        .into_iter()
+        .map(|(start, end)| {
+            let words = units.get(start..end).unwrap_or(&[]);
+            Stretch {
+                start,
+                end,
+                asks: words.iter().any(|u| asks(u.kind)),
+                rules: words
+                    .iter()
+                    .any(|u| u.kind.is_cue() || matches!(u.kind, Kind::Motion | Kind::Keep | Kind::Stay)),
+                names: words.iter().any(|u| matches!(u.kind, Kind::Object(_))),
+            }
+        })
+        .collect()
+}
+
+/// Returns whether stretch `i` gives a reason beside the sentence's rules.
+fn is_reason(units: &[Unit], all: &[Stretch], i: usize) -> bool {
+    let Some(s) = all.get(i) else { return false };
+    let Some(words) = units.get(s.start..s.end) else {
+        return false;
+    };
+    let Some(first) = words.first() else { return false };
+    if s.asks {
+        return false;
+    }
+    let before = all.get(..i).unwrap_or(&[]);
+    let after_rule = before.iter().any(|b| b.rules);
+    let after_named_rule = before.iter().any(|b| b.rules && b.names);
+    // `stay on the footpath, there are kids around`: after a rule with its own object,
+    // `there are` gives a reason; with none before (`keep left, there are cyclists
+    // coming`) it names the object.
+    if first.text == "there" {
+        return after_named_rule;
+    }
+    let rule_elsewhere = all.iter().enumerate().any(|(k, b)| k != i && b.rules);
+    let opened = BECAUSE.contains(&first.text.as_str()) && first.kind != Kind::Subordinator
+        || (first.text == "as" && words.get(1).is_some_and(|n| REASON_SUBJECTS.contains(&n.text.as_str())));
+    // `it is slippery` may be one phrase: its first word is the subject.
+    let subject = first
+        .text
+        .split(' ')
+        .next()
+        .is_some_and(|w| REASON_SUBJECTS.contains(&w));
+    // `as you drive off`: a condition on the robot alone, naming nothing, beside a rule.
+    let robot_only =
+        first.kind == Kind::Subordinator && words.get(1).is_some_and(|n| ROBOT.contains(&n.text.as_str())) && !s.names;
+    let pointing = matches!(first.text.as_str(), "it" | "that" | "this");
+    (opened || subject || robot_only)
+        && rule_elsewhere
+        && (!s.names || (after_rule && (pointing || opened)) || after_named_rule)
 }
 
 /// Where a unit stands in a condition (`when ...` up to the next separator).
