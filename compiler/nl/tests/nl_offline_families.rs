@@ -914,3 +914,16 @@ fn after_set_11_descriptions_reasons_and_typed_letters() {
     // An unknown word before an article is no modifier: a refusal, not a rule without it.
     refused("go thrugh the curtin slowlyy", "T409");
 }
+
+#[test]
+fn a_side_after_avoid_says_which_way_round_even_from_another_clause() {
+    assert_eq!(
+        rules("go around the bin, on the right"),
+        ["offline trash can: side right"]
+    );
+    assert_eq!(rules("绕开 the trash can，从右边"), ["offline trash can: side right"]);
+    assert_eq!(
+        rules("avoid the grass and keep right on the road"),
+        ["offline grass: traversable no", "offline road: side right"]
+    );
+}

@@ -39,6 +39,9 @@ pub(crate) struct Fields {
     pub trav: Option<bool>,
     /// The object is used (`walk on the crosswalk`): traversable when nothing else is said.
     pub weak_use: bool,
+    /// `traversable no` comes from going around (`avoid`), so a side says which way round
+    /// instead (convention 3), even from another clause (`go around the bin, on the right`).
+    pub around: bool,
 }
 
 /// Two values for one field.
@@ -55,12 +58,22 @@ impl Fields {
     }
 
     fn merge(&mut self, other: &Fields) -> Result<(), Clash> {
+        let mut other = *other;
+        if self.around && other.side.is_some() {
+            self.trav = None;
+            self.around = false;
+        }
+        if other.around && self.side.is_some() {
+            other.trav = None;
+            other.around = false;
+        }
         self.side = pick("side", self.side, other.side, Side::word)?;
         self.speed = pick("speed", self.speed, other.speed, Speed::word)?;
         self.trav = pick("traversable", self.trav, other.trav, |t| {
             vocab::Traversable::from_bool(t).word()
         })?;
         self.weak_use |= other.weak_use;
+        self.around |= other.around;
         Ok(())
     }
 
@@ -80,6 +93,7 @@ impl Fields {
             speed,
             trav,
             weak_use: false,
+            around: false,
         })
     }
 }
@@ -574,7 +588,10 @@ fn cue_fields(units: &[Unit], cue: &Cue, has_side: bool, avoid: Option<usize>) -
         CueKind::Speed(s) => f.speed = Some(if cue.negated { negate_speed(s)? } else { s }),
         CueKind::Trav(t) => f.trav = Some(t != cue.negated),
         CueKind::Avoid if cue.negated => f.trav = Some(true),
-        CueKind::Avoid => f.trav = (!has_side).then_some(false),
+        CueKind::Avoid => {
+            f.trav = (!has_side).then_some(false);
+            f.around = !has_side;
+        }
         CueKind::Use if !cue.negated => f.weak_use = true,
         CueKind::Use | CueKind::Approach => f.trav = cue.negated.then_some(false),
     }
