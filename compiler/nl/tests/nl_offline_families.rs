@@ -927,3 +927,13 @@ fn a_side_after_avoid_says_which_way_round_even_from_another_clause() {
         ["offline grass: traversable no", "offline road: side right"]
     );
 }
+
+#[test]
+fn a_because_or_since_stretch_is_a_reason_even_when_it_names_a_thing() {
+    let out = run("Since it's a busy day, take it slow.\n");
+    let r = &out.results[0];
+    assert_eq!(r.rules.len(), 1, "{:?}", r.diagnostics);
+    assert_eq!(r.rules[0].object, None, "a robot-wide rule, not one about `day`");
+    let out = run("slow down because the kids are around\n");
+    assert_eq!(out.results[0].rules[0].object, None);
+}

@@ -229,9 +229,10 @@ fn asks(kind: Kind) -> bool {
 /// Makes glue of the reasons a sentence gives beside its rules (`keep right on the
 /// driveway, it's wider there`; `go slow past the horses because they spook easily`): a
 /// stretch that opens with `because` / `since`, or with a subject such as `it` / `they` /
-/// `i`, and asks nothing of the robot. One that names an object is a reason only after a
-/// stretch that asks something, opened by `because` / `so that` or with `it` / `that` /
-/// `this` as its subject (`it's quieter for the patients`); `they` points at objects, and
+/// `i`, and asks nothing of the robot. One opened by `because` / `since` / `so that` is a
+/// reason even when it names a thing (`since it's a busy day`); another that names an
+/// object is one only after a stretch that asks something, with `it` / `that` / `this` as
+/// its subject (`it's quieter for the patients`); `they` points at objects, and
 /// so does `there` unless a rule with its own object came before (`stay on the footpath,
 /// there are kids around`; but `keep left, there are cyclists coming`).
 fn drop_reasons(units: &mut [Unit]) {
@@ -326,7 +327,7 @@ fn is_reason(units: &[Unit], all: &[Stretch], i: usize) -> bool {
     let pointing = matches!(first.text.as_str(), "it" | "that" | "this");
     (opened || subject || robot_only)
         && rule_elsewhere
-        && (!s.names || (after_rule && (pointing || opened)) || after_named_rule)
+        && (!s.names || opened || (after_rule && pointing) || after_named_rule)
 }
 
 /// Where a unit stands in a condition (`when ...` up to the next separator).
