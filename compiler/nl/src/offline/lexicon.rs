@@ -433,10 +433,8 @@ impl Lexicon {
             let two_extra = n + 2 == len;
             let slip = slip && !two_extra;
             let object = matches!(self.lookup(c), Some(Kind::Object(_)));
-            // ... unless the extra letter doubles the last (`kidss`, `buss`).
-            let doubled = word.chars().last().is_some_and(|l| word.ends_with(&format!("{l}{l}")))
-                && word.get(..word.len() - 1) == Some(c.as_str());
-            let longer_noun = object && n < len && len <= 6 && !doubled;
+            // (A doubled last letter, `kidss`, is read before candidates: `tokens::doubled_end`.)
+            let longer_noun = object && n < len && len <= 6;
             slip && !longer_noun && !matches!(self.lookup(c), Some(Kind::Neg | Kind::Forbid))
         };
         match close.as_slice() {

@@ -91,22 +91,21 @@ fn not_leaving_is_staying(units: &mut [Unit], lex: &Lexicon) {
         let leave = units
             .get(p)
             .is_some_and(|u| u.kind == Kind::Holder && lex.lemma(&u.text) == "leave");
+        if !leave {
+            continue;
+        }
         let neg = (0..p)
             .rev()
             .find(|&q| units.get(q).is_some_and(|u| u.kind != Kind::Glue))
             .filter(|&q| units.get(q).is_some_and(|u| u.kind == Kind::Neg));
-        let rest: Vec<&Unit> = units
-            .get(p + 1..)
-            .unwrap_or(&[])
-            .iter()
-            .take_while(|u| !matches!(u.kind, Kind::Sep(_)))
-            .collect();
-        let region = rest
-            .iter()
+        let Some(q) = neg else { continue };
+        let rest = units.get(p + 1..).unwrap_or(&[]);
+        let rest = || rest.iter().take_while(|u| !matches!(u.kind, Kind::Sep(_)));
+        let region = rest()
             .find(|u| u.kind != Kind::Det)
             .is_some_and(|u| matches!(u.kind, Kind::Object(c) if lex.is_region(c)));
-        let sided = rest.iter().any(|u| matches!(u.kind, Kind::Side(_)));
-        if let (true, Some(q), true, false) = (leave, neg, region, sided) {
+        let sided = rest().any(|u| matches!(u.kind, Kind::Side(_)));
+        if region && !sided {
             if let Some(u) = units.get_mut(q) {
                 u.kind = Kind::Glue;
             }

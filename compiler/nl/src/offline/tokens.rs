@@ -113,66 +113,68 @@ fn join_split_words(tokens: &mut Vec<Token>, lex: &Lexicon) {
 /// as written.
 fn correct(tokens: &mut [Token], lex: &Lexicon) {
     for i in 0..tokens.len() {
-        if let Some(fixed) = homophone_at(tokens, i, lex) {
+        if let Some(fixed) = correction_at(tokens, i, lex) {
             if let Some(t) = tokens.get_mut(i) {
                 t.lemma = lex.lemma(&fixed);
                 t.corrected_from = Some(std::mem::replace(&mut t.norm, fixed));
             }
-            continue;
-        }
-        let Some(t) = tokens.get(i) else { continue };
-        if t.punct.is_some() || lex.knows(&t.norm) || lex.knows(&t.lemma) {
-            continue;
-        }
-        let fixed = squeezed(&t.norm, lex)
-            .or_else(|| texted_plural(&t.norm, lex))
-            .or_else(|| doubled_end(&t.norm, lex));
-        if let Some(fixed) = fixed {
-            if let Some(t) = tokens.get_mut(i) {
-                t.lemma = lex.lemma(&fixed);
-                t.corrected_from = Some(std::mem::replace(&mut t.norm, fixed));
-            }
-            continue;
-        }
-        let candidates = lex.candidates(&t.norm);
-        if candidates.is_empty() {
-            continue;
-        }
-        let prev = i
-            .checked_sub(1)
-            .and_then(|k| tokens.get(k))
-            .filter(|t| t.punct.is_none());
-        let before = i
-            .checked_sub(2)
-            .and_then(|k| tokens.get(k))
-            .filter(|t| t.punct.is_none());
-        let next = tokens.get(i + 1).filter(|t| t.punct.is_none());
-        let mut fitting: Vec<String> = candidates.into_iter().filter(|c| fits(lex, prev, c, next)).collect();
-        let is_side = |c: &String| matches!(lex.lookup(c), Some(Kind::Side(_)));
-        if side_context(lex, before, prev, tokens.get(i + 1)) && fitting.iter().any(is_side) {
-            fitting.retain(is_side);
-        }
-        let chosen = lex.likeliest(&t.norm, fitting);
-        let [fixed] = chosen.as_slice() else { continue };
-        let fixed = fixed.clone();
-        if let Some(t) = tokens.get_mut(i) {
-            t.lemma = lex.lemma(&fixed);
-            t.corrected_from = Some(std::mem::replace(&mut t.norm, fixed));
         }
     }
+}
+
+/// Returns what the word at `i` is read as, if it is read as another: a homophone, a
+/// stretched, texted or doubled spelling, or else the likeliest close word that fits.
+fn correction_at(tokens: &[Token], i: usize, lex: &Lexicon) -> Option<String> {
+    if let Some(fixed) = homophone_at(tokens, i, lex) {
+        return Some(fixed);
+    }
+    let t = tokens.get(i).filter(|t| t.punct.is_none())?;
+    if lex.knows(&t.norm) || lex.knows(&t.lemma) {
+        return None;
+    }
+    let typed = squeezed(&t.norm, lex)
+        .or_else(|| texted_plural(&t.norm, lex))
+        .or_else(|| doubled_end(&t.norm, lex));
+    if typed.is_some() {
+        return typed;
+    }
+    let candidates = lex.candidates(&t.norm);
+    if candidates.is_empty() {
+        return None;
+    }
+    let (prev, next) = neighbours(tokens, i);
+    let before = i.checked_sub(2).and_then(|k| word_at(tokens, k));
+    let mut fitting: Vec<String> = candidates.into_iter().filter(|c| fits(lex, prev, c, next)).collect();
+    let is_side = |c: &String| matches!(lex.lookup(c), Some(Kind::Side(_)));
+    if side_context(lex, before, prev, tokens.get(i + 1)) && fitting.iter().any(is_side) {
+        fitting.retain(is_side);
+    }
+    match lex.likeliest(&t.norm, fitting).as_slice() {
+        [fixed] => Some(fixed.clone()),
+        _ => None,
+    }
+}
+
+/// Returns the word token at `k` (not punctuation), if there is one.
+fn word_at(tokens: &[Token], k: usize) -> Option<&Token> {
+    tokens.get(k).filter(|t| t.punct.is_none())
+}
+
+/// Returns the word tokens right before and after `i`.
+fn neighbours(tokens: &[Token], i: usize) -> (Option<&Token>, Option<&Token>) {
+    (
+        i.checked_sub(1).and_then(|k| word_at(tokens, k)),
+        word_at(tokens, i + 1),
+    )
 }
 
 /// Returns the word a homophone at `i` stands for (`threw` for `through`), when that fits
 /// between its neighbours and the word as typed, if the lexicon knows it, does not (`the
 /// rode` is `the road`; `he rode a bike` stays).
 fn homophone_at(tokens: &[Token], i: usize, lex: &Lexicon) -> Option<String> {
-    let t = tokens.get(i).filter(|t| t.punct.is_none())?;
+    let t = word_at(tokens, i)?;
     let other = lex.homophone(&t.norm)?;
-    let prev = i
-        .checked_sub(1)
-        .and_then(|k| tokens.get(k))
-        .filter(|t| t.punct.is_none());
-    let next = tokens.get(i + 1).filter(|t| t.punct.is_none());
+    let (prev, next) = neighbours(tokens, i);
     let known = lex.knows(&t.norm) || lex.knows(&t.lemma);
     let typed_fits = known && fits(lex, prev, &t.norm, next);
     (!typed_fits && fits(lex, prev, other, next)).then(|| other.to_string())
