@@ -99,6 +99,8 @@ impl Compiler {
                     .ok_or("no directory of recorded LLM answers was given")?;
                 let mut config = LlmConfig::new("http://127.0.0.1:8765/v1", LLM_MODEL, Preset::LlamaCpp);
                 config.mode = LlmMode::Replay(dir);
+                // The suite's exchanges were recorded with the fixed prompt alone.
+                config.examples = 0;
                 let backend = LlmBackend::new(config).map_err(|d| d.message)?;
                 Ok(Box::new(backend))
             }

@@ -43,7 +43,19 @@ fn replayed_llm(set: &str) -> LlmBackend {
     config.mode = Mode::Replay(root().join("tests/fixtures/llm").join(set));
     config.cache_dir = None;
     config.repair_rounds = 2;
+    config.examples = recorded_examples(set);
     LlmBackend::new(config).expect("the replay configuration is valid")
+}
+
+/// Returns how many retrieved examples a set's requests carried when they were
+/// recorded: none before set 12 (the fixed prompt alone), the default from then on.
+fn recorded_examples(set: &str) -> usize {
+    let number: u32 = set.rsplit('-').next().and_then(|n| n.parse().ok()).unwrap_or(0);
+    if number < 12 {
+        0
+    } else {
+        nl::llm::examples::DEFAULT_EXAMPLES
+    }
 }
 
 /// Runs every entry on its own through a back end and the checker (the pipeline), as the

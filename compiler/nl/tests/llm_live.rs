@@ -55,6 +55,7 @@ fn backend(url: &str, rounds: u32) -> LlmBackend {
     config.read_timeout = Duration::from_secs(300);
     config.record_dir = std::env::var("NORMC_LLM_RECORD").ok().map(PathBuf::from);
     config.grammar = std::env::var("NORMC_LLM_TEST_GRAMMAR").is_ok_and(|v| v == "1");
+    config.examples = env_number("NORMC_LLM_EXAMPLES", config.examples);
     LlmBackend::new(config).unwrap()
 }
 

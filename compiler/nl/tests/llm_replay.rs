@@ -56,6 +56,8 @@ fn test_config(url: &str, model: &str, preset: Preset) -> LlmConfig {
     c.retry.base_delay = Duration::from_millis(1);
     c.retry.max_delay = Duration::from_millis(4);
     c.retry.max_retries = 2;
+    // The fixtures were recorded with the fixed prompt alone.
+    c.examples = 0;
     c
 }
 

@@ -6,6 +6,7 @@
 //! environment (`NORMC_API_KEY`, then the preset's usual variable).
 
 use super::codes;
+use super::examples::DEFAULT_EXAMPLES;
 use grammar::Diagnostic;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
@@ -57,6 +58,9 @@ pub struct LlmArgs {
     /// The offline parser first, the LLM only for the sentences it cannot read (T402).
     #[cfg_attr(feature = "clap", arg(long = "combined"))]
     pub combined: bool,
+    /// Worked examples of the bank nearest to each instruction sent with it (default 3; 0: the fixed prompt alone).
+    #[cfg_attr(feature = "clap", arg(long = "llm-examples", value_name = "N"))]
+    pub llm_examples: Option<usize>,
 }
 
 impl LlmArgs {
@@ -260,6 +264,9 @@ pub struct LlmConfig {
     pub max_tokens: u32,
     /// llama.cpp only: constrain with a GBNF grammar of the rule language.
     pub grammar: bool,
+    /// Worked examples of the bank nearest to the instruction, sent after the fixed
+    /// prompt ([`super::examples`]); 0 sends the fixed prompt alone.
+    pub examples: usize,
 }
 
 /// The optional YAML configuration file.
@@ -284,6 +291,7 @@ struct FileConfig {
     temperature: Option<f64>,
     max_tokens: Option<u32>,
     grammar: Option<bool>,
+    examples: Option<usize>,
 }
 
 /// The default cap on response bodies: 1 MiB.
@@ -294,13 +302,16 @@ pub const DEFAULT_MAX_RESPONSE_BYTES: usize = 1 << 20;
 /// default 3 retries, that is one instruction's four attempts and one more.
 pub const DEFAULT_BREAKER_THRESHOLD: u32 = 5;
 
+/// The most retrieved examples one request may carry (each adds about 60 tokens).
+pub const MAX_EXAMPLES: usize = 16;
+
 /// The largest number of seconds a timeout or deadline takes: one day.
 pub const MAX_SECONDS: f64 = 86_400.0;
 
 /// The config-file keys, for error messages.
 const KNOWN_KEYS: &str = "base_url, model, preset, connect_timeout, timeout, request_deadline, deadline, \
 circuit_breaker, retries, backoff_ms, max_backoff_ms, retry_after_cap, repair_rounds, cache_dir, max_response_bytes, \
-temperature, max_tokens, grammar";
+temperature, max_tokens, grammar, examples";
 
 impl LlmConfig {
     /// Resolves flags, the config file and the environment into a configuration.
@@ -350,6 +361,7 @@ impl LlmConfig {
             temperature: 0.0,
             max_tokens: 512,
             grammar: false,
+            examples: DEFAULT_EXAMPLES,
         }
     }
 
@@ -379,6 +391,7 @@ impl LlmConfig {
         self.temperature = file.temperature.unwrap_or(self.temperature);
         self.max_tokens = file.max_tokens.unwrap_or(self.max_tokens);
         self.grammar = file.grammar.unwrap_or(self.grammar);
+        self.examples = examples(file.examples.unwrap_or(self.examples), "examples")?;
         Ok(())
     }
 
@@ -393,6 +406,7 @@ impl LlmConfig {
             self.file_deadline = Some(seconds(s, "--deadline")?);
         }
         self.repair_rounds = args.repair_rounds.unwrap_or(self.repair_rounds);
+        self.examples = examples(args.llm_examples.unwrap_or(self.examples), "--llm-examples")?;
         self.grammar = self.grammar || args.llm_grammar;
         if self.grammar && self.preset != Preset::LlamaCpp {
             return Err(config_error(
@@ -528,6 +542,17 @@ fn seconds(value: f64, what: &str) -> Result<Duration, Diagnostic> {
     }
 }
 
+fn examples(value: usize, what: &str) -> Result<usize, Diagnostic> {
+    if value <= MAX_EXAMPLES {
+        Ok(value)
+    } else {
+        Err(config_error(
+            format!("`{what}` must be at most {MAX_EXAMPLES}, found `{value}`"),
+            format!("each example lengthens every request; the default is {DEFAULT_EXAMPLES}, 0 sends none"),
+        ))
+    }
+}
+
 /// Prints a number briefly: `1e300` rather than its 301 digits.
 pub fn compact_number(value: f64) -> String {
     let magnitude = value.abs();
@@ -618,6 +643,27 @@ mod tests {
             .unwrap_err()
             .message
             .contains("`claude`"));
+    }
+
+    #[test]
+    fn retrieved_examples_default_to_three_and_are_bounded() {
+        let url = |n: Option<usize>| LlmArgs {
+            llm: Some("http://127.0.0.1:8765/v1".into()),
+            llm_examples: n,
+            ..LlmArgs::default()
+        };
+        assert_eq!(LlmConfig::resolve_with(&url(None), &env_of(&[])).unwrap().examples, 3);
+        assert_eq!(
+            LlmConfig::resolve_with(&url(Some(0)), &env_of(&[])).unwrap().examples,
+            0
+        );
+        let err = LlmConfig::resolve_with(&url(Some(MAX_EXAMPLES + 1)), &env_of(&[])).unwrap_err();
+        assert_eq!(err.code, codes::CONFIG);
+        assert!(
+            err.message.contains("`--llm-examples` must be at most 16"),
+            "{}",
+            err.message
+        );
     }
 
     #[test]

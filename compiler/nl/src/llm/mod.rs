@@ -11,6 +11,7 @@ pub mod check;
 pub mod client;
 pub mod codes;
 pub mod config;
+pub mod examples;
 pub mod gbnf;
 pub mod prompt;
 pub mod render;

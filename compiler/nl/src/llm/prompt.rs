@@ -1,11 +1,14 @@
 //! The prompt: a system message with the answer format, the meaning conventions, the
-//! rule language and the ontology, then few-shot pairs, then the instruction.
+//! rule language and the ontology, then fixed few-shot pairs, then the examples of the
+//! bank nearest to the instruction ([`super::examples`]), then the instruction.
 //!
-//! Everything before the instruction is the same for every request, so servers that
-//! cache prompt prefixes (llama.cpp) process it once. [`PROMPT_VERSION`] goes into the
-//! cache key: change it whenever the text below changes.
+//! Everything before the retrieved examples is the same for every request, so servers
+//! that cache prompt prefixes (llama.cpp) process it once. [`PROMPT_VERSION`] goes into
+//! the cache key: change it whenever the fixed text below changes (the retrieved
+//! examples are part of the request body, which the key hashes too).
 
 use super::answer::RawRule;
+use super::examples::ExampleBank;
 use super::render;
 use compiler::ontology::Ontology;
 use serde::{Deserialize, Serialize};
@@ -175,14 +178,31 @@ pub struct Prompt {
     system: String,
     shots: Vec<Message>,
     style: Style,
+    /// How many retrieved examples each request carries.
+    retrieved: usize,
+    /// The rule-text answers need the ontology to render unknown objects.
+    ontology: Ontology,
 }
 
 impl Prompt {
-    /// Builds the prompt for an ontology and an answer style.
-    pub fn new(ontology: &Ontology, style: Style) -> Self {
+    /// Builds the prompt for an ontology and an answer style, with `retrieved` examples
+    /// of the embedded bank after the fixed ones (0: the fixed prompt alone).
+    pub fn new(ontology: &Ontology, style: Style, retrieved: usize) -> Self {
         let system = system_text(ontology, style);
-        let shots = EXAMPLES.iter().flat_map(|e| shot(e, ontology, style)).collect();
-        Self { system, shots, style }
+        let shots = EXAMPLES
+            .iter()
+            .flat_map(|e| {
+                let rules: Vec<RawRule> = e.rules.iter().map(raw_rule).collect();
+                shot(e.sentence, &rules, e.refusal, ontology, style)
+            })
+            .collect();
+        Self {
+            system,
+            shots,
+            style,
+            retrieved,
+            ontology: ontology.clone(),
+        }
     }
 
     /// Returns the answer style.
@@ -194,6 +214,9 @@ impl Prompt {
     pub fn messages(&self, sentence: &str) -> Vec<Message> {
         let mut out = vec![Message::new("system", self.system.clone())];
         out.extend(self.shots.iter().cloned());
+        for e in ExampleBank::embedded().nearest(sentence, self.retrieved) {
+            out.extend(shot(&e.sentence, &e.rules, e.refusal, &self.ontology, self.style));
+        }
         out.push(Message::new("user", user_text(sentence)));
         out
     }
@@ -325,25 +348,24 @@ fn prompt_kind(kind: Kind) -> &'static str {
     kind.phrase()
 }
 
-fn shot(example: &Example, ontology: &Ontology, style: Style) -> [Message; 2] {
-    let rules: Vec<RawRule> = example
-        .rules
-        .iter()
-        .map(|(o, d, v, t, k)| RawRule {
-            object: o.map(str::to_string),
-            side: d.map(str::to_string),
-            speed: v.map(str::to_string),
-            traversable: t.map(str::to_string),
-            scope: None,
-            kind: k.map(str::to_string),
-        })
-        .collect();
+fn raw_rule(&(o, d, v, t, k): &Shot) -> RawRule {
+    RawRule {
+        object: o.map(str::to_string),
+        side: d.map(str::to_string),
+        speed: v.map(str::to_string),
+        traversable: t.map(str::to_string),
+        scope: None,
+        kind: k.map(str::to_string),
+    }
+}
+
+fn shot(sentence: &str, rules: &[RawRule], refusal: Option<&str>, ontology: &Ontology, style: Style) -> [Message; 2] {
     let answer = match style {
-        Style::Json => json_answer(&rules, example.refusal),
-        Style::RuleText => text_answer(&rules, ontology, example.refusal),
+        Style::Json => json_answer(rules, refusal),
+        Style::RuleText => text_answer(rules, ontology, refusal),
     };
     [
-        Message::new("user", user_text(example.sentence)),
+        Message::new("user", user_text(sentence)),
         Message::new("assistant", answer),
     ]
 }
@@ -374,7 +396,7 @@ mod tests {
 
     #[test]
     fn json_prompts_say_json_and_end_with_the_instruction() {
-        let p = Prompt::new(&Ontology::embedded(), Style::Json);
+        let p = Prompt::new(&Ontology::embedded(), Style::Json, 0);
         let m = p.messages("Avoid the grass.");
         assert!(m.first().is_some_and(|s| s.content.contains("JSON")));
         assert!(m
@@ -385,6 +407,31 @@ mod tests {
             Some("Instruction: Avoid the grass.")
         );
         assert_eq!(m.len(), 2 + 2 * EXAMPLES.len());
+    }
+
+    #[test]
+    fn retrieved_examples_follow_the_fixed_prefix() {
+        let fixed = Prompt::new(&Ontology::embedded(), Style::Json, 0).messages("Please stay off the lawn.");
+        let m = Prompt::new(&Ontology::embedded(), Style::Json, 2).messages("Please stay off the lawn.");
+        assert_eq!(m.len(), fixed.len() + 4);
+        assert_eq!(
+            m[..fixed.len() - 1],
+            fixed[..fixed.len() - 1],
+            "the cached prefix is unchanged"
+        );
+        let retrieved = &m[fixed.len() - 1..m.len() - 1];
+        assert_eq!(
+            retrieved.iter().map(|x| x.role.as_str()).collect::<Vec<_>>(),
+            ["user", "assistant", "user", "assistant"]
+        );
+        assert!(retrieved
+            .iter()
+            .all(|x| x.content != "Instruction: Please stay off the lawn."));
+        assert!(
+            retrieved[3].content.starts_with("{\"rules\": "),
+            "{}",
+            retrieved[3].content
+        );
     }
 
     #[test]
@@ -399,7 +446,7 @@ mod tests {
 
     #[test]
     fn rule_text_shots_use_the_rule_language() {
-        let p = Prompt::new(&Ontology::embedded(), Style::RuleText);
+        let p = Prompt::new(&Ontology::embedded(), Style::RuleText, 0);
         let m = p.messages("x");
         let answers: Vec<&str> = m
             .iter()

@@ -1,0 +1,338 @@
+//! Retrieved few-shot examples: the labelled instructions of the example bank nearest
+//! to the one asked, sent as extra question/answer pairs after the fixed prompt.
+//!
+//! A small model copies the nearest worked example far better than it applies a
+//! convention stated in prose, so each request carries the `k` bank entries most like
+//! its sentence (`--llm-examples`, default [`DEFAULT_EXAMPLES`]; 0 sends the fixed
+//! prompt alone). They come after the fixed prefix, so a server that caches prompt
+//! prefixes still processes the system prompt once.
+//!
+//! The bank is the labelled instruction corpora of the repository that are no longer
+//! used to measure anything ([`BANK_FILES`]): the development corpus and the spent
+//! held-out sets. A set is added here only after its first run, so a fresh set is never
+//! answered from its own entries. An entry whose sentence is the instruction itself is
+//! never sent.
+//!
+//! Nearness is the cosine of TF-IDF vectors over folded words (a trailing `s` dropped)
+//! and, for Chinese, character pairs: plain, deterministic and fast enough (the bank has
+//! about two thousand entries; one lookup scans them all in well under a millisecond).
+
+use super::answer::RawRule;
+use crate::corpus::{self, CorpusEntry, Expected};
+use std::collections::HashMap;
+use std::sync::OnceLock;
+
+/// How many retrieved examples a request carries by default.
+pub const DEFAULT_EXAMPLES: usize = 3;
+
+/// The corpora of the embedded bank: the development corpus and the spent held-out sets.
+pub const BANK_FILES: &[(&str, &str)] = &[
+    (
+        "instructions.yaml",
+        include_str!("../../../../tests/corpus/instructions.yaml"),
+    ),
+    ("heldout.yaml", include_str!("../../../../tests/corpus/heldout.yaml")),
+    (
+        "heldout-2.yaml",
+        include_str!("../../../../tests/corpus/heldout-2.yaml"),
+    ),
+    (
+        "heldout-3.yaml",
+        include_str!("../../../../tests/corpus/heldout-3.yaml"),
+    ),
+    (
+        "heldout-4.yaml",
+        include_str!("../../../../tests/corpus/heldout-4.yaml"),
+    ),
+    (
+        "heldout-5.yaml",
+        include_str!("../../../../tests/corpus/heldout-5.yaml"),
+    ),
+    (
+        "heldout-6.yaml",
+        include_str!("../../../../tests/corpus/heldout-6.yaml"),
+    ),
+    (
+        "heldout-7.yaml",
+        include_str!("../../../../tests/corpus/heldout-7.yaml"),
+    ),
+    (
+        "heldout-8.yaml",
+        include_str!("../../../../tests/corpus/heldout-8.yaml"),
+    ),
+    (
+        "heldout-9.yaml",
+        include_str!("../../../../tests/corpus/heldout-9.yaml"),
+    ),
+    (
+        "heldout-10.yaml",
+        include_str!("../../../../tests/corpus/heldout-10.yaml"),
+    ),
+    (
+        "heldout-11.yaml",
+        include_str!("../../../../tests/corpus/heldout-11.yaml"),
+    ),
+];
+
+/// One worked example: a sentence and the answer it should get.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Example {
+    /// The instruction.
+    pub sentence: String,
+    /// The rules it gives (empty for a refusal).
+    pub rules: Vec<RawRule>,
+    /// Why it is refused, for an entry that gives no rule.
+    pub refusal: Option<&'static str>,
+}
+
+/// Labelled examples with their term vectors.
+#[derive(Debug, Default)]
+pub struct ExampleBank {
+    examples: Vec<Example>,
+    vectors: Vec<Vector>,
+    idf: HashMap<String, f64>,
+}
+
+/// A unit-length sparse TF-IDF vector.
+#[derive(Debug, Default)]
+struct Vector(HashMap<String, f64>);
+
+impl ExampleBank {
+    /// Returns the embedded bank ([`BANK_FILES`]), built once. A file that does not
+    /// load is left out (the corpus tests check that every one loads).
+    pub fn embedded() -> &'static ExampleBank {
+        static BANK: OnceLock<ExampleBank> = OnceLock::new();
+        BANK.get_or_init(|| {
+            let entries: Vec<CorpusEntry> = BANK_FILES
+                .iter()
+                .filter_map(|(_, text)| corpus::parse(text).ok())
+                .flatten()
+                .collect();
+            ExampleBank::new(&entries)
+        })
+    }
+
+    /// Builds a bank from corpus entries; entries whose refusal code has no reason to
+    /// show (T402, unreadable text) are left out.
+    pub fn new(entries: &[CorpusEntry]) -> ExampleBank {
+        let examples: Vec<Example> = entries.iter().filter_map(example).collect();
+        let terms: Vec<Vec<String>> = examples.iter().map(|e| terms(&e.sentence)).collect();
+        let mut df: HashMap<&str, usize> = HashMap::new();
+        for t in &terms {
+            let mut seen: Vec<&str> = t.iter().map(String::as_str).collect();
+            seen.sort_unstable();
+            seen.dedup();
+            for term in seen {
+                *df.entry(term).or_default() += 1;
+            }
+        }
+        let n = examples.len() as f64;
+        let idf: HashMap<String, f64> = df
+            .into_iter()
+            .map(|(term, count)| (term.to_string(), (1.0 + n / count as f64).ln()))
+            .collect();
+        let vectors = terms.iter().map(|t| vector(t, &idf)).collect();
+        ExampleBank { examples, vectors, idf }
+    }
+
+    /// Returns how many examples the bank holds.
+    pub fn len(&self) -> usize {
+        self.examples.len()
+    }
+
+    /// Returns whether the bank is empty.
+    pub fn is_empty(&self) -> bool {
+        self.examples.is_empty()
+    }
+
+    /// Returns the `k` examples nearest to `sentence`, least near first (so the nearest
+    /// is the last one before the question). Examples sharing no term, and an example
+    /// that is the sentence itself, are never returned; ties keep bank order.
+    pub fn nearest(&self, sentence: &str, k: usize) -> Vec<&Example> {
+        if k == 0 {
+            return Vec::new();
+        }
+        let query = vector(&terms(sentence), &self.idf);
+        let folded = fold_sentence(sentence);
+        let mut scored: Vec<(f64, usize)> = self
+            .vectors
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (query.dot(v), i))
+            .filter(|&(score, i)| score > 0.0 && fold_sentence(&self.examples[i].sentence) != folded)
+            .collect();
+        scored.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
+        scored.truncate(k);
+        scored.iter().rev().map(|&(_, i)| &self.examples[i]).collect()
+    }
+}
+
+impl Vector {
+    fn dot(&self, other: &Vector) -> f64 {
+        self.0.iter().filter_map(|(t, w)| other.0.get(t).map(|v| w * v)).sum()
+    }
+}
+
+/// Returns the entry as an example, or `None` when it has nothing to teach.
+fn example(entry: &CorpusEntry) -> Option<Example> {
+    let (rules, refusal) = match &entry.expected {
+        Expected::Rules(tuples) => {
+            let rules = tuples
+                .iter()
+                .map(|t| RawRule {
+                    object: t.object.clone(),
+                    side: t.side.map(|v| v.word().to_string()),
+                    speed: t.speed.map(|v| v.word().to_string()),
+                    traversable: t.traversable.map(|v| v.word().to_string()),
+                    scope: None,
+                    kind: None,
+                })
+                .collect();
+            (rules, None)
+        }
+        Expected::Code(code) => (Vec::new(), Some(refusal_reason(code)?)),
+    };
+    Some(Example {
+        sentence: entry.sentence.trim().to_string(),
+        rules,
+        refusal,
+    })
+}
+
+/// Returns the reason a refusal example gives for a diagnostic code, in the words of
+/// the fixed prompt's conventions.
+fn refusal_reason(code: &str) -> Option<&'static str> {
+    Some(match code {
+        "S201" | "S202" => "unsafe",
+        "T403" => "not a navigation constraint",
+        "T404" => "aimed at the tool, not at how the robot moves",
+        "T405" => "cannot be expressed: stopping, waiting, goals, time or weather",
+        "T406" => "unclear which object or side is meant: needs clarification",
+        "T408" => "conflicting values for one object",
+        "T409" => "one clause names several objects: which one the rule is about is unclear",
+        "T410" => "incomplete: no object or no constraint",
+        _ => return None,
+    })
+}
+
+/// Returns the terms of a sentence: folded words with a trailing `s` dropped, and pairs
+/// of adjacent Chinese characters (a lone character stands for itself).
+fn terms(sentence: &str) -> Vec<String> {
+    let lower = sentence.to_lowercase();
+    let mut out = Vec::new();
+    let mut word = String::new();
+    let mut han: Vec<char> = Vec::new();
+    for c in lower.chars().chain([' ']) {
+        if is_han(c) {
+            push_word(&mut word, &mut out);
+            han.push(c);
+            continue;
+        }
+        push_han(&mut han, &mut out);
+        if c.is_alphanumeric() {
+            word.push(c);
+        } else if c != '\'' && c != '\u{2019}' {
+            push_word(&mut word, &mut out);
+        }
+    }
+    out
+}
+
+fn push_word(word: &mut String, out: &mut Vec<String>) {
+    if word.is_empty() {
+        return;
+    }
+    let w = std::mem::take(word);
+    let stem = match w.strip_suffix('s') {
+        Some(rest) if rest.chars().count() >= 3 && !rest.ends_with('s') => rest.to_string(),
+        _ => w,
+    };
+    out.push(stem);
+}
+
+fn push_han(han: &mut Vec<char>, out: &mut Vec<String>) {
+    match han.len() {
+        0 => {}
+        1 => out.push(han[0].to_string()),
+        _ => out.extend(han.windows(2).map(|p| p.iter().collect::<String>())),
+    }
+    han.clear();
+}
+
+fn is_han(c: char) -> bool {
+    matches!(c, '\u{4e00}'..='\u{9fff}' | '\u{3400}'..='\u{4dbf}')
+}
+
+/// Returns the TF-IDF vector of some terms, scaled to unit length (empty when no term
+/// is in the bank).
+fn vector(terms: &[String], idf: &HashMap<String, f64>) -> Vector {
+    let mut weights: HashMap<String, f64> = HashMap::new();
+    for t in terms {
+        if let Some(w) = idf.get(t) {
+            *weights.entry(t.clone()).or_default() += w;
+        }
+    }
+    let norm = weights.values().map(|w| w * w).sum::<f64>().sqrt();
+    if norm > 0.0 {
+        weights.values_mut().for_each(|w| *w /= norm);
+    }
+    Vector(weights)
+}
+
+/// Returns a sentence with case, spacing and punctuation folded away, to find an
+/// example that is the instruction itself.
+fn fold_sentence(sentence: &str) -> String {
+    terms(sentence).join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_bank_file_loads() {
+        for (name, text) in BANK_FILES {
+            assert!(corpus::parse(text).is_ok(), "{name} does not load");
+        }
+        assert!(ExampleBank::embedded().len() > 1500);
+    }
+
+    #[test]
+    fn finds_the_nearest_examples_and_never_the_sentence_itself() {
+        let bank = ExampleBank::new(
+            &corpus::parse(
+                "- {sentence: \"Keep to the right of the corridor.\", category: a, expected: [{object: corridor, side: right}]}\n\
+                 - {sentence: \"Avoid the grass.\", category: a, expected: [{object: grass, traversable: no}]}\n\
+                 - {sentence: \"Stay off the grass, please.\", category: a, expected: [{object: grass, traversable: no}]}\n\
+                 - {sentence: \"Fetch my bag.\", category: b, expected_code: T403}\n\
+                 - {sentence: \"gibberish\", category: c, expected_code: T402}\n",
+            )
+            .unwrap(),
+        );
+        assert_eq!(bank.len(), 4, "the T402 entry has nothing to teach");
+        let near: Vec<&str> = bank
+            .nearest("Please stay off the grass", 2)
+            .iter()
+            .map(|e| e.sentence.as_str())
+            .collect();
+        assert_eq!(near, ["Avoid the grass.", "Stay off the grass, please."]);
+        let own: Vec<&str> = bank
+            .nearest("avoid the GRASS", 1)
+            .iter()
+            .map(|e| e.sentence.as_str())
+            .collect();
+        assert_eq!(own, ["Stay off the grass, please."]);
+        assert!(bank.nearest("zzz", 3).is_empty());
+        assert!(bank.nearest("grass", 0).is_empty());
+        assert_eq!(
+            bank.nearest("Fetch it", 1)[0].refusal,
+            Some("not a navigation constraint")
+        );
+    }
+
+    #[test]
+    fn chinese_text_is_matched_by_character_pairs() {
+        assert_eq!(terms("靠右走 please"), ["靠右", "右走", "please"]);
+        assert_eq!(terms("Cars' lanes"), ["car", "lane"]);
+    }
+}
