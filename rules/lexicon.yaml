@@ -45,7 +45,8 @@ phrases:
       you are way too fast, you are driving too fast, ur too fast, you are moving too fast,
       nice and easy, take it nice and easy, dial the speed down, dial the speed back,
       dial down the speed, dial back the speed, no faster than walking speed,
-      no faster than walking pace, no faster than a walk]
+      no faster than walking pace, no faster than a walk,
+      keep your speed right down, keep the speed right down, keep it right down, take time]
     fast: [fast, faster, quickly, quick, quicker, rapidly, swiftly, briskly, hurry,
       hurry up, speed up, speeding, accelerate, rush, hasten, increase, full speed,
       high speed, top speed, maximum speed, max speed, pick up speed, pick up the pace,
@@ -62,7 +63,7 @@ phrases:
       give it some welly, put your foot to the floor, leg it, get cracking, shake a leg, pronto,
       asap, full steam ahead, full steam, at full pelt, hell for leather, at a good clip,
       at a fair clip, get your skates on, put your skates on, step on the gas, at pace,
-      like the wind, lickety split]
+      like the wind, lickety split, hoon, hooning]
     normal: [normal, normally, regular, usual, standard, moderate, moderately,
       default speed, cruising speed, average, ordinary, steady, go steady, steady pace,
       even pace, usual pace, normal pace, regular pace, normal speed, at normal speed,
@@ -113,7 +114,8 @@ phrases:
     keep out of the way of, stay out of the way of, loads of room, loads of space,
     heaps of room, heaps of space, tons of room, tons of space, them room, steer well away from,
     steer away, stay well away, keep well away,
-    it room, them space, it space, them plenty of space, it plenty of space]
+    it room, them space, it space, them plenty of space, it plenty of space,
+    keep well out of, keep right out of, stay right out of]
   # Using the object (`cross`, `enter`, `use`): a sentence that only uses a region makes it traversable.
   use: [cross, enter, use, take, make use of, climb, one wheel on, a single wheel on, a wheel on,
     stay within, keep within, stick with,
@@ -133,7 +135,7 @@ phrases:
   # Motion verbs with no value of their own (`walk`, `pass`).
   motion: [go, walk, drive, move, ride, travel, navigate, proceed, roll, step, tread, run,
     come, pass, overtake, continue, operate, cruise, veer, steer, push, squeeze, cut, head, pull,
-    glide, scoot, wander, stroll, amble, march, trundle, get, gang, go on, come up on,
+    glide, scoot, wander, stroll, amble, march, trundle, get, gang, come up on,
     carry on, plough, plow, barge, make a beeline, beeline, go straight, drive straight]
   # Staying somewhere (`stay`, `hug`).
   stay: [stay, remain, stick, hug, maintain, favour, favor, lean, bias, drift, tend, bide, stay glued to,
@@ -233,7 +235,9 @@ phrases:
     on weekends, at weekends, after hours, during lunch, at lunchtime, during rush hour,
     if it rains, if it is raining, while it is raining, when it is snowing, if it snows,
     if it is snowing, if it is wet, if it is dark, when it gets dark, if it gets dark,
-    once it gets dark, in bad weather, in the wet, when it is icy, if it is icy, in icy conditions]
+    once it gets dark, in bad weather, in the wet, when it is icy, if it is icy, in icy conditions,
+    if it is foggy, when it is foggy, while it is foggy, if it is misty, when it is misty, if it is windy,
+    when it is windy, if it is stormy, when it is stormy, if there is fog, when there is fog]
   # Words and phrases with no meaning of their own: subjects, auxiliaries, politeness, hedges, prepositions of place, nouns such as `speed`.
   glue: [right away, all right, right next to, go ahead and, you, mind you,
     yourself, we, us, i, me, there, here, do, does, did, should, must, shall, will, would, can, could,
@@ -280,7 +284,10 @@ phrases:
     i would really prefer it if, i would prefer it if, would prefer it if, i would prefer if,
     i would really prefer if, because, cos, coz, cuz, since, nobody minds,
     no one minds, nobody will mind, no one will mind, i would rather you, i would rather,
-    would rather you, would rather]
+    would rather you, would rather,
+    completely, possibly, alright, bother, a notch, a tad, a touch, a smidge, do not be shy about,
+    do not hesitate to, yours to, all yours to, umm, ummm, uhm, uhh, mmm, if you would not mind, if you do not mind,
+    it is foggy, it is misty, it is windy]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right
@@ -343,6 +350,14 @@ chinese:
   躲开: avoid
   远离: stay away from
   绕过: go around
+  公交车: bus
+  公交: bus
+  巴士: bus
+  大巴: bus
+  绕过去: go around
+  进: enter
+  前进: go
+  进去: enter
   绕行: go around
   不要: do not
   不可以: do not
@@ -567,7 +582,7 @@ homophones:
   dawn: down
   stares: stairs
   sloe: slow
-real_words: [tight, night, light, fight, sight, bright, slight, steep, slide, slope, glide,
+real_words: [tar, tarp, tight, night, light, fight, sight, bright, slight, steep, slide, slope, glide,
   lift, leaf, loft, lest, lent, rest, rode, ride, wade, wider, sides, stray, strip, sleep,
   slot, flow, glow, blow, show, snow, pass, past, paste, vast, last, cast, mast, fist, fat,
   fun, pat, pet, bat, bet, rim, ran, ram, rig, rag, mid, med, new, now, not, nut, net,
@@ -578,3 +593,48 @@ real_words: [tight, night, light, fight, sight, bright, slight, steep, slide, sl
   note, nose, rose, pose, post, host, most, lost, cost, coat, boat, goat, road, load,
   toad, word, work, worm, warm, farm, harm, arm, art, are, area, aria, idea, ideal, sign, signs, line, lines, mat, mats, rack, racks, lamp, lamps,
   pane, panel, bump, bumps, hose, hoses, cable, cables, wire, wires, pipe, pipes, sack, sacks]
+# Dialect and eye-dialect words and the standard words they stand for, read before
+# spelling correction (an empty string is a particle with no meaning of its own).
+dialect:
+  pon: "on"
+  di: the
+  inna: in the
+  nuh: do not
+  guh: go
+  tru: through
+  weh: away
+  tek: take
+  gwaan: go on
+  yuh: you
+  wid: with
+  deh: there
+  dem: them
+  fi: to
+  mi: me
+  badda: bother
+  ting: thing
+  likkle: little
+  hol: hold
+  ken: ""
+  aye: ""
+  gonnae: ""
+  doon: down
+  oot: out
+  cannae: can not
+  wouldnae: would not
+  wee: little
+  bloody: ""
+  damn: ""
+  damned: ""
+  goddamn: ""
+  freaking: ""
+  freakin: ""
+  frigging: ""
+  friggin: ""
+  fricking: ""
+  flipping: ""
+  flippin: ""
+  effing: ""
+  sodding: ""
+  bleeding: ""
+  ruddy: ""

@@ -937,3 +937,73 @@ fn a_because_or_since_stretch_is_a_reason_even_when_it_names_a_thing() {
     let out = run("slow down because the kids are around\n");
     assert_eq!(out.results[0].rules[0].object, None);
 }
+
+#[test]
+fn headings_dialect_swearing_and_reasons_before_so() {
+    // A heading before a colon that names no class and asks nothing is no rule of its own.
+    assert_eq!(
+        rules("Here's the plan: keep left on the road and avoid the skip."),
+        ["offline road: side left", "offline skip: traversable no"]
+    );
+    assert_eq!(rules("Heads up: stay off the lawn."), ["offline grass: traversable no"]);
+    assert_eq!(
+        rules("A few rules: 1) slow down near the kids 2) keep right on the pavement"),
+        ["offline child: speed slow", "offline sidewalk: side right"]
+    );
+    // A heading naming a new object stays when a pronoun after the colon may stand for it.
+    assert_eq!(rules("The fresh tar: avoid it."), ["offline fresh tar: traversable no"]);
+    // Dialect words are read as the standard words they stand for (the lexicon's `dialect`).
+    assert_eq!(rules("Keep pon di left a di road."), ["offline road: side left"]);
+    assert_eq!(
+        rules("Nuh drive pon di flowers."),
+        ["offline flower bed: traversable no"]
+    );
+    assert_eq!(rules("Stay weh from di fence."), ["offline fence: traversable no"]);
+    assert_eq!(
+        rules("Keep tae the right o' the path, ken."),
+        ["offline sidewalk: side right"]
+    );
+    // Swearing intensifies nothing and names nothing.
+    assert_eq!(
+        rules("Slow down near the bloody cyclists."),
+        ["offline cyclist: speed slow"]
+    );
+    refused("Go slow past the damn thing.", "T406");
+    assert_eq!(
+        rules("Get a flipping move on in the corridor."),
+        ["offline corridor: speed fast"]
+    );
+    // `right` before `down` intensifies a speed, it is no side.
+    assert_eq!(
+        rules("Near the pedestrians keep your speed right down."),
+        ["offline pedestrian: speed slow"]
+    );
+    // What is said before a `so` that asks something is why it is asked.
+    assert_eq!(
+        rules("We had a spill earlier and it was a mess, so go slowly in the corridor."),
+        ["offline corridor: speed slow"]
+    );
+    assert_eq!(
+        rules("Stay on the path, we have sown everything."),
+        ["offline sidewalk: traversable yes"]
+    );
+    // `go on` before an object is going onto it.
+    assert_eq!(
+        rules("Never go on the flower beds."),
+        ["offline flower bed: traversable no"]
+    );
+    // Right after an article, a verb of the lexicon is a noun, even in a condition.
+    assert_eq!(
+        rules("When you pass the queue of trolleys, keep them on your left."),
+        ["offline cart: side right"]
+    );
+    // Weather in a condition is T405; `if you don't mind` is politeness.
+    refused("If it's windy keep right on the road.", "T405");
+    assert_eq!(
+        rules("If you don't mind, go slower near the bins."),
+        ["offline trash can: speed slow"]
+    );
+    // Chinese: 绕过去 (go around), 进 (enter).
+    assert_eq!(rules("经过公交车的时候从右边绕过去"), ["offline bus: side right"]);
+    assert_eq!(rules("别进草地"), ["offline grass: traversable no"]);
+}

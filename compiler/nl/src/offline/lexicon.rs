@@ -165,6 +165,7 @@ pub(crate) struct Lexicon {
     takes_object: HashSet<String>,
     real_words: HashSet<String>,
     homophones: HashMap<String, String>,
+    dialect: HashMap<String, String>,
     adjectives: HashSet<String>,
     /// Pairs of words that follow each other in some phrase (`manhole cover`).
     bigrams: HashSet<(String, String)>,
@@ -188,6 +189,7 @@ impl Lexicon {
             takes_object: book.takes_object.iter().cloned().collect(),
             real_words: book.real_words.iter().map(|w| w.to_lowercase()).collect(),
             homophones: book.homophones.clone(),
+            dialect: book.dialect.clone(),
             adjectives: book.adjectives.iter().map(|w| w.to_lowercase()).collect(),
             bigrams: HashSet::new(),
         };
@@ -319,6 +321,12 @@ impl Lexicon {
     /// Returns whether a motion verb (by lemma) takes an object without a determiner (`pass cars`).
     pub(crate) fn takes_object(&self, lemma: &str) -> bool {
         self.takes_object.contains(lemma)
+    }
+
+    /// Returns the standard words a dialect word stands for (`pon`: `on`; empty for a
+    /// particle), if it is one.
+    pub(crate) fn dialect(&self, word: &str) -> Option<&str> {
+        self.dialect.get(word).map(String::as_str)
     }
 
     /// Returns the word a homophone is typed for (`threw` for `through`), if it is one.

@@ -285,8 +285,14 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
     }
     // `whenever a reach stacker comes past`, `if you see a bunny go slow`: in a condition a
     // verb after the noun is the subject's, not part of its name.
+    // Right after an article it is a noun (`when you pass the queue`).
     let verb = |u: &Unit| matches!(u.kind, Kind::Motion | Kind::Goal | Kind::Unsupported);
-    while end > start + 1 && in_condition(units, start) && units.get(end - 1).is_some_and(verb) {
+    let after_article = |end: usize| {
+        units
+            .get(end.wrapping_sub(2))
+            .is_some_and(|u| u.kind == Kind::Det && ARTICLES.contains(&u.text.as_str()))
+    };
+    while end > start + 1 && in_condition(units, start) && units.get(end - 1).is_some_and(verb) && !after_article(end) {
         end -= 1;
     }
     end

@@ -75,6 +75,8 @@ struct LexiconFile {
     real_words: Vec<String>,
     #[serde(default)]
     homophones: BTreeMap<String, String>,
+    #[serde(default)]
+    dialect: BTreeMap<String, String>,
 }
 
 /// A loaded phrase book: every English phrase with its meaning, the Chinese phrasings
@@ -92,6 +94,9 @@ pub struct PhraseBook {
     pub(crate) real_words: Vec<String>,
     /// Words typed or dictated for another that sounds the same (`write` for `right`).
     pub(crate) homophones: HashMap<String, String>,
+    /// Dialect and eye-dialect words and the standard words they stand for (`pon`: `on`;
+    /// an empty string is a particle).
+    pub(crate) dialect: HashMap<String, String>,
     /// Descriptive adjectives: part of a new object's name, ignored before a known one.
     pub(crate) adjectives: Vec<String>,
 }
@@ -125,6 +130,7 @@ impl PhraseBook {
             takes_object: file.takes_object,
             real_words: file.real_words,
             homophones: file.homophones.into_iter().collect(),
+            dialect: file.dialect.into_iter().collect(),
             adjectives,
         })
     }

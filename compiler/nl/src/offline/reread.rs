@@ -18,7 +18,7 @@ use super::meaning::next_content;
 pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     let mut out = units.to_vec();
     drop_reasons(&mut out);
-    drop_heading(&mut out);
+    drop_heading(&mut out, lex);
     carrying_is_a_task(&mut out);
     not_leaving_is_staying(&mut out, lex);
     drop_destinations(&mut out);
@@ -63,21 +63,29 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     out
 }
 
-/// Makes glue of a heading before a colon that names nothing and asks nothing (`Three
-/// things: 1) ...`).
-fn drop_heading(units: &mut [Unit]) {
+/// Makes glue of a heading before a colon that asks nothing and names no class of the
+/// ontology, when rules follow it (`Three things: 1) ...`, `Here's the deal: ...`,
+/// `Listen up: ...`). A heading naming a new object is kept when a pronoun after the colon
+/// may stand for it (`the wet paint: avoid it`).
+fn drop_heading(units: &mut [Unit], lex: &Lexicon) {
     let Some(colon) = units.iter().position(|u| u.kind == Kind::Sep(SepWord::Colon)) else {
         return;
     };
-    let heading = units.get(..colon).unwrap_or(&[]);
-    let empty = heading.iter().all(|u| {
-        matches!(
-            u.kind,
-            Kind::Det | Kind::Glue | Kind::Pronoun | Kind::Unknown | Kind::Sep(_)
-        )
+    let (heading, rest) = units.split_at(colon);
+    // `Right, three things:`: a side before a comma opens the sentence.
+    let opener = |k: usize| k == 0 && matches!(heading.get(1).map(|u| u.kind), Some(Kind::Sep(_)));
+    let asks_nothing = heading.iter().enumerate().all(|(k, u)| {
+        // `Couple of rules:`: a tool noun asks something only with a tool verb.
+        let asks_here = asks(u.kind) && !opener(k) && u.kind != Kind::ToolNoun;
+        !asks_here && !matches!(u.kind, Kind::ToolVerb | Kind::ToolPhrase | Kind::Neg)
     });
-    let named = heading.iter().any(|u| u.kind == Kind::Pronoun) || heading.iter().all(|u| u.kind != Kind::Unknown);
-    if empty && named {
+    let names_class = heading
+        .iter()
+        .any(|u| matches!(u.kind, Kind::Object(c) if c < lex.class_count()));
+    let names_new = heading.iter().any(|u| matches!(u.kind, Kind::Object(_)));
+    let pronoun_after = rest.iter().any(|u| u.kind == Kind::Pronoun);
+    let rules_after = rest.iter().any(|u| u.kind.is_cue());
+    if asks_nothing && !names_class && !(names_new && pronoun_after) && rules_after {
         for u in units.iter_mut().take(colon) {
             u.kind = Kind::Glue;
         }
@@ -279,10 +287,17 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
         .into_iter()
         .map(|(start, end)| {
             let words = units.get(start..end).unwrap_or(&[]);
+            // `we've just planted everything`: after a subject, a quantifier is what was
+            // done to, not a request about every object.
+            let subject = words
+                .first()
+                .is_some_and(|u| REASON_SUBJECTS.contains(&u.text.as_str()));
             Stretch {
                 start,
                 end,
-                asks: words.iter().any(|u| asks(u.kind)),
+                asks: words
+                    .iter()
+                    .any(|u| asks(u.kind) && !(subject && u.kind == Kind::Quantifier)),
                 rules: words
                     .iter()
                     .any(|u| u.kind.is_cue() || matches!(u.kind, Kind::Motion | Kind::Keep | Kind::Stay)),
@@ -324,9 +339,16 @@ fn is_reason(units: &[Unit], all: &[Stretch], i: usize) -> bool {
     let robot_only =
         first.kind == Kind::Subordinator && words.get(1).is_some_and(|n| ROBOT.contains(&n.text.as_str())) && !s.names;
     let pointing = matches!(first.text.as_str(), "it" | "that" | "this");
+    // `we've had complaints, it's been a nightmare, so go slowly`: what is said before a
+    // `so` that asks something is why it is asked, whatever it names.
+    let before_so = all
+        .get(i + 1..)
+        .unwrap_or(&[])
+        .iter()
+        .any(|b| b.rules && units.get(b.start).is_some_and(|u| u.text == "so"));
     (opened || subject || robot_only)
         && rule_elsewhere
-        && (!s.names || opened || (after_rule && pointing) || after_named_rule)
+        && (!s.names || opened || (after_rule && pointing) || after_named_rule || (subject && before_so))
 }
 
 /// Where a unit stands in a condition (`when ...` up to the next separator).

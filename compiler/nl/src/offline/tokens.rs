@@ -380,7 +380,16 @@ fn punct_token(sep: SepWord, start: usize, end: usize) -> Token {
 
 fn push_word(tokens: &mut Vec<Token>, raw: &str, start: usize, end: usize, lex: &Lexicon) {
     let lower = halfwidth(raw).to_lowercase().replace('\u{2019}', "'");
-    for piece in expand(&lower) {
+    // `pon di left`: a dialect word is read as the standard words it stands for, before
+    // any spelling correction could take it for another (`pon` is not `pond`).
+    let pieces: Vec<String> = expand(&lower)
+        .into_iter()
+        .flat_map(|piece| match lex.dialect(&piece) {
+            Some(standard) => standard.split_whitespace().map(str::to_string).collect(),
+            None => vec![piece],
+        })
+        .collect();
+    for piece in pieces {
         match run_together(&piece, lex) {
             Some((a, b)) => {
                 let mut first = word_token(a, start, end, lex);
