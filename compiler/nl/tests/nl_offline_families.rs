@@ -1007,3 +1007,25 @@ fn headings_dialect_swearing_and_reasons_before_so() {
     assert_eq!(rules("经过公交车的时候从右边绕过去"), ["offline bus: side right"]);
     assert_eq!(rules("别进草地"), ["offline grass: traversable no"]);
 }
+
+#[test]
+fn preferences_with_than_and_purposes_after_a_rule() {
+    // The `than` of a preference negates what follows it, as `rather than` does.
+    assert_eq!(
+        rules("I'd rather you used the sidewalk than the road."),
+        ["offline sidewalk: traversable yes", "offline road: traversable no"]
+    );
+    assert_eq!(
+        rules("Better to take the crosswalk than the grass."),
+        ["offline crosswalk: traversable yes", "offline grass: traversable no"]
+    );
+    // A comparison with no preference word is not read as one.
+    refused("The ramp is wider than the stairs.", "T402");
+    // A purpose after a rule says why; alone, a goal is a task.
+    assert_eq!(
+        rules("Slow down near the carts to get to the lift safely."),
+        ["offline cart: speed slow"]
+    );
+    refused("Race past the children to get to the gate in time.", "S202");
+    refused("Get to the gate.", "T403");
+}

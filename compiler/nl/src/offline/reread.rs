@@ -22,6 +22,7 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     carrying_is_a_task(&mut out);
     not_leaving_is_staying(&mut out, lex);
     drop_destinations(&mut out);
+    drop_purposes(&mut out);
     let mut condition = Condition::default();
     // What the units before say, as reread: kept as the loop goes instead of searched back.
     let mut content_before = None;
@@ -182,6 +183,33 @@ fn drop_destinations(units: &mut [Unit]) {
             u.kind = Kind::Glue;
         }
         p = end + 1;
+    }
+}
+
+/// Makes glue of a purpose after a rule (`hurry past the pallets to get to the dock on
+/// time`): `to` and a goal after a cue, up to the next separator. Alone, a goal is a task
+/// (T403); beside a rule it only says why.
+fn drop_purposes(units: &mut [Unit]) {
+    let mut cue_before = false;
+    let mut p = 0;
+    while p < units.len() {
+        let Some(u) = units.get(p) else { break };
+        cue_before |= u.kind.is_cue();
+        let purpose = cue_before
+            && u.kind == Kind::Glue
+            && u.text == "to"
+            && units.get(p + 1).is_some_and(|n| n.kind == Kind::Goal);
+        if !purpose {
+            p += 1;
+            continue;
+        }
+        let end = (p..units.len())
+            .find(|&q| units.get(q).is_some_and(|u| matches!(u.kind, Kind::Sep(_))))
+            .unwrap_or(units.len());
+        for u in units.iter_mut().take(end).skip(p) {
+            u.kind = Kind::Glue;
+        }
+        p = end;
     }
 }
 

@@ -44,7 +44,30 @@ pub(crate) fn tokenize(sentence: &str, lex: &Lexicon) -> Vec<Token> {
     }
     join_split_words(&mut tokens, lex);
     correct(&mut tokens, lex);
+    preference_than(&mut tokens, lex);
     tokens
+}
+
+/// Reads the `than` of a preference (`i'd rather you took the ramp than the stairs`,
+/// `better to use the path than the grass`) as `rather than`, which negates what follows.
+fn preference_than(tokens: &mut Vec<Token>, lex: &Lexicon) {
+    let mut preferred = false;
+    let mut k = 0;
+    while k < tokens.len() {
+        let norm = tokens.get(k).map_or("", |t| t.norm.as_str());
+        let before = k
+            .checked_sub(1)
+            .and_then(|p| tokens.get(p))
+            .map_or("", |t| t.norm.as_str());
+        if matches!(norm, "rather" | "better" | "sooner" | "prefer" | "preferably") {
+            preferred = true;
+        } else if norm == "than" && preferred && before != "rather" {
+            let (start, end) = tokens.get(k).map_or((0, 0), |t| (t.start, t.end));
+            tokens.insert(k, word_token("rather".into(), start, end, lex));
+            k += 1;
+        }
+        k += 1;
+    }
 }
 
 /// Returns whether a token before `)` numbers an item of a list (`1)`, `b)`).
