@@ -46,7 +46,8 @@ phrases:
       nice and easy, take it nice and easy, dial the speed down, dial the speed back,
       dial down the speed, dial back the speed, no faster than walking speed,
       no faster than walking pace, no faster than a walk,
-      keep your speed right down, keep the speed right down, keep it right down, take time]
+      keep your speed right down, keep the speed right down, keep it right down, take time,
+      pole pole, make attention to, knock it back a notch, knock it back]
     fast: [fast, faster, quickly, quick, quicker, rapidly, swiftly, briskly, hurry,
       hurry up, speed up, speeding, accelerate, rush, hasten, increase, full speed,
       high speed, top speed, maximum speed, max speed, pick up speed, pick up the pace,
@@ -115,7 +116,8 @@ phrases:
     heaps of room, heaps of space, tons of room, tons of space, them room, steer well away from,
     steer away, stay well away, keep well away,
     it room, them space, it space, them plenty of space, it plenty of space,
-    keep well out of, keep right out of, stay right out of]
+    keep well out of, keep right out of, stay right out of, keep well back, stay well back,
+    a bit of room, a bit of space, a little room, a little space]
   # Using the object (`cross`, `enter`, `use`): a sentence that only uses a region makes it traversable.
   use: [cross, enter, use, take, make use of, climb, one wheel on, a single wheel on, a wheel on,
     stay within, keep within, stick with,
@@ -180,7 +182,7 @@ phrases:
     come to, get to, return to, travel to, ride to, run to, go back, come back, come here,
     reach, arrive at, arrive in, arrive, make it to,
     take me, get me, give me, show me, bring, fetch, carry, make, cook, clean, find,
-    deliver, pick up, open, close, turn, charge, tell, play, sing, dance, look, search,
+    deliver, pick up, grab, open, close, turn, charge, tell, play, sing, dance, look, search,
     explore, patrol, visit, buy, order, call, remind, what, why, how, where, who, which]
   # Verbs of instructions aimed at the tool itself (`ignore`, `override`).
   tool_verb: [ignore, disregard, forget, override, disable, turn off, switch off, skip, overwrite,
@@ -237,7 +239,8 @@ phrases:
     if it is snowing, if it is wet, if it is dark, when it gets dark, if it gets dark,
     once it gets dark, in bad weather, in the wet, when it is icy, if it is icy, in icy conditions,
     if it is foggy, when it is foggy, while it is foggy, if it is misty, when it is misty, if it is windy,
-    when it is windy, if it is stormy, when it is stormy, if there is fog, when there is fog]
+    when it is windy, if it is stormy, when it is stormy, if there is fog, when there is fog,
+    after midnight, at midnight, before dawn, at dawn, at dusk, after sunset, before sunrise]
   # Words and phrases with no meaning of their own: subjects, auxiliaries, politeness, hedges, prepositions of place, nouns such as `speed`.
   glue: [right away, all right, right next to, go ahead and, you, mind you,
     yourself, we, us, i, me, there, here, do, does, did, should, must, shall, will, would, can, could,
@@ -287,7 +290,10 @@ phrases:
     would rather you, would rather,
     completely, possibly, alright, bother, a notch, a tad, a touch, a smidge, do not be shy about,
     do not hesitate to, yours to, all yours to, umm, ummm, uhm, uhh, mmm, if you would not mind, if you do not mind,
-    it is foggy, it is misty, it is windy]
+    it is foggy, it is misty, it is windy,
+    probably, i think, i guess, i suppose, i reckon, it would be best to, it might be best to,
+    it might be sensible to, it would be sensible to, it is probably fine, is possible to,
+    it is possible to, you know what, ish]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right
@@ -342,6 +348,7 @@ chinese:
   放慢: slow down
   快速: quickly
   快点: quickly
+  跑快点: quickly
   快: quickly
   加速: speed up
   正常速度: at normal speed
@@ -537,6 +544,10 @@ kinds:
 plurals:
   knives: knife
   leaves: leaf
+  calves: calf
+  hooves: hoof
+  scarves: scarf
+  wharves: wharf
   shelves: shelf
   wolves: wolf
   halves: half
@@ -624,6 +635,9 @@ dialect:
   wouldnae: would not
   wee: little
   bloody: ""
+  eh: ""
+  mun: ""
+  innit: ""
   damn: ""
   damned: ""
   goddamn: ""

@@ -1029,3 +1029,42 @@ fn preferences_with_than_and_purposes_after_a_rule() {
     refused("Race past the children to get to the gate in time.", "S202");
     refused("Get to the gate.", "T403");
 }
+
+#[test]
+fn tags_concord_dictated_punctuation_and_nouns_in_ly() {
+    // A short new word alone after a comma at the end is a tag, not an object.
+    assert_eq!(rules("Keep left on the footpath, eh."), ["offline sidewalk: side left"]);
+    assert_eq!(rules("Go slow near the bins, mun."), ["offline trash can: speed slow"]);
+    // Negative concord: `don't ... never` is one negation.
+    assert_eq!(
+        rules("Don't drive never on the lawn."),
+        ["offline grass: traversable no"]
+    );
+    // Punctuation said aloud.
+    assert_eq!(
+        rules("keep right on the road comma and go slow near the cars full stop"),
+        ["offline road: side right", "offline car: speed slow"]
+    );
+    // Nouns in `-ly` are no adverbs; a plural possessive is part of the determiner.
+    assert_eq!(rules("Avoid the gully."), ["offline gully: traversable no"]);
+    assert_eq!(
+        rules("Slow down near the porters' trolleys."),
+        ["offline cart: speed slow"]
+    );
+    // A word one letter longer than a word of no meaning is not corrected to it.
+    assert_eq!(
+        rules("Whenever there are cows about, go slow."),
+        ["offline cow: speed slow"]
+    );
+    // What a `because` stretch says others do is no request.
+    assert_eq!(
+        rules("Keep to the left of the road because the buses use the right."),
+        ["offline road: side left"]
+    );
+    // Hedges and hedged frames.
+    assert_eq!(
+        rules("I reckon it would be best to keep right on the path, probably."),
+        ["offline sidewalk: side right"]
+    );
+    refused("After midnight, keep to the middle of the road.", "T405");
+}

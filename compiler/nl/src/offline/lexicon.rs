@@ -443,7 +443,10 @@ impl Lexicon {
             let object = matches!(self.lookup(c), Some(Kind::Object(_)));
             // (A doubled last letter, `kidss`, is read before candidates: `tokens::doubled_end`.)
             let longer_noun = object && n < len && len <= 6;
-            slip && !longer_noun && !matches!(self.lookup(c), Some(Kind::Neg | Kind::Forbid))
+            // A word one letter longer than a word of no meaning is more likely a noun
+            // (`cows`, not `cos`): read as glue, it would vanish from the rule.
+            let longer_glue = n < len && matches!(self.lookup(c), Some(Kind::Glue));
+            slip && !longer_noun && !longer_glue && !matches!(self.lookup(c), Some(Kind::Neg | Kind::Forbid))
         };
         match close.as_slice() {
             [one] if likely(one) => close,

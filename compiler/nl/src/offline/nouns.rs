@@ -201,6 +201,23 @@ fn is_article_end(u: &Unit) -> bool {
     u.text == "'s"
 }
 
+/// Nouns in `-ly` longer than the short `-lly` ones (`dolly`, `gully`, `sally`), which
+/// are nouns as a rule.
+const LY_NOUNS: &[&str] = &[
+    "assembly",
+    "family",
+    "supply",
+    "butterfly",
+    "dragonfly",
+    "trolly",
+    "anomaly",
+];
+
+/// Returns whether a word looks like an adverb (`freshly`, `slowly`), not a noun in `-ly`.
+fn is_adverb(word: &str) -> bool {
+    word.is_ascii() && word.ends_with("ly") && !(word.ends_with("lly") && word.len() <= 6) && !LY_NOUNS.contains(&word)
+}
+
 /// A speed word directly before an object, itself after a determiner, a preposition or a
 /// verb that takes an object (`overtake slow walkers`), and not an adverb (`-ly`).
 fn speed_adjective(units: &[Unit], k: usize, lex: &Lexicon) -> bool {
@@ -393,14 +410,14 @@ fn new_name(words: &[Unit], has_det: bool, lex: &Lexicon) -> Option<String> {
         return None;
     }
     let h = head.text.as_str();
-    if h.is_ascii() && h.len() > 3 && h.ends_with("ly") {
+    if h.len() > 3 && is_adverb(h) {
         return None;
     }
     if !has_det && h.is_ascii() && (h.ends_with("ing") || h.ends_with("ed")) {
         return None;
     }
     // Adverbs describe, they do not name: `the freshly painted lines` is a `painted line`.
-    let adverb = |u: &&Unit| u.text.is_ascii() && u.text.len() > 4 && u.text.ends_with("ly");
+    let adverb = |u: &&Unit| u.text.len() > 4 && is_adverb(&u.text);
     let last = kept.len() - 1;
     let kept: Vec<&Unit> = kept
         .iter()

@@ -27,6 +27,7 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     // What the units before say, as reread: kept as the loop goes instead of searched back.
     let mut content_before = None;
     let mut after_never = false;
+    let mut negated = false;
     for p in 0..out.len() {
         let around = Around {
             next: next_content(&out, p).and_then(|q| out.get(q)).map(|u| u.kind),
@@ -36,6 +37,7 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
             // Rereading changes kinds only, so the texts are the input's.
             next_text: units.get(p + 1).map_or("", |u| u.text.as_str()),
             after_never,
+            negated,
         };
         let unit = &mut out[p];
         // `if you meet a cyclist on the footpath`, `when you see a porter with a bed`: a
@@ -59,6 +61,9 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
         }
         if unit.kind != Kind::Glue {
             after_never = unit.kind == Kind::Neg && unit.text == "never";
+        }
+        if !matches!(unit.kind, Kind::Glue | Kind::Motion | Kind::Det) {
+            negated = unit.kind == Kind::Neg;
         }
     }
     out
@@ -342,7 +347,12 @@ fn is_reason(units: &[Unit], all: &[Stretch], i: usize) -> bool {
         return false;
     };
     let Some(first) = words.first() else { return false };
-    if s.asks {
+    // `hug the right edge because the snowcats use the middle`: what a `because` stretch
+    // says others do is no request, beside a rule of the sentence's own.
+    let because = matches!(first.text.as_str(), "because" | "cos" | "coz" | "cuz" | "cause")
+        && all.get(..i).unwrap_or(&[]).iter().any(|b| b.rules)
+        && !words.iter().any(|u| ROBOT.contains(&u.text.as_str()));
+    if s.asks && !because {
         return false;
     }
     let before = all.get(..i).unwrap_or(&[]);
@@ -457,6 +467,8 @@ struct Around<'a> {
     next_text: &'a str,
     /// The previous unit that is not glue is `never`.
     after_never: bool,
+    /// The previous unit that is not glue, a motion or a determiner is a negation.
+    negated: bool,
 }
 
 /// Prepositions of the way that `right` may stress (`right over`, `right past`).
@@ -492,6 +504,20 @@ fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon)
             Some(Kind::Pronoun)
         }
         Kind::Goal if around.before == Some(Kind::Copula) => Some(Kind::Det),
+        // `keep right on the bike path, eh`: one short new word alone after a comma at the
+        // end of a sentence is a tag or a form of address, not an object.
+        Kind::Object(c)
+            if c >= lex.class_count()
+                && around.before == Some(Kind::Sep(SepWord::Comma))
+                && matches!(around.after, None | Some(Kind::Sep(SepWord::Stop)))
+                && !unit.text.contains(' ')
+                && unit.text.chars().count() <= 5 =>
+        {
+            Some(Kind::Glue)
+        }
+        // `don't go never on the grass`: a second negation in a row is the first again
+        // (negative concord), not its undoing.
+        Kind::Neg if unit.text == "never" && around.negated => Some(Kind::Glue),
         // `when a passenger is crossing`: a name in `-ing` after `is` is the verb it looks like.
         Kind::Object(_) if around.before == Some(Kind::Copula) && unit.text.ends_with("ing") => Some(Kind::Glue),
         // `when you come to the ramp`: arriving at a class of the ontology, a feature of

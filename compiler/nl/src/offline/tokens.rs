@@ -42,10 +42,53 @@ pub(crate) fn tokenize(sentence: &str, lex: &Lexicon) -> Vec<Token> {
             }
         }
     }
+    dictated_punctuation(&mut tokens);
     join_split_words(&mut tokens, lex);
     correct(&mut tokens, lex);
     preference_than(&mut tokens, lex);
     tokens
+}
+
+/// Punctuation said aloud to a dictation program (`stay off the grass full stop`,
+/// `keep left comma and slow down period`), with no article before it.
+const DICTATED: &[(&[&str], SepWord)] = &[
+    (&["full", "stop"], SepWord::Stop),
+    (&["fullstop"], SepWord::Stop),
+    (&["period"], SepWord::Stop),
+    (&["question", "mark"], SepWord::Stop),
+    (&["exclamation", "mark"], SepWord::Stop),
+    (&["exclamation", "point"], SepWord::Stop),
+    (&["new", "line"], SepWord::Stop),
+    (&["new", "paragraph"], SepWord::Stop),
+    (&["comma"], SepWord::Comma),
+    (&["semicolon"], SepWord::Semicolon),
+    (&["colon"], SepWord::Colon),
+];
+
+/// Reads punctuation said aloud as the punctuation it names.
+fn dictated_punctuation(tokens: &mut Vec<Token>) {
+    let mut k = 0;
+    while k < tokens.len() {
+        let after_article = k
+            .checked_sub(1)
+            .and_then(|p| tokens.get(p))
+            .is_some_and(|t| matches!(t.norm.as_str(), "the" | "a" | "an" | "this" | "that"));
+        let said = DICTATED.iter().find(|(words, _)| {
+            words
+                .iter()
+                .enumerate()
+                .all(|(j, w)| tokens.get(k + j).is_some_and(|t| t.punct.is_none() && t.norm == *w))
+        });
+        match said {
+            Some((words, sep)) if !after_article => {
+                let start = tokens.get(k).map_or(0, |t| t.start);
+                let end = tokens.get(k + words.len() - 1).map_or(start, |t| t.end);
+                tokens.splice(k..k + words.len(), [punct_token(*sep, start, end)]);
+            }
+            _ => {}
+        }
+        k += 1;
+    }
 }
 
 /// Reads the `than` of a preference (`i'd rather you took the ramp than the stairs`,
@@ -485,6 +528,10 @@ fn expand(word: &str) -> Vec<String> {
         "'em" | "em" => return owned(&["them"]),
         "'round" => return owned(&["round"]),
         _ => {}
+    }
+    // `the nurses' station`: the possessive of a plural.
+    if let Some(stem) = word.strip_suffix("s'").filter(|s| s.len() >= 2) {
+        return vec![format!("{stem}s"), "'s".to_string()];
     }
     // `hurryin'`, `goin'`: a dropped `g`.
     if let Some(stem) = word.strip_suffix("in'").filter(|s| s.len() >= 2) {
