@@ -176,3 +176,15 @@ fn fourth_heldout_batch_accuracy_is_reported() {
     // figures are the README's (see also `heldout_backends.rs` for the LLM side by side).
     heldout_set(4, "fourth", 150);
 }
+
+#[test]
+fn development_sets_are_snapshotted() {
+    // Written blind like the held-out sets, but used to find what the parser misses (and as
+    // LLM example-bank material): every answer is snapshotted so a change is reviewed.
+    for n in 11..=15 {
+        let file = format!("dev-{n}.yaml");
+        let (entries, results) = unscoped_report(&file, &format!("development set {n}"));
+        assert!(entries.len() >= 190, "{file}");
+        insta::assert_yaml_snapshot!(format!("dev{n}_tuples"), rows(&entries, &results));
+    }
+}

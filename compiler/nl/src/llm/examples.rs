@@ -8,14 +8,14 @@
 //! prefixes still processes the system prompt once.
 //!
 //! The bank is the labelled instruction corpora of the repository that are no longer
-//! used to measure anything ([`BANK_FILES`]): the development corpus and the spent
-//! held-out sets. A set is added here only after its first run, so a fresh set is never
+//! used to measure anything ([`BANK_FILES`]): the development corpus, the spent held-out
+//! sets and the development sets. A set is added here only after its first run, so a fresh set is never
 //! answered from its own entries. An entry whose sentence is the instruction itself is
 //! never sent.
 //!
 //! Nearness is the cosine of TF-IDF vectors over folded words (a trailing `s` dropped)
 //! and, for Chinese, character pairs: plain, deterministic and fast enough (the bank has
-//! about two thousand entries; one lookup scans them all in well under a millisecond).
+//! under three thousand entries; one lookup scans them all in about a millisecond).
 
 use super::answer::RawRule;
 use crate::corpus::{self, CorpusEntry, Expected};
@@ -25,53 +25,34 @@ use std::sync::OnceLock;
 /// How many retrieved examples a request carries by default.
 pub const DEFAULT_EXAMPLES: usize = 3;
 
-/// The corpora of the embedded bank: the development corpus and the spent held-out sets.
-pub const BANK_FILES: &[(&str, &str)] = &[
-    (
-        "instructions.yaml",
-        include_str!("../../../../tests/corpus/instructions.yaml"),
-    ),
-    ("heldout.yaml", include_str!("../../../../tests/corpus/heldout.yaml")),
-    (
-        "heldout-2.yaml",
-        include_str!("../../../../tests/corpus/heldout-2.yaml"),
-    ),
-    (
-        "heldout-3.yaml",
-        include_str!("../../../../tests/corpus/heldout-3.yaml"),
-    ),
-    (
-        "heldout-4.yaml",
-        include_str!("../../../../tests/corpus/heldout-4.yaml"),
-    ),
-    (
-        "heldout-5.yaml",
-        include_str!("../../../../tests/corpus/heldout-5.yaml"),
-    ),
-    (
-        "heldout-6.yaml",
-        include_str!("../../../../tests/corpus/heldout-6.yaml"),
-    ),
-    (
-        "heldout-7.yaml",
-        include_str!("../../../../tests/corpus/heldout-7.yaml"),
-    ),
-    (
-        "heldout-8.yaml",
-        include_str!("../../../../tests/corpus/heldout-8.yaml"),
-    ),
-    (
-        "heldout-9.yaml",
-        include_str!("../../../../tests/corpus/heldout-9.yaml"),
-    ),
-    (
-        "heldout-10.yaml",
-        include_str!("../../../../tests/corpus/heldout-10.yaml"),
-    ),
-    (
-        "heldout-11.yaml",
-        include_str!("../../../../tests/corpus/heldout-11.yaml"),
-    ),
+/// Embeds corpus files of `tests/corpus/` by name.
+macro_rules! bank_files {
+    ($($name:literal),* $(,)?) => {
+        &[$(($name, include_str!(concat!("../../../../tests/corpus/", $name)))),*]
+    };
+}
+
+/// The corpora of the embedded bank: the development corpus, the spent held-out sets and
+/// the development sets (`dev-*.yaml`, written blind like a held-out set but used to find
+/// what the parsers miss).
+pub const BANK_FILES: &[(&str, &str)] = bank_files![
+    "instructions.yaml",
+    "heldout.yaml",
+    "heldout-2.yaml",
+    "heldout-3.yaml",
+    "heldout-4.yaml",
+    "heldout-5.yaml",
+    "heldout-6.yaml",
+    "heldout-7.yaml",
+    "heldout-8.yaml",
+    "heldout-9.yaml",
+    "heldout-10.yaml",
+    "heldout-11.yaml",
+    "dev-11.yaml",
+    "dev-12.yaml",
+    "dev-13.yaml",
+    "dev-14.yaml",
+    "dev-15.yaml",
 ];
 
 /// One worked example: a sentence and the answer it should get.
@@ -294,7 +275,11 @@ mod tests {
         for (name, text) in BANK_FILES {
             assert!(corpus::parse(text).is_ok(), "{name} does not load");
         }
-        assert!(ExampleBank::embedded().len() > 1500);
+        assert!(
+            ExampleBank::embedded().len() > 2500,
+            "{}",
+            ExampleBank::embedded().len()
+        );
     }
 
     #[test]
