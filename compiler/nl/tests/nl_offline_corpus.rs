@@ -188,3 +188,10 @@ fn development_sets_are_snapshotted() {
         insta::assert_yaml_snapshot!(format!("dev{n}_tuples"), rows(&entries, &results));
     }
 }
+
+#[test]
+fn twelfth_heldout_batch_accuracy_is_reported() {
+    // 217 instructions by an author who did not see the parser, committed before any back
+    // end first ran on them; the first run's figures are the README's.
+    heldout_set(12, "twelfth", 200);
+}
