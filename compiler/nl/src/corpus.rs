@@ -234,6 +234,9 @@ pub enum Refusals {
     SameCode,
     /// No rule and any error (the LLM path reports M510, M512 or S201 instead).
     AnyError,
+    /// No rule, and the expected code or any error: the combined mode, whose answers are
+    /// the offline parser's (a task is its T403 warning) or the LLM's.
+    CodeOrError,
 }
 
 /// How results are compared with the expected answers.
@@ -309,6 +312,9 @@ pub fn matches_by(expected: &Expected, result: &SentenceResult, scoring: Scoring
             result.rules.is_empty() && result.diagnostics.iter().any(|d| d.code == code)
         }
         (Expected::Code(_), Refusals::AnyError) => result.rules.is_empty() && errors().next().is_some(),
+        (Expected::Code(code), Refusals::CodeOrError) => {
+            result.rules.is_empty() && (errors().next().is_some() || result.diagnostics.iter().any(|d| d.code == code))
+        }
     }
 }
 

@@ -1,7 +1,7 @@
-//! The three back ends side by side on the fourth and the sixth to eleventh held-out sets
+//! The three back ends side by side on the fourth and the sixth to twelfth held-out sets
 //! (`tests/corpus/heldout-4.yaml`, 172 instructions, `heldout-6.yaml`, 89,
 //! `heldout-7.yaml`, 174, `heldout-8.yaml`, 164, `heldout-9.yaml`, 167,
-//! `heldout-10.yaml`, 210, and `heldout-11.yaml`, 202, the last five
+//! `heldout-10.yaml`, 210, `heldout-11.yaml`, 202, and `heldout-12.yaml`, 217, the last six
 //! by authors who did not see the parser, written in the style
 //! of a warehouse operator, a campus visitor and a hospital porter, each committed
 //! before any parser ran on it): the offline parser, the LLM
@@ -9,8 +9,9 @@
 //! combined mode (the offline parser, then the LLM for the sentences it cannot read).
 //!
 //! The LLM's exchanges were recorded once, on the set's first run, into
-//! `tests/fixtures/llm/heldout-4/`, `heldout-6/` to `heldout-11/` (`llm_live.rs` with
-//! `NORMC_LLM_RECORD`); here they are
+//! `tests/fixtures/llm/heldout-4/`, `heldout-6/` to `heldout-12/` (`llm_live.rs` with
+//! `NORMC_LLM_RECORD`; up to set 11 with the fixed prompt alone, from set 12 with the
+//! retrieved examples, see [`recorded_examples`]); here they are
 //! replayed (`Mode::Replay`), so the figures are reproduced without a server. A request
 //! that is not recorded gets an error, which counts as a miss. The tables are
 //! snapshotted: a change of the parser or the prompt shows up as a snapshot change, and
@@ -18,8 +19,11 @@
 //!
 //! Scoring: exact match of the set of rules, ignoring the scope (the set has no section
 //! headers, and a scope cue may give `online`). An expected refusal matches when no rule
-//! is given and, for the offline parser, the expected code is reported; for the LLM and the
-//! combined mode, any error (they report M510/M512/S201 rather than T codes).
+//! is given and, for the offline parser, the expected code is reported; for the LLM, any
+//! error (it reports M510/M512/S201 rather than T codes); for the combined mode, either
+//! (its answer is the offline parser's, whose T403 for a task is a warning, or the LLM's).
+//! Up to set 11 the combined column was scored like the LLM's, so the offline parser's
+//! T403 counted as a miss there; the README keeps those first-run figures as scored.
 
 use compiler::model::Context;
 use nl::combined::Combined;
@@ -103,7 +107,7 @@ fn three_back_ends(set: &str) -> String {
         ),
         section(
             "combined",
-            &corpus::score_by(&entries, &combined, scoring(Refusals::AnyError)),
+            &corpus::score_by(&entries, &combined, scoring(Refusals::CodeOrError)),
         ),
     ]
     .join("\n");
@@ -152,4 +156,9 @@ fn heldout_10_offline_llm_and_combined() {
 #[test]
 fn heldout_11_offline_llm_and_combined() {
     snapshot(11);
+}
+
+#[test]
+fn heldout_12_offline_llm_and_combined() {
+    snapshot(12);
 }
