@@ -19,7 +19,7 @@
 
 use super::answer::RawRule;
 use crate::corpus::{self, CorpusEntry, Expected};
-use std::collections::HashMap;
+use std::collections::{BTreeMap, HashMap};
 use std::sync::OnceLock;
 
 /// How many retrieved examples a request carries by default.
@@ -74,9 +74,11 @@ pub struct ExampleBank {
     idf: HashMap<String, f64>,
 }
 
-/// A unit-length sparse TF-IDF vector.
+/// A unit-length sparse TF-IDF vector, ordered by term so that every sum over it is
+/// added in the same order and the nearest examples are the same in every process (a
+/// hash map's order changes from run to run, and with it the last bits of a score).
 #[derive(Debug, Default)]
-struct Vector(HashMap<String, f64>);
+struct Vector(BTreeMap<String, f64>);
 
 impl ExampleBank {
     /// Returns the embedded bank ([`BANK_FILES`]), built once. A file that does not
@@ -247,7 +249,7 @@ fn is_han(c: char) -> bool {
 /// Returns the TF-IDF vector of some terms, scaled to unit length (empty when no term
 /// is in the bank).
 fn vector(terms: &[String], idf: &HashMap<String, f64>) -> Vector {
-    let mut weights: HashMap<String, f64> = HashMap::new();
+    let mut weights: BTreeMap<String, f64> = BTreeMap::new();
     for t in terms {
         if let Some(w) = idf.get(t) {
             *weights.entry(t.clone()).or_default() += w;
@@ -313,6 +315,31 @@ mod tests {
             bank.nearest("Fetch it", 1)[0].refusal,
             Some("not a navigation constraint")
         );
+    }
+
+    #[test]
+    fn two_banks_built_alike_answer_alike() {
+        // Each hash map has its own random order; the scores must not depend on it, or a
+        // recorded request would not be asked again the same way.
+        let entries: Vec<CorpusEntry> = BANK_FILES
+            .iter()
+            .filter_map(|(_, text)| corpus::parse(text).ok())
+            .flatten()
+            .collect();
+        let (one, two) = (ExampleBank::new(&entries), ExampleBank::new(&entries));
+        for e in entries.iter().step_by(7) {
+            let a: Vec<&str> = one
+                .nearest(&e.sentence, 3)
+                .iter()
+                .map(|x| x.sentence.as_str())
+                .collect();
+            let b: Vec<&str> = two
+                .nearest(&e.sentence, 3)
+                .iter()
+                .map(|x| x.sentence.as_str())
+                .collect();
+            assert_eq!(a, b, "{}", e.sentence);
+        }
     }
 
     #[test]
