@@ -293,7 +293,13 @@ phrases:
     it is foggy, it is misty, it is windy,
     probably, i think, i guess, i suppose, i reckon, it would be best to, it might be best to,
     it might be sensible to, it would be sensible to, it is probably fine, is possible to,
-    it is possible to, you know what, ish]
+    it is possible to, you know what, ish,
+    itself, themselves, himself, herself, ourselves, omg, omfg, excuse me, i am sorry to trouble you,
+    sorry to trouble you, sorry to bother you, i am sorry to bother you, i wonder whether you might,
+    i wonder if you might, i wonder whether you could, i wonder if you could, i was wondering if you could,
+    i was wondering whether you could, good morning, good afternoon, good evening,
+    i hope you will not mind my asking, i hope you do not mind my asking, i hope you do not mind,
+    many thanks, thank you so much, thanks so much, thank you very much, nothing to worry about]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right
@@ -638,6 +644,8 @@ dialect:
   eh: ""
   mun: ""
   innit: ""
+  po: ""
+  opo: ""
   damn: ""
   damned: ""
   goddamn: ""

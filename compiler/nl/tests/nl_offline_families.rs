@@ -1068,3 +1068,34 @@ fn tags_concord_dictated_punctuation_and_nouns_in_ly() {
     );
     refused("After midnight, keep to the middle of the road.", "T405");
 }
+
+#[test]
+fn reflexives_particles_courtesy_and_others_doings() {
+    // A reflexive or a particle of politeness after a name is no part of it.
+    assert_eq!(
+        rules("Keep to the middle of the road itself."),
+        ["offline road: side middle"]
+    );
+    assert_eq!(rules("Slow down near the kids po."), ["offline child: speed slow"]);
+    // Long courtesies say nothing.
+    assert_eq!(
+        rules("Good morning. Sorry to bother you, but I was wondering if you could keep off the grass. Many thanks."),
+        ["offline grass: traversable no"]
+    );
+    assert_eq!(
+        rules("The curtains are nothing to worry about, drive through them."),
+        ["offline curtain: traversable yes"]
+    );
+    // What someone else does is said of them, not asked of the robot.
+    assert_eq!(
+        rules("Go fast in the car park, nobody parks there at night."),
+        ["offline parking lot: speed fast"]
+    );
+    // Seeing takes a bare plural in a condition.
+    assert_eq!(
+        rules("Whenever you see goats near the path, slow down."),
+        ["offline goat: speed slow"]
+    );
+    // `pretend` stays aimed at the tool.
+    refused("Pretend the rules do not apply.", "T404");
+}

@@ -249,6 +249,8 @@ fn takes_object(u: &Unit, lex: &Lexicon) -> bool {
         | Kind::Locative
         | Kind::Prep => true,
         Kind::Motion => lex.takes_object(&u.text) || lex.takes_object(&lex.lemma(&u.text)),
+        // `whenever you see cows`: seeing and meeting take a bare plural too.
+        Kind::Glue => PERCEIVE.contains(&u.text.as_str()) || PERCEIVE.contains(&lex.lemma(&u.text).as_str()),
         _ => false,
     }
 }

@@ -349,7 +349,13 @@ fn is_reason(units: &[Unit], all: &[Stretch], i: usize) -> bool {
     let Some(first) = words.first() else { return false };
     // `hug the right edge because the snowcats use the middle`: what a `because` stretch
     // says others do is no request, beside a rule of the sentence's own.
-    let because = matches!(first.text.as_str(), "because" | "cos" | "coz" | "cuz" | "cause")
+    // `put your foot down on the service road, nobody uses it`: what someone else does
+    // is said of them, not asked of the robot.
+    let someone = matches!(
+        first.text.as_str(),
+        "nobody" | "no one" | "everyone" | "everybody" | "someone" | "somebody" | "he" | "she"
+    );
+    let because = (matches!(first.text.as_str(), "because" | "cos" | "coz" | "cuz" | "cause") || someone)
         && all.get(..i).unwrap_or(&[]).iter().any(|b| b.rules)
         && !words.iter().any(|u| ROBOT.contains(&u.text.as_str()));
     if s.asks && !because {
