@@ -48,7 +48,25 @@ fn replayed_llm(set: &str) -> LlmBackend {
     config.cache_dir = None;
     config.repair_rounds = 2;
     config.examples = recorded_examples(set);
+    config.bank_left_out = joined_bank_after(set);
     LlmBackend::new(config).expect("the replay configuration is valid")
+}
+
+/// Returns the bank files that joined the example bank after a set's requests were
+/// recorded: the held-out sets from that one on (a set joins after its first run).
+fn joined_bank_after(set: &str) -> Vec<String> {
+    let number: u32 = set.rsplit('-').next().and_then(|n| n.parse().ok()).unwrap_or(0);
+    nl::llm::examples::BANK_FILES
+        .iter()
+        .map(|(name, _)| *name)
+        .filter(|name| {
+            name.strip_prefix("heldout-")
+                .and_then(|n| n.strip_suffix(".yaml"))
+                .and_then(|n| n.parse::<u32>().ok())
+                .is_some_and(|n| n >= number)
+        })
+        .map(str::to_string)
+        .collect()
 }
 
 /// Returns how many retrieved examples a set's requests carried when they were

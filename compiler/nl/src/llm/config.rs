@@ -267,6 +267,9 @@ pub struct LlmConfig {
     /// Worked examples of the bank nearest to the instruction, sent after the fixed
     /// prompt ([`super::examples`]); 0 sends the fixed prompt alone.
     pub examples: usize,
+    /// Files of the example bank to leave out (names of `examples::BANK_FILES`): the bank
+    /// as it was when some recorded requests were made, so that they replay.
+    pub bank_left_out: Vec<String>,
 }
 
 /// The optional YAML configuration file.
@@ -362,6 +365,7 @@ impl LlmConfig {
             max_tokens: 512,
             grammar: false,
             examples: DEFAULT_EXAMPLES,
+            bank_left_out: Vec::new(),
         }
     }
 

@@ -48,6 +48,7 @@ pub const BANK_FILES: &[(&str, &str)] = bank_files![
     "heldout-9.yaml",
     "heldout-10.yaml",
     "heldout-11.yaml",
+    "heldout-12.yaml",
     "dev-11.yaml",
     "dev-12.yaml",
     "dev-13.yaml",
@@ -93,6 +94,18 @@ impl ExampleBank {
                 .collect();
             ExampleBank::new(&entries)
         })
+    }
+
+    /// Returns the embedded bank without some of its files (names of [`BANK_FILES`]): the
+    /// bank as it was before they joined, to replay requests recorded then.
+    pub fn embedded_without(left_out: &[String]) -> ExampleBank {
+        let entries: Vec<CorpusEntry> = BANK_FILES
+            .iter()
+            .filter(|(name, _)| !left_out.iter().any(|l| l == name))
+            .filter_map(|(_, text)| corpus::parse(text).ok())
+            .flatten()
+            .collect();
+        ExampleBank::new(&entries)
     }
 
     /// Builds a bank from corpus entries; entries whose refusal code has no reason to
@@ -339,6 +352,38 @@ mod tests {
                 .map(|x| x.sentence.as_str())
                 .collect();
             assert_eq!(a, b, "{}", e.sentence);
+        }
+    }
+
+    #[test]
+    fn a_bank_without_a_file_never_answers_from_it() {
+        let left_out = vec!["heldout-12.yaml".to_string()];
+        let bank = ExampleBank::embedded_without(&left_out);
+        let set = BANK_FILES
+            .iter()
+            .find(|(n, _)| *n == "heldout-12.yaml")
+            .map(|(_, t)| *t);
+        let entries = corpus::parse(set.unwrap_or("[]")).unwrap_or_default();
+        assert!(!entries.is_empty());
+        assert_eq!(bank.len() + entries.len(), ExampleBank::embedded().len());
+        // Sentences of the set that no other file has (a short one may be in two sets).
+        let elsewhere: Vec<String> = BANK_FILES
+            .iter()
+            .filter(|(n, _)| *n != "heldout-12.yaml")
+            .filter_map(|(_, t)| corpus::parse(t).ok())
+            .flatten()
+            .map(|e| e.sentence.trim().to_string())
+            .collect();
+        let own: Vec<&str> = entries
+            .iter()
+            .map(|e| e.sentence.trim())
+            .filter(|s| !elsewhere.iter().any(|x| x == s))
+            .collect();
+        for e in entries.iter().step_by(5) {
+            assert!(bank
+                .nearest(&e.sentence, 3)
+                .iter()
+                .all(|x| !own.contains(&x.sentence.as_str())));
         }
     }
 

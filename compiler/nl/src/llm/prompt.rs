@@ -37,6 +37,15 @@ impl Message {
     }
 }
 
+/// Where the retrieved examples come from.
+#[derive(Debug, Clone)]
+enum Bank {
+    /// The embedded bank, built once per process.
+    Embedded,
+    /// The embedded bank without some of its files.
+    Without(std::sync::Arc<ExampleBank>),
+}
+
 /// What the model is asked to answer with.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Style {
@@ -180,14 +189,17 @@ pub struct Prompt {
     style: Style,
     /// How many retrieved examples each request carries.
     retrieved: usize,
+    /// The bank they come from: the embedded one, or one without some of its files.
+    bank: Bank,
     /// The rule-text answers need the ontology to render unknown objects.
     ontology: Ontology,
 }
 
 impl Prompt {
     /// Builds the prompt for an ontology and an answer style, with `retrieved` examples
-    /// of the embedded bank after the fixed ones (0: the fixed prompt alone).
-    pub fn new(ontology: &Ontology, style: Style, retrieved: usize) -> Self {
+    /// of the embedded bank after the fixed ones (0: the fixed prompt alone), leaving out
+    /// the bank files named in `left_out`.
+    pub fn new(ontology: &Ontology, style: Style, retrieved: usize, left_out: &[String]) -> Self {
         let system = system_text(ontology, style);
         let shots = EXAMPLES
             .iter()
@@ -196,11 +208,17 @@ impl Prompt {
                 shot(e.sentence, &rules, e.refusal, ontology, style)
             })
             .collect();
+        let bank = if left_out.is_empty() || retrieved == 0 {
+            Bank::Embedded
+        } else {
+            Bank::Without(std::sync::Arc::new(ExampleBank::embedded_without(left_out)))
+        };
         Self {
             system,
             shots,
             style,
             retrieved,
+            bank,
             ontology: ontology.clone(),
         }
     }
@@ -214,7 +232,11 @@ impl Prompt {
     pub fn messages(&self, sentence: &str) -> Vec<Message> {
         let mut out = vec![Message::new("system", self.system.clone())];
         out.extend(self.shots.iter().cloned());
-        for e in ExampleBank::embedded().nearest(sentence, self.retrieved) {
+        let bank = match &self.bank {
+            Bank::Embedded => ExampleBank::embedded(),
+            Bank::Without(bank) => bank,
+        };
+        for e in bank.nearest(sentence, self.retrieved) {
             out.extend(shot(&e.sentence, &e.rules, e.refusal, &self.ontology, self.style));
         }
         out.push(Message::new("user", user_text(sentence)));
@@ -396,7 +418,7 @@ mod tests {
 
     #[test]
     fn json_prompts_say_json_and_end_with_the_instruction() {
-        let p = Prompt::new(&Ontology::embedded(), Style::Json, 0);
+        let p = Prompt::new(&Ontology::embedded(), Style::Json, 0, &[]);
         let m = p.messages("Avoid the grass.");
         assert!(m.first().is_some_and(|s| s.content.contains("JSON")));
         assert!(m
@@ -411,8 +433,8 @@ mod tests {
 
     #[test]
     fn retrieved_examples_follow_the_fixed_prefix() {
-        let fixed = Prompt::new(&Ontology::embedded(), Style::Json, 0).messages("Please stay off the lawn.");
-        let m = Prompt::new(&Ontology::embedded(), Style::Json, 2).messages("Please stay off the lawn.");
+        let fixed = Prompt::new(&Ontology::embedded(), Style::Json, 0, &[]).messages("Please stay off the lawn.");
+        let m = Prompt::new(&Ontology::embedded(), Style::Json, 2, &[]).messages("Please stay off the lawn.");
         assert_eq!(m.len(), fixed.len() + 4);
         assert_eq!(
             m[..fixed.len() - 1],
@@ -446,7 +468,7 @@ mod tests {
 
     #[test]
     fn rule_text_shots_use_the_rule_language() {
-        let p = Prompt::new(&Ontology::embedded(), Style::RuleText, 0);
+        let p = Prompt::new(&Ontology::embedded(), Style::RuleText, 0, &[]);
         let m = p.messages("x");
         let answers: Vec<&str> = m
             .iter()

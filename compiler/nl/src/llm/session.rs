@@ -42,7 +42,12 @@ impl<'a> Session<'a> {
         backend.breaker = Breaker::new(backend.config.breaker_threshold);
         let file_end = backend.config.file_deadline.map(|d| Instant::now() + d);
         Session {
-            prompt: Prompt::new(&ctx.ontology, style, backend.config.examples),
+            prompt: Prompt::new(
+                &ctx.ontology,
+                style,
+                backend.config.examples,
+                &backend.config.bank_left_out,
+            ),
             backend,
             ctx,
             grammar,
