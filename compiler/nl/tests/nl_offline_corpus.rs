@@ -195,3 +195,10 @@ fn twelfth_heldout_batch_accuracy_is_reported() {
     // end first ran on them; the first run's figures are the README's.
     heldout_set(12, "twelfth", 200);
 }
+
+#[test]
+fn thirteenth_heldout_batch_accuracy_is_reported() {
+    // 187 instructions by an author who did not see the parser, committed before any back
+    // end first ran on them; the first run's figures are the README's.
+    heldout_set(13, "thirteenth", 180);
+}
