@@ -1,7 +1,8 @@
-//! The three back ends side by side on the fourth and the sixth to twelfth held-out sets
+//! The three back ends side by side on the fourth and the sixth to thirteenth held-out sets
 //! (`tests/corpus/heldout-4.yaml`, 172 instructions, `heldout-6.yaml`, 89,
 //! `heldout-7.yaml`, 174, `heldout-8.yaml`, 164, `heldout-9.yaml`, 167,
-//! `heldout-10.yaml`, 210, `heldout-11.yaml`, 202, and `heldout-12.yaml`, 217, the last six
+//! `heldout-10.yaml`, 210, `heldout-11.yaml`, 202, `heldout-12.yaml`, 217, and
+//! `heldout-13.yaml`, 187, the last seven
 //! by authors who did not see the parser, written in the style
 //! of a warehouse operator, a campus visitor and a hospital porter, each committed
 //! before any parser ran on it): the offline parser, the LLM
@@ -9,7 +10,7 @@
 //! combined mode (the offline parser, then the LLM for the sentences it cannot read).
 //!
 //! The LLM's exchanges were recorded once, on the set's first run, into
-//! `tests/fixtures/llm/heldout-4/`, `heldout-6/` to `heldout-12/` (`llm_live.rs` with
+//! `tests/fixtures/llm/heldout-4/`, `heldout-6/` to `heldout-13/` (`llm_live.rs` with
 //! `NORMC_LLM_RECORD`; up to set 11 with the fixed prompt alone, from set 12 with the
 //! retrieved examples, see [`recorded_examples`]); here they are
 //! replayed (`Mode::Replay`), so the figures are reproduced without a server. A request
@@ -179,4 +180,9 @@ fn heldout_11_offline_llm_and_combined() {
 #[test]
 fn heldout_12_offline_llm_and_combined() {
     snapshot(12);
+}
+
+#[test]
+fn heldout_13_offline_llm_and_combined() {
+    snapshot(13);
 }
