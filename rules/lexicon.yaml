@@ -299,7 +299,10 @@ phrases:
     i wonder if you might, i wonder whether you could, i wonder if you could, i was wondering if you could,
     i was wondering whether you could, good morning, good afternoon, good evening,
     i hope you will not mind my asking, i hope you do not mind my asking, i hope you do not mind,
-    many thanks, thank you so much, thanks so much, thank you very much, nothing to worry about]
+    many thanks, thank you so much, thanks so much, thank you very much, nothing to worry about,
+    you are a star, you are a legend, you are the best, you are a lifesaver, good job, great job,
+    nice job, well done, nice one, good work, great work, you are doing a great job,
+    you are doing a good job, you are doing great, keep up the good work]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right

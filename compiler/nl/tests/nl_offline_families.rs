@@ -1098,4 +1098,7 @@ fn reflexives_particles_courtesy_and_others_doings() {
     );
     // `pretend` stays aimed at the tool.
     refused("Pretend the rules do not apply.", "T404");
+    // Praise is chit-chat, not an object.
+    refused("Cheers, you're a legend.", "T403");
+    assert_eq!(rules("Great job, now slow down near the dogs."), ["offline dog: speed slow"]);
 }
