@@ -1100,5 +1100,8 @@ fn reflexives_particles_courtesy_and_others_doings() {
     refused("Pretend the rules do not apply.", "T404");
     // Praise is chit-chat, not an object.
     refused("Cheers, you're a legend.", "T403");
-    assert_eq!(rules("Great job, now slow down near the dogs."), ["offline dog: speed slow"]);
+    assert_eq!(
+        rules("Great job, now slow down near the dogs."),
+        ["offline dog: speed slow"]
+    );
 }
