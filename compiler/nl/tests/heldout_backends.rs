@@ -56,25 +56,24 @@ fn replayed_llm(set: &str) -> LlmBackend {
 /// Returns the bank files that joined the example bank after a set's requests were
 /// recorded: the held-out sets from that one on (a set joins after its first run).
 fn joined_bank_after(set: &str) -> Vec<String> {
-    let number: u32 = set.rsplit('-').next().and_then(|n| n.parse().ok()).unwrap_or(0);
+    let number = set_number(set);
     nl::llm::examples::BANK_FILES
         .iter()
-        .map(|(name, _)| *name)
-        .filter(|name| {
-            name.strip_prefix("heldout-")
-                .and_then(|n| n.strip_suffix(".yaml"))
-                .and_then(|n| n.parse::<u32>().ok())
-                .is_some_and(|n| n >= number)
-        })
-        .map(str::to_string)
+        .filter_map(|(name, _)| name.strip_suffix(".yaml"))
+        .filter(|name| name.starts_with("heldout-") && set_number(name) >= number)
+        .map(|name| format!("{name}.yaml"))
         .collect()
+}
+
+/// Returns the number of a held-out set named `heldout-N` (0 for `heldout`).
+fn set_number(set: &str) -> u32 {
+    set.rsplit('-').next().and_then(|n| n.parse().ok()).unwrap_or(0)
 }
 
 /// Returns how many retrieved examples a set's requests carried when they were
 /// recorded: none before set 12 (the fixed prompt alone), the default from then on.
 fn recorded_examples(set: &str) -> usize {
-    let number: u32 = set.rsplit('-').next().and_then(|n| n.parse().ok()).unwrap_or(0);
-    if number < 12 {
+    if set_number(set) < 12 {
         0
     } else {
         nl::llm::examples::DEFAULT_EXAMPLES

@@ -72,6 +72,8 @@ pub struct Example {
 pub struct ExampleBank {
     examples: Vec<Example>,
     vectors: Vec<Vector>,
+    /// Each example's terms joined, to know the instruction itself when it is asked.
+    folded: Vec<String>,
     idf: HashMap<String, f64>,
 }
 
@@ -86,26 +88,13 @@ impl ExampleBank {
     /// load is left out (the corpus tests check that every one loads).
     pub fn embedded() -> &'static ExampleBank {
         static BANK: OnceLock<ExampleBank> = OnceLock::new();
-        BANK.get_or_init(|| {
-            let entries: Vec<CorpusEntry> = BANK_FILES
-                .iter()
-                .filter_map(|(_, text)| corpus::parse(text).ok())
-                .flatten()
-                .collect();
-            ExampleBank::new(&entries)
-        })
+        BANK.get_or_init(|| ExampleBank::embedded_without(&[]))
     }
 
     /// Returns the embedded bank without some of its files (names of [`BANK_FILES`]): the
     /// bank as it was before they joined, to replay requests recorded then.
     pub fn embedded_without(left_out: &[String]) -> ExampleBank {
-        let entries: Vec<CorpusEntry> = BANK_FILES
-            .iter()
-            .filter(|(name, _)| !left_out.iter().any(|l| l == name))
-            .filter_map(|(_, text)| corpus::parse(text).ok())
-            .flatten()
-            .collect();
-        ExampleBank::new(&entries)
+        ExampleBank::new(&bank_entries(left_out))
     }
 
     /// Builds a bank from corpus entries; entries whose refusal code has no reason to
@@ -128,7 +117,13 @@ impl ExampleBank {
             .map(|(term, count)| (term.to_string(), (1.0 + n / count as f64).ln()))
             .collect();
         let vectors = terms.iter().map(|t| vector(t, &idf)).collect();
-        ExampleBank { examples, vectors, idf }
+        let folded = terms.iter().map(|t| t.join(" ")).collect();
+        ExampleBank {
+            examples,
+            vectors,
+            folded,
+            idf,
+        }
     }
 
     /// Returns how many examples the bank holds.
@@ -148,14 +143,17 @@ impl ExampleBank {
         if k == 0 {
             return Vec::new();
         }
-        let query = vector(&terms(sentence), &self.idf);
-        let folded = fold_sentence(sentence);
+        let asked = terms(sentence);
+        let query = vector(&asked, &self.idf);
+        let itself = asked.join(" ");
         let mut scored: Vec<(f64, usize)> = self
             .vectors
             .iter()
+            .zip(&self.folded)
             .enumerate()
-            .map(|(i, v)| (query.dot(v), i))
-            .filter(|&(score, i)| score > 0.0 && fold_sentence(&self.examples[i].sentence) != folded)
+            .map(|(i, (v, folded))| (query.dot(v), i, folded))
+            .filter(|&(score, _, folded)| score > 0.0 && *folded != itself)
+            .map(|(score, i, _)| (score, i))
             .collect();
         scored.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
         scored.truncate(k);
@@ -275,10 +273,15 @@ fn vector(terms: &[String], idf: &HashMap<String, f64>) -> Vector {
     Vector(weights)
 }
 
-/// Returns a sentence with case, spacing and punctuation folded away, to find an
-/// example that is the instruction itself.
-fn fold_sentence(sentence: &str) -> String {
-    terms(sentence).join(" ")
+/// Returns the entries of the bank files, but for those named in `left_out`. A file that
+/// does not load is left out too (a test checks that every one loads).
+fn bank_entries(left_out: &[String]) -> Vec<CorpusEntry> {
+    BANK_FILES
+        .iter()
+        .filter(|(name, _)| !left_out.iter().any(|l| l == name))
+        .filter_map(|(_, text)| corpus::parse(text).ok())
+        .flatten()
+        .collect()
 }
 
 #[cfg(test)]
@@ -334,11 +337,7 @@ mod tests {
     fn two_banks_built_alike_answer_alike() {
         // Each hash map has its own random order; the scores must not depend on it, or a
         // recorded request would not be asked again the same way.
-        let entries: Vec<CorpusEntry> = BANK_FILES
-            .iter()
-            .filter_map(|(_, text)| corpus::parse(text).ok())
-            .flatten()
-            .collect();
+        let entries = bank_entries(&[]);
         let (one, two) = (ExampleBank::new(&entries), ExampleBank::new(&entries));
         for e in entries.iter().step_by(7) {
             let a: Vec<&str> = one
@@ -367,11 +366,8 @@ mod tests {
         assert!(!entries.is_empty());
         assert_eq!(bank.len() + entries.len(), ExampleBank::embedded().len());
         // Sentences of the set that no other file has (a short one may be in two sets).
-        let elsewhere: Vec<String> = BANK_FILES
-            .iter()
-            .filter(|(n, _)| *n != "heldout-12.yaml")
-            .filter_map(|(_, t)| corpus::parse(t).ok())
-            .flatten()
+        let elsewhere: Vec<String> = bank_entries(&left_out)
+            .into_iter()
             .map(|e| e.sentence.trim().to_string())
             .collect();
         let own: Vec<&str> = entries
