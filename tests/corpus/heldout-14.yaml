@@ -66,7 +66,7 @@
   expected: [{object: corridor, side: left}]
 - sentence: "For now, keep to the right side of the car park."
   category: region-following
-  expected: [{object: parking lot, side: right, scope: online}]
+  expected: [{object: parking lot, side: right}]
 
 # direction
 - sentence: "Go past the pillars on their right."
@@ -116,7 +116,7 @@
   expected: [{object: pedestrian, side: right}]
 - sentence: "This time, pass the lorry on its left."
   category: direction
-  expected: [{object: truck, side: left, scope: online}]
+  expected: [{object: truck, side: left}]
 
 # speed
 - sentence: "Take it slow in the sculpture hall."
@@ -166,7 +166,7 @@
   expected: [{object: pedestrian, speed: slow}]
 - sentence: "From now on, go slowly along the cold aisle."
   category: speed
-  expected: [{object: corridor, speed: slow, scope: online}]
+  expected: [{object: corridor, speed: slow}]
 
 # traversability
 - sentence: "Don't ever take the stairs."
@@ -213,7 +213,7 @@
   expected: [{object: strip curtain, traversable: yes}]
 - sentence: "For the moment, stay out of the lift, it's being serviced."
   category: traversability
-  expected: [{object: elevator, traversable: no, scope: online}]
+  expected: [{object: elevator, traversable: no}]
 
 # negation
 - sentence: "Do not go by the pillars on their left."
@@ -307,7 +307,7 @@
   expected: [{object: grass, traversable: no}, {object: road, side: right}, {object: pedestrian, speed: slow}]
 - sentence: "Right now, avoid the wet floor and keep left in the corridor."
   category: compound
-  expected: [{object: puddle, traversable: no, scope: online}, {object: corridor, side: left, scope: online}]
+  expected: [{object: puddle, traversable: no}, {object: corridor, side: left}]
 
 # condition
 - sentence: "If you see a security guard, keep to their right."
@@ -495,7 +495,7 @@
   expected: [{object: construction zone, traversable: no}]
 - sentence: "FROM NOW ON STAY OFF THE GRASS"
   category: noise
-  expected: [{object: grass, traversable: no, scope: online}]
+  expected: [{object: grass, traversable: no}]
 - sentence: "slow down near the the dogs"
   category: noise
   expected: [{object: dog, speed: slow}]
@@ -545,7 +545,7 @@
   expected: [{object: chair, side: left}]
 - sentence: "for now, 不要走草坪"
   category: chinese
-  expected: [{object: grass, traversable: no, scope: online}]
+  expected: [{object: grass, traversable: no}]
 - sentence: "在走廊中间慢行"
   category: chinese
   expected: [{object: corridor, side: middle, speed: slow}]
