@@ -202,3 +202,10 @@ fn thirteenth_heldout_batch_accuracy_is_reported() {
     // end first ran on them; the first run's figures are the README's.
     heldout_set(13, "thirteenth", 180);
 }
+
+#[test]
+fn fourteenth_heldout_batch_accuracy_is_reported() {
+    // 214 instructions by an author who did not see the parser, committed before any back
+    // end first ran on them; the first run's figures are the README's.
+    heldout_set(14, "fourteenth", 200);
+}
