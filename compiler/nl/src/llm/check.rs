@@ -10,6 +10,7 @@
 //! to the model, and is refused when the repair rounds do not fix it (M518).
 
 use super::answer::{Answer, RawRule};
+use super::ground::grounded;
 use super::{codes, render};
 use crate::Tuple;
 use compiler::compile::compile;
@@ -28,6 +29,8 @@ pub enum Verdict {
         tuples: Vec<Tuple>,
         /// The rule text that was compiled.
         text: String,
+        /// What [`grounded`] corrected in the model's rules, one line each (M523).
+        corrections: Vec<String>,
     },
     /// The model declined.
     Refused(String),
@@ -57,8 +60,40 @@ impl Verdict {
 /// Judges an answer to `sentence` in `scope`: the checker's verdict, then the sentence check.
 pub fn judge(answer: &Answer, sentence: &str, scope: Scope, ctx: &Context) -> Verdict {
     match judge_answer(answer, sentence, scope, ctx) {
-        Verdict::Accepted { tuples, text } => check_sentence(tuples, text, sentence, &ctx.ontology),
+        Verdict::Accepted { tuples, text, .. } => {
+            let (grounded, corrections) = grounded(tuples.clone(), sentence, &ctx.ontology);
+            let verdict = if corrections.is_empty() {
+                check_sentence(tuples, text, sentence, &ctx.ontology)
+            } else {
+                recompiled(grounded, sentence, scope, ctx)
+                    .unwrap_or_else(|| check_sentence(tuples, text, sentence, &ctx.ontology))
+            };
+            match verdict {
+                Verdict::Accepted { tuples, text, .. } => Verdict::Accepted {
+                    tuples,
+                    text,
+                    corrections,
+                },
+                other => other,
+            }
+        }
         other => other,
+    }
+}
+
+/// Compiles corrected rules again and checks them against the sentence; `None` when the
+/// checker no longer accepts them (the answer is then judged as the model gave it).
+fn recompiled(tuples: Vec<Tuple>, sentence: &str, scope: Scope, ctx: &Context) -> Option<Verdict> {
+    let text = render::tuple_lines(&tuples, sentence);
+    match finish(
+        compile(&Source::new("<model answer>", text.clone()), ctx),
+        text,
+        scope,
+        tuples,
+        ctx,
+    ) {
+        Verdict::Accepted { tuples, text, .. } => Some(check_sentence(tuples, text, sentence, &ctx.ontology)),
+        _ => None,
     }
 }
 
@@ -169,7 +204,11 @@ fn finish(compilation: Compilation, text: String, scope: Scope, tuples: Vec<Tupl
             .iter()
             .map(|r| render::tuple_of_checked(r, scope, &ctx.ontology))
             .collect();
-        return Verdict::Accepted { tuples, text };
+        return Verdict::Accepted {
+            tuples,
+            text,
+            corrections: Vec::new(),
+        };
     }
     let mut lines: Vec<String> = errors.iter().map(|d| describe(d, &compilation.source)).collect();
     if lines.is_empty() {
@@ -223,7 +262,11 @@ fn check_sentence(tuples: Vec<Tuple>, text: String, sentence: &str, ontology: &O
         diagnostics.push(d);
     }
     if problems.is_empty() {
-        return Verdict::Accepted { tuples, text };
+        return Verdict::Accepted {
+            tuples,
+            text,
+            corrections: Vec::new(),
+        };
     }
     Verdict::Problems {
         text: Some(text),

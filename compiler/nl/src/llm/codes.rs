@@ -50,6 +50,9 @@ pub const BREAKER: &str = "M520";
 pub const CACHE_CORRUPT: &str = "M521";
 /// The server redirected to another origin, which normc does not follow.
 pub const REDIRECT: &str = "M522";
+/// The checker dropped a side or speed the instruction does not state, or read a side
+/// after `your` in the object's frame (a warning).
+pub const CORRECTED: &str = "M523";
 
 /// Creates an error that points at no source text (configuration problems).
 pub fn global(code: &'static str, message: impl Into<String>) -> Diagnostic {

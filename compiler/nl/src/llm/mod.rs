@@ -13,6 +13,7 @@ pub mod codes;
 pub mod config;
 pub mod examples;
 pub mod gbnf;
+pub mod ground;
 pub mod prompt;
 pub mod render;
 pub mod request;

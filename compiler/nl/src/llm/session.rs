@@ -112,7 +112,9 @@ impl<'a> Session<'a> {
             }
             trace.repair_rounds = round;
             match verdict {
-                Verdict::Accepted { tuples, .. } => return accepted(ins, tuples),
+                Verdict::Accepted {
+                    tuples, corrections, ..
+                } => return accepted(ins, tuples, &corrections),
                 Verdict::Refused(_) if round < rounds && !challenged && !named.is_empty() => {
                     challenged = true;
                     sent_back = Some("was a refusal, which went back to the model once".into());
@@ -643,11 +645,20 @@ fn clean_diagnostic(redactor: &Redactor, mut d: Diagnostic) -> Diagnostic {
     d
 }
 
-fn accepted(ins: &Instruction, rules: Vec<Tuple>) -> SentenceResult {
+fn accepted(ins: &Instruction, rules: Vec<Tuple>, corrections: &[String]) -> SentenceResult {
+    let corrected = |c: &String| {
+        Diagnostic::warning(
+            codes::CORRECTED,
+            "corrected the model's rule",
+            ins.span,
+            "the instruction says otherwise",
+        )
+        .with_help(c.clone())
+    };
     SentenceResult {
         instruction: ins.clone(),
         rules,
-        diagnostics: Vec::new(),
+        diagnostics: corrections.iter().map(corrected).collect(),
     }
 }
 

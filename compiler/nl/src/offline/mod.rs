@@ -53,6 +53,82 @@ pub(crate) fn singular(word: &str) -> String {
     embedded_lexicon().singular(word)
 }
 
+/// One clause of a sentence, split where the offline parser splits clauses, with the
+/// kinds of value it states.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) struct ClauseCues {
+    /// The clause's bytes in the sentence.
+    pub range: std::ops::Range<usize>,
+    /// Whether it has a side word (`left`, `靠右`).
+    pub side: bool,
+    /// Whether it has a speed word or idiom (`slowly`, `take it easy`, `floor it`).
+    pub speed: bool,
+    /// Whether it has any word that carries or shapes a value (a side, a speed, `avoid`,
+    /// `through`, `use`, `off limits`).
+    pub cue: bool,
+    /// Whether it is negated: a negation (`don't`, `never`), or `avoid` before a motion
+    /// (`avoid passing`).
+    pub negated: bool,
+    /// Whether it goes around something (`avoid`, `bypass`, `stay off`).
+    pub avoid: bool,
+    /// Whether a side in it names a part (`the left side of`, `the right edge`).
+    pub side_part: bool,
+    /// Whether it states traversability or use (`through`, `passable`, `use`, `cross`).
+    pub uses: bool,
+    /// Whether it has a word the lexicon does not know (a new object's name, a misspelling).
+    pub unknown: bool,
+}
+
+/// Where a sentence states sides and speeds, read with the embedded lexicon, for the LLM
+/// back end's check that each value of the model's rules is stated.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) struct Cues {
+    /// The clauses, in order.
+    pub clauses: Vec<ClauseCues>,
+    /// Each side right after `your` (`keep the bins on your left`): where `your` starts,
+    /// and the side.
+    pub ego_sides: Vec<(usize, vocab::Side)>,
+}
+
+/// Reads where a sentence states sides and speeds (see [`Cues`]).
+pub(crate) fn cues(sentence: &str) -> Cues {
+    use lexicon::Kind;
+    let lex = embedded_lexicon();
+    let units = lex.units(&tokens::tokenize(sentence, lex));
+    let mut clauses = Vec::new();
+    for clause in units.split(|u| matches!(u.kind, Kind::Sep(_))) {
+        let (Some(first), Some(last)) = (clause.first(), clause.last()) else {
+            continue;
+        };
+        let pairs = || clause.windows(2).filter_map(|w| w.first().zip(w.get(1)));
+        clauses.push(ClauseCues {
+            range: first.start..last.end,
+            side: clause.iter().any(|u| matches!(u.kind, Kind::Side(_))),
+            speed: clause.iter().any(|u| matches!(u.kind, Kind::Speed(_))),
+            cue: clause.iter().any(|u| u.kind.is_cue()),
+            negated: clause.iter().any(|u| u.kind == Kind::Neg)
+                || pairs().any(|(a, b)| a.kind == Kind::Avoid && b.kind == Kind::Motion),
+            avoid: clause.iter().any(|u| u.kind == Kind::Avoid),
+            side_part: pairs().any(|(a, b)| matches!(a.kind, Kind::Side(_)) && b.kind == Kind::Part),
+            uses: clause
+                .iter()
+                .any(|u| matches!(u.kind, Kind::Trav(_) | Kind::Use | Kind::Follow)),
+            unknown: clause.iter().any(|u| u.kind == Kind::Unknown),
+        });
+    }
+    let ego_sides = units
+        .windows(2)
+        .filter_map(|pair| match pair {
+            [your, side] if your.kind == Kind::Det && your.text == "your" => match side.kind {
+                Kind::Side(side) => Some((your.start, side)),
+                _ => None,
+            },
+            _ => None,
+        })
+        .collect();
+    Cues { clauses, ego_sides }
+}
+
 /// The deterministic offline back end.
 #[derive(Debug, Clone)]
 pub struct OfflineParser {

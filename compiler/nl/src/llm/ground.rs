@@ -1,0 +1,553 @@
+//! Holding each value of the model's rules to the words of the sentence, after the
+//! checker accepted them.
+//!
+//! A small model spreads values: it answers `pass the forklifts on the left` with a
+//! `speed slow` nobody asked for, gives both rules of `keep right in the corridor and
+//! slow down near the patients` the speed of the second clause, and reads `keep the bins
+//! on your right` as `side right` although the bins being on the robot's right means the
+//! robot passes them on their left (meaning convention 1). The corrections, each from
+//! where the sentence states values as the offline parser's lexicon reads them
+//! ([`crate::offline::cues`]):
+//! - **unstated**: a side (a speed) when the sentence has no side (speed) word at all is
+//!   dropped;
+//! - **another clause's**: in an answer with several rules, a side (a speed) of a rule
+//!   whose object's clauses state some value but not this one is dropped when every
+//!   clause that does state it names another rule's object and not this one;
+//! - **going around on a side**: a side with `traversable no` is read as convention 3
+//!   reads it: negated (`don't pass the truck on the left`) the other side, going around
+//!   (`avoid the puddle on the left`) the side alone, a side part of a region avoided
+//!   (`avoid the right side of the street`) the other part;
+//! - **staying on a region**: a region's side that is the rule's only value, in a
+//!   sentence with no side word, is `traversable yes` (convention 4: `stay on the tarmac`);
+//! - **unstated use**: a `traversable yes` beside another value, in clauses with no
+//!   traversability word or use, is dropped (convention 4: `crawl along the dock`);
+//! - **ego frame**: a side right after `your` is where the object named last before it
+//!   is; a rule for that object (not a region: a region's side is the part the robot keeps
+//!   to) with the very side is flipped.
+//!
+//! A correction never empties a rule (a rule keeps its only value), adds a value only
+//! in place of one (staying on a region), and the corrected rules are compiled again by the same checker. Each is reported (M523).
+
+use super::check::off_sentence;
+use crate::offline::{cues, ClauseCues, Cues};
+use crate::Tuple;
+use compiler::ontology::Ontology;
+use vocab::{Kind, Side};
+
+/// A value the correction is about.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Field {
+    Side,
+    Speed,
+}
+
+impl Field {
+    fn name(self) -> &'static str {
+        match self {
+            Field::Side => "side",
+            Field::Speed => "speed",
+        }
+    }
+
+    fn stated_in(self, clause: &ClauseCues) -> bool {
+        match self {
+            Field::Side => clause.side,
+            Field::Speed => clause.speed,
+        }
+    }
+
+    fn is_set(self, tuple: &Tuple) -> bool {
+        match self {
+            Field::Side => tuple.side.is_some(),
+            Field::Speed => tuple.speed.is_some(),
+        }
+    }
+
+    fn clear(self, tuple: &mut Tuple) {
+        match self {
+            Field::Side => tuple.side = None,
+            Field::Speed => tuple.speed = None,
+        }
+    }
+}
+
+/// Returns the rules with values the sentence does not state dropped and ego-frame sides
+/// flipped, and one line per correction (see the module documentation).
+pub fn grounded(mut tuples: Vec<Tuple>, sentence: &str, ontology: &Ontology) -> (Vec<Tuple>, Vec<String>) {
+    let cues = cues(sentence);
+    let mut notes = Vec::new();
+    for field in [Field::Side, Field::Speed] {
+        let stated = cues.clauses.iter().any(|c| field.stated_in(c));
+        for k in 0..tuples.len() {
+            let why = if stated {
+                other_clauses(field, k, &tuples, &cues, sentence, ontology)
+            } else {
+                Some("the instruction says nothing of it")
+            };
+            let Some(why) = why else { continue };
+            if let Some(tuple) = tuples.get_mut(k).filter(|t| field.is_set(t) && keeps_a_value(field, t)) {
+                notes.push(format!(
+                    "dropped the model's {} for {}: {why}",
+                    field.name(),
+                    name(tuple)
+                ));
+                field.clear(tuple);
+            }
+        }
+    }
+    for tuple in &mut tuples {
+        let own = tuple
+            .object
+            .clone()
+            .map(|o| own_clauses(&o, &cues, sentence, ontology))
+            .unwrap_or_default();
+        let side_stated = cues.clauses.iter().any(|c| c.side);
+        notes.extend(region_used(tuple, &own, side_stated, ontology));
+        notes.extend(unstated_use(tuple, &own));
+    }
+    let mut ego: Vec<Option<Side>> = vec![None; tuples.len()];
+    for &(at, side) in &cues.ego_sides {
+        if let Some(slot) = named_last_before(at, &tuples, sentence, ontology).and_then(|k| ego.get_mut(k)) {
+            *slot = Some(side);
+        }
+    }
+    for (tuple, ego) in tuples.iter_mut().zip(ego.iter_mut()) {
+        if let Some(note) = around_on_a_side(tuple, *ego, &cues, sentence, ontology) {
+            notes.push(note);
+            *ego = None;
+        }
+    }
+    for (tuple, ego) in tuples.iter_mut().zip(ego) {
+        let Some(side) = ego else { continue };
+        if tuple.side == Some(side) && !is_region(tuple, ontology) && !negated(tuple, &cues, sentence, ontology) {
+            if let Some(other) = opposite(side) {
+                notes.push(format!(
+                    "took the model's `side {side}` for {} as the side the robot passes on: `your {side}` is where the object is, so the robot passes it on its {other}",
+                    name(tuple)
+                ));
+                tuple.side = Some(other);
+            }
+        }
+    }
+    (tuples, notes)
+}
+
+/// Why rule `k`'s value of `field` belongs to another clause, if it does.
+fn other_clauses(
+    field: Field,
+    k: usize,
+    tuples: &[Tuple],
+    cues: &Cues,
+    sentence: &str,
+    ontology: &Ontology,
+) -> Option<&'static str> {
+    let object = tuples.get(k)?.object.as_deref()?;
+    if tuples.len() < 2 {
+        return None;
+    }
+    let text = |c: &ClauseCues| sentence.get(c.range.clone()).unwrap_or("");
+    let names = |c: &ClauseCues, o: &str| off_sentence(Some(o), text(c), ontology).is_none();
+    let own = own_clauses(object, cues, sentence, ontology);
+    let says_something = own.iter().any(|c| c.cue);
+    if !says_something || own.iter().any(|c| field.stated_in(c)) {
+        return None;
+    }
+    let others = tuples
+        .iter()
+        .enumerate()
+        .filter(|(j, _)| *j != k)
+        .filter_map(|(_, t)| t.object.as_deref())
+        .filter(|o| *o != object)
+        .collect::<Vec<_>>();
+    let elsewhere = cues
+        .clauses
+        .iter()
+        .filter(|c| field.stated_in(c))
+        .all(|c| !names(c, object) && others.iter().any(|o| names(c, o)));
+    elsewhere.then_some("the instruction gives it in a clause about another object")
+}
+
+/// Reads a rule with a side and `traversable no` as convention 3 does: negated (`don't
+/// pass the truck on the left`, `avoid passing it on the left`) the robot passes on the
+/// other side; going around on a side (`avoid the puddle on the left`, `bypass the cones
+/// from the right`) gives only the side; avoiding a side of a region (`avoid the right side
+/// of the street`) keeps to the other part. Negated, a side after `your` is the side the
+/// robot passes on (`don't keep the trolleys on your right`: `side right`). Returns what
+/// was corrected.
+fn around_on_a_side(
+    tuple: &mut Tuple,
+    ego: Option<Side>,
+    cues: &Cues,
+    sentence: &str,
+    ontology: &Ontology,
+) -> Option<String> {
+    let side = tuple.side?;
+    let other = opposite(side)?;
+    if tuple.traversable != Some(vocab::Traversable::No) {
+        return None;
+    }
+    let object = tuple.object.clone()?;
+    let own = own_clauses(&object, cues, sentence, ontology);
+    let (negated, avoid, part) = (
+        own.iter().any(|c| c.negated),
+        own.iter().any(|c| c.avoid),
+        own.iter().any(|c| c.side_part),
+    );
+    let why = if let Some(ego) = ego.filter(|_| negated) {
+        tuple.side = Some(ego);
+        format!("not keeping it on your {ego} passes it on its {ego}")
+    } else if negated {
+        tuple.side = Some(other);
+        format!("not on the {side} is on the {other}")
+    } else if avoid && part {
+        tuple.side = Some(other);
+        format!("keeping off its {side} part keeps to its {other}")
+    } else if avoid {
+        format!("going around on the {side} gives only the side")
+    } else {
+        return None;
+    };
+    tuple.traversable = None;
+    Some(format!(
+        "took the model's `side {side}` and `traversable no` for `{object}` as `side {}`: {why}",
+        tuple.side.unwrap_or(side)
+    ))
+}
+
+/// Reads a region's side that is the rule's only value, in a sentence with no side word,
+/// as staying on the region (convention 4): `stay on the tarmac` answered with `road: side
+/// right` is `road: traversable yes`. Not when the clause is negated or goes around.
+fn region_used(tuple: &mut Tuple, own: &[&ClauseCues], side_stated: bool, ontology: &Ontology) -> Option<String> {
+    let side = tuple.side?;
+    let only = tuple.speed.is_none() && tuple.traversable.is_none();
+    let plain = !own.is_empty() && own.iter().all(|c| !c.negated && !c.avoid);
+    if side_stated || !only || !plain || !is_region(tuple, ontology) {
+        return None;
+    }
+    tuple.side = None;
+    tuple.traversable = Some(vocab::Traversable::Yes);
+    Some(format!(
+        "took the model's `side {side}` for {} as `traversable yes`: the instruction names no side, and staying on a region uses it",
+        name(tuple)
+    ))
+}
+
+/// Drops a `traversable yes` the sentence does not state when it says something else of
+/// the object (convention 4: `crawl along the loading dock` gives only the speed); a
+/// traversability word or a use (`through`, `passable`, `use`, `follow`) states it, and a
+/// word the lexicon does not know may (`thrugh`).
+fn unstated_use(tuple: &mut Tuple, own: &[&ClauseCues]) -> Option<String> {
+    let other_value = tuple.side.is_some() || tuple.speed.is_some();
+    let stated = own.iter().any(|c| c.uses || c.unknown);
+    if tuple.traversable != Some(vocab::Traversable::Yes) || !other_value || own.is_empty() || stated {
+        return None;
+    }
+    tuple.traversable = None;
+    Some(format!(
+        "dropped the model's `traversable yes` for {}: the instruction does not say it may be crossed, and says something else of it",
+        name(tuple)
+    ))
+}
+
+/// The clauses that name `object`.
+fn own_clauses<'c>(object: &str, cues: &'c Cues, sentence: &str, ontology: &Ontology) -> Vec<&'c ClauseCues> {
+    let names = |c: &ClauseCues| {
+        sentence
+            .get(c.range.clone())
+            .is_some_and(|t| off_sentence(Some(object), t, ontology).is_none())
+    };
+    cues.clauses.iter().filter(|c| names(c)).collect()
+}
+
+/// Whether a clause that names the rule's object is negated.
+fn negated(tuple: &Tuple, cues: &Cues, sentence: &str, ontology: &Ontology) -> bool {
+    let Some(object) = tuple.object.as_deref() else {
+        return false;
+    };
+    own_clauses(object, cues, sentence, ontology).iter().any(|c| c.negated)
+}
+
+/// Whether the rule keeps a value when `field` is dropped.
+fn keeps_a_value(field: Field, tuple: &Tuple) -> bool {
+    let others = match field {
+        Field::Side => tuple.speed.is_some(),
+        Field::Speed => tuple.side.is_some(),
+    };
+    others || tuple.traversable.is_some()
+}
+
+/// The rule whose object the sentence names last before byte `at` (none on a tie).
+fn named_last_before(at: usize, tuples: &[Tuple], sentence: &str, ontology: &Ontology) -> Option<usize> {
+    let before = sentence.get(..at)?;
+    let starts: Vec<usize> = word_starts(before);
+    let last_mention = |object: &str| {
+        starts
+            .iter()
+            .rev()
+            .find(|&&s| {
+                before
+                    .get(s..)
+                    .is_some_and(|t| off_sentence(Some(object), t, ontology).is_none())
+            })
+            .copied()
+    };
+    let mut best: Option<(usize, usize)> = None;
+    let mut tie = false;
+    for (k, tuple) in tuples.iter().enumerate() {
+        let Some(start) = tuple.object.as_deref().and_then(last_mention) else {
+            continue;
+        };
+        match best {
+            Some((_, s)) if s == start => tie = true,
+            Some((_, s)) if s > start => {}
+            _ => {
+                best = Some((k, start));
+                tie = false;
+            }
+        }
+    }
+    best.filter(|_| !tie).map(|(k, _)| k)
+}
+
+/// Byte offsets where words start (a letter or digit after anything else).
+fn word_starts(text: &str) -> Vec<usize> {
+    let mut out = Vec::new();
+    let mut prev_word = false;
+    for (i, c) in text.char_indices() {
+        let word = c.is_alphanumeric();
+        if word && (!prev_word || !c.is_ascii()) {
+            out.push(i);
+        }
+        prev_word = word;
+    }
+    out
+}
+
+fn is_region(tuple: &Tuple, ontology: &Ontology) -> bool {
+    let known = tuple.object.as_deref().and_then(|o| ontology.class(o)).map(|c| c.kind);
+    known.or(tuple.kind) == Some(Kind::Region)
+}
+
+fn opposite(side: Side) -> Option<Side> {
+    match side {
+        Side::Left => Some(Side::Right),
+        Side::Right => Some(Side::Left),
+        Side::Middle => None,
+    }
+}
+
+fn name(tuple: &Tuple) -> String {
+    match &tuple.object {
+        Some(object) => format!("`{object}`"),
+        None => "the robot".to_string(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use vocab::{Scope, Speed, Traversable};
+
+    fn rule(object: &str, side: Option<Side>, speed: Option<Speed>) -> Tuple {
+        Tuple {
+            object: Some(object.to_string()),
+            side,
+            speed,
+            traversable: None,
+            scope: Scope::Offline,
+            kind: None,
+        }
+    }
+
+    fn ground(sentence: &str, tuples: Vec<Tuple>) -> Vec<Tuple> {
+        grounded(tuples, sentence, &Ontology::embedded()).0
+    }
+
+    #[test]
+    fn a_speed_the_sentence_never_states_is_dropped() {
+        let got = ground(
+            "Pass the forklifts on the left.",
+            vec![rule("forklift", Some(Side::Left), Some(Speed::Slow))],
+        );
+        assert_eq!(got, vec![rule("forklift", Some(Side::Left), None)]);
+        let kept = ground(
+            "Pass the forklifts on the left, gently.",
+            vec![rule("forklift", Some(Side::Left), Some(Speed::Slow))],
+        );
+        assert_eq!(kept, vec![rule("forklift", Some(Side::Left), Some(Speed::Slow))]);
+    }
+
+    #[test]
+    fn a_rule_keeps_its_only_value() {
+        let only = vec![rule("bench", None, Some(Speed::Slow))];
+        assert_eq!(ground("Mind the bench.", only.clone()), only);
+        let only = vec![rule("bench", Some(Side::Right), None)];
+        assert_eq!(ground("Pass the bench.", only.clone()), only);
+    }
+
+    #[test]
+    fn a_value_of_another_clause_is_dropped() {
+        let got = ground(
+            "Keep right in the corridor and slow down near the patients.",
+            vec![
+                rule("corridor", Some(Side::Right), Some(Speed::Slow)),
+                rule("pedestrian", None, Some(Speed::Slow)),
+            ],
+        );
+        assert_eq!(
+            got,
+            vec![
+                rule("corridor", Some(Side::Right), None),
+                rule("pedestrian", None, Some(Speed::Slow)),
+            ]
+        );
+    }
+
+    #[test]
+    fn a_value_stays_when_its_clause_names_the_object_or_no_object() {
+        let both = vec![
+            rule("corridor", Some(Side::Right), Some(Speed::Slow)),
+            rule("pedestrian", None, Some(Speed::Slow)),
+        ];
+        let sentence = "Keep right and go slowly in the corridor, and slow down near the patients.";
+        assert_eq!(ground(sentence, both.clone()), both);
+        let pronoun = vec![
+            rule("cyclist", Some(Side::Right), Some(Speed::Slow)),
+            rule("pallet", None, Some(Speed::Slow)),
+        ];
+        let sentence = "When you see cyclists, keep them on your left and go slowly past the pallets.";
+        assert_eq!(ground(sentence, pronoun.clone()), pronoun);
+    }
+
+    #[test]
+    fn a_side_after_your_is_where_the_object_is() {
+        let got = ground(
+            "Keep the bollards on your right.",
+            vec![rule("pole", Some(Side::Right), None)],
+        );
+        assert_eq!(got, vec![rule("pole", Some(Side::Left), None)]);
+        let got = ground(
+            "Pass the shelf so that it stays on your left.",
+            vec![rule("shelf", Some(Side::Left), None)],
+        );
+        assert_eq!(got, vec![rule("shelf", Some(Side::Right), None)]);
+        let right_already = vec![rule("bed", Some(Side::Right), None)];
+        assert_eq!(
+            ground("Keep the beds on your left.", right_already.clone()),
+            right_already
+        );
+    }
+
+    #[test]
+    fn the_ego_side_flips_only_the_object_named_last_and_never_a_region() {
+        let got = ground(
+            "Pass the car on the right and keep the bins on your right.",
+            vec![
+                rule("car", Some(Side::Right), None),
+                rule("trash can", Some(Side::Right), None),
+            ],
+        );
+        assert_eq!(
+            got,
+            vec![
+                rule("car", Some(Side::Right), None),
+                rule("trash can", Some(Side::Left), None)
+            ]
+        );
+        let region = vec![rule("road", Some(Side::Right), None)];
+        assert_eq!(ground("On the road, keep to your right.", region.clone()), region);
+    }
+
+    fn avoided(object: &str, side: Side) -> Tuple {
+        Tuple {
+            traversable: Some(Traversable::No),
+            ..rule(object, Some(side), None)
+        }
+    }
+
+    #[test]
+    fn a_negated_side_is_the_other_side() {
+        let got = ground(
+            "Don't pass the lorry on the right.",
+            vec![avoided("truck", Side::Right)],
+        );
+        assert_eq!(got, vec![rule("truck", Some(Side::Left), None)]);
+        let got = ground("Avoid passing the beds on the left.", vec![avoided("bed", Side::Left)]);
+        assert_eq!(got, vec![rule("bed", Some(Side::Right), None)]);
+        let got = ground(
+            "Please don't keep to the left on the ramp.",
+            vec![avoided("ramp", Side::Left)],
+        );
+        assert_eq!(got, vec![rule("ramp", Some(Side::Right), None)]);
+        let kept = vec![rule("cart", Some(Side::Right), None)];
+        assert_eq!(ground("Don't keep the trolleys on your right.", kept.clone()), kept);
+        for model in [Side::Left, Side::Right] {
+            let got = ground("Don't keep the trolleys on your right.", vec![avoided("cart", model)]);
+            assert_eq!(got, vec![rule("cart", Some(Side::Right), None)]);
+        }
+    }
+
+    #[test]
+    fn going_around_on_a_side_gives_only_the_side() {
+        let got = ground("Avoid the puddle on the left.", vec![avoided("puddle", Side::Left)]);
+        assert_eq!(got, vec![rule("puddle", Some(Side::Left), None)]);
+        let got = ground("Bypass the trees from the right.", vec![avoided("tree", Side::Right)]);
+        assert_eq!(got, vec![rule("tree", Some(Side::Right), None)]);
+        let got = ground(
+            "Avoid the right side of the street.",
+            vec![avoided("road", Side::Right)],
+        );
+        assert_eq!(got, vec![rule("road", Some(Side::Left), None)]);
+        let unchanged = vec![avoided("fence", Side::Left)];
+        assert_eq!(
+            ground("The fence on the left is off limits.", unchanged.clone()),
+            unchanged
+        );
+    }
+
+    fn trav(object: &str, side: Option<Side>, speed: Option<Speed>, yes: bool) -> Tuple {
+        Tuple {
+            traversable: Some(if yes { Traversable::Yes } else { Traversable::No }),
+            ..rule(object, side, speed)
+        }
+    }
+
+    #[test]
+    fn a_side_with_no_side_word_on_a_region_is_staying_on_it() {
+        let got = ground("Stay on the tarmac.", vec![rule("road", Some(Side::Right), None)]);
+        assert_eq!(got, vec![trav("road", None, None, true)]);
+        let object = vec![rule("bench", Some(Side::Right), None)];
+        assert_eq!(ground("Pass the bench.", object.clone()), object);
+        let negated = vec![rule("road", Some(Side::Right), None)];
+        assert_eq!(ground("Don't go on the road.", negated.clone()), negated);
+    }
+
+    #[test]
+    fn an_unstated_use_beside_another_value_is_dropped() {
+        let got = ground(
+            "Crawl along the loading dock.",
+            vec![trav("loading bay", None, Some(Speed::Slow), true)],
+        );
+        assert_eq!(got, vec![rule("loading bay", None, Some(Speed::Slow))]);
+        let through = vec![trav("parking lot", None, Some(Speed::Slow), true)];
+        assert_eq!(ground("Drive slowly through the car park.", through.clone()), through);
+        let only = vec![trav("sidewalk", None, None, true)];
+        assert_eq!(ground("Stay on the footpath.", only.clone()), only);
+    }
+
+    #[test]
+    fn notes_say_what_was_corrected() {
+        let (_, notes) = grounded(
+            vec![Tuple {
+                traversable: Some(Traversable::No),
+                ..rule("puddle", None, Some(Speed::Slow))
+            }],
+            "Avoid the puddles.",
+            &Ontology::embedded(),
+        );
+        assert_eq!(
+            notes,
+            ["dropped the model's speed for `puddle`: the instruction says nothing of it"]
+        );
+    }
+}
