@@ -49,6 +49,7 @@ pub const BANK_FILES: &[(&str, &str)] = bank_files![
     "heldout-10.yaml",
     "heldout-11.yaml",
     "heldout-12.yaml",
+    "heldout-13.yaml",
     "dev-11.yaml",
     "dev-12.yaml",
     "dev-13.yaml",
