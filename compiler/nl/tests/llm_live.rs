@@ -12,7 +12,8 @@
 //! scored by `nl::corpus` as the offline parser is (a refusal matches when no rule is
 //! given and an error is reported). `NORMC_LLM_RECORD=DIR` also records every exchange
 //! there; `NORMC_LLM_STRIDE=n` keeps every n-th case (starting at `NORMC_LLM_OFFSET`) and
-//! `NORMC_LLM_LIMIT=n` the first n (for slow machines).
+//! `NORMC_LLM_LIMIT=n` the first n (for slow machines). `NORMC_LLM_EXAMPLES=n` sets the
+//! retrieved examples and `NORMC_LLM_BANK_LEFT_OUT=a.yaml,b.yaml` leaves bank files out.
 
 use compiler::model::{Context, Options};
 use compiler::ontology::Ontology;
@@ -56,6 +57,16 @@ fn backend(url: &str, rounds: u32) -> LlmBackend {
     config.record_dir = std::env::var("NORMC_LLM_RECORD").ok().map(PathBuf::from);
     config.grammar = std::env::var("NORMC_LLM_TEST_GRAMMAR").is_ok_and(|v| v == "1");
     config.examples = env_number("NORMC_LLM_EXAMPLES", config.examples);
+    // NORMC_LLM_BANK_LEFT_OUT=dev-15.yaml,... leaves bank files out (a development sample
+    // drawn from a bank file is then not answered from its own file's neighbours).
+    config.bank_left_out = std::env::var("NORMC_LLM_BANK_LEFT_OUT")
+        .map(|v| {
+            v.split(',')
+                .map(|f| f.trim().to_string())
+                .filter(|f| !f.is_empty())
+                .collect()
+        })
+        .unwrap_or_default();
     LlmBackend::new(config).unwrap()
 }
 

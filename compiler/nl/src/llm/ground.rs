@@ -21,6 +21,12 @@
 //!   sentence with no side word, is `traversable yes` (convention 4: `stay on the tarmac`);
 //! - **unstated use**: a `traversable yes` beside another value, in clauses with no
 //!   traversability word or use, is dropped (convention 4: `crawl along the dock`);
+//! - **stated speed**: a speed other than the one every speed word of the object's
+//!   clauses gives (`walking pace` is slow) becomes that one, unless a clause is negated;
+//! - **going around**: a lone rule's `traversable yes` for a sentence whose only such
+//!   words go around (`if there's a spill, go around it`) is `no`;
+//! - **one rule per object**: rules for the same object that do not conflict merge
+//!   (convention 7);
 //! - **ego frame**: a side right after `your` is where the object named last before it
 //!   is; a rule for that object (not a region: a region's side is the part the robot keeps
 //!   to) with the very side is flipped.
@@ -104,7 +110,12 @@ pub fn grounded(mut tuples: Vec<Tuple>, sentence: &str, ontology: &Ontology) -> 
         let side_stated = cues.clauses.iter().any(|c| c.side);
         notes.extend(region_used(tuple, &own, side_stated, ontology));
         notes.extend(unstated_use(tuple, &own));
+        notes.extend(stated_speed(tuple, &own));
     }
+    if let [tuple] = tuples.as_mut_slice() {
+        notes.extend(gone_around(tuple, &cues));
+    }
+    notes.extend(merged(&mut tuples));
     let mut ego: Vec<Option<Side>> = vec![None; tuples.len()];
     for &(at, side) in &cues.ego_sides {
         if let Some(slot) = named_last_before(at, &tuples, sentence, ontology).and_then(|k| ego.get_mut(k)) {
@@ -247,6 +258,74 @@ fn unstated_use(tuple: &mut Tuple, own: &[&ClauseCues]) -> Option<String> {
         "dropped the model's `traversable yes` for {}: the instruction does not say it may be crossed, and says something else of it",
         name(tuple)
     ))
+}
+
+/// Gives a rule the speed its object's clauses state when the model gave another: every
+/// speed word there agrees (`walking pace` is slow, `pick up the pace` fast, by the
+/// lexicon) and no clause is negated.
+fn stated_speed(tuple: &mut Tuple, own: &[&ClauseCues]) -> Option<String> {
+    let given = tuple.speed?;
+    let stated: Vec<vocab::Speed> = own.iter().filter(|c| c.speed).filter_map(|c| c.speed_value).collect();
+    let first = *stated.first()?;
+    let agree = stated.iter().all(|s| *s == first) && own.iter().filter(|c| c.speed).count() == stated.len();
+    if !agree || first == given || own.iter().any(|c| c.negated) {
+        return None;
+    }
+    tuple.speed = Some(first);
+    Some(format!(
+        "took the model's `speed {given}` for {} as `speed {first}`: that is what the instruction's speed words say",
+        name(tuple)
+    ))
+}
+
+/// A lone rule's `traversable yes` for a sentence whose only traversability words go
+/// around (`if there's a spill, go around it`, `绕开`) and that is not negated is `no`:
+/// going around is never going through.
+fn gone_around(tuple: &mut Tuple, cues: &Cues) -> Option<String> {
+    let around = cues.clauses.iter().any(|c| c.avoid);
+    let through = cues.clauses.iter().any(|c| c.uses || c.negated || c.unknown);
+    if tuple.traversable != Some(vocab::Traversable::Yes) || !around || through {
+        return None;
+    }
+    tuple.traversable = Some(vocab::Traversable::No);
+    Some(format!(
+        "took the model's `traversable yes` for {} as `traversable no`: the instruction says to go around it",
+        name(tuple)
+    ))
+}
+
+/// Merges rules for the same object whose values do not conflict (convention 7: one rule
+/// per object), the first one's place kept.
+fn merged(tuples: &mut Vec<Tuple>) -> Option<String> {
+    let mut out: Vec<Tuple> = Vec::with_capacity(tuples.len());
+    let mut merged_any = false;
+    for tuple in tuples.drain(..) {
+        let same = out
+            .iter_mut()
+            .find(|t| t.object == tuple.object && t.scope == tuple.scope);
+        match same {
+            Some(t)
+                if fits(t.side, tuple.side) && fits(t.speed, tuple.speed) && fits(t.traversable, tuple.traversable) =>
+            {
+                t.side = t.side.or(tuple.side);
+                t.speed = t.speed.or(tuple.speed);
+                t.traversable = t.traversable.or(tuple.traversable);
+                t.kind = t.kind.or(tuple.kind);
+                merged_any = true;
+            }
+            _ => out.push(tuple),
+        }
+    }
+    *tuples = out;
+    merged_any.then(|| "merged the model's rules for the same object into one".to_string())
+}
+
+/// Whether two optional values can merge (equal, or one missing).
+fn fits<T: PartialEq>(a: Option<T>, b: Option<T>) -> bool {
+    match (a, b) {
+        (Some(a), Some(b)) => a == b,
+        _ => true,
+    }
 }
 
 /// The clauses that name `object`.
@@ -533,6 +612,51 @@ mod tests {
         assert_eq!(ground("Drive slowly through the car park.", through.clone()), through);
         let only = vec![trav("sidewalk", None, None, true)];
         assert_eq!(ground("Stay on the footpath.", only.clone()), only);
+    }
+
+    #[test]
+    fn a_speed_the_words_state_otherwise_is_theirs() {
+        let got = ground(
+            "Keep to a walking pace around the patients.",
+            vec![rule("pedestrian", None, Some(Speed::Normal))],
+        );
+        assert_eq!(got, vec![rule("pedestrian", None, Some(Speed::Slow))]);
+        let negated = vec![rule("ramp", None, Some(Speed::Fast))];
+        assert_eq!(ground("Don't go slow on the ramp.", negated.clone()), negated);
+    }
+
+    #[test]
+    fn going_around_is_never_going_through() {
+        let got = ground(
+            "If there's a spill, go around it.",
+            vec![trav("puddle", None, None, true)],
+        );
+        assert_eq!(got, vec![trav("puddle", None, None, false)]);
+        let through = vec![trav("curtain", None, None, true)];
+        assert_eq!(
+            ground("Go around the bins and through the curtain.", through.clone()),
+            through
+        );
+    }
+
+    #[test]
+    fn rules_for_one_object_merge_when_they_agree() {
+        let got = ground(
+            "Use the zebra crossing and slow down on it.",
+            vec![
+                trav("crosswalk", None, None, true),
+                rule("crosswalk", None, Some(Speed::Slow)),
+            ],
+        );
+        assert_eq!(got, vec![trav("crosswalk", None, Some(Speed::Slow), true)]);
+        let conflict = vec![
+            rule("crosswalk", None, Some(Speed::Fast)),
+            rule("crosswalk", None, Some(Speed::Slow)),
+        ];
+        assert_eq!(
+            ground("Cross fast, then slowly, on the crosswalk.", conflict.clone()),
+            conflict
+        );
     }
 
     #[test]

@@ -63,6 +63,8 @@ pub(crate) struct ClauseCues {
     pub side: bool,
     /// Whether it has a speed word or idiom (`slowly`, `take it easy`, `floor it`).
     pub speed: bool,
+    /// The speed all its speed words give, when they agree.
+    pub speed_value: Option<vocab::Speed>,
     /// Whether it has any word that carries or shapes a value (a side, a speed, `avoid`,
     /// `through`, `use`, `off limits`).
     pub cue: bool,
@@ -105,6 +107,7 @@ pub(crate) fn cues(sentence: &str) -> Cues {
             range: first.start..last.end,
             side: clause.iter().any(|u| matches!(u.kind, Kind::Side(_))),
             speed: clause.iter().any(|u| matches!(u.kind, Kind::Speed(_))),
+            speed_value: agreed_speed(clause),
             cue: clause.iter().any(|u| u.kind.is_cue()),
             negated: clause.iter().any(|u| u.kind == Kind::Neg)
                 || pairs().any(|(a, b)| a.kind == Kind::Avoid && b.kind == Kind::Motion),
@@ -127,6 +130,16 @@ pub(crate) fn cues(sentence: &str) -> Cues {
         })
         .collect();
     Cues { clauses, ego_sides }
+}
+
+/// The speed every speed word of a clause gives, if they agree.
+fn agreed_speed(clause: &[lexicon::Unit]) -> Option<vocab::Speed> {
+    let mut speeds = clause.iter().filter_map(|u| match u.kind {
+        lexicon::Kind::Speed(speed) => Some(speed),
+        _ => None,
+    });
+    let first = speeds.next()?;
+    speeds.all(|s| s == first).then_some(first)
 }
 
 /// The deterministic offline back end.
