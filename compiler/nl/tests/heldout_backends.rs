@@ -185,3 +185,8 @@ fn heldout_12_offline_llm_and_combined() {
 fn heldout_13_offline_llm_and_combined() {
     snapshot(13);
 }
+
+#[test]
+fn heldout_14_offline_llm_and_combined() {
+    snapshot(14);
+}
