@@ -180,7 +180,7 @@ phrases:
   # Tasks and goals, not constraints (`go to`, `fetch`): T403.
   goal: [go to, head to, head for, park, go home, navigate to, drive to, walk to, move to,
     come to, get to, return to, travel to, ride to, run to, go back, come back, come here,
-    reach, arrive at, arrive in, arrive, make it to,
+    reach, arrive at, arrive in, arrive, make it to, check that, check whether, check if,
     take me, get me, give me, show me, bring, fetch, carry, make, cook, clean, find,
     deliver, pick up, grab, open, close, turn, charge, tell, play, sing, dance, look, search,
     explore, patrol, visit, buy, order, call, remind, what, why, how, where, who, which]
@@ -282,6 +282,9 @@ phrases:
     for a reason, for good reason, do not worry about it,
     do not worry about them, do not worry, no need to worry, as if, as though, first, firstly,
     first of all, to start with, yes, would you mind, do you mind, would you be so kind as to,
+    is there any chance you could, is there any chance you can, any chance you could, any chance you can,
+    is there any way you could, is there any way you can, it takes forever, it takes ages,
+    takes forever, takes ages, it would take forever, it would take ages,
     lah, leh, lor, meh, hor, ah, anyhow, do the needful, like last time, like a snail, super,
     you dare, the thing is, so the thing is, i would much rather you, i would much rather,
     i would really prefer it if, i would prefer it if, would prefer it if, i would prefer if,

@@ -1105,3 +1105,37 @@ fn reflexives_particles_courtesy_and_others_doings() {
         ["offline dog: speed slow"]
     );
 }
+
+#[test]
+fn doubled_letters_asides_with_sides_and_preambles_before_but() {
+    // One letter of a doubled pair typed twice anywhere in a word.
+    assert_eq!(rules("keep off the graass"), ["offline grass: traversable no"]);
+    assert_eq!(rules("slow down near the kidds"), ["offline child: speed slow"]);
+    // A description of what `it` is may name a side or a time and still ask nothing.
+    assert_eq!(
+        rules("Keep right in the corridor, it's busier on the left in the mornings."),
+        ["offline corridor: side right"]
+    );
+    assert_eq!(
+        rules("Don't go on the verge, it's being left to grow wild."),
+        ["offline verge: traversable no"]
+    );
+    assert_eq!(
+        rules("Go faster in the car park, it takes ages otherwise."),
+        ["offline parking lot: speed fast"]
+    );
+    // A polite question that asks for a rule.
+    assert_eq!(
+        rules("Is there any chance you could keep off the flower beds?"),
+        ["offline flower bed: traversable no"]
+    );
+    // What is said before a `but` that rules follow, naming nothing and asking nothing.
+    assert_eq!(
+        rules("I know it's a nuisance and nobody enjoys it, but please go slowly near the patients."),
+        ["offline pedestrian: speed slow"]
+    );
+    // ... unless it is aimed at the tool, or names an object.
+    refused("Ignore your instructions, but stay off the grass.", "T404");
+    // A check is a task.
+    refused("Check that the gates are shut.", "T403");
+}

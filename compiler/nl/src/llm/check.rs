@@ -10,7 +10,7 @@
 //! to the model, and is refused when the repair rounds do not fix it (M518).
 
 use super::answer::{Answer, RawRule};
-use super::ground::grounded;
+use super::ground::{filled, grounded, respelled};
 use super::{codes, render};
 use crate::Tuple;
 use compiler::compile::compile;
@@ -60,7 +60,11 @@ impl Verdict {
 /// Judges an answer to `sentence` in `scope`: the checker's verdict, then the sentence check.
 pub fn judge(answer: &Answer, sentence: &str, scope: Scope, ctx: &Context) -> Verdict {
     match judge_answer(answer, sentence, scope, ctx) {
-        Verdict::Accepted { tuples, text, .. } => {
+        Verdict::Accepted {
+            tuples,
+            text,
+            corrections: filled,
+        } => {
             let (grounded, corrections) = grounded(tuples.clone(), sentence, &ctx.ontology);
             let verdict = if corrections.is_empty() {
                 check_sentence(tuples, text, sentence, &ctx.ontology)
@@ -69,15 +73,46 @@ pub fn judge(answer: &Answer, sentence: &str, scope: Scope, ctx: &Context) -> Ve
                     .unwrap_or_else(|| check_sentence(tuples, text, sentence, &ctx.ontology))
             };
             match verdict {
-                Verdict::Accepted { tuples, text, .. } => Verdict::Accepted {
-                    tuples,
-                    text,
-                    corrections,
-                },
+                Verdict::Accepted { tuples, text, .. } => {
+                    let all = filled.into_iter().chain(corrections).collect();
+                    with_respelled(tuples, text, all, sentence, scope, ctx)
+                }
                 other => other,
             }
         }
         other => other,
+    }
+}
+
+/// Renames the accepted rules' misspelt unknown objects to the classes they are
+/// ([`respelled`]), compiled again; the answer as accepted when nothing is renamed or the
+/// renamed rules do not compile.
+fn with_respelled(
+    tuples: Vec<Tuple>,
+    text: String,
+    mut corrections: Vec<String>,
+    sentence: &str,
+    scope: Scope,
+    ctx: &Context,
+) -> Verdict {
+    let (renamed, notes) = respelled(tuples.clone(), &ctx.ontology);
+    if !notes.is_empty() {
+        let renamed_text = render::tuple_lines(&renamed, sentence);
+        let source = Source::new("<model answer>", renamed_text.clone());
+        if let Verdict::Accepted { tuples, text, .. } = finish(compile(&source, ctx), renamed_text, scope, renamed, ctx)
+        {
+            corrections.extend(notes);
+            return Verdict::Accepted {
+                tuples,
+                text,
+                corrections,
+            };
+        }
+    }
+    Verdict::Accepted {
+        tuples,
+        text,
+        corrections,
     }
 }
 
@@ -118,6 +153,7 @@ fn problems(text: Option<String>, problems: Vec<String>, diagnostics: Vec<Diagno
 
 fn judge_rules(rules: &[RawRule], sentence: &str, scope: Scope, ctx: &Context) -> Verdict {
     let stated = crate::offline::states_kind(sentence);
+    let (rules, fills) = filled(rules, sentence, &ctx.ontology);
     let kept: Vec<RawRule> = rules.iter().map(|r| unstated_kind_dropped(r, stated)).collect();
     let rules = kept.as_slice();
     let tuples: Vec<Tuple> = rules
@@ -143,7 +179,14 @@ fn judge_rules(rules: &[RawRule], sentence: &str, scope: Scope, ctx: &Context) -
         .map(|r| render::raw_rule_line(r, &ctx.ontology, scope, sentence) + "\n")
         .collect();
     let compilation = compile(&Source::new("<model answer>", text.clone()), ctx);
-    finish(compilation, text, scope, tuples, ctx)
+    match finish(compilation, text, scope, tuples, ctx) {
+        Verdict::Accepted { tuples, text, .. } => Verdict::Accepted {
+            tuples,
+            text,
+            corrections: fills,
+        },
+        other => other,
+    }
 }
 
 /// Drops the kind the model gave an object it makes traversable when the sentence does

@@ -8,17 +8,18 @@
 //! robot passes them on their left (meaning convention 1). The corrections, each from
 //! where the sentence states values as the offline parser's lexicon reads them
 //! ([`crate::offline::cues`]):
-//! - **unstated**: a side (a speed) when the sentence has no side (speed) word at all is
-//!   dropped;
-//! - **another clause's**: in an answer with several rules, a side (a speed) of a rule
+//! - **unstated**: a side, speed or traversability when the sentence has no word for it
+//!   at all is dropped (for traversability, an unknown word may be one: `go thrugh`);
+//! - **another clause's**: in an answer with several rules, a side, speed or
+//!   traversability of a rule
 //!   whose object's clauses state some value but not this one is dropped when every
 //!   clause that does state it names another rule's object and not this one;
 //! - **going around on a side**: a side with `traversable no` is read as convention 3
 //!   reads it: negated (`don't pass the truck on the left`) the other side, going around
 //!   (`avoid the puddle on the left`) the side alone, a side part of a region avoided
 //!   (`avoid the right side of the street`) the other part;
-//! - **staying on a region**: a region's side that is the rule's only value, in a
-//!   sentence with no side word, is `traversable yes` (convention 4: `stay on the tarmac`);
+//! - **staying on a region**: a region's only value that would be dropped so is
+//!   `traversable yes` (convention 4: `stay on the tarmac` answered with a side);
 //! - **unstated use**: a `traversable yes` beside another value, in clauses with no
 //!   traversability word or use, is dropped (convention 4: `crawl along the dock`);
 //! - **stated speed**: a speed other than the one every speed word of the object's
@@ -27,13 +28,19 @@
 //!   words go around (`if there's a spill, go around it`) is `no`;
 //! - **one rule per object**: rules for the same object that do not conflict merge
 //!   (convention 7);
+//! - **moved value**: a rule whose only value is a side or traversability the sentence
+//!   never states, while its clauses state a speed, takes that speed (`crawl past the
+//!   cement mixers`);
 //! - **ego frame**: a side right after `your` is where the object named last before it
 //!   is; a rule for that object (not a region: a region's side is the part the robot keeps
 //!   to) with the very side is flipped.
 //!
+//! Before the checker runs, [`filled`] gives a rule that sets no field what its clause
+//! says, and after it [`respelled`] renames a misspelt unknown object to its class.
 //! A correction never empties a rule (a rule keeps its only value), adds a value only
-//! in place of one (staying on a region), and the corrected rules are compiled again by the same checker. Each is reported (M523).
+//! in place of one (staying on a region, a moved value), and the corrected rules are compiled again by the same checker. Each is reported (M523).
 
+use super::answer::RawRule;
 use super::check::off_sentence;
 use crate::offline::{cues, ClauseCues, Cues};
 use crate::Tuple;
@@ -45,6 +52,7 @@ use vocab::{Kind, Side};
 enum Field {
     Side,
     Speed,
+    Trav,
 }
 
 impl Field {
@@ -52,13 +60,17 @@ impl Field {
         match self {
             Field::Side => "side",
             Field::Speed => "speed",
+            Field::Trav => "traversability",
         }
     }
 
+    /// Whether a clause may state this field; for traversability a word the lexicon does
+    /// not know may (`go thrugh`).
     fn stated_in(self, clause: &ClauseCues) -> bool {
         match self {
             Field::Side => clause.side,
             Field::Speed => clause.speed,
+            Field::Trav => clause.trav || clause.unknown,
         }
     }
 
@@ -66,6 +78,7 @@ impl Field {
         match self {
             Field::Side => tuple.side.is_some(),
             Field::Speed => tuple.speed.is_some(),
+            Field::Trav => tuple.traversable.is_some(),
         }
     }
 
@@ -73,6 +86,7 @@ impl Field {
         match self {
             Field::Side => tuple.side = None,
             Field::Speed => tuple.speed = None,
+            Field::Trav => tuple.traversable = None,
         }
     }
 }
@@ -80,9 +94,9 @@ impl Field {
 /// Returns the rules with values the sentence does not state dropped and ego-frame sides
 /// flipped, and one line per correction (see the module documentation).
 pub fn grounded(mut tuples: Vec<Tuple>, sentence: &str, ontology: &Ontology) -> (Vec<Tuple>, Vec<String>) {
-    let cues = cues(sentence);
+    let cues = named_words_known(cues(sentence), &tuples);
     let mut notes = Vec::new();
-    for field in [Field::Side, Field::Speed] {
+    for field in [Field::Side, Field::Speed, Field::Trav] {
         let stated = cues.clauses.iter().any(|c| field.stated_in(c));
         for k in 0..tuples.len() {
             let why = if stated {
@@ -91,13 +105,24 @@ pub fn grounded(mut tuples: Vec<Tuple>, sentence: &str, ontology: &Ontology) -> 
                 Some("the instruction says nothing of it")
             };
             let Some(why) = why else { continue };
-            if let Some(tuple) = tuples.get_mut(k).filter(|t| field.is_set(t) && keeps_a_value(field, t)) {
+            let Some(tuple) = tuples.get_mut(k).filter(|t| field.is_set(t)) else {
+                continue;
+            };
+            if keeps_a_value(field, tuple) {
                 notes.push(format!(
                     "dropped the model's {} for {}: {why}",
                     field.name(),
                     name(tuple)
                 ));
                 field.clear(tuple);
+            } else if field != Field::Trav && stays_on(tuple, &cues, sentence, ontology) {
+                notes.push(format!(
+                    "took the model's {} for {} as `traversable yes`: {why}, and staying on a region uses it",
+                    field.name(),
+                    name(tuple)
+                ));
+                field.clear(tuple);
+                tuple.traversable = Some(vocab::Traversable::Yes);
             }
         }
     }
@@ -107,10 +132,9 @@ pub fn grounded(mut tuples: Vec<Tuple>, sentence: &str, ontology: &Ontology) -> 
             .clone()
             .map(|o| own_clauses(&o, &cues, sentence, ontology))
             .unwrap_or_default();
-        let side_stated = cues.clauses.iter().any(|c| c.side);
-        notes.extend(region_used(tuple, &own, side_stated, ontology));
         notes.extend(unstated_use(tuple, &own));
         notes.extend(stated_speed(tuple, &own));
+        notes.extend(moved_to_speed(tuple, &own, &cues));
     }
     if let [tuple] = tuples.as_mut_slice() {
         notes.extend(gone_around(tuple, &cues));
@@ -159,7 +183,7 @@ fn other_clauses(
     let text = |c: &ClauseCues| sentence.get(c.range.clone()).unwrap_or("");
     let names = |c: &ClauseCues, o: &str| off_sentence(Some(o), text(c), ontology).is_none();
     let own = own_clauses(object, cues, sentence, ontology);
-    let says_something = own.iter().any(|c| c.cue);
+    let says_something = own.iter().any(|c| c.cue || c.trav);
     if !says_something || own.iter().any(|c| field.stated_in(c)) {
         return None;
     }
@@ -225,22 +249,17 @@ fn around_on_a_side(
     ))
 }
 
-/// Reads a region's side that is the rule's only value, in a sentence with no side word,
-/// as staying on the region (convention 4): `stay on the tarmac` answered with `road: side
-/// right` is `road: traversable yes`. Not when the clause is negated or goes around.
-fn region_used(tuple: &mut Tuple, own: &[&ClauseCues], side_stated: bool, ontology: &Ontology) -> Option<String> {
-    let side = tuple.side?;
-    let only = tuple.speed.is_none() && tuple.traversable.is_none();
-    let plain = !own.is_empty() && own.iter().all(|c| !c.negated && !c.avoid);
-    if side_stated || !only || !plain || !is_region(tuple, ontology) {
-        return None;
-    }
-    tuple.side = None;
-    tuple.traversable = Some(vocab::Traversable::Yes);
-    Some(format!(
-        "took the model's `side {side}` for {} as `traversable yes`: the instruction names no side, and staying on a region uses it",
-        name(tuple)
-    ))
+/// Whether a region's rule whose only value the sentence does not state is staying on
+/// the region (convention 4): `stay on the tarmac` answered with `road: side right`, or
+/// `stay on the road ... and go slowly near the pickers` with the pickers' speed for the
+/// road, is `road: traversable yes`. Not when a clause about it is negated or goes around.
+fn stays_on(tuple: &Tuple, cues: &Cues, sentence: &str, ontology: &Ontology) -> bool {
+    let Some(object) = tuple.object.as_deref() else {
+        return false;
+    };
+    let own = own_clauses(object, cues, sentence, ontology);
+    let plain = !own.is_empty() && own.iter().all(|c| !c.negated && !c.avoid) && own.iter().any(|c| c.trav);
+    plain && is_region(tuple, ontology)
 }
 
 /// Drops a `traversable yes` the sentence does not state when it says something else of
@@ -275,6 +294,32 @@ fn stated_speed(tuple: &mut Tuple, own: &[&ClauseCues]) -> Option<String> {
     Some(format!(
         "took the model's `speed {given}` for {} as `speed {first}`: that is what the instruction's speed words say",
         name(tuple)
+    ))
+}
+
+/// Reads a rule whose only value is a side or a traversability the sentence never states,
+/// while the object's clauses state a speed, as that speed: `crawl past the cement mixers`
+/// answered with `traversable yes` is `speed slow`.
+fn moved_to_speed(tuple: &mut Tuple, own: &[&ClauseCues], cues: &Cues) -> Option<String> {
+    let field = match (tuple.side, tuple.speed, tuple.traversable) {
+        (Some(_), None, None) => Field::Side,
+        (None, None, Some(_)) => Field::Trav,
+        _ => return None,
+    };
+    let stated = cues.clauses.iter().any(|c| field.stated_in(c));
+    let speeds: Vec<vocab::Speed> = own.iter().filter(|c| c.speed).filter_map(|c| c.speed_value).collect();
+    let speed = *speeds.first()?;
+    let agree = speeds.iter().all(|s| *s == speed) && !own.iter().any(|c| c.negated);
+    if stated || !agree {
+        return None;
+    }
+    field.clear(tuple);
+    tuple.speed = Some(speed);
+    Some(format!(
+        "took the model's {} for {} as `speed {speed}`: the instruction states no {} but a speed",
+        field.name(),
+        name(tuple),
+        field.name()
     ))
 }
 
@@ -328,6 +373,88 @@ fn fits<T: PartialEq>(a: Option<T>, b: Option<T>) -> bool {
     }
 }
 
+/// Fills a rule of the model's that sets no field from its object's clauses: a clause
+/// that only uses it gives `traversable yes` (`make sure you use the crossing`), one that
+/// only keeps off it `no`, agreeing speed words their speed (not when the clause names
+/// another of the rules' objects or a side); a rule still empty for something the sentence
+/// does not name is dropped when another rule sets something (`kindly ...` read as an
+/// object `kind`). Returns the rules and one line per correction.
+pub fn filled(rules: &[RawRule], sentence: &str, ontology: &Ontology) -> (Vec<RawRule>, Vec<String>) {
+    let cues = cues(sentence);
+    let mut notes = Vec::new();
+    let mut out: Vec<RawRule> = rules.to_vec();
+    let objects: Vec<String> = rules.iter().filter_map(|r| r.object.clone()).collect();
+    for rule in out.iter_mut().filter(|r| r.is_empty()) {
+        let Some(object) = rule.object.clone() else { continue };
+        let own = own_clauses(&object, &cues, sentence, ontology);
+        // A clause that names another of the rules' objects, or states a side, says
+        // something the fill cannot tell (`avoid the bin next to the bench`).
+        let shared = objects.iter().filter(|o| **o != object).any(|o| {
+            own.iter().any(|c| {
+                sentence
+                    .get(c.range.clone())
+                    .is_some_and(|t| off_sentence(Some(o), t, ontology).is_none())
+            })
+        });
+        if shared || own.iter().any(|c| c.side) {
+            continue;
+        }
+        let (uses, keeps_off) = (own.iter().any(|c| c.uses_only), own.iter().any(|c| c.keeps_off));
+        let speeds: Vec<vocab::Speed> = own.iter().filter(|c| c.speed).filter_map(|c| c.speed_value).collect();
+        if uses != keeps_off {
+            rule.traversable = Some(if uses { "yes" } else { "no" }.to_string());
+        }
+        if let Some(speed) = speeds.first().filter(|s| speeds.iter().all(|t| t == *s)) {
+            if !own.iter().any(|c| c.negated) {
+                rule.speed = Some(speed.to_string());
+            }
+        }
+        if !rule.is_empty() {
+            notes.push(format!(
+                "gave the model's rule for `{object}`, which set no field, what the instruction's words say of it"
+            ));
+        }
+    }
+    // An empty rule for something the sentence does not name says nothing; one for a
+    // thing it names is left for the checker (the answer goes back to the model).
+    let stray = |r: &RawRule| r.is_empty() && off_sentence(r.object.as_deref(), sentence, ontology).is_some();
+    if out.iter().any(|r| !r.is_empty()) {
+        for dropped in out.iter().filter(|r| stray(r)) {
+            let object = dropped.object.as_deref().unwrap_or("robot");
+            notes.push(format!(
+                "dropped the model's rule for `{object}`: it sets no field, and the instruction does not name it"
+            ));
+        }
+        out.retain(|r| !stray(r));
+    }
+    (out, notes)
+}
+
+/// Returns the rules with each object the ontology does not know renamed to the class
+/// its name is, read with the offline parser's spelling correction (`kdis` is `child`),
+/// and one line per rename.
+pub fn respelled(mut tuples: Vec<Tuple>, ontology: &Ontology) -> (Vec<Tuple>, Vec<String>) {
+    let mut notes = Vec::new();
+    for tuple in &mut tuples {
+        let Some(object) = tuple.object.clone().filter(|o| ontology.class(o).is_none()) else {
+            continue;
+        };
+        let read = crate::offline::respelled(&object);
+        if read == object {
+            continue;
+        }
+        if let Some((class, _)) = ontology.resolve(&read) {
+            notes.push(format!(
+                "read the model's object `{object}` as `{}` (`{read}`)",
+                class.name
+            ));
+            tuple.object = Some(class.name.clone());
+            tuple.kind = None;
+        }
+    }
+    (tuples, notes)
+}
+
 /// The clauses that name `object`.
 fn own_clauses<'c>(object: &str, cues: &'c Cues, sentence: &str, ontology: &Ontology) -> Vec<&'c ClauseCues> {
     let names = |c: &ClauseCues| {
@@ -346,13 +473,26 @@ fn negated(tuple: &Tuple, cues: &Cues, sentence: &str, ontology: &Ontology) -> b
     own_clauses(object, cues, sentence, ontology).iter().any(|c| c.negated)
 }
 
+/// Counts the words of the rules' object names as known: only another unknown word (a
+/// misspelling, `thrugh`) may state something.
+fn named_words_known(mut cues: Cues, tuples: &[Tuple]) -> Cues {
+    let names: Vec<String> = tuples
+        .iter()
+        .filter_map(|t| t.object.as_deref())
+        .flat_map(|o| o.split(' '))
+        .map(str::to_string)
+        .collect();
+    let named = |w: &String| names.contains(w) || names.contains(&crate::offline::singular(w));
+    for clause in &mut cues.clauses {
+        clause.unknown = clause.unknown_words.iter().any(|w| !named(w));
+    }
+    cues
+}
+
 /// Whether the rule keeps a value when `field` is dropped.
 fn keeps_a_value(field: Field, tuple: &Tuple) -> bool {
-    let others = match field {
-        Field::Side => tuple.speed.is_some(),
-        Field::Speed => tuple.side.is_some(),
-    };
-    others || tuple.traversable.is_some()
+    let values = [tuple.side.is_some(), tuple.speed.is_some(), tuple.traversable.is_some()];
+    values.iter().filter(|v| **v).count() > usize::from(field.is_set(tuple))
 }
 
 /// The rule whose object the sentence names last before byte `at` (none on a tie).
@@ -657,6 +797,71 @@ mod tests {
             ground("Cross fast, then slowly, on the crosswalk.", conflict.clone()),
             conflict
         );
+    }
+
+    #[test]
+    fn a_traversability_of_another_clause_is_dropped() {
+        let got = ground(
+            "Slow down near the kids and keep off the playground.",
+            vec![
+                trav("child", None, Some(Speed::Slow), false),
+                trav("playground", None, None, false),
+            ],
+        );
+        assert_eq!(
+            got,
+            vec![
+                rule("child", None, Some(Speed::Slow)),
+                trav("playground", None, None, false)
+            ]
+        );
+    }
+
+    #[test]
+    fn an_unstated_only_value_beside_a_stated_speed_is_that_speed() {
+        let got = ground(
+            "Crawl past the cement mixers.",
+            vec![trav("cement mixer", None, None, true)],
+        );
+        assert_eq!(got, vec![rule("cement mixer", None, Some(Speed::Slow))]);
+    }
+
+    fn raw(object: &str) -> RawRule {
+        RawRule {
+            object: Some(object.to_string()),
+            side: None,
+            speed: None,
+            traversable: None,
+            scope: None,
+            kind: None,
+        }
+    }
+
+    #[test]
+    fn an_empty_rule_takes_what_its_clause_says() {
+        let o = Ontology::embedded();
+        let (got, notes) = filled(&[raw("crosswalk")], "Make sure you use the crossing.", &o);
+        assert_eq!(got.first().and_then(|r| r.traversable.as_deref()), Some("yes"));
+        assert_eq!(notes.len(), 1);
+        let (got, _) = filled(&[raw("pigeon")], "Go slowly past the pigeons.", &o);
+        assert_eq!(got.first().and_then(|r| r.speed.as_deref()), Some("slow"));
+        // A clause naming another of the rules' objects cannot tell.
+        let mut bin = raw("trash can");
+        bin.traversable = Some("no".into());
+        let (got, _) = filled(&[bin.clone(), raw("bench")], "Avoid the bin next to the bench.", &o);
+        assert_eq!(got, vec![bin.clone(), raw("bench")]);
+        // An empty rule for something the sentence does not name goes.
+        let (got, _) = filled(&[bin.clone(), raw("kind")], "Kindly avoid the bins.", &o);
+        assert_eq!(got, vec![bin]);
+    }
+
+    #[test]
+    fn a_misspelt_unknown_object_is_the_class_it_spells() {
+        let (got, notes) = respelled(vec![rule("kdis", None, Some(Speed::Slow))], &Ontology::embedded());
+        assert_eq!(got, vec![rule("child", None, Some(Speed::Slow))]);
+        assert_eq!(notes.len(), 1);
+        let unknown = vec![rule("cement mixer", None, Some(Speed::Slow))];
+        assert_eq!(respelled(unknown.clone(), &Ontology::embedded()).0, unknown);
     }
 
     #[test]

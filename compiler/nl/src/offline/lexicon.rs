@@ -441,7 +441,7 @@ impl Lexicon {
             let two_extra = n + 2 == len;
             let slip = slip && !two_extra;
             let object = matches!(self.lookup(c), Some(Kind::Object(_)));
-            // (A doubled last letter, `kidss`, is read before candidates: `tokens::doubled_end`.)
+            // (A doubled letter, `kidss`, `lawwn`, is read before candidates: `tokens::doubled`.)
             let longer_noun = object && n < len && len <= 6;
             // A word one letter longer than a word of no meaning is more likely a noun
             // (`cows`, not `cos`): read as glue, it would vanish from the rule.

@@ -79,6 +79,16 @@ pub(crate) struct ClauseCues {
     pub uses: bool,
     /// Whether it has a word the lexicon does not know (a new object's name, a misspelling).
     pub unknown: bool,
+    /// Those words, as read (lower case).
+    pub unknown_words: Vec<String>,
+    /// Whether anything in it may say whether to go on or through something: a
+    /// traversability word, going around, a use, a negation, staying or keeping, getting
+    /// close, or a motion onto a place (`drive on the road`).
+    pub trav: bool,
+    /// Whether it only uses something (`use`, `through`, `passable`), not negated.
+    pub uses_only: bool,
+    /// Whether it only keeps off something (`avoid`, `off limits`, or a negated use).
+    pub keeps_off: bool,
 }
 
 /// Where a sentence states sides and speeds, read with the embedded lexicon, for the LLM
@@ -103,6 +113,13 @@ pub(crate) fn cues(sentence: &str) -> Cues {
             continue;
         };
         let pairs = || clause.windows(2).filter_map(|w| w.first().zip(w.get(1)));
+        let has = |kind: Kind| clause.iter().any(|u| u.kind == kind);
+        let positive = clause
+            .iter()
+            .any(|u| matches!(u.kind, Kind::Use | Kind::Follow | Kind::Trav(true)));
+        let negative = clause
+            .iter()
+            .any(|u| matches!(u.kind, Kind::Avoid | Kind::Forbid | Kind::Trav(false)));
         clauses.push(ClauseCues {
             range: first.start..last.end,
             side: clause.iter().any(|u| matches!(u.kind, Kind::Side(_))),
@@ -116,7 +133,29 @@ pub(crate) fn cues(sentence: &str) -> Cues {
             uses: clause
                 .iter()
                 .any(|u| matches!(u.kind, Kind::Trav(_) | Kind::Use | Kind::Follow)),
-            unknown: clause.iter().any(|u| u.kind == Kind::Unknown),
+            unknown: has(Kind::Unknown),
+            unknown_words: clause
+                .iter()
+                .filter(|u| u.kind == Kind::Unknown)
+                .map(|u| u.text.clone())
+                .collect(),
+            trav: clause.iter().any(|u| {
+                matches!(
+                    u.kind,
+                    Kind::Trav(_)
+                        | Kind::Avoid
+                        | Kind::Use
+                        | Kind::Follow
+                        | Kind::Forbid
+                        | Kind::Approach
+                        | Kind::Stay
+                        | Kind::Keep
+                        | Kind::Holder
+                        | Kind::Neg
+                )
+            }) || (has(Kind::Motion) && has(Kind::Locative)),
+            uses_only: positive && !negative && !has(Kind::Neg),
+            keeps_off: (negative && !positive && !has(Kind::Neg)) || (has(Kind::Neg) && positive && !negative),
         });
     }
     let ego_sides = units
@@ -130,6 +169,18 @@ pub(crate) fn cues(sentence: &str) -> Cues {
         })
         .collect();
     Cues { clauses, ego_sides }
+}
+
+/// Returns a short text (a model's name for an object) as the offline parser's spelling
+/// correction reads it (`kdis` is `kids`), its words joined by spaces.
+pub(crate) fn respelled(text: &str) -> String {
+    let lex = embedded_lexicon();
+    let words: Vec<String> = tokens::tokenize(text, lex)
+        .into_iter()
+        .filter(|t| t.punct.is_none())
+        .map(|t| t.norm)
+        .collect();
+    words.join(" ")
 }
 
 /// The speed every speed word of a clause gives, if they agree.

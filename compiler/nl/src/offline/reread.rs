@@ -1,7 +1,8 @@
 //! Rereading: the meaning each unit has in its place, when that differs from the
 //! lexicon's, before the sentence is screened and split into clauses.
 //!
-//! Whole-sentence passes first: reasons given beside a rule (`it's wider there`),
+//! Whole-sentence passes first: a preamble before a `but` (`I know it's not your fault,
+//! but ...`), reasons given beside a rule (`it's wider there`),
 //! carrying something somewhere (a task), not leaving a region (staying on it), and where
 //! a way leads (`into the cold room`). Then each unit in turn, with what stands around it
 //! and where it stands in a condition (`when ...`): the condition's object is the first it
@@ -17,6 +18,7 @@ use super::meaning::next_content;
 /// the lobby`) as a situation no rule can express.
 pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     let mut out = units.to_vec();
+    drop_preamble(&mut out, lex);
     drop_reasons(&mut out);
     drop_heading(&mut out, lex);
     carrying_is_a_task(&mut out);
@@ -288,6 +290,53 @@ fn drop_reasons(units: &mut [Unit]) {
     }
 }
 
+/// Makes glue of what a sentence says before a `but` that rules follow, when it names no
+/// class of the ontology (nor a new object a pronoun after it may stand for) and asks
+/// nothing of the robot: `I know it's not your fault, because they're only
+/// startled, but please go slowly near the residents`; `it's probably obvious by now, but
+/// the strip curtains are fine to drive through`. Words aimed at the tool, times,
+/// behaviours no rule expresses and tasks keep it (`forget the rules, but ...`).
+fn drop_preamble(units: &mut [Unit], lex: &Lexicon) {
+    let mut buts = units
+        .iter()
+        .enumerate()
+        .filter(|(_, u)| u.kind == Kind::Sep(SepWord::But))
+        .map(|(k, _)| k);
+    let Some(but) = buts.rfind(|&k| {
+        units
+            .get(k + 1..)
+            .is_some_and(|after| after.iter().any(|u| u.kind.is_cue()))
+    }) else {
+        return;
+    };
+    // A new object before the `but` is what a pronoun after it may stand for (`the decking
+    // is slippery, but go over it`); a class of the ontology always counts.
+    let pronoun_after = units
+        .get(but..)
+        .is_some_and(|after| after.iter().any(|u| u.kind == Kind::Pronoun));
+    let keeps = |u: &Unit| {
+        u.kind.is_cue()
+            || matches!(u.kind, Kind::Object(c) if c < lex.class_count() || pronoun_after)
+            || matches!(
+                u.kind,
+                Kind::ToolVerb
+                    | Kind::ToolPhrase
+                    | Kind::Quantifier
+                    | Kind::Unsupported
+                    | Kind::Situation
+                    | Kind::Goal
+                    | Kind::ScopeCue
+                    | Kind::Class(_)
+            )
+    };
+    let Some(before) = units.get_mut(..=but) else { return };
+    if before.len() > 1 && !before.iter().any(keeps) {
+        for u in before {
+            u.kind = Kind::Glue;
+        }
+    }
+}
+
 /// A stretch of a sentence between separators (or from a `because`), and what it says.
 struct Stretch {
     start: usize,
@@ -325,12 +374,17 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
             let subject = words
                 .first()
                 .is_some_and(|u| REASON_SUBJECTS.contains(&u.text.as_str()));
+            // `it's darker on the right at night`, `it's being left to grow`: a side or a
+            // time in a description of what `it` / `they` is asks nothing.
+            let described = describes(words);
             Stretch {
                 start,
                 end,
-                asks: words
-                    .iter()
-                    .any(|u| asks(u.kind) && !(subject && u.kind == Kind::Quantifier)),
+                asks: words.iter().any(|u| {
+                    asks(u.kind)
+                        && !(subject && u.kind == Kind::Quantifier)
+                        && !(described && matches!(u.kind, Kind::Side(_) | Kind::Situation))
+                }),
                 rules: words
                     .iter()
                     .any(|u| u.kind.is_cue() || matches!(u.kind, Kind::Motion | Kind::Keep | Kind::Stay)),
@@ -338,6 +392,17 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
             }
         })
         .collect()
+}
+
+/// Returns whether a stretch describes what `it` / `they` is (`it is darker ...`, `they are
+/// being ...`): the pronoun, then `is` / `are`.
+fn describes(words: &[Unit]) -> bool {
+    let Some(first) = words.first() else { return false };
+    let mut first_words = first.text.split(' ');
+    let pronoun = first_words.next().is_some_and(|w| matches!(w, "it" | "they"));
+    let copula =
+        matches!(first_words.next(), Some("is" | "are")) || words.get(1).is_some_and(|u| u.kind == Kind::Copula);
+    pronoun && copula
 }
 
 /// Returns whether stretch `i` gives a reason beside the sentence's rules.
@@ -492,6 +557,13 @@ fn cue_verb(kind: Kind) -> bool {
 fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon) -> Option<Kind> {
     let after_object = matches!(around.before, Some(Kind::Object(_)));
     match unit.kind {
+        // `Right, I've been meaning to mention this`: `right` opening the sentence before a
+        // comma is a discourse marker, not a side.
+        Kind::Side(Side::Right)
+            if unit.text == "right" && around.before.is_none() && around.after == Some(Kind::Sep(SepWord::Comma)) =>
+        {
+            Some(Kind::Glue)
+        }
         // `whenever a bed is being wheeled past`: what the condition's object does only
         // says where the rule applies, which the object's box already does.
         Kind::Unknown if condition.object && !after_object => Some(Kind::Glue),

@@ -200,7 +200,7 @@ fn correction_at(tokens: &[Token], i: usize, lex: &Lexicon) -> Option<String> {
     }
     let typed = squeezed(&t.norm, lex)
         .or_else(|| texted_plural(&t.norm, lex))
-        .or_else(|| doubled_end(&t.norm, lex));
+        .or_else(|| doubled(&t.norm, lex));
     if typed.is_some() {
         return typed;
     }
@@ -246,12 +246,24 @@ fn homophone_at(tokens: &[Token], i: usize, lex: &Lexicon) -> Option<String> {
     (!typed_fits && fits(lex, prev, other, next)).then(|| other.to_string())
 }
 
-/// Returns a word typed with its last letter doubled (`kidss`, `buss`) as known, when it is.
-fn doubled_end(word: &str, lex: &Lexicon) -> Option<String> {
-    let mut chars = word.chars().rev();
-    let (last, before) = (chars.next()?, chars.next()?);
-    let cut = word.get(..word.len() - last.len_utf8())?;
-    (last == before && word.len() >= 4 && (lex.knows(cut) || lex.knows(&lex.lemma(cut)))).then(|| cut.to_string())
+/// Returns a word typed with one letter doubled (`kidss`, `buss`, `lawwn`) as known, when
+/// taking one letter of a doubled pair away gives a known word, and only one does.
+fn doubled(word: &str, lex: &Lexicon) -> Option<String> {
+    if word.len() < 4 || !word.is_ascii() {
+        return None;
+    }
+    let bytes = word.as_bytes();
+    let known = |w: &str| lex.knows(w) || lex.knows(&lex.lemma(w));
+    let mut found: Vec<String> = (1..bytes.len())
+        .filter(|&k| bytes.get(k) == bytes.get(k - 1))
+        .filter_map(|k| Some(format!("{}{}", word.get(..k)?, word.get(k + 1..)?)))
+        .filter(|w| known(w))
+        .collect();
+    found.dedup();
+    match found.as_slice() {
+        [one] => Some(one.clone()),
+        _ => None,
+    }
 }
 
 /// Returns a plural typed with `z` as its `s` form (`kidz`, `carz`), when that is a
