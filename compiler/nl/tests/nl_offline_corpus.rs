@@ -209,3 +209,10 @@ fn fourteenth_heldout_batch_accuracy_is_reported() {
     // end first ran on them; the first run's figures are the README's.
     heldout_set(14, "fourteenth", 200);
 }
+
+#[test]
+fn fifteenth_heldout_batch_accuracy_is_reported() {
+    // 232 instructions by an author who did not see the parser, committed before any back
+    // end first ran on them; the first run's figures are the README's.
+    heldout_set(15, "fifteenth", 220);
+}
