@@ -190,3 +190,8 @@ fn heldout_13_offline_llm_and_combined() {
 fn heldout_14_offline_llm_and_combined() {
     snapshot(14);
 }
+
+#[test]
+fn heldout_15_offline_llm_and_combined() {
+    snapshot(15);
+}
