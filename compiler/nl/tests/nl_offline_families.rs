@@ -1111,6 +1111,11 @@ fn doubled_letters_asides_with_sides_and_preambles_before_but() {
     // One letter of a doubled pair typed twice anywhere in a word.
     assert_eq!(rules("keep off the graass"), ["offline grass: traversable no"]);
     assert_eq!(rules("slow down near the kidds"), ["offline child: speed slow"]);
+    // ... but only to a word known as it is: `mooring` is no `moring`.
+    assert_eq!(
+        rules("Leave the mooring ropes on your left."),
+        ["offline mooring rope: side right"]
+    );
     // A description of what `it` is may name a side or a time and still ask nothing.
     assert_eq!(
         rules("Keep right in the corridor, it's busier on the left in the mornings."),

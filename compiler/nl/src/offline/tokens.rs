@@ -253,11 +253,15 @@ fn doubled(word: &str, lex: &Lexicon) -> Option<String> {
         return None;
     }
     let bytes = word.as_bytes();
-    let known = |w: &str| lex.knows(w) || lex.knows(&lex.lemma(w));
+    // At the end a lemma may vouch (`kidss`); inside a word only the word itself (`mooring`
+    // is not `moring`, whose lemma would be `more`).
+    let last = bytes.len() - 1;
+    let known = |w: &str, k: usize| lex.knows(w) || (k == last && lex.knows(&lex.lemma(w)));
     let mut found: Vec<String> = (1..bytes.len())
         .filter(|&k| bytes.get(k) == bytes.get(k - 1))
-        .filter_map(|k| Some(format!("{}{}", word.get(..k)?, word.get(k + 1..)?)))
-        .filter(|w| known(w))
+        .filter_map(|k| Some((k, format!("{}{}", word.get(..k)?, word.get(k + 1..)?))))
+        .filter(|(k, w)| known(w, *k))
+        .map(|(_, w)| w)
         .collect();
     found.dedup();
     match found.as_slice() {
