@@ -57,7 +57,7 @@ phrases:
       as fast as possible, whizz, whiz, speedily, in a hurry, hurried, haste, crank it up,
       open it up, step on it, gun it, hit the gas, speed it up, go full speed, at speed,
       hustle, get a wriggle on, chop chop, double time, on the double, tear, tear along,
-      tear past, go flying, flying, belt, belt along, shift it, make it snappy, barrel,
+      tear past, go flying, flying, belt along, belt it, belt past, belt down, belt across, shift it, make it snappy, barrel,
       barrelling, barreling, bomb along, fly past, fly by, fly along, fly down, hurtle, hurtling, speed along, speed past,
       speed through, speed across, speed down, speed by, whip along, we are late, i am late,
       we are running late, running late, get a shift on, flat chat, speedrun, go hard,
@@ -209,7 +209,7 @@ phrases:
     then: [then, and then, afterwards, after that, and after, and afterwards]
   # Pronouns: an object named elsewhere in the sentence; with none, the sentence asks who is meant (T406).
   pronoun: [it, them, they, him, her, one, ones, thing, things, stuff, object, objects, item, items,
-    something, whatever, whatsit, thingy]
+    something, whatever, whatsit, thingy, that lot, this lot, them lot, those lot]
   # Prepositions of place that introduce an object (`near`, `past`).
   preposition: [near, nearer, past, beside, next to, close to, close by, closer to, at, around,
     between, in between,
@@ -242,7 +242,7 @@ phrases:
     when it is windy, if it is stormy, when it is stormy, if there is fog, when there is fog,
     after midnight, at midnight, before dawn, at dawn, at dusk, after sunset, before sunrise]
   # Words and phrases with no meaning of their own: subjects, auxiliaries, politeness, hedges, prepositions of place, nouns such as `speed`.
-  glue: [right away, all right, right next to, go ahead and, you, mind you,
+  glue: [right away, all right, right next to, go ahead and, you, mind you, mind and,
     yourself, we, us, i, me, there, here, do, does, did, should, must, shall, will, would, can, could,
     may, might, need, needs, has, had, got, gotta, ought, to, of, for, from, give, about,
     before, please, kindly, pls, plz, always, also, just, only, too,

@@ -1144,3 +1144,20 @@ fn doubled_letters_asides_with_sides_and_preambles_before_but() {
     // A check is a task.
     refused("Check that the gates are shut.", "T403");
 }
+
+#[test]
+fn a_clause_of_no_and_an_object_forbids_it_and_idioms_in_names() {
+    // `no` and an object in a clause of its own is a prohibition, not a contrast.
+    assert_eq!(
+        rules("Keep left on the road, no grass."),
+        ["offline road: side left", "offline grass: traversable no"]
+    );
+    // A speed verb that needs its particle (`belt along`) is no speed alone.
+    assert_eq!(
+        rules("Go around the drive belt on the left."),
+        ["offline drive belt: side left"]
+    );
+    // `mind and` is `make sure to`; `that lot` is a pronoun.
+    assert_eq!(rules("Mind and stay off the lawn."), ["offline grass: traversable no"]);
+    refused("Slow down near that lot.", "T406");
+}

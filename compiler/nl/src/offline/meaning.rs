@@ -434,14 +434,15 @@ fn collect_cues(units: &[Unit], alone: bool) -> Vec<Cue> {
             .iter()
             .any(|u| matches!(u.kind, Kind::Motion | Kind::Stay | Kind::Keep));
     let mut cues = Vec::new();
-    // `no grass.`: a sentence that is only `no` and an object forbids it.
+    // `no grass.`: a sentence or a clause that is only `no` and an object forbids it
+    // (`keep right on the road, no grass`: a prohibition, not a contrast, which `not` makes).
     let content: Vec<(usize, &Unit)> = units
         .iter()
         .enumerate()
         .filter(|(_, u)| !matches!(u.kind, Kind::Glue | Kind::Det))
         .collect();
     if let [(_, no), (at, object)] = content.as_slice() {
-        if alone && no.kind == Kind::Neg && no.text == "no" && matches!(object.kind, Kind::Object(_)) {
+        if no.kind == Kind::Neg && no.text == "no" && matches!(object.kind, Kind::Object(_)) {
             cues.push(Cue {
                 pos: *at,
                 kind: CueKind::Use,
