@@ -216,3 +216,10 @@ fn fifteenth_heldout_batch_accuracy_is_reported() {
     // end first ran on them; the first run's figures are the README's.
     heldout_set(15, "fifteenth", 220);
 }
+
+#[test]
+fn sixteenth_heldout_batch_accuracy_is_reported() {
+    // 218 instructions by an author who did not see the parser, committed before any back
+    // end first ran on them; the first run's figures are the README's.
+    heldout_set(16, "sixteenth", 210);
+}
