@@ -195,3 +195,8 @@ fn heldout_14_offline_llm_and_combined() {
 fn heldout_15_offline_llm_and_combined() {
     snapshot(15);
 }
+
+#[test]
+fn heldout_16_offline_llm_and_combined() {
+    snapshot(16);
+}
