@@ -1160,4 +1160,13 @@ fn a_clause_of_no_and_an_object_forbids_it_and_idioms_in_names() {
     // `mind and` is `make sure to`; `that lot` is a pronoun.
     assert_eq!(rules("Mind and stay off the lawn."), ["offline grass: traversable no"]);
     refused("Slow down near that lot.", "T406");
+    // `mind` alone at the end is a tag.
+    assert_eq!(
+        rules("Stay on the footpath, mind."),
+        ["offline sidewalk: traversable yes"]
+    );
+    assert_eq!(
+        rules("Keep right, and mind the kids."),
+        rules("Keep right and mind the kids.")
+    );
 }

@@ -564,6 +564,15 @@ fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon)
         {
             Some(Kind::Glue)
         }
+        // `keep left on the driveway, mind`: `mind` alone after a comma at the end is a
+        // tag (Welsh, Northern English), not `mind the kids`.
+        Kind::Speed(_)
+            if unit.text == "mind"
+                && around.before == Some(Kind::Sep(SepWord::Comma))
+                && matches!(around.after, None | Some(Kind::Sep(SepWord::Stop))) =>
+        {
+            Some(Kind::Glue)
+        }
         // `whenever a bed is being wheeled past`: what the condition's object does only
         // says where the rule applies, which the object's box already does.
         Kind::Unknown if condition.object && !after_object => Some(Kind::Glue),
