@@ -52,6 +52,7 @@ pub const BANK_FILES: &[(&str, &str)] = bank_files![
     "heldout-13.yaml",
     "heldout-14.yaml",
     "heldout-15.yaml",
+    "heldout-16.yaml",
     "dev-11.yaml",
     "dev-12.yaml",
     "dev-13.yaml",
