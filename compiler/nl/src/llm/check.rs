@@ -29,7 +29,8 @@ pub enum Verdict {
         tuples: Vec<Tuple>,
         /// The rule text that was compiled.
         text: String,
-        /// What [`grounded`] corrected in the model's rules, one line each (M523).
+        /// What [`filled`], [`grounded`] and [`respelled`] corrected in the model's rules,
+        /// one line each (M523).
         corrections: Vec<String>,
     },
     /// The model declined.
@@ -97,10 +98,7 @@ fn with_respelled(
 ) -> Verdict {
     let (renamed, notes) = respelled(tuples.clone(), &ctx.ontology);
     if !notes.is_empty() {
-        let renamed_text = render::tuple_lines(&renamed, sentence);
-        let source = Source::new("<model answer>", renamed_text.clone());
-        if let Verdict::Accepted { tuples, text, .. } = finish(compile(&source, ctx), renamed_text, scope, renamed, ctx)
-        {
+        if let Verdict::Accepted { tuples, text, .. } = compiled(renamed, sentence, scope, ctx) {
             corrections.extend(notes);
             return Verdict::Accepted {
                 tuples,
@@ -119,14 +117,7 @@ fn with_respelled(
 /// Compiles corrected rules again and checks them against the sentence; `None` when the
 /// checker no longer accepts them (the answer is then judged as the model gave it).
 fn recompiled(tuples: Vec<Tuple>, sentence: &str, scope: Scope, ctx: &Context) -> Option<Verdict> {
-    let text = render::tuple_lines(&tuples, sentence);
-    match finish(
-        compile(&Source::new("<model answer>", text.clone()), ctx),
-        text,
-        scope,
-        tuples,
-        ctx,
-    ) {
+    match compiled(tuples, sentence, scope, ctx) {
         Verdict::Accepted { tuples, text, .. } => Some(check_sentence(tuples, text, sentence, &ctx.ontology)),
         _ => None,
     }
@@ -223,6 +214,11 @@ fn judge_text(answer: &str, sentence: &str, scope: Scope, ctx: &Context) -> Verd
         return finish(compilation, source.text, scope, tuples, ctx);
     }
     // Re-render in the instruction's scope with its sentence as provenance, and check that.
+    compiled(tuples, sentence, scope, ctx)
+}
+
+/// Renders tuples as rule lines (the sentence as provenance) and compiles them.
+fn compiled(tuples: Vec<Tuple>, sentence: &str, scope: Scope, ctx: &Context) -> Verdict {
     let text = render::tuple_lines(&tuples, sentence);
     finish(
         compile(&Source::new("<model answer>", text.clone()), ctx),

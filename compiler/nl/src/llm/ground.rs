@@ -70,7 +70,7 @@ impl Field {
         match self {
             Field::Side => clause.side,
             Field::Speed => clause.speed,
-            Field::Trav => clause.trav || clause.unknown,
+            Field::Trav => clause.trav || clause.unknown(),
         }
     }
 
@@ -180,8 +180,7 @@ fn other_clauses(
     if tuples.len() < 2 {
         return None;
     }
-    let text = |c: &ClauseCues| sentence.get(c.range.clone()).unwrap_or("");
-    let names = |c: &ClauseCues, o: &str| off_sentence(Some(o), text(c), ontology).is_none();
+    let names = |c: &ClauseCues, o: &str| names(c, o, sentence, ontology);
     let own = own_clauses(object, cues, sentence, ontology);
     let says_something = own.iter().any(|c| c.cue || c.trav);
     if !says_something || own.iter().any(|c| field.stated_in(c)) {
@@ -268,7 +267,7 @@ fn stays_on(tuple: &Tuple, cues: &Cues, sentence: &str, ontology: &Ontology) -> 
 /// word the lexicon does not know may (`thrugh`).
 fn unstated_use(tuple: &mut Tuple, own: &[&ClauseCues]) -> Option<String> {
     let other_value = tuple.side.is_some() || tuple.speed.is_some();
-    let stated = own.iter().any(|c| c.uses || c.unknown);
+    let stated = own.iter().any(|c| c.uses || c.unknown());
     if tuple.traversable != Some(vocab::Traversable::Yes) || !other_value || own.is_empty() || stated {
         return None;
     }
@@ -284,10 +283,10 @@ fn unstated_use(tuple: &mut Tuple, own: &[&ClauseCues]) -> Option<String> {
 /// lexicon) and no clause is negated.
 fn stated_speed(tuple: &mut Tuple, own: &[&ClauseCues]) -> Option<String> {
     let given = tuple.speed?;
-    let stated: Vec<vocab::Speed> = own.iter().filter(|c| c.speed).filter_map(|c| c.speed_value).collect();
-    let first = *stated.first()?;
-    let agree = stated.iter().all(|s| *s == first) && own.iter().filter(|c| c.speed).count() == stated.len();
-    if !agree || first == given || own.iter().any(|c| c.negated) {
+    let first = own_speed(own)?;
+    // Every clause with speed words gives one speed (none mixes two).
+    let each = own.iter().filter(|c| c.speed).all(|c| c.speed_value.is_some());
+    if !each || first == given || own.iter().any(|c| c.negated) {
         return None;
     }
     tuple.speed = Some(first);
@@ -307,10 +306,8 @@ fn moved_to_speed(tuple: &mut Tuple, own: &[&ClauseCues], cues: &Cues) -> Option
         _ => return None,
     };
     let stated = cues.clauses.iter().any(|c| field.stated_in(c));
-    let speeds: Vec<vocab::Speed> = own.iter().filter(|c| c.speed).filter_map(|c| c.speed_value).collect();
-    let speed = *speeds.first()?;
-    let agree = speeds.iter().all(|s| *s == speed) && !own.iter().any(|c| c.negated);
-    if stated || !agree {
+    let speed = own_speed(own)?;
+    if stated || own.iter().any(|c| c.negated) {
         return None;
     }
     field.clear(tuple);
@@ -328,7 +325,7 @@ fn moved_to_speed(tuple: &mut Tuple, own: &[&ClauseCues], cues: &Cues) -> Option
 /// going around is never going through.
 fn gone_around(tuple: &mut Tuple, cues: &Cues) -> Option<String> {
     let around = cues.clauses.iter().any(|c| c.avoid);
-    let through = cues.clauses.iter().any(|c| c.uses || c.negated || c.unknown);
+    let through = cues.clauses.iter().any(|c| c.uses || c.negated || c.unknown());
     if tuple.traversable != Some(vocab::Traversable::Yes) || !around || through {
         return None;
     }
@@ -389,25 +386,19 @@ pub fn filled(rules: &[RawRule], sentence: &str, ontology: &Ontology) -> (Vec<Ra
         let own = own_clauses(&object, &cues, sentence, ontology);
         // A clause that names another of the rules' objects, or states a side, says
         // something the fill cannot tell (`avoid the bin next to the bench`).
-        let shared = objects.iter().filter(|o| **o != object).any(|o| {
-            own.iter().any(|c| {
-                sentence
-                    .get(c.range.clone())
-                    .is_some_and(|t| off_sentence(Some(o), t, ontology).is_none())
-            })
-        });
+        let shared = objects
+            .iter()
+            .filter(|o| **o != object)
+            .any(|o| own.iter().any(|c| names(c, o, sentence, ontology)));
         if shared || own.iter().any(|c| c.side) {
             continue;
         }
         let (uses, keeps_off) = (own.iter().any(|c| c.uses_only), own.iter().any(|c| c.keeps_off));
-        let speeds: Vec<vocab::Speed> = own.iter().filter(|c| c.speed).filter_map(|c| c.speed_value).collect();
         if uses != keeps_off {
             rule.traversable = Some(if uses { "yes" } else { "no" }.to_string());
         }
-        if let Some(speed) = speeds.first().filter(|s| speeds.iter().all(|t| t == *s)) {
-            if !own.iter().any(|c| c.negated) {
-                rule.speed = Some(speed.to_string());
-            }
+        if let Some(speed) = own_speed(&own).filter(|_| !own.iter().any(|c| c.negated)) {
+            rule.speed = Some(speed.to_string());
         }
         if !rule.is_empty() {
             notes.push(format!(
@@ -455,14 +446,27 @@ pub fn respelled(mut tuples: Vec<Tuple>, ontology: &Ontology) -> (Vec<Tuple>, Ve
     (tuples, notes)
 }
 
+/// Whether a clause mentions `object` (by the sentence check's mention rules).
+fn names(clause: &ClauseCues, object: &str, sentence: &str, ontology: &Ontology) -> bool {
+    sentence
+        .get(clause.range.clone())
+        .is_some_and(|t| off_sentence(Some(object), t, ontology).is_none())
+}
+
 /// The clauses that name `object`.
 fn own_clauses<'c>(object: &str, cues: &'c Cues, sentence: &str, ontology: &Ontology) -> Vec<&'c ClauseCues> {
-    let names = |c: &ClauseCues| {
-        sentence
-            .get(c.range.clone())
-            .is_some_and(|t| off_sentence(Some(object), t, ontology).is_none())
-    };
-    cues.clauses.iter().filter(|c| names(c)).collect()
+    cues.clauses
+        .iter()
+        .filter(|c| names(c, object, sentence, ontology))
+        .collect()
+}
+
+/// The speed the speed words of some clauses give, when every one that gives a single
+/// speed gives the same.
+fn own_speed(clauses: &[&ClauseCues]) -> Option<vocab::Speed> {
+    let mut speeds = clauses.iter().filter(|c| c.speed).filter_map(|c| c.speed_value);
+    let first = speeds.next()?;
+    speeds.all(|s| s == first).then_some(first)
 }
 
 /// Whether a clause that names the rule's object is negated.
@@ -484,7 +488,7 @@ fn named_words_known(mut cues: Cues, tuples: &[Tuple]) -> Cues {
         .collect();
     let named = |w: &String| names.contains(w) || names.contains(&crate::offline::singular(w));
     for clause in &mut cues.clauses {
-        clause.unknown = clause.unknown_words.iter().any(|w| !named(w));
+        clause.unknown_words.retain(|w| !named(w));
     }
     cues
 }

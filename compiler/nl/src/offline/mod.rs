@@ -77,9 +77,7 @@ pub(crate) struct ClauseCues {
     pub side_part: bool,
     /// Whether it states traversability or use (`through`, `passable`, `use`, `cross`).
     pub uses: bool,
-    /// Whether it has a word the lexicon does not know (a new object's name, a misspelling).
-    pub unknown: bool,
-    /// Those words, as read (lower case).
+    /// The words the lexicon does not know (a new object's name, a misspelling), as read.
     pub unknown_words: Vec<String>,
     /// Whether anything in it may say whether to go on or through something: a
     /// traversability word, going around, a use, a negation, staying or keeping, getting
@@ -89,6 +87,13 @@ pub(crate) struct ClauseCues {
     pub uses_only: bool,
     /// Whether it only keeps off something (`avoid`, `off limits`, or a negated use).
     pub keeps_off: bool,
+}
+
+impl ClauseCues {
+    /// Whether it has a word the lexicon does not know.
+    pub(crate) fn unknown(&self) -> bool {
+        !self.unknown_words.is_empty()
+    }
 }
 
 /// Where a sentence states sides and speeds, read with the embedded lexicon, for the LLM
@@ -133,7 +138,6 @@ pub(crate) fn cues(sentence: &str) -> Cues {
             uses: clause
                 .iter()
                 .any(|u| matches!(u.kind, Kind::Trav(_) | Kind::Use | Kind::Follow)),
-            unknown: has(Kind::Unknown),
             unknown_words: clause
                 .iter()
                 .filter(|u| u.kind == Kind::Unknown)

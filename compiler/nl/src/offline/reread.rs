@@ -557,17 +557,10 @@ fn cue_verb(kind: Kind) -> bool {
 fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon) -> Option<Kind> {
     let after_object = matches!(around.before, Some(Kind::Object(_)));
     match unit.kind {
-        // `Right, I've been meaning to mention this`: `right` opening the sentence before a
-        // comma is a discourse marker, not a side.
-        Kind::Side(Side::Right)
-            if unit.text == "right" && around.before.is_none() && around.after == Some(Kind::Sep(SepWord::Comma)) =>
-        {
-            Some(Kind::Glue)
-        }
-        // `keep left on the driveway, mind`: `mind` alone after a comma at the end is a
-        // tag (Welsh, Northern English), not `mind the kids`.
+        // `keep left on the driveway, mind`: a word alone after a comma at the end that
+        // only closes the sentence (Welsh, Northern English), not `mind the kids`.
         Kind::Speed(_)
-            if unit.text == "mind"
+            if CLOSERS.contains(&unit.text.as_str())
                 && around.before == Some(Kind::Sep(SepWord::Comma))
                 && matches!(around.after, None | Some(Kind::Sep(SepWord::Stop))) =>
         {
@@ -688,6 +681,9 @@ const GOING_BY: &[&str] = &["pass", "overtake", "circle", "skirt", "cut", "veer"
 
 /// Words that open a sentence only to get attention (`Right, ...`, `Look, ...`).
 const OPENERS: &[&str] = &["right", "look", "listen"];
+
+/// Words that close a sentence after a comma only as a tag (`keep left, mind`).
+const CLOSERS: &[&str] = &["mind"];
 
 /// Determiners that stand for an object when no noun follows (`ease off near those`).
 const DEMONSTRATIVES: &[&str] = &["this", "that", "these", "those"];
