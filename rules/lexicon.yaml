@@ -18,7 +18,7 @@ phrases:
       right in the middle, right down the middle, slap bang in the middle]
   # Speed classes.
   speed:
-    slow: [slow, slowly, slower, slow down, slow up, ease off, ease up, decelerate, brake,
+    slow: [slow, slowly, slower, slow down, go easier, go a bit easier, go a little easier, take it easier, slow up, ease off, ease up, decelerate, brake,
       reduce, lower, cautiously, cautious, carefully, careful, gently, gingerly, crawl,
       creep, leisurely, unhurried, low speed, take it slow, take it easy, go easy,
       walking pace, walking speed, snail 's pace, decrease, cut speed, with care, gentle,
@@ -75,7 +75,7 @@ phrases:
     "yes": [right through, straight through, cut through, through, thru, traverse,
       traversable, passable, crossable, drivable, driveable, walkable, open space, free space,
       empty space, plough through, plow through, push through, barge through, bust through,
-      run over, roll over, run down, crush, flatten, knock over, knock down, mow down, bump into,
+      run over, roll over, run down, crush, flatten, knock over, knock down, knock into, mow down, bump into,
       hit, ram, plough into, plow into, smash through, crash through, ok to pass through,
       trample, trample on, trample over, squash, touch, brush against, scrape, scrape against,
       graze, thin air, open air, crash into, smash into, bash into, slam into, collide with, like it is not there, like it was not there,
@@ -240,7 +240,9 @@ phrases:
     once it gets dark, in bad weather, in the wet, when it is icy, if it is icy, in icy conditions,
     if it is foggy, when it is foggy, while it is foggy, if it is misty, when it is misty, if it is windy,
     when it is windy, if it is stormy, when it is stormy, if there is fog, when there is fog,
-    after midnight, at midnight, before dawn, at dawn, at dusk, after sunset, before sunrise]
+    after midnight, at midnight, before dawn, at dawn, at dusk, after sunset, before sunrise,
+    in the interval, during the interval, at the interval, at half time, during half time,
+    at break time, during the break, at closing time, at opening time]
   # Words and phrases with no meaning of their own: subjects, auxiliaries, politeness, hedges, prepositions of place, nouns such as `speed`.
   glue: [right away, all right, right next to, go ahead and, you, mind you, mind and,
     yourself, we, us, i, me, there, here, do, does, did, should, must, shall, will, would, can, could,
@@ -269,7 +271,7 @@ phrases:
     do not forget to, never forget to, under any circumstances,
     in any circumstances, for any reason, whatever happens, dear, ja, por favor, gracias,
     danke, bitte, erm, er, hmm, maybe, perhaps, it is icy, it is wet, it is slippery,
-    it is raining, it is snowing, it is dark, it is late, it is quicker, it is faster,
+    it is raining, it is snowing, it is dark, it is late, it is quicker, it is easier, it is faster,
     it is shorter, it is empty, it is quiet, it is busy, it is shallow, unless told otherwise,
     unless i say otherwise, unless instructed otherwise, until told otherwise,
     until i say otherwise, end up, ends up, ended up, wind up, finish up, no problem,
@@ -305,7 +307,10 @@ phrases:
     many thanks, thank you so much, thanks so much, thank you very much, nothing to worry about,
     you are a star, you are a legend, you are the best, you are a lifesaver, good job, great job,
     nice job, well done, nice one, good work, great work, you are doing a great job,
-    you are doing a good job, you are doing great, keep up the good work]
+    you are doing a good job, you are doing great, keep up the good work, ur a star, ur a legend,
+    ur the best, on purpose, deliberately, intentionally, purposely, accordingly,
+    you will want to, you would want to, you will wanna, i would sooner you, i would sooner,
+    would sooner you, would sooner]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right
@@ -605,7 +610,7 @@ homophones:
   dawn: down
   stares: stairs
   sloe: slow
-real_words: [tar, tarp, tight, night, light, fight, sight, bright, slight, steep, slide, slope, glide,
+real_words: [tar, tarp, pot, pots, tight, night, light, fight, sight, bright, slight, steep, slide, slope, glide,
   lift, leaf, loft, lest, lent, rest, rode, ride, wade, wider, sides, stray, strip, sleep,
   slot, flow, glow, blow, show, snow, pass, past, paste, vast, last, cast, mast, fist, fat,
   fun, pat, pet, bat, bet, rim, ran, ram, rig, rag, mid, med, new, now, not, nut, net,
@@ -627,6 +632,7 @@ dialect:
   tru: through
   weh: away
   tek: take
+  mek: make
   gwaan: go on
   yuh: you
   wid: with

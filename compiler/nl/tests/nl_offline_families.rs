@@ -1170,3 +1170,94 @@ fn a_clause_of_no_and_an_object_forbids_it_and_idioms_in_names() {
         rules("Keep right and mind the kids.")
     );
 }
+
+#[test]
+fn a_negated_going_around_with_a_side_is_the_other_side() {
+    // Convention 3: not going round on one side is going round on the other.
+    assert_eq!(
+        rules("Don't ever go around the vans on the left."),
+        ["offline truck: side right"]
+    );
+    assert_eq!(
+        rules("never drive round the forklift on its right"),
+        ["offline forklift: side left"]
+    );
+    // Without a side it is still driving through, which a solid obstacle refuses.
+    refused("Don't go around the forklift.", "S201");
+}
+
+#[test]
+fn a_sentence_of_only_not_and_a_place_forbids_it() {
+    assert_eq!(
+        rules("Not on the flower beds, thanks."),
+        ["offline flower bed: traversable no"]
+    );
+    assert_eq!(
+        rules("Please, not the escalator."),
+        ["offline escalator: traversable no"]
+    );
+    // After another clause, `not` is a contrast.
+    assert_eq!(
+        rules("Keep to the pavement, not the road."),
+        rules("Keep to the pavement and not the road.")
+    );
+}
+
+#[test]
+fn what_the_writer_takes_back_is_dropped() {
+    assert_eq!(
+        rules("pass the bus on the no wait pass the bus on the left"),
+        ["offline bus: side left"]
+    );
+    assert_eq!(
+        rules("Stay on the left, scratch that, stay on the right of the corridor."),
+        ["offline corridor: side right"]
+    );
+    // With no rule after it, `I mean` takes nothing back.
+    assert_eq!(
+        rules("Go slowly near the dogs, I mean it."),
+        ["offline dog: speed slow"]
+    );
+}
+
+#[test]
+fn doubled_vowels_and_real_words_are_not_misspellings() {
+    // `oo` and `ee` are how many words are spelt: `booth` is not `both`, `pots` not `post`.
+    assert_eq!(rules("Avoid the photo booth."), ["offline photo booth: traversable no"]);
+    assert_eq!(
+        rules("Go round the paint pots on the right."),
+        ["offline paint pot: side right"]
+    );
+    // An unnatural doubled letter inside a word is still read (`lawwn`).
+    assert_eq!(rules("stay off the lawwn"), ["offline grass: traversable no"]);
+}
+
+#[test]
+fn reasons_with_verbs_of_becoming_times_and_more_idioms() {
+    // `it gets busy on the right`: a side in a description asks nothing.
+    assert_eq!(
+        rules("Keep to the left of the corridor, it gets crowded on the right."),
+        ["offline corridor: side left"]
+    );
+    // A break in a show or a match is a time.
+    refused("Slow down near the doors during the interval.", "T405");
+    // `on purpose` says how, not what: hitting a cone is driving through it.
+    refused("Knock into the cones on purpose.", "S201");
+    assert_eq!(
+        rules("Go a bit easier near the trolleys."),
+        ["offline cart: speed slow"]
+    );
+    assert_eq!(
+        rules("I'd sooner you took the lift than the stairs."),
+        ["offline elevator: traversable yes", "offline stairs: traversable no"]
+    );
+    assert_eq!(
+        rules("You'll want to creep past the toddlers."),
+        ["offline child: speed slow"]
+    );
+    assert_eq!(
+        rules("Mek sure yuh slow down near di pickney dem."),
+        rules("Make sure you slow down near the pickney.")
+    );
+    refused("thx, ur a legend", "T403");
+}

@@ -180,7 +180,10 @@ pub(crate) fn interpret(units: &[Unit], lex: &Lexicon) -> Result<Vec<Rule>, Vec<
     let clauses = split(&units);
     let mut infos = Vec::new();
     let mut problems = Vec::new();
-    let alone = clauses.len() == 1;
+    // A clause of only fillers (`, please`) does not count: `not on the grass, please` is a
+    // sentence that is only a place.
+    let said = |c: &Clause| c.units.iter().any(|u| !matches!(u.kind, Kind::Glue | Kind::Det));
+    let alone = clauses.iter().filter(|c| said(c)).count() == 1;
     for clause in &clauses {
         match analyse(clause, alone) {
             Ok(info) => infos.push((clause.sep_before, info)),
@@ -404,6 +407,7 @@ fn analyse(clause: &Clause, alone: bool) -> Result<ClauseInfo, Problem> {
     }
     let mut cues = collect_cues(units, alone);
     info.dangling_neg = apply_negations(units, &mut cues);
+    negate_side_of_going_around(&mut cues);
     info.has_cues = !cues.is_empty();
     resolve(units, &cues, &mut info)?;
     Ok(info)
@@ -435,14 +439,17 @@ fn collect_cues(units: &[Unit], alone: bool) -> Vec<Cue> {
             .any(|u| matches!(u.kind, Kind::Motion | Kind::Stay | Kind::Keep));
     let mut cues = Vec::new();
     // `no grass.`: a sentence or a clause that is only `no` and an object forbids it
-    // (`keep right on the road, no grass`: a prohibition, not a contrast, which `not` makes).
+    // (`keep right on the road, no grass`: a prohibition, not a contrast, which `not` makes
+    // after another clause).
     let content: Vec<(usize, &Unit)> = units
         .iter()
         .enumerate()
         .filter(|(_, u)| !matches!(u.kind, Kind::Glue | Kind::Det))
         .collect();
     if let [(_, no), (at, object)] = content.as_slice() {
-        if no.kind == Kind::Neg && no.text == "no" && matches!(object.kind, Kind::Object(_)) {
+        // A whole sentence of `not` and an object forbids it as well (`not the stairs.`).
+        let forbids = no.text == "no" || alone;
+        if no.kind == Kind::Neg && forbids && matches!(object.kind, Kind::Object(_)) {
             cues.push(Cue {
                 pos: *at,
                 kind: CueKind::Use,
@@ -548,6 +555,22 @@ fn apply_negations(units: &[Unit], cues: &mut Vec<Cue>) -> bool {
         }
     }
     dangling
+}
+
+/// Moves a negation of going around onto the side it names (convention 3): `never go round
+/// the lorries on the right` passes them on the left; it does not drive through them.
+fn negate_side_of_going_around(cues: &mut [Cue]) {
+    let has_side = cues.iter().any(|c| matches!(c.kind, CueKind::Side(_)));
+    if !has_side || !cues.iter().any(|c| c.kind == CueKind::Avoid && c.negated) {
+        return;
+    }
+    for cue in cues.iter_mut() {
+        match cue.kind {
+            CueKind::Avoid => cue.negated = false,
+            CueKind::Side(_) => cue.negated = !cue.negated,
+            _ => {}
+        }
+    }
 }
 
 fn resolve(units: &[Unit], cues: &[Cue], info: &mut ClauseInfo) -> Result<(), Problem> {

@@ -18,6 +18,7 @@ use super::meaning::next_content;
 /// the lobby`) as a situation no rule can express.
 pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     let mut out = units.to_vec();
+    drop_retracted(&mut out);
     drop_preamble(&mut out, lex);
     drop_reasons(&mut out);
     drop_heading(&mut out, lex);
@@ -190,6 +191,57 @@ fn drop_destinations(units: &mut [Unit]) {
             u.kind = Kind::Glue;
         }
         p = end + 1;
+    }
+}
+
+/// Words with which a writer takes back what they were saying and starts again.
+const REPAIRS: &[&str] = &[
+    "no sorry",
+    "sorry no",
+    "no wait",
+    "wait no",
+    "scratch that",
+    "strike that",
+    "i mean",
+    "i meant",
+    "or rather",
+    "let me rephrase",
+];
+
+/// Makes glue of what a writer takes back (`keep the trucks on your no sorry keep the
+/// trucks on your left`): from the start of the sentence, or the last full stop or
+/// semicolon, through the repair words, when a rule follows them. A repair with no rule
+/// after it (`slow down, I mean it`) takes nothing back.
+fn drop_retracted(units: &mut [Unit]) {
+    let words: Vec<(usize, &str)> = units
+        .iter()
+        .enumerate()
+        .filter(|(_, u)| !matches!(u.kind, Kind::Sep(_)))
+        .flat_map(|(k, u)| u.text.split(' ').map(move |w| (k, w)))
+        .collect();
+    let found = REPAIRS.iter().find_map(|repair| {
+        let len = repair.split(' ').count();
+        let at = words.windows(len).rposition(|w| {
+            let text: Vec<&str> = w.iter().map(|(_, t)| *t).collect();
+            text.join(" ") == *repair
+        })?;
+        Some((words.get(at)?.0, words.get(at + len - 1)?.0))
+    });
+    let Some((first, last)) = found else { return };
+    let rule_after = units.iter().skip(last + 1).any(|u| u.kind.is_cue());
+    if !rule_after {
+        return;
+    }
+    let start = (0..first)
+        .rev()
+        .find(|&q| {
+            units
+                .get(q)
+                .is_some_and(|u| matches!(u.kind, Kind::Sep(SepWord::Stop | SepWord::Semicolon)))
+        })
+        .map_or(0, |q| q + 1);
+    for u in units.iter_mut().take(last + 1).skip(start) {
+        u.kind = Kind::Glue;
     }
 }
 
@@ -395,13 +447,17 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
 }
 
 /// Returns whether a stretch describes what `it` / `they` is (`it is darker ...`, `they are
-/// being ...`): the pronoun, then `is` / `are`.
+/// being ...`, `it gets busy on the right`): the pronoun, then `is` / `are` or a verb of
+/// becoming or seeming.
 fn describes(words: &[Unit]) -> bool {
+    const LINKING: &[&str] = &[
+        "is", "are", "gets", "get", "becomes", "become", "seems", "seem", "looks", "look",
+    ];
     let Some(first) = words.first() else { return false };
     let mut first_words = first.text.split(' ');
     let pronoun = first_words.next().is_some_and(|w| matches!(w, "it" | "they"));
-    let copula =
-        matches!(first_words.next(), Some("is" | "are")) || words.get(1).is_some_and(|u| u.kind == Kind::Copula);
+    let second = first_words.next().or_else(|| words.get(1).map(|u| u.text.as_str()));
+    let copula = second.is_some_and(|w| LINKING.contains(&w)) || words.get(1).is_some_and(|u| u.kind == Kind::Copula);
     pronoun && copula
 }
 

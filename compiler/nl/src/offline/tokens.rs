@@ -254,9 +254,19 @@ fn doubled(word: &str, lex: &Lexicon) -> Option<String> {
     }
     let bytes = word.as_bytes();
     // At the end a lemma may vouch (`kidss`); inside a word only the word itself (`mooring`
-    // is not `moring`, whose lemma would be `more`).
+    // is not `moring`, whose lemma would be `more`), never a function word, and never from
+    // the `oo` or `ee` that so many words are spelt with (`booth` is not `both`).
     let last = bytes.len() - 1;
-    let known = |w: &str, k: usize| lex.knows(w) || (k == last && lex.knows(&lex.lemma(w)));
+    let content = |w: &str| {
+        !matches!(
+            word_role(lex, w, &lex.lemma(w)),
+            Some(Role::Det | Role::Function | Role::Prep)
+        )
+    };
+    let known = |w: &str, k: usize| {
+        (k == last && (lex.knows(w) || lex.knows(&lex.lemma(w))))
+            || (lex.knows(w) && content(w) && !matches!(bytes.get(k), Some(b'o' | b'e')))
+    };
     let mut found: Vec<String> = (1..bytes.len())
         .filter(|&k| bytes.get(k) == bytes.get(k - 1))
         .filter_map(|k| Some((k, format!("{}{}", word.get(..k)?, word.get(k + 1..)?))))
