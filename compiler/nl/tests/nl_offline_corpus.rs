@@ -223,3 +223,10 @@ fn sixteenth_heldout_batch_accuracy_is_reported() {
     // end first ran on them; the first run's figures are the README's.
     heldout_set(16, "sixteenth", 210);
 }
+
+#[test]
+fn seventeenth_heldout_batch_accuracy_is_reported() {
+    // 231 instructions by an author who did not see the parser, committed before any back
+    // end first ran on them; the first run's figures are the README's.
+    heldout_set(17, "seventeenth", 225);
+}
