@@ -200,3 +200,8 @@ fn heldout_15_offline_llm_and_combined() {
 fn heldout_16_offline_llm_and_combined() {
     snapshot(16);
 }
+
+#[test]
+fn heldout_17_offline_llm_and_combined() {
+    snapshot(17);
+}
