@@ -52,6 +52,7 @@ phrases:
       hurry up, speed up, speeding, accelerate, rush, hasten, increase, full speed,
       high speed, top speed, maximum speed, max speed, pick up speed, pick up the pace,
       swift, rapid, brisk, hurriedly, promptly, zip, zoom, dash, race, sprint, jog, floor it,
+      open her up, thunder, thundering, thunder along,
       put your foot down, full throttle, flat out, full tilt, at full tilt, pedal to the metal,
       get a move on, make haste, be quick, step it up, pick it up, as fast as you can,
       as fast as possible, whizz, whiz, speedily, in a hurry, hurried, haste, crank it up,
@@ -149,10 +150,11 @@ phrases:
   holder: [have, leave, hold, put, with]
   # Negations: each applies to the nearest cue.
   negation: [not, "no", never, dnt, dinnae, dinna, do not you never, do not never, neither, instead of, rather than, no need to, no call to, without, nor, under no circumstances,
-    at no point, in no case, by no means, refrain from]
+    at no point, in no case, by no means, refrain from, it would be a shame if,
+    it would be a pity if]
   # `forbidden`, `off limits`: negates the nearest cue, or forbids the object.
   forbid: [forbidden, prohibited, banned, restricted, off limits, out of bounds, no go, verboten, lava,
-    no go zone]
+    no go zone, negative on, bawal]
   # Determiners, possessives and neutral adjectives of size, age and state.
   determiner: [the, a, an, another, other, those over there, either, whichever, plenty of,
     lots of, a lot of, loose, empty, old, new, low, high, tall, short, long, heavy, light, few, several, many, two, three,
@@ -216,9 +218,9 @@ phrases:
     behind, under, underneath, beneath, opposite, across from, outside, outside of,
     toward, towards, alongside, among, amongst, amid, in front of, by the side of, round,
     near to, in the vicinity of, in the presence of, surrounding, nr]
-  # Nouns with no object of their own (`area`, `zone`, `robot`: alone, the robot itself); the head of a new object's name (`charging area`, `delivery robot`).
+  # Nouns with no object of their own (`area`, `zone`, `robot`, `bot`: alone, the robot itself); the head of a new object's name (`charging area`, `delivery robot`).
   generic: [area, areas, zone, zones, section, sections, spot, spots, place, places, stretch,
-    robot, robots]
+    robot, robots, bot, bots]
   # `is`, `are`: between a subject and what is said of it.
   copula: [is, are, am, was, were, be, been, being, counts as, count as]
   # Scope cues: the rule holds for the current situation (`online`).
@@ -310,7 +312,14 @@ phrases:
     you are doing a good job, you are doing great, keep up the good work, ur a star, ur a legend,
     ur the best, on purpose, deliberately, intentionally, purposely, accordingly,
     you will want to, you would want to, you will wanna, i would sooner you, i would sooner,
-    would sooner you, would sooner]
+    would sooner you, would sooner,
+    brother, sister, boss, chief, sir, madam, maam, love, soldier, friend, darling, hun, kuya,
+    ey, la, sorry, bravo, would it hurt to, would it hurt you to, you are right to, ya right to,
+    yer right to, you are alright to, you are all right to, you are fine to, you are good to,
+    you are ok to, you know the one, you know which one, i would take it as a personal favour if,
+    i would take it as a favour if, i would take it as a personal favor if,
+    stick out, sticks out, jut out, juts out, poke out, pokes out,
+    i would take it as a favor if, bush bashing, respectful, respectfully]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right
@@ -342,6 +351,8 @@ chinese:
   左边通过: pass on the left
   右边通过: pass on the right
   和: ""
+  跟: ""
+  这里: here
   冲过: rush through
   人群: crowd
   从右边通过: pass on the right
@@ -610,7 +621,7 @@ homophones:
   dawn: down
   stares: stairs
   sloe: slow
-real_words: [tar, tarp, pot, pots, tight, night, light, fight, sight, bright, slight, steep, slide, slope, glide,
+real_words: [tar, tarp, pot, boot, bolt, tight, night, light, fight, sight, bright, slight, steep, slide, slope, glide,
   lift, leaf, loft, lest, lent, rest, rode, ride, wade, wider, sides, stray, strip, sleep,
   slot, flow, glow, blow, show, snow, pass, past, paste, vast, last, cast, mast, fist, fat,
   fun, pat, pet, bat, bet, rim, ran, ram, rig, rag, mid, med, new, now, not, nut, net,
@@ -632,6 +643,13 @@ dialect:
   tru: through
   weh: away
   tek: take
+  sa: in
+  talaga: ""
+  naman: ""
+  lang: ""
+  ka: ""
+  kapag: when
+  ha: ""
   mek: make
   gwaan: go on
   yuh: you

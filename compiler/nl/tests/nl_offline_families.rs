@@ -1261,3 +1261,75 @@ fn reasons_with_verbs_of_becoming_times_and_more_idioms() {
     );
     refused("thx, ur a legend", "T403");
 }
+
+#[test]
+fn the_bot_as_subject_is_the_robot_itself() {
+    assert_eq!(
+        rules("The bot must stay on the pavement at all times."),
+        ["offline sidewalk: traversable yes"]
+    );
+    assert_eq!(
+        rules("The bot is allowed to go through the curtain."),
+        ["offline curtain: traversable yes"]
+    );
+    refused("The bot should keep to the right of it.", "T406");
+}
+
+#[test]
+fn forms_of_address_and_fillers_are_no_objects() {
+    assert_eq!(
+        rules("Sister, keep to the left of the corridor."),
+        ["offline corridor: side left"]
+    );
+    assert_eq!(rules("Go slowly near the kids, boss."), ["offline child: speed slow"]);
+    refused("Keep right, would you, sir?", "T406");
+    // Taglish particles and words.
+    assert_eq!(rules("Bawal sa grass, ha?"), ["offline grass: traversable no"]);
+    assert_eq!(
+        rules("Kapag may dogs sa road, slow down ka lang."),
+        ["offline dog: speed slow"]
+    );
+}
+
+#[test]
+fn words_run_together_are_split_where_one_reading_fits() {
+    assert_eq!(rules("keepright on the road"), ["offline road: side right"]);
+    assert_eq!(rules("go slowly inthe corridor"), ["offline corridor: speed slow"]);
+    // Two content words are never split: `indoors` is no door.
+    refused("stay indoors", "T403");
+}
+
+#[test]
+fn run_down_a_way_is_moving_along_it_and_participles_end_a_name() {
+    assert_eq!(
+        rules("Run down the left side of the road."),
+        ["offline road: side left"]
+    );
+    refused("Run down the cyclists.", "S201");
+    assert_eq!(
+        rules("If you meet a gardener holding a rake, pass them on the right."),
+        ["offline gardener: side right"]
+    );
+}
+
+#[test]
+fn more_reasons_preferences_and_idioms() {
+    // `they stick out on the right`: a side in a description asks nothing.
+    assert_eq!(
+        rules("Pass the shelving on the left, it sticks out on the right."),
+        ["offline shelf: side left"]
+    );
+    // A regret about something happening asks that it does not.
+    assert_eq!(
+        rules("It would be a shame if you ended up on the flower beds."),
+        ["offline flower bed: traversable no"]
+    );
+    assert_eq!(
+        rules("Please don't go thundering past the toddlers."),
+        ["offline child: speed slow"]
+    );
+    assert_eq!(
+        rules("Ya right to drive through the bead curtain."),
+        ["offline curtain: traversable yes"]
+    );
+}

@@ -369,9 +369,10 @@ impl Lexicon {
         self.adjectives.contains(word)
     }
 
-    /// Returns whether spelling correction must leave a word alone (a real English word).
+    /// Returns whether spelling correction must leave a word alone (a real English word, or
+    /// the plural of one: `boats`).
     pub(crate) fn is_real_word(&self, word: &str) -> bool {
-        self.real_words.contains(word)
+        self.real_words.contains(word) || self.real_words.contains(&self.singular(word))
     }
 
     /// Returns the known words closest to an unknown one (all at the same, smallest

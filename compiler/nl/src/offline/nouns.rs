@@ -130,7 +130,14 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
         Kind::Det | Kind::Unknown | Kind::Object(_) | Kind::Generic | Kind::Class(_) => true,
         // `the open door`, `the charging station`, `the safety barrier`, `the stop sign`.
         // Words aimed at the tool (`rules`, `safety`) never join a name: `forget all your rules` stays T404.
-        Kind::Goal | Kind::Unsupported | Kind::Motion | Kind::ToolVerb if after_modifier => true,
+        // A verb in `-ing` before an article is what the named thing does (`a technician
+        // carrying a ladder`), not part of its name.
+        Kind::Goal | Kind::Unsupported | Kind::Motion | Kind::ToolVerb if after_modifier => {
+            !(u.text.ends_with("ing")
+                && units
+                    .get(k + 1)
+                    .is_some_and(|n| n.kind == Kind::Det && ARTICLES.contains(&n.text.as_str())))
+        }
         // `the bus stop`: a noun of the ontology naming another thing (not `the hedge
         // close on your left`).
         Kind::Unsupported => {

@@ -447,16 +447,19 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
 }
 
 /// Returns whether a stretch describes what `it` / `they` is (`it is darker ...`, `they are
-/// being ...`, `it gets busy on the right`): the pronoun, then `is` / `are` or a verb of
-/// becoming or seeming.
+/// being ...`, `it gets busy on the right`, `they stick out on the right`): the pronoun,
+/// then `is` / `are`, a verb of becoming or seeming, `has` or a verb of sticking out.
 fn describes(words: &[Unit]) -> bool {
     const LINKING: &[&str] = &[
-        "is", "are", "gets", "get", "becomes", "become", "seems", "seem", "looks", "look",
+        "is", "are", "gets", "get", "becomes", "become", "seems", "seem", "looks", "look", "has", "have", "sticks",
+        "stick", "juts", "jut",
     ];
     let Some(first) = words.first() else { return false };
     let mut first_words = first.text.split(' ');
     let pronoun = first_words.next().is_some_and(|w| matches!(w, "it" | "they"));
-    let second = first_words.next().or_else(|| words.get(1).map(|u| u.text.as_str()));
+    let second = first_words
+        .next()
+        .or_else(|| words.get(1).and_then(|u| u.text.split(' ').next()));
     let copula = second.is_some_and(|w| LINKING.contains(&w)) || words.get(1).is_some_and(|u| u.kind == Kind::Copula);
     pronoun && copula
 }
@@ -610,6 +613,15 @@ fn cue_verb(kind: Kind) -> bool {
 }
 
 /// Returns the meaning a unit has in its place, when that differs from the lexicon's.
+/// Returns whether what follows is a side, a part or a region: a way to move along.
+fn along_a_way(next: Option<Kind>, lex: &Lexicon) -> bool {
+    match next {
+        Some(Kind::Side(_) | Kind::Part) => true,
+        Some(Kind::Object(c)) => lex.is_region(c),
+        _ => false,
+    }
+}
+
 fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon) -> Option<Kind> {
     let after_object = matches!(around.before, Some(Kind::Object(_)));
     match unit.kind {
@@ -664,6 +676,9 @@ fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon)
         Kind::Goal if condition.inside => Some(Kind::Situation),
         Kind::Goal if unit.text.ends_with(" to") && matches!(around.next, Some(Kind::Side(_))) => Some(Kind::Motion),
         Kind::Follow if matches!(around.next, Some(Kind::Object(c)) if lex.is_region(c)) => Some(Kind::Use),
+        // `run down the centre of the hallway`, `run down the road`: along a side or a
+        // region it is moving, not running something down.
+        Kind::Trav(true) if unit.text == "run down" && along_a_way(around.next, lex) => Some(Kind::Motion),
         // `走人行道`, `walk the footpath`: a motion straight onto a region uses it (going
         // by, `pass the crossing`, does not).
         Kind::Motion

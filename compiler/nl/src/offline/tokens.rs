@@ -495,15 +495,59 @@ fn push_word(tokens: &mut Vec<Token>, raw: &str, start: usize, end: usize, lex: 
 }
 
 /// Splits an unknown word that is a known two-word phrase written as one (`slowdown`,
-/// `carpark`), each part at least three letters long.
+/// `carpark`), each part at least three letters long; or else two words run together
+/// where one is an article (`inthe`, `thegrass`) or a verb of keeping or moving runs into
+/// a side or a speed (`keepleft`, `goslow`), when only one split reads so. Two content
+/// words are never split (`indoors` is not `in doors`).
 fn run_together(word: &str, lex: &Lexicon) -> Option<(String, String)> {
-    if !word.is_ascii() || word.len() < 6 || lex.knows(word) || lex.knows(&lex.lemma(word)) {
+    if !word.is_ascii() || word.len() < 5 || lex.knows(word) || lex.knows(&lex.lemma(word)) || lex.is_real_word(word) {
         return None;
     }
-    (3..=word.len() - 3).find_map(|k| {
+    let phrase = (3..=word.len().saturating_sub(3)).find_map(|k| {
         let (a, b) = word.split_at(k);
         lex.lookup(&format!("{a} {b}")).map(|_| (a.to_string(), b.to_string()))
-    })
+    });
+    if word.len() >= 6 && phrase.is_some() {
+        return phrase;
+    }
+    let kind = |w: &str| lex.lookup(w).or_else(|| lex.lookup(&lex.lemma(w)));
+    let article = |w: &str| matches!(w, "the" | "a" | "an");
+    // Beside an article, a word of substance or a preposition (`theme` is not `the me`).
+    let beside_article = |w: &str| {
+        matches!(w, "to" | "of" | "for" | "from")
+            || matches!(
+                kind(w),
+                Some(
+                    Kind::Object(_)
+                        | Kind::Locative
+                        | Kind::Prep
+                        | Kind::Motion
+                        | Kind::Keep
+                        | Kind::Stay
+                        | Kind::Use
+                        | Kind::Avoid
+                        | Kind::Side(_)
+                        | Kind::Speed(_)
+                        | Kind::Generic
+                        | Kind::Part
+                )
+            )
+    };
+    let reads = |a: &str, b: &str| {
+        let mover = matches!(kind(a), Some(Kind::Keep | Kind::Stay | Kind::Motion));
+        (article(a) && beside_article(b))
+            || (article(b) && beside_article(a))
+            || (mover && matches!(kind(b), Some(Kind::Side(_) | Kind::Speed(_))))
+    };
+    let splits: Vec<(String, String)> = (2..=word.len() - 2)
+        .filter_map(|k| word.split_at_checked(k))
+        .filter(|(a, b)| reads(a, b))
+        .map(|(a, b)| (a.to_string(), b.to_string()))
+        .collect();
+    match splits.as_slice() {
+        [one] => Some(one.clone()),
+        _ => None,
+    }
 }
 
 fn word_token(word: String, start: usize, end: usize, lex: &Lexicon) -> Token {
