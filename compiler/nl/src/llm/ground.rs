@@ -283,10 +283,17 @@ fn unstated_use(tuple: &mut Tuple, own: &[&ClauseCues]) -> Option<String> {
 /// lexicon) and no clause is negated.
 fn stated_speed(tuple: &mut Tuple, own: &[&ClauseCues]) -> Option<String> {
     let given = tuple.speed?;
-    let first = own_speed(own)?;
+    let words = own_speed(own)?;
+    // Negated, the words give the other speed (`do not go slow` is normal, `don't go
+    // thundering past` slow), as the offline parser reads them.
+    let first = if own.iter().any(|c| c.negated) {
+        crate::offline::negated_speed(words)?
+    } else {
+        words
+    };
     // Every clause with speed words gives one speed (none mixes two).
     let each = own.iter().filter(|c| c.speed).all(|c| c.speed_value.is_some());
-    if !each || first == given || own.iter().any(|c| c.negated) {
+    if !each || first == given {
         return None;
     }
     tuple.speed = Some(first);
@@ -296,8 +303,8 @@ fn stated_speed(tuple: &mut Tuple, own: &[&ClauseCues]) -> Option<String> {
     ))
 }
 
-/// Reads a rule whose only value is a side or a traversability the sentence never states,
-/// while the object's clauses state a speed, as that speed: `crawl past the cement mixers`
+/// Reads a rule whose only value is a side or a traversability its own clauses never
+/// state, while they state a speed, as that speed: `crawl past the cement mixers`
 /// answered with `traversable yes` is `speed slow`.
 fn moved_to_speed(tuple: &mut Tuple, own: &[&ClauseCues], cues: &Cues) -> Option<String> {
     let field = match (tuple.side, tuple.speed, tuple.traversable) {
@@ -305,7 +312,9 @@ fn moved_to_speed(tuple: &mut Tuple, own: &[&ClauseCues], cues: &Cues) -> Option
         (None, None, Some(_)) => Field::Trav,
         _ => return None,
     };
-    let stated = cues.clauses.iter().any(|c| field.stated_in(c));
+    // Stated in the object's own clauses: another clause's value is no evidence for it
+    // (`use the footpath, not the lawn, and go slowly past the bike sheds`).
+    let stated = own.iter().any(|c| field.stated_in(c));
     let speed = own_speed(own)?;
     if stated || own.iter().any(|c| c.negated) {
         return None;
@@ -654,6 +663,11 @@ mod tests {
             vec![rule("shelf", Some(Side::Left), None)],
         );
         assert_eq!(got, vec![rule("shelf", Some(Side::Right), None)]);
+        let texted = ground(
+            "keep the crates on ur left",
+            vec![rule("crate", Some(Side::Left), None)],
+        );
+        assert_eq!(texted, vec![rule("crate", Some(Side::Right), None)]);
         let right_already = vec![rule("bed", Some(Side::Right), None)];
         assert_eq!(
             ground("Keep the beds on your left.", right_already.clone()),
@@ -765,8 +779,14 @@ mod tests {
             vec![rule("pedestrian", None, Some(Speed::Normal))],
         );
         assert_eq!(got, vec![rule("pedestrian", None, Some(Speed::Slow))]);
-        let negated = vec![rule("ramp", None, Some(Speed::Fast))];
-        assert_eq!(ground("Don't go slow on the ramp.", negated.clone()), negated);
+        // Negated, the words give the other speed: not slow is normal (convention 2).
+        let negated = ground(
+            "Don't go slow on the ramp.",
+            vec![rule("ramp", None, Some(Speed::Fast))],
+        );
+        assert_eq!(negated, vec![rule("ramp", None, Some(Speed::Normal))]);
+        let kept = vec![rule("child", None, Some(Speed::Slow))];
+        assert_eq!(ground("Don't rush past the kids.", kept.clone()), kept);
     }
 
     #[test]
@@ -828,6 +848,25 @@ mod tests {
             vec![trav("cement mixer", None, None, true)],
         );
         assert_eq!(got, vec![rule("cement mixer", None, Some(Speed::Slow))]);
+        // Only the object's own clauses count: the lawn's `not` says nothing of the sheds.
+        let got = ground(
+            "Keep off the lawn and crawl past the bike sheds.",
+            vec![trav("grass", None, None, false), trav("bike shed", None, None, false)],
+        );
+        assert_eq!(
+            got,
+            vec![
+                trav("grass", None, None, false),
+                rule("bike shed", None, Some(Speed::Slow))
+            ]
+        );
+    }
+
+    #[test]
+    fn a_speed_word_inside_a_name_states_no_speed() {
+        // `barrel` alone is fast; in `the beer barrels` it is part of a name.
+        let kept = vec![rule("beer barrel", None, Some(Speed::Slow))];
+        assert_eq!(ground("Near the beer barrels, go slowly.", kept.clone()), kept);
     }
 
     fn raw(object: &str) -> RawRule {

@@ -24,6 +24,10 @@ pub(crate) enum SepWord {
     Dash,
 }
 
+/// The spellings of `your` (`keep the bins on ur left`): what follows it is where a thing
+/// is as the robot sees it (the ego frame).
+pub(crate) const YOUR: &[&str] = &["your", "ur", "yer"];
+
 /// What a word or phrase means to the parser.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Kind {

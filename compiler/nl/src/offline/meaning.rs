@@ -125,7 +125,7 @@ fn flip(s: Side) -> Option<Side> {
 }
 
 /// Negated speeds: not fast is slow, not slow is normal, not normal has no single meaning.
-fn negate_speed(s: Speed) -> Option<Speed> {
+pub(crate) fn negate_speed(s: Speed) -> Option<Speed> {
     match s {
         Speed::Fast => Some(Speed::Slow),
         Speed::Slow => Some(Speed::Normal),
@@ -521,7 +521,7 @@ fn ego_located(units: &[Unit], pos: usize) -> bool {
     let your = pos
         .checked_sub(1)
         .and_then(|k| units.get(k))
-        .is_some_and(|u| u.kind == Kind::Det && u.text == "your");
+        .is_some_and(|u| u.kind == Kind::Det && super::lexicon::YOUR.contains(&u.text.as_str()));
     your && units
         .get(..pos)
         .is_some_and(|before| before.iter().any(|u| matches!(u.kind, Kind::Object(_) | Kind::Pronoun)))

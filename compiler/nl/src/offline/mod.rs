@@ -49,6 +49,11 @@ pub(crate) fn states_kind(sentence: &str) -> bool {
 /// Returns the singular of a noun as the offline parser makes it (the embedded lexicon's
 /// irregular plurals, then the regular rules), so the LLM back end names a new object the
 /// same way (`golf buggies` is `golf buggy`).
+/// The speed a negated speed word gives (`not slow` is normal), the one reading of it.
+pub(crate) fn negated_speed(speed: vocab::Speed) -> Option<vocab::Speed> {
+    meaning::negate_speed(speed)
+}
+
 pub(crate) fn singular(word: &str) -> String {
     embedded_lexicon().singular(word)
 }
@@ -108,10 +113,35 @@ pub(crate) struct Cues {
 }
 
 /// Reads where a sentence states sides and speeds (see [`Cues`]).
+/// Returns the units with the cue words inside an object's name read as unknown words of
+/// that name (`the olive oil barrels` says no speed; `barrel` alone is `fast`).
+fn outside_names(units: Vec<lexicon::Unit>, lex: &Lexicon) -> Vec<lexicon::Unit> {
+    let (resolved, _) = nouns::resolve(&units, lex);
+    let names: Vec<std::ops::Range<usize>> = resolved
+        .iter()
+        .filter(|u| matches!(u.kind, lexicon::Kind::Object(_)))
+        .map(|u| u.start..u.end)
+        .collect();
+    let inside = |u: &lexicon::Unit| {
+        names
+            .iter()
+            .any(|r| r.start <= u.start && u.end <= r.end && r.len() > u.end - u.start)
+    };
+    units
+        .into_iter()
+        .map(|mut u| {
+            if u.kind.is_cue() && inside(&u) {
+                u.kind = lexicon::Kind::Unknown;
+            }
+            u
+        })
+        .collect()
+}
+
 pub(crate) fn cues(sentence: &str) -> Cues {
     use lexicon::Kind;
     let lex = embedded_lexicon();
-    let units = lex.units(&tokens::tokenize(sentence, lex));
+    let units = outside_names(lex.units(&tokens::tokenize(sentence, lex)), lex);
     let mut clauses = Vec::new();
     for clause in units.split(|u| matches!(u.kind, Kind::Sep(_))) {
         let (Some(first), Some(last)) = (clause.first(), clause.last()) else {
@@ -165,7 +195,7 @@ pub(crate) fn cues(sentence: &str) -> Cues {
     let ego_sides = units
         .windows(2)
         .filter_map(|pair| match pair {
-            [your, side] if your.kind == Kind::Det && your.text == "your" => match side.kind {
+            [your, side] if your.kind == Kind::Det && lexicon::YOUR.contains(&your.text.as_str()) => match side.kind {
                 Kind::Side(side) => Some((your.start, side)),
                 _ => None,
             },
