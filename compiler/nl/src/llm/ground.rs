@@ -134,7 +134,7 @@ pub fn grounded(mut tuples: Vec<Tuple>, sentence: &str, ontology: &Ontology) -> 
             .unwrap_or_default();
         notes.extend(unstated_use(tuple, &own));
         notes.extend(stated_speed(tuple, &own));
-        notes.extend(moved_to_speed(tuple, &own, &cues));
+        notes.extend(moved_to_speed(tuple, &own));
     }
     if let [tuple] = tuples.as_mut_slice() {
         notes.extend(gone_around(tuple, &cues));
@@ -306,7 +306,7 @@ fn stated_speed(tuple: &mut Tuple, own: &[&ClauseCues]) -> Option<String> {
 /// Reads a rule whose only value is a side or a traversability its own clauses never
 /// state, while they state a speed, as that speed: `crawl past the cement mixers`
 /// answered with `traversable yes` is `speed slow`.
-fn moved_to_speed(tuple: &mut Tuple, own: &[&ClauseCues], cues: &Cues) -> Option<String> {
+fn moved_to_speed(tuple: &mut Tuple, own: &[&ClauseCues]) -> Option<String> {
     let field = match (tuple.side, tuple.speed, tuple.traversable) {
         (Some(_), None, None) => Field::Side,
         (None, None, Some(_)) => Field::Trav,
