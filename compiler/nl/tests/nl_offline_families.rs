@@ -1333,3 +1333,16 @@ fn more_reasons_preferences_and_idioms() {
         ["offline curtain: traversable yes"]
     );
 }
+
+#[test]
+fn a_bare_name_as_a_heading_is_what_a_pronoun_after_it_stands_for() {
+    assert_eq!(
+        rules("Speaker stands: pass them on the left."),
+        ["offline speaker stand: side left"]
+    );
+    // A heading that is no name still only opens the sentence.
+    assert_eq!(
+        rules("Heads up: the lawn is off limits."),
+        ["offline grass: traversable no"]
+    );
+}

@@ -339,7 +339,8 @@ fn needs_reading(words: &[Unit]) -> bool {
 }
 
 /// Returns whether `start..end` stands where an object does: after a determiner, after a
-/// cue or preposition that takes one, as a subject before `is`, or after `there is`.
+/// cue or preposition that takes one, as a subject before `is`, after `there is`, or as
+/// a heading before a colon.
 fn object_position(units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> bool {
     let prev = start.checked_sub(1).and_then(|p| units.get(p));
     let has_det = units.get(start).is_some_and(|u| u.kind == Kind::Det);
@@ -365,7 +366,9 @@ fn object_position(units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> b
             .checked_sub(2)
             .and_then(|p| units.get(p))
             .is_some_and(|u| matches!(u.kind, Kind::Object(_)));
-    has_det || after_cue || subject || existential || listed
+    // `Lighting stands: pass them on the left`: a heading that is only a name.
+    let heading = prev.is_none() && units.get(end).is_some_and(|n| n.kind == Kind::Sep(SepWord::Colon));
+    has_det || after_cue || subject || existential || listed || heading
 }
 
 /// A known class followed by an unknown word is a compound (`the dog bowl`) only where a
