@@ -230,3 +230,10 @@ fn seventeenth_heldout_batch_accuracy_is_reported() {
     // end first ran on them; the first run's figures are the README's.
     heldout_set(17, "seventeenth", 225);
 }
+
+#[test]
+fn eighteenth_heldout_batch_accuracy_is_reported() {
+    // 210 instructions by an author who did not see the parser, committed before any back
+    // end first ran on them; the first run's figures are the README's.
+    heldout_set(18, "eighteenth", 205);
+}
