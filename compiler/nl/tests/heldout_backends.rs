@@ -205,3 +205,8 @@ fn heldout_16_offline_llm_and_combined() {
 fn heldout_17_offline_llm_and_combined() {
     snapshot(17);
 }
+
+#[test]
+fn heldout_18_offline_llm_and_combined() {
+    snapshot(18);
+}
