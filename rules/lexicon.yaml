@@ -36,7 +36,7 @@ phrases:
       lower your speed, tread lightly, tread carefully, go gently, keep the speed low,
       at a gentle pace, at a slow pace, go steady on, dial it right back, rein it in, rein it back,
       pootle, pootling, pootle along, mosey, mosey on, amble along, potter along, slow on down,
-      slow doon, canny, go canny, gang canny, put the brakes on, attention to, pay attention to,
+      slow doon, go canny, gang canny, be canny, ca canny, like a turtle, like a tortoise, put the brakes on, attention to, pay attention to,
       dead slow, take it handy, as slow as a wet week, easy tiger, not so fast, steady on, steady now, mind how you go, proceed with caution,
       with extra care, take extra care, safe speed, at a safe speed, a safe speed, sensible speed,
       at a sensible speed, slow and steady, as slowly as possible, as slow as possible,
@@ -52,7 +52,8 @@ phrases:
       hurry up, speed up, speeding, accelerate, rush, hasten, increase, full speed,
       high speed, top speed, maximum speed, max speed, pick up speed, pick up the pace,
       swift, rapid, brisk, hurriedly, promptly, zip, zoom, dash, race, sprint, jog, floor it,
-      open her up, thunder, thundering, thunder along,
+      open her up, thunder, thundering, thunder along, charging about, charging around,
+      charge about, charge around, tearing about, tearing around,
       put your foot down, full throttle, flat out, full tilt, at full tilt, pedal to the metal,
       get a move on, make haste, be quick, step it up, pick it up, as fast as you can,
       as fast as possible, whizz, whiz, speedily, in a hurry, hurried, haste, crank it up,
@@ -76,7 +77,7 @@ phrases:
     "yes": [right through, straight through, cut through, through, thru, traverse,
       traversable, passable, crossable, drivable, driveable, walkable, open space, free space,
       empty space, plough through, plow through, push through, barge through, bust through,
-      run over, roll over, run down, crush, flatten, knock over, knock down, knock into, mow down, bump into,
+      run over, roll over, run down, crush, flatten, knock over, knock down, knock into, brush past, mow down, bump into,
       hit, ram, plough into, plow into, smash through, crash through, ok to pass through,
       trample, trample on, trample over, squash, touch, brush against, scrape, scrape against,
       graze, thin air, open air, crash into, smash into, bash into, slam into, collide with, like it is not there, like it was not there,
@@ -98,7 +99,7 @@ phrases:
     keep clear of, steer clear, stay clear, keep clear, keep out of, stay out of, keep out,
     stay out, give a wide berth to, wide berth, go round, walk round, drive round,
     move round, steer round, pass round, circle around, route around, steer away from,
-    keep your distance from, keep a distance from, keep a safe distance from,
+    keep your distance from, keep a distance from, at arm 's length, at arms length, keep a safe distance from,
     keep distance from, keep a safe distance, steer well clear of, stay well clear of,
     keep well clear of, keep well away from, stay well away from, give plenty of room,
     plenty of room, plenty of space, lots of room, lots of space, a lot of room, extra room,
@@ -143,7 +144,7 @@ phrases:
   # Staying somewhere (`stay`, `hug`).
   stay: [stay, remain, stick, hug, maintain, favour, favor, lean, bias, drift, tend, bide, stay glued to,
     stay tucked in, keep tucked in,
-    keep glued to, stay tucked in to, stay tucked into]
+    keep glued to, stay tucked in to, stay tucked into, is yours, are yours, is all yours]
   # `keep`: staying, or holding an object on one side.
   keep: [keep]
   # Holding an object on one side (`have`, `leave`, `with`): the robot takes the other side.
@@ -154,7 +155,7 @@ phrases:
     it would be a pity if]
   # `forbidden`, `off limits`: negates the nearest cue, or forbids the object.
   forbid: [forbidden, prohibited, banned, restricted, off limits, out of bounds, no go, verboten, lava,
-    no go zone, negative on, bawal]
+    no go zone, negative on, bawal, for looking at, only for looking at]
   # Determiners, possessives and neutral adjectives of size, age and state.
   determiner: [the, a, an, another, other, those over there, either, whichever, plenty of,
     lots of, a lot of, loose, empty, old, new, low, high, tall, short, long, heavy, light, few, several, many, two, three,
@@ -318,7 +319,8 @@ phrases:
     yer right to, you are alright to, you are all right to, you are fine to, you are good to,
     you are ok to, you know the one, you know which one, i would take it as a personal favour if,
     i would take it as a favour if, i would take it as a personal favor if,
-    stick out, sticks out, jut out, juts out, poke out, pokes out,
+    stick out, sticks out, jut out, juts out, poke out, pokes out, habibi, habibti, oui,
+    whey aye, drives me mad, drives me crazy, drives me nuts, more than my job 's worth,
     i would take it as a favor if, bush bashing, respectful, respectfully]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
@@ -643,6 +645,8 @@ dialect:
   tru: through
   weh: away
   tek: take
+  doh: do not
+  de: the
   sa: in
   talaga: ""
   naman: ""

@@ -1346,3 +1346,66 @@ fn a_bare_name_as_a_heading_is_what_a_pronoun_after_it_stands_for() {
         ["offline grass: traversable no"]
     );
 }
+
+#[test]
+fn what_the_writer_does_and_what_a_thing_is_like_ask_nothing() {
+    // A one-word `I` / `we` subject says what the writer does, sides and all.
+    assert_eq!(
+        rules("Keep to the left of the corridor, I push the beds up the right."),
+        ["offline corridor: side left"]
+    );
+    assert_eq!(
+        rules("Stay on the right of the road. We unload the vans on the left."),
+        ["offline road: side right"]
+    );
+    // ... unless it speaks to the robot.
+    assert_eq!(
+        rules("I want you to keep left on the sidewalk."),
+        ["offline sidewalk: side left"]
+    );
+    // A description may hold what no rule expresses, or what the thing has.
+    assert_eq!(
+        rules("Keep off the decking, it's where the guests wait."),
+        ["offline decking: traversable no"]
+    );
+    // `its` typed for `it's`.
+    assert_eq!(
+        rules("stay off the lawn its just been cut"),
+        ["offline grass: traversable no"]
+    );
+}
+
+#[test]
+fn a_negated_going_on_with_a_side_is_the_other_side() {
+    assert_eq!(
+        rules("Don't drive on the left-hand side of the path."),
+        ["offline sidewalk: side right"]
+    );
+}
+
+#[test]
+fn idioms_and_dialect_after_set_18() {
+    assert_eq!(
+        rules("Keep the trolleys at arm's length."),
+        ["offline cart: traversable no"]
+    );
+    assert_eq!(
+        rules("No charging about near the toddlers."),
+        ["offline child: speed slow"]
+    );
+    assert_eq!(
+        rules("Go like a tortoise past the cyclists."),
+        ["offline cyclist: speed slow"]
+    );
+    assert_eq!(
+        rules("On the corridor, the left side is yours."),
+        ["offline corridor: side left"]
+    );
+    assert_eq!(rules("Doh go on de grass."), ["offline grass: traversable no"]);
+    // Geordie `canny` is `quite`, not careful (`go canny` still is).
+    assert_eq!(
+        rules("Keep right on the road, it's canny busy."),
+        ["offline road: side right"]
+    );
+    assert_eq!(rules("Go canny near the dogs."), ["offline dog: speed slow"]);
+}

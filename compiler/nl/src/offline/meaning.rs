@@ -557,16 +557,19 @@ fn apply_negations(units: &[Unit], cues: &mut Vec<Cue>) -> bool {
     dangling
 }
 
-/// Moves a negation of going around onto the side it names (convention 3): `never go round
-/// the lorries on the right` passes them on the left; it does not drive through them.
+/// Moves a negation of going around, or of going on a place, onto the side it names
+/// (convention 3): `never go round the lorries on the right` passes them on the left (it
+/// does not drive through them); `don't go down the ramp on the left-hand side` keeps to
+/// its right.
 fn negate_side_of_going_around(cues: &mut [Cue]) {
     let has_side = cues.iter().any(|c| matches!(c.kind, CueKind::Side(_)));
-    if !has_side || !cues.iter().any(|c| c.kind == CueKind::Avoid && c.negated) {
+    let moved = |c: &Cue| matches!(c.kind, CueKind::Avoid | CueKind::Use) && c.negated;
+    if !has_side || !cues.iter().any(moved) {
         return;
     }
     for cue in cues.iter_mut() {
         match cue.kind {
-            CueKind::Avoid => cue.negated = false,
+            CueKind::Avoid | CueKind::Use => cue.negated = false,
             CueKind::Side(_) => cue.negated = !cue.negated,
             _ => {}
         }

@@ -280,6 +280,7 @@ const BECAUSE: &[&str] = &[
 /// Subjects of a reason (`it is wider there`, `they are rubber`, `i have just planted them`).
 const REASON_SUBJECTS: &[&str] = &[
     "it",
+    "its",
     "they",
     "that",
     "this",
@@ -435,7 +436,11 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
                 asks: words.iter().any(|u| {
                     asks(u.kind)
                         && !(subject && u.kind == Kind::Quantifier)
-                        && !(described && matches!(u.kind, Kind::Side(_) | Kind::Situation))
+                        && !(described
+                            && matches!(
+                                u.kind,
+                                Kind::Side(_) | Kind::Situation | Kind::Unsupported | Kind::Holder
+                            ))
                 }),
                 rules: words
                     .iter()
@@ -446,10 +451,29 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
         .collect()
 }
 
-/// Returns whether a stretch describes what `it` / `they` is (`it is darker ...`, `they are
+/// Returns whether a stretch describes what the writer does, or what `it` / `they` is (`it is darker ...`, `they are
 /// being ...`, `it gets busy on the right`, `they stick out on the right`): the pronoun,
 /// then `is` / `are`, a verb of becoming or seeming, `has` or a verb of sticking out.
 fn describes(words: &[Unit]) -> bool {
+    // `I bring the tractor down the middle`, `we're shooting on the right`: what the writer
+    // does, said by a one-word subject (not a phrase such as `i want you to`), is no request
+    // of the robot unless it speaks to it.
+    // `its just been seeded`: `its` typed for `it's` where no noun follows.
+    let texted = words.first().is_some_and(|u| u.text == "its")
+        && words
+            .get(1)
+            .is_some_and(|n| !matches!(n.kind, Kind::Object(_) | Kind::Unknown | Kind::Generic | Kind::Part));
+    if texted {
+        return true;
+    }
+    let writer = words.first().is_some_and(|u| matches!(u.text.as_str(), "i" | "we"));
+    if writer
+        && !words
+            .iter()
+            .any(|u| u.text.split(' ').any(|w| matches!(w, "you" | "your")))
+    {
+        return true;
+    }
     const LINKING: &[&str] = &[
         "is", "are", "gets", "get", "becomes", "become", "seems", "seem", "looks", "look", "has", "have", "sticks",
         "stick", "juts", "jut",

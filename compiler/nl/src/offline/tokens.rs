@@ -44,6 +44,9 @@ pub(crate) fn tokenize(sentence: &str, lex: &Lexicon) -> Vec<Token> {
     }
     dictated_punctuation(&mut tokens);
     join_split_words(&mut tokens, lex);
+    // Twice: a word corrected first may make its neighbour's correction fit (`consrtuction
+    // zoen`: `zone` lets `construction` in).
+    correct(&mut tokens, lex);
     correct(&mut tokens, lex);
     preference_than(&mut tokens, lex);
     tokens
