@@ -646,7 +646,6 @@ dialect:
   weh: away
   tek: take
   doh: do not
-  de: the
   sa: in
   talaga: ""
   naman: ""

@@ -1401,7 +1401,9 @@ fn idioms_and_dialect_after_set_18() {
         rules("On the corridor, the left side is yours."),
         ["offline corridor: side left"]
     );
-    assert_eq!(rules("Doh go on de grass."), ["offline grass: traversable no"]);
+    // Trinidadian `doh`; `de` stays unknown, as Spanish and French write it (a sentence
+    // in another language must stay an error of its own).
+    assert_eq!(rules("Doh go on the grass."), ["offline grass: traversable no"]);
     // Geordie `canny` is `quite`, not careful (`go canny` still is).
     assert_eq!(
         rules("Keep right on the road, it's canny busy."),
