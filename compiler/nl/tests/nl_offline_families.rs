@@ -1411,3 +1411,13 @@ fn idioms_and_dialect_after_set_18() {
     );
     assert_eq!(rules("Go canny near the dogs."), ["offline dog: speed slow"]);
 }
+
+#[test]
+fn a_doubled_letter_typed_on_its_neighbour_and_ties_of_one_meaning() {
+    // `kepp` is `keep`: the double typed one letter late.
+    assert_eq!(rules("kepp left on the road"), ["offline road: side left"]);
+    // `slowy` is as close to `slow` as to `slowly`; both mean slow, so it is read.
+    assert_eq!(rules("go slowy near the dogs"), ["offline dog: speed slow"]);
+    // A tie between different meanings stays as written (`neer`: near or never).
+    refused("slow down neer the kids", "T402");
+}

@@ -453,8 +453,15 @@ impl Lexicon {
             let longer_glue = n < len && matches!(self.lookup(c), Some(Kind::Glue));
             slip && !longer_noun && !longer_glue && !matches!(self.lookup(c), Some(Kind::Neg | Kind::Forbid))
         };
+        let kind = |c: &String| self.lookup(c).or_else(|| self.lookup(&self.lemma(c)));
+        // Several as close that all mean the same (`slowy`: `slow`, `slowly`) are one reading.
+        let one_meaning = close
+            .first()
+            .and_then(kind)
+            .is_some_and(|k| close.iter().all(|c| kind(c) == Some(k)));
         match close.as_slice() {
             [one] if likely(one) => close,
+            [_, _, ..] if one_meaning && close.iter().all(likely) => close,
             _ => Vec::new(),
         }
     }

@@ -220,8 +220,16 @@ fn correction_at(tokens: &[Token], i: usize, lex: &Lexicon) -> Option<String> {
     }
     match lex.likeliest(&t.norm, fitting).as_slice() {
         [fixed] => Some(fixed.clone()),
+        // Candidates as close that all mean the same (`slowy`: `slow`, `slowly`) make one reading.
+        [first, rest @ ..] if same_meaning(lex, first, rest) => Some(first.clone()),
         _ => None,
     }
+}
+
+/// Returns whether every word of `rest` means what `first` does, by the lexicon.
+fn same_meaning(lex: &Lexicon, first: &str, rest: &[String]) -> bool {
+    let kind = |w: &str| lex.lookup(w).or_else(|| lex.lookup(&lex.lemma(w)));
+    kind(first).is_some_and(|k| rest.iter().all(|w| kind(w) == Some(k)))
 }
 
 /// Returns the word token at `k` (not punctuation), if there is one.
@@ -275,6 +283,33 @@ fn doubled(word: &str, lex: &Lexicon) -> Option<String> {
         .filter_map(|k| Some((k, format!("{}{}", word.get(..k)?, word.get(k + 1..)?))))
         .filter(|(k, w)| known(w, *k))
         .map(|(_, w)| w)
+        .collect();
+    found.dedup();
+    match found.as_slice() {
+        [one] => Some(one.clone()),
+        [] => moved_double(word, lex),
+        _ => None,
+    }
+}
+
+/// Returns a word whose doubled letter was typed on its neighbour (`kepp` for `keep`):
+/// one letter of the pair taken away and the letter before it doubled, when that makes
+/// a known word of substance.
+fn moved_double(word: &str, lex: &Lexicon) -> Option<String> {
+    let bytes = word.as_bytes();
+    let content = |w: &str| {
+        !matches!(
+            word_role(lex, w, &lex.lemma(w)),
+            None | Some(Role::Det | Role::Function | Role::Prep)
+        )
+    };
+    let mut found: Vec<String> = (2..bytes.len())
+        .filter(|&k| bytes.get(k) == bytes.get(k - 1) && bytes.get(k - 2) != bytes.get(k))
+        .filter_map(|k| {
+            let before = *bytes.get(k - 2)? as char;
+            Some(format!("{}{before}{}", word.get(..k - 1)?, word.get(k..)?))
+        })
+        .filter(|w| lex.knows(w) && content(w))
         .collect();
     found.dedup();
     match found.as_slice() {
