@@ -273,6 +273,11 @@ impl Lexicon {
         self.phrases.get(key).copied()
     }
 
+    /// Returns the meaning of a word as written, or else of its lemma (`drove` is `drive`).
+    pub(crate) fn kind_of(&self, word: &str) -> Option<Kind> {
+        self.lookup(word).or_else(|| self.lookup(&self.lemma(word)))
+    }
+
     /// Returns whether a word occurs in any known phrase.
     pub(crate) fn knows(&self, word: &str) -> bool {
         self.words.contains(word)
@@ -453,12 +458,11 @@ impl Lexicon {
             let longer_glue = n < len && matches!(self.lookup(c), Some(Kind::Glue));
             slip && !longer_noun && !longer_glue && !matches!(self.lookup(c), Some(Kind::Neg | Kind::Forbid))
         };
-        let kind = |c: &String| self.lookup(c).or_else(|| self.lookup(&self.lemma(c)));
         // Several as close that all mean the same (`slowy`: `slow`, `slowly`) are one reading.
         let one_meaning = close
             .first()
-            .and_then(kind)
-            .is_some_and(|k| close.iter().all(|c| kind(c) == Some(k)));
+            .and_then(|c| self.kind_of(c))
+            .is_some_and(|k| close.iter().all(|c| self.kind_of(c) == Some(k)));
         match close.as_slice() {
             [one] if likely(one) => close,
             [_, _, ..] if one_meaning && close.iter().all(likely) => close,

@@ -407,7 +407,7 @@ fn analyse(clause: &Clause, alone: bool) -> Result<ClauseInfo, Problem> {
     }
     let mut cues = collect_cues(units, alone);
     info.dangling_neg = apply_negations(units, &mut cues);
-    negate_side_of_going_around(&mut cues);
+    move_negation_to_the_side(&mut cues);
     info.has_cues = !cues.is_empty();
     resolve(units, &cues, &mut info)?;
     Ok(info)
@@ -561,7 +561,7 @@ fn apply_negations(units: &[Unit], cues: &mut Vec<Cue>) -> bool {
 /// (convention 3): `never go round the lorries on the right` passes them on the left (it
 /// does not drive through them); `don't go down the ramp on the left-hand side` keeps to
 /// its right.
-fn negate_side_of_going_around(cues: &mut [Cue]) {
+fn move_negation_to_the_side(cues: &mut [Cue]) {
     let has_side = cues.iter().any(|c| matches!(c.kind, CueKind::Side(_)));
     let moved = |c: &Cue| matches!(c.kind, CueKind::Avoid | CueKind::Use) && c.negated;
     if !has_side || !cues.iter().any(moved) {

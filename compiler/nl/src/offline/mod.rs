@@ -46,14 +46,12 @@ pub(crate) fn states_kind(sentence: &str) -> bool {
         .any(|u| matches!(u.kind, lexicon::Kind::Class(_)))
 }
 
+/// The speed a negated speed word gives (`not slow` is normal), the one reading of it.
+pub(crate) use meaning::negate_speed as negated_speed;
+
 /// Returns the singular of a noun as the offline parser makes it (the embedded lexicon's
 /// irregular plurals, then the regular rules), so the LLM back end names a new object the
 /// same way (`golf buggies` is `golf buggy`).
-/// The speed a negated speed word gives (`not slow` is normal), the one reading of it.
-pub(crate) fn negated_speed(speed: vocab::Speed) -> Option<vocab::Speed> {
-    meaning::negate_speed(speed)
-}
-
 pub(crate) fn singular(word: &str) -> String {
     embedded_lexicon().singular(word)
 }
@@ -112,7 +110,6 @@ pub(crate) struct Cues {
     pub ego_sides: Vec<(usize, vocab::Side)>,
 }
 
-/// Reads where a sentence states sides and speeds (see [`Cues`]).
 /// Returns the units with the cue words inside an object's name read as unknown words of
 /// that name (`the olive oil barrels` says no speed; `barrel` alone is `fast`).
 fn outside_names(units: Vec<lexicon::Unit>, lex: &Lexicon) -> Vec<lexicon::Unit> {
@@ -138,6 +135,7 @@ fn outside_names(units: Vec<lexicon::Unit>, lex: &Lexicon) -> Vec<lexicon::Unit>
         .collect()
 }
 
+/// Reads where a sentence states sides and speeds (see [`Cues`]).
 pub(crate) fn cues(sentence: &str) -> Cues {
     use lexicon::Kind;
     let lex = embedded_lexicon();

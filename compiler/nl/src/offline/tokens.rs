@@ -219,17 +219,28 @@ fn correction_at(tokens: &[Token], i: usize, lex: &Lexicon) -> Option<String> {
         fitting.retain(is_side);
     }
     match lex.likeliest(&t.norm, fitting).as_slice() {
-        [fixed] => Some(fixed.clone()),
-        // Candidates as close that all mean the same (`slowy`: `slow`, `slowly`) make one reading.
-        [first, rest @ ..] if same_meaning(lex, first, rest) => Some(first.clone()),
+        // Several are left only when they all mean the same (`slowy`: `slow`, `slowly`).
+        [first, ..] => Some(first.clone()),
+        [] => None,
+    }
+}
+
+/// Returns the one distinct reading found, if there is exactly one.
+fn only<T: PartialEq>(mut found: Vec<T>) -> Option<T> {
+    found.dedup();
+    match found.len() {
+        1 => found.pop(),
         _ => None,
     }
 }
 
-/// Returns whether every word of `rest` means what `first` does, by the lexicon.
-fn same_meaning(lex: &Lexicon, first: &str, rest: &[String]) -> bool {
-    let kind = |w: &str| lex.lookup(w).or_else(|| lex.lookup(&lex.lemma(w)));
-    kind(first).is_some_and(|k| rest.iter().all(|w| kind(w) == Some(k)))
+/// Returns whether a word is a determiner, a preposition or a function word: no target
+/// for a correction inside a word.
+fn function_word(lex: &Lexicon, word: &str) -> bool {
+    matches!(
+        word_role(lex, word, &lex.lemma(word)),
+        Some(Role::Det | Role::Function | Role::Prep)
+    )
 }
 
 /// Returns the word token at `k` (not punctuation), if there is one.
@@ -268,28 +279,20 @@ fn doubled(word: &str, lex: &Lexicon) -> Option<String> {
     // is not `moring`, whose lemma would be `more`), never a function word, and never from
     // the `oo` or `ee` that so many words are spelt with (`booth` is not `both`).
     let last = bytes.len() - 1;
-    let content = |w: &str| {
-        !matches!(
-            word_role(lex, w, &lex.lemma(w)),
-            Some(Role::Det | Role::Function | Role::Prep)
-        )
-    };
     let known = |w: &str, k: usize| {
         (k == last && (lex.knows(w) || lex.knows(&lex.lemma(w))))
-            || (lex.knows(w) && content(w) && !matches!(bytes.get(k), Some(b'o' | b'e')))
+            || (lex.knows(w) && !function_word(lex, w) && !matches!(bytes.get(k), Some(b'o' | b'e')))
     };
-    let mut found: Vec<String> = (1..bytes.len())
+    let found: Vec<String> = (1..bytes.len())
         .filter(|&k| bytes.get(k) == bytes.get(k - 1))
         .filter_map(|k| Some((k, format!("{}{}", word.get(..k)?, word.get(k + 1..)?))))
         .filter(|(k, w)| known(w, *k))
         .map(|(_, w)| w)
         .collect();
-    found.dedup();
-    match found.as_slice() {
-        [one] => Some(one.clone()),
-        [] => moved_double(word, lex),
-        _ => None,
+    if found.is_empty() {
+        return moved_double(word, lex);
     }
+    only(found)
 }
 
 /// Returns a word whose doubled letter was typed on its neighbour (`kepp` for `keep`):
@@ -297,13 +300,8 @@ fn doubled(word: &str, lex: &Lexicon) -> Option<String> {
 /// a known word of substance.
 fn moved_double(word: &str, lex: &Lexicon) -> Option<String> {
     let bytes = word.as_bytes();
-    let content = |w: &str| {
-        !matches!(
-            word_role(lex, w, &lex.lemma(w)),
-            None | Some(Role::Det | Role::Function | Role::Prep)
-        )
-    };
-    let mut found: Vec<String> = (2..bytes.len())
+    let content = |w: &str| word_role(lex, w, &lex.lemma(w)).is_some() && !function_word(lex, w);
+    let found: Vec<String> = (2..bytes.len())
         .filter(|&k| bytes.get(k) == bytes.get(k - 1) && bytes.get(k - 2) != bytes.get(k))
         .filter_map(|k| {
             let before = *bytes.get(k - 2)? as char;
@@ -311,11 +309,7 @@ fn moved_double(word: &str, lex: &Lexicon) -> Option<String> {
         })
         .filter(|w| lex.knows(w) && content(w))
         .collect();
-    found.dedup();
-    match found.as_slice() {
-        [one] => Some(one.clone()),
-        _ => None,
-    }
+    only(found)
 }
 
 /// Returns a plural typed with `z` as its `s` form (`kidz`, `carz`), when that is a
@@ -422,7 +416,7 @@ fn token_role(lex: &Lexicon, t: Option<&Token>) -> Role {
 /// only inside phrases fits only next to a word it shares a phrase with, a determiner
 /// before it not counting.
 fn fits(lex: &Lexicon, prev: Option<&Token>, candidate: &str, next: Option<&Token>) -> bool {
-    let kind = lex.lookup(candidate).or_else(|| lex.lookup(&lex.lemma(candidate)));
+    let kind = lex.kind_of(candidate);
     // Common verbs of tasks and of the tool (`sing`, `find`, `print`) are no target: a
     // name the ontology does not know (`the floor sign`) must not turn into a refusal.
     if matches!(kind, Some(Kind::Goal | Kind::ToolVerb | Kind::ToolNoun)) {
@@ -548,7 +542,7 @@ fn run_together(word: &str, lex: &Lexicon) -> Option<(String, String)> {
     if word.len() >= 6 && phrase.is_some() {
         return phrase;
     }
-    let kind = |w: &str| lex.lookup(w).or_else(|| lex.lookup(&lex.lemma(w)));
+    let kind = |w: &str| lex.kind_of(w);
     let article = |w: &str| matches!(w, "the" | "a" | "an");
     // Beside an article, a word of substance or a preposition (`theme` is not `the me`).
     let beside_article = |w: &str| {
@@ -582,10 +576,7 @@ fn run_together(word: &str, lex: &Lexicon) -> Option<(String, String)> {
         .filter(|(a, b)| reads(a, b))
         .map(|(a, b)| (a.to_string(), b.to_string()))
         .collect();
-    match splits.as_slice() {
-        [one] => Some(one.clone()),
-        _ => None,
-    }
+    only(splits)
 }
 
 fn word_token(word: String, start: usize, end: usize, lex: &Lexicon) -> Token {
