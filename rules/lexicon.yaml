@@ -607,6 +607,19 @@ plurals:
   debris: debris
   gravel: gravel
   cobbles: cobble
+  # `-uses` after a consonant is `-us` (buses, walruses); these are `-use` nouns.
+  fuses: fuse
+  excuses: excuse
+  muses: muse
+  abuses: abuse
+  recluses: recluse
+  # `-us` is kept as a singular (bus, cactus); these are plurals of `-u` nouns.
+  menus: menu
+  emus: emu
+  gnus: gnu
+  gurus: guru
+  tutus: tutu
+  haikus: haiku
 # Motion verbs (by lemma) that take an object with no determiner (`pass cars`, `overtake joggers`).
 takes_object: [pass, overtake, cross, approach, navigate, traverse, circle, skirt, enter,
   use, ride, drive, walk, roll, tread, step, go]

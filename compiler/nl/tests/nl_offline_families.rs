@@ -1421,3 +1421,23 @@ fn a_doubled_letter_typed_on_its_neighbour_and_ties_of_one_meaning() {
     // A tie between different meanings stays as written (`neer`: near or never).
     refused("slow down neer the kids", "T402");
 }
+
+#[test]
+fn words_typed_without_vowels_and_plurals_in_uses() {
+    // `frm` has no vowel, so it is no English word: of `fam` and `from`, only `from` is
+    // a likely slip; a word before an article may be a preposition after an unread one.
+    assert_eq!(rules("kep awy frm the bins"), ["offline trash can: traversable no"]);
+    assert_eq!(rules("stay awy frm the wter"), ["offline water: traversable no"]);
+    // A word with vowels may be a real word the lexicon does not know: no guess.
+    assert_eq!(
+        rules("When the guests are carrying their skis, give them plenty of room."),
+        ["offline pedestrian: traversable no"]
+    );
+    // `-uses` after a consonant is `-us`; `-ouses` keeps its `-use`.
+    assert_eq!(rules("Avoid the walruses."), ["offline walrus: traversable no"]);
+    assert_eq!(
+        rules("Slow down near the greenhouses."),
+        ["offline greenhouse: speed slow"]
+    );
+    assert_eq!(rules("Give the menus a wide berth."), ["offline menu: traversable no"]);
+}

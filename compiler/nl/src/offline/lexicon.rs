@@ -349,8 +349,8 @@ impl Lexicon {
     }
 
     /// Returns the singular of an English noun: irregular plurals from the lexicon, then the
-    /// regular rules (`-ies` -> `-y`, `-ches` / `-shes` / `-sses` / `-xes` / `-zzes` drop `-es`,
-    /// other `-s` dropped except after `s`, `u` and `i`).
+    /// regular rules (`-ies` -> `-y`; `-uses` after a consonant -> `-us`; `-ches` / `-shes` /
+    /// `-sses` / `-xes` / `-zzes` drop `-es`; other `-s` dropped except after `s`, `u` and `i`).
     pub(crate) fn singular(&self, word: &str) -> String {
         if let Some(one) = self.plurals.get(word) {
             return one.clone();
@@ -360,6 +360,12 @@ impl Lexicon {
         }
         if let Some(stem) = word.strip_suffix("ies").filter(|s| s.len() >= 2) {
             return format!("{stem}y");
+        }
+        // `buses`, `walruses`, `campuses`; `houses` and `causes` keep their `-use`.
+        if let Some(stem) = word.strip_suffix("uses") {
+            if stem.ends_with(|c: char| !"aeiou".contains(c)) {
+                return format!("{stem}us");
+            }
         }
         for suffix in ["ches", "shes", "sses", "xes", "zzes"] {
             if word.ends_with(suffix) {
@@ -463,9 +469,15 @@ impl Lexicon {
             .first()
             .and_then(|c| self.kind_of(c))
             .is_some_and(|k| close.iter().all(|c| self.kind_of(c) == Some(k)));
-        match close.as_slice() {
-            [one] if likely(one) => close,
-            [_, _, ..] if one_meaning && close.iter().all(likely) => close,
+        let likely_ones: Vec<&String> = close.iter().filter(|c| likely(c)).collect();
+        match (close.as_slice(), likely_ones.as_slice()) {
+            ([one], _) if likely(one) => close,
+            ([_, _, ..], _) if one_meaning && close.iter().all(likely) => close,
+            // A word with no vowel is no English word but one typed without them (`frm`):
+            // an edit no typist makes (`fam`, a replaced letter in a short word) leaves the
+            // one likely candidate (`from`) unrivalled. A word with vowels may be a real
+            // word the lexicon does not know (`skis` is not `skids`).
+            ([_, _, ..], [one]) if !word.contains(['a', 'e', 'i', 'o', 'u', 'y']) => vec![(*one).clone()],
             _ => Vec::new(),
         }
     }
@@ -675,6 +687,11 @@ mod tests {
         assert_eq!(lex.singular("boxes"), "box");
         assert_eq!(lex.singular("glass"), "glass");
         assert_eq!(lex.singular("cactus"), "cactus");
+        assert_eq!(lex.singular("walruses"), "walrus");
+        assert_eq!(lex.singular("minibuses"), "minibus");
+        assert_eq!(lex.singular("warehouses"), "warehouse");
+        assert_eq!(lex.singular("fuses"), "fuse", "an exception in the lexicon");
+        assert_eq!(lex.singular("menus"), "menu", "an exception in the lexicon");
         assert_eq!(lex.singular("knives"), "knife");
         assert_eq!(lex.singular("men"), "man");
     }

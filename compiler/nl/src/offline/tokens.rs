@@ -444,8 +444,13 @@ fn fits(lex: &Lexicon, prev: Option<&Token>, candidate: &str, next: Option<&Toke
         Role::Nominal => after != Role::Det || next.is_none(),
         Role::Verb => !matches!(before, Role::Det | Role::Prep) || prev.is_none(),
         // After a determiner or an unknown word a noun is more likely (`the fermentation
-        // tanks` is not `thanks`).
-        Role::Prep | Role::Function => !matches!(before, Role::Det | Role::Unknown) || prev.is_none(),
+        // tanks` is not `thanks`), unless a determiner follows, which a preposition leads
+        // into (`awy frm the bins`).
+        Role::Prep | Role::Function => {
+            !matches!(before, Role::Det | Role::Unknown)
+                || prev.is_none()
+                || (before == Role::Unknown && after == Role::Det)
+        }
         Role::Side | Role::Value | Role::Unknown => true,
     }
 }
