@@ -237,3 +237,10 @@ fn eighteenth_heldout_batch_accuracy_is_reported() {
     // end first ran on them; the first run's figures are the README's.
     heldout_set(18, "eighteenth", 205);
 }
+
+#[test]
+fn nineteenth_heldout_batch_accuracy_is_reported() {
+    // 216 instructions by an author who did not see the parser, committed before any back
+    // end first ran on them; the first run's figures are the README's.
+    heldout_set(19, "nineteenth", 210);
+}
