@@ -210,3 +210,8 @@ fn heldout_17_offline_llm_and_combined() {
 fn heldout_18_offline_llm_and_combined() {
     snapshot(18);
 }
+
+#[test]
+fn heldout_19_offline_llm_and_combined() {
+    snapshot(19);
+}
