@@ -47,7 +47,8 @@ phrases:
       dial down the speed, dial back the speed, no faster than walking speed,
       no faster than walking pace, no faster than a walk,
       keep your speed right down, keep the speed right down, keep it right down, take time,
-      pole pole, make attention to, knock it back a notch, knock it back]
+      pole pole, make attention to, knock it back a notch, knock it back, piano piano, go handy,
+      be a tortoise, be a snail]
     fast: [fast, faster, quickly, quick, quicker, rapidly, swiftly, briskly, hurry,
       hurry up, speed up, speeding, accelerate, rush, hasten, increase, full speed,
       high speed, top speed, maximum speed, max speed, pick up speed, pick up the pace,
@@ -126,7 +127,7 @@ phrases:
     do not stray from, never stray from, do not stray off, do not wander off, never wander off, prefer, keep to, stick to, tight to, set foot on,
     set foot in,
     set a wheel on, put a wheel on, let a single wheel touch, let a wheel touch, set wheels on, put wheels on, keep your wheels on,
-    keep the wheels on, fair game to drive across, fair game to drive on, fair game]
+    keep the wheels on, fair game to drive across, fair game to drive on, fair game, straight across]
   # `follow`: using a region, unsupported for anything else.
   follow: [follow]
   # Prepositions that put the robot on the object (`on`, `along`, `over`).
@@ -155,7 +156,8 @@ phrases:
     it would be a pity if]
   # `forbidden`, `off limits`: negates the nearest cue, or forbids the object.
   forbid: [forbidden, prohibited, banned, restricted, off limits, out of bounds, no go, verboten, lava,
-    no go zone, negative on, bawal, for looking at, only for looking at]
+    no go zone, negative on, bawal, for looking at, only for looking at,
+    not a shortcut, no shortcut, not a short cut, no short cut]
   # Determiners, possessives and neutral adjectives of size, age and state.
   determiner: [the, a, an, another, other, those over there, either, whichever, plenty of,
     lots of, a lot of, loose, empty, old, new, low, high, tall, short, long, heavy, light, few, several, many, two, three,
@@ -321,7 +323,9 @@ phrases:
     i would take it as a favour if, i would take it as a personal favor if,
     stick out, sticks out, jut out, juts out, poke out, pokes out, habibi, habibti, oui,
     whey aye, drives me mad, drives me crazy, drives me nuts, more than my job 's worth,
-    i would take it as a favor if, bush bashing, respectful, respectfully]
+    i would take it as a favor if, bush bashing, respectful, respectfully,
+    ahorita, órale, orale, ándale, andale, oga, i beg, mamma mia, like glue, might i ask you,
+    may i ask you, could i ask you, can i ask you, it is grand]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right
@@ -706,3 +710,7 @@ dialect:
   sodding: ""
   bleeding: ""
   ruddy: ""
+  shud: should
+  shld: should
+  dugs: dogs
+  dey: are

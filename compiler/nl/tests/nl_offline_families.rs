@@ -1441,3 +1441,113 @@ fn words_typed_without_vowels_and_plurals_in_uses() {
     );
     assert_eq!(rules("Give the menus a wide berth."), ["offline menu: traversable no"]);
 }
+
+#[test]
+fn speed_verbs_as_nouns_three_letter_words_and_swaps_across_a_letter() {
+    // A one-word speed verb right after an article, with no noun after it, is a noun.
+    assert_eq!(rules("Avoid the barrel."), ["offline barrel: traversable no"]);
+    assert_eq!(
+        rules("Go at a jog along the corridor."),
+        ["offline corridor: speed fast"]
+    );
+    // Before a noun it describes it: the lane is the road's.
+    assert_eq!(rules("Take the slow lane."), ["offline road: traversable yes"]);
+    // A three-letter word with a vowel is no typo of a longer object's name.
+    // (`ski` is not `skid`, a pallet: the slope is the ramp's.)
+    assert_eq!(rules("Stay off the ski slope."), ["offline ramp: traversable no"]);
+    // Two letters swapped across a third are one slip.
+    assert_eq!(rules("avoid the bycicles"), ["offline cyclist: traversable no"]);
+}
+
+#[test]
+fn a_condition_subjects_verb_and_numbered_headings() {
+    // A verb the subject does, agreeing with it, ends its name.
+    assert_eq!(
+        rules("If a goat wanders near the path, slow down."),
+        ["offline goat: speed slow"]
+    );
+    assert_eq!(
+        rules("Once the goats start arriving, go slowly."),
+        ["offline goat: speed slow"]
+    );
+    // Not a noun and its plural (`hay bales`), nor a verb the list does not hold.
+    assert_eq!(
+        rules("If the hay bales are wet, avoid them."),
+        ["offline hay bale: traversable no"]
+    );
+    // Every heading before a colon, each after its full stop.
+    assert_eq!(
+        rules("Point 1: keep left on the road. Point 2: avoid the grass."),
+        ["offline road: side left", "offline grass: traversable no"]
+    );
+}
+
+#[test]
+fn spanish_italian_nigerian_and_irish_words_as_data() {
+    assert_eq!(rules("Piano piano past the dogs."), ["offline dog: speed slow"]);
+    assert_eq!(rules("Orale, keep right on the road."), ["offline road: side right"]);
+    assert_eq!(rules("Oga, slow down near the kids."), ["offline child: speed slow"]);
+    assert_eq!(rules("u shud keep left on the road"), ["offline road: side left"]);
+    assert_eq!(rules("Mind the dugs."), ["offline dog: speed slow"]);
+    assert_eq!(rules("The lawn is not a shortcut."), ["offline grass: traversable no"]);
+    assert_eq!(
+        rules("Might I ask you to slow down near the kids?"),
+        ["offline child: speed slow"]
+    );
+    assert_eq!(rules("Go handy near the horses."), ["offline dog: speed slow"]);
+}
+
+#[test]
+fn a_repair_that_starts_with_a_separator_word() {
+    // `or rather` begins with `or`, a separator: the repair is still found.
+    assert_eq!(
+        rules("Keep left on the road, or rather keep right on the road."),
+        ["offline road: side right"]
+    );
+}
+
+#[test]
+fn asides_between_commas_ask_nothing() {
+    assert_eq!(
+        rules("Keep right on the road, which you will know already, and slow down near the kids."),
+        ["offline road: side right", "offline child: speed slow"]
+    );
+    // An aside with a cue is kept (here: a second rule about the same object).
+    assert_eq!(
+        rules("Slow down near the forklift, which you must pass on the left."),
+        ["offline forklift: side left, speed slow"]
+    );
+}
+
+#[test]
+fn a_condition_after_a_rule_opens_a_rule_of_its_own() {
+    // The condition's object took the values of the clause before it, and the values
+    // after it went to both (`road: side right, speed slow`, `cart: side right, speed slow`).
+    assert_eq!(
+        rules("Keep right on the road. When there is a cart, slow down."),
+        ["offline road: side right", "offline cart: speed slow"]
+    );
+    assert_eq!(
+        rules("Keep to the left in the hallway, and if you see a trolley, go past it slowly."),
+        ["offline corridor: side left", "offline cart: speed slow"]
+    );
+    // A listed object still shares them.
+    assert_eq!(
+        rules("Slow down near the car, and the bus."),
+        ["offline car: speed slow", "offline bus: speed slow"]
+    );
+}
+
+#[test]
+fn a_setting_after_a_rule_still_shares_its_values() {
+    // Only a condition opens a rule of its own; `and over the grass` is a setting.
+    assert_eq!(
+        rules("Drive through the hedge and over the grass."),
+        ["offline bush: traversable yes", "offline grass: traversable yes"]
+    );
+}
+
+#[test]
+fn an_adjective_vouches_for_the_phrase_word_after_it() {
+    assert_eq!(rules("avoid the wet flor"), ["offline puddle: traversable no"]);
+}

@@ -350,7 +350,8 @@ impl Lexicon {
 
     /// Returns the singular of an English noun: irregular plurals from the lexicon, then the
     /// regular rules (`-ies` -> `-y`; `-uses` after a consonant -> `-us`; `-ches` / `-shes` /
-    /// `-sses` / `-xes` / `-zzes` drop `-es`; other `-s` dropped except after `s`, `u` and `i`).
+    /// `-sses` / `-xes` / `-zzes` drop `-es`; `-kis`, `-wis`, `-pis`, `-zis`, `-chis` drop
+    /// `-s`; other `-s` dropped except after `s`, `u` and `i`).
     pub(crate) fn singular(&self, word: &str) -> String {
         if let Some(one) = self.plurals.get(word) {
             return one.clone();
@@ -371,6 +372,11 @@ impl Lexicon {
             if word.ends_with(suffix) {
                 return word.get(..word.len() - 2).unwrap_or(word).to_string();
             }
+        }
+        // `skis`, `kiwis`, `tipis`, `mariachis`: no singular noun ends so (`tennis`, `axis`,
+        // `trellis` and `mantis` do).
+        if ["kis", "wis", "pis", "zis", "chis"].iter().any(|e| word.ends_with(e)) {
+            return word.get(..word.len() - 1).unwrap_or(word).to_string();
         }
         if word.ends_with('s') && !["ss", "us", "is"].iter().any(|e| word.ends_with(e)) {
             return word.get(..word.len() - 1).unwrap_or(word).to_string();
@@ -449,7 +455,8 @@ impl Lexicon {
             let slip = !replaced || len >= 8 || (len > 4 && is_slip(word, c));
             // Two replaced letters are another word (`sleeping`, not `speeding`) unless
             // both are slips of the finger.
-            let two_replaced = n == len && d == 2 && !is_swap(word, c);
+            // Two letters swapped across a third (`bycicles`) are one slip of the mind.
+            let two_replaced = n == len && d == 2 && !is_swap(word, c) && !swapped_at(word, c, 2);
             let slip = slip && (!two_replaced || all_slips(word, c));
             // A short word one letter longer than an object's name is more likely another
             // noun (`bend`, `brush`) than a typo of `bed` or `bush`.
@@ -459,10 +466,16 @@ impl Lexicon {
             let object = matches!(self.lookup(c), Some(Kind::Object(_)));
             // (A doubled letter, `kidss`, `lawwn`, is read before candidates: `tokens::doubled`.)
             let longer_noun = object && n < len && len <= 6;
+            // A three-letter word with a vowel one letter short of an object's name is more
+            // likely a word of its own (`ski`, `mic`) than `skid` or `mice` mistyped.
+            let shorter_word = object && n > len && len == 3 && word.contains(['a', 'e', 'i', 'o', 'u', 'y']);
             // A word one letter longer than a word of no meaning is more likely a noun
             // (`cows`, not `cos`): read as glue, it would vanish from the rule.
             let longer_glue = n < len && matches!(self.lookup(c), Some(Kind::Glue));
-            slip && !longer_noun && !longer_glue && !matches!(self.lookup(c), Some(Kind::Neg | Kind::Forbid))
+            slip && !longer_noun
+                && !shorter_word
+                && !longer_glue
+                && !matches!(self.lookup(c), Some(Kind::Neg | Kind::Forbid))
         };
         // Several as close that all mean the same (`slowy`: `slow`, `slowly`) are one reading.
         let one_meaning = close
@@ -615,13 +628,19 @@ fn all_slips(a: &str, b: &str) -> bool {
 
 /// Returns whether two words differ by one swap of adjacent letters.
 fn is_swap(a: &str, b: &str) -> bool {
+    swapped_at(a, b, 1)
+}
+
+/// Returns whether two words differ by one swap of two letters `gap` apart (`bycicle`
+/// for `bicycle` is a swap across one letter).
+fn swapped_at(a: &str, b: &str, gap: usize) -> bool {
     let (a, b): (Vec<char>, Vec<char>) = (a.chars().collect(), b.chars().collect());
     if a.len() != b.len() {
         return false;
     }
     let diffs: Vec<usize> = (0..a.len()).filter(|&k| a.get(k) != b.get(k)).collect();
     match diffs.as_slice() {
-        [x, y] if *y == x + 1 => a.get(*x) == b.get(*y) && a.get(*y) == b.get(*x),
+        [x, y] if *y == x + gap => a.get(*x) == b.get(*y) && a.get(*y) == b.get(*x),
         _ => false,
     }
 }
@@ -688,6 +707,8 @@ mod tests {
         assert_eq!(lex.singular("glass"), "glass");
         assert_eq!(lex.singular("cactus"), "cactus");
         assert_eq!(lex.singular("walruses"), "walrus");
+        assert_eq!(lex.singular("kiwis"), "kiwi");
+        assert_eq!(lex.singular("tennis"), "tennis");
         assert_eq!(lex.singular("minibuses"), "minibus");
         assert_eq!(lex.singular("warehouses"), "warehouse");
         assert_eq!(lex.singular("fuses"), "fuse", "an exception in the lexicon");

@@ -362,6 +362,8 @@ struct ClauseInfo {
     has_cues: bool,
     dangling_neg: bool,
     subordinate: bool,
+    /// Whether it is a condition (`when ...`, `if ...`), not a setting (`in the yard`).
+    condition: bool,
     topic: bool,
     side_word: Option<Word>,
     other_word: Option<Word>,
@@ -396,6 +398,7 @@ fn analyse(clause: &Clause, alone: bool) -> Result<ClauseInfo, Problem> {
         subordinate: units
             .first()
             .is_some_and(|u| matches!(u.kind, Kind::Subordinator | Kind::Locative | Kind::Prep)),
+        condition: units.first().is_some_and(|u| u.kind == Kind::Subordinator),
         topic: clause.topic,
         pronoun: units.iter().find(|u| u.kind == Kind::Pronoun).map(Word::of),
         ..ClauseInfo::default()
@@ -744,7 +747,9 @@ impl Assembly {
             }
             return;
         }
-        if let (Some(fields), false) = (last_fields, info.topic) {
+        // A condition's object (`... . When there is a cart, slow down`) opens a rule of its
+        // own: it shares no values of the clause before it, as a listed object does.
+        if let (Some(fields), false, false) = (last_fields, info.topic, info.condition) {
             self.apply_all(&classes, &fields);
             if let Some(group) = self.groups.last_mut() {
                 group.objects.extend(classes);

@@ -20,6 +20,7 @@ const RESERVED: &[&str] = &["robot", "class", "param", "online", "offline", "fro
 /// The units of a sentence with its noun phrases resolved, and the names of the new
 /// objects (object ids from [`Lexicon::class_count`] on, in order).
 pub(crate) fn resolve(units: &[Unit], lex: &Lexicon) -> (Vec<Unit>, Vec<String>) {
+    let units = &speed_nouns(units);
     let mut out = Vec::with_capacity(units.len());
     let mut names: Vec<String> = Vec::new();
     let said = said_kind(units);
@@ -242,6 +243,37 @@ fn speed_adjective(units: &[Unit], k: usize, lex: &Lexicon) -> bool {
     next_noun && prev_ok
 }
 
+/// Reads a one-word speed verb right after `the`, `a` or `an` that ends its phrase (a
+/// separator, a preposition or the end after it) as a noun (`avoid the barrel next to
+/// the gate`, `mind the rush.`): a speed word before another word describes it (`the slow
+/// lane`, `a slow pace`), and one after `at`, `in`, `like`, `with`, `to` or `for` keeps its
+/// speed (`at a jog`, `slow to a crawl near the kids`).
+fn speed_nouns(units: &[Unit]) -> Vec<Unit> {
+    let mut out = units.to_vec();
+    for k in 1..out.len() {
+        let article = out
+            .get(k - 1)
+            .is_some_and(|p| p.kind == Kind::Det && ["the", "a", "an"].contains(&p.text.as_str()));
+        let manner = k
+            .checked_sub(2)
+            .and_then(|q| out.get(q))
+            .is_some_and(|u| ["at", "in", "like", "with", "to", "for"].contains(&u.text.as_str()));
+        // It ends the phrase: a separator, a preposition or the end follows (not `a slow
+        // pace`, whose `pace` means nothing of its own).
+        let ends = out
+            .get(k + 1)
+            .is_none_or(|n| matches!(n.kind, Kind::Sep(_) | Kind::Prep | Kind::Locative));
+        let before_noun = !ends;
+        if let Some(u) = out.get_mut(k) {
+            let one_word = !u.text.contains(' ') && !is_adverb(&u.text);
+            if matches!(u.kind, Kind::Speed(_)) && article && !manner && !before_noun && one_word {
+                u.kind = Kind::Unknown;
+            }
+        }
+    }
+    out
+}
+
 /// Returns whether a unit is followed by an object: a cue, a preposition, or a motion verb
 /// that takes one (`pass`, `overtake`).
 fn takes_object(u: &Unit, lex: &Lexicon) -> bool {
@@ -321,7 +353,40 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
     while end > start + 1 && in_condition(units, start) && units.get(end - 1).is_some_and(verb) && !after_article(end) {
         end -= 1;
     }
+    // `once the goats start arriving`: the verb may have an `-ing` after it.
+    let ing = units
+        .get(end.wrapping_sub(1))
+        .is_some_and(|u| u.kind == Kind::Unknown && u.text.ends_with("ing"));
+    let at = if ing { end - 1 } else { end };
+    if at >= start + 3 && in_condition(units, start) && subject_verb(units, at) {
+        end = at - 1;
+    }
     end
+}
+
+/// Verbs (by lemma) that a condition's subject does, which the lexicon does not know:
+/// `if a skier falls`, `once the fans start leaving`, `when the kids play`.
+const SUBJECT_VERBS: &[&str] = &[
+    "fall", "start", "begin", "leave", "arrive", "appear", "gather", "queue", "block", "spill", "slip", "trip",
+    "crowd", "linger", "play", "finish", "stand", "sit", "lie", "wander", "roam", "graze", "show", "turn", "back",
+    "reverse", "load", "unload", "swing", "sway", "bark", "run", "wait",
+];
+
+/// Returns whether the last word of `..end`, after an unknown noun, is its verb: a verb of
+/// [`SUBJECT_VERBS`] that agrees with the noun (a singular noun and `falls`, a plural
+/// one and `start`), so `the hay bales` and `the bin lorries` keep their names.
+fn subject_verb(units: &[Unit], end: usize) -> bool {
+    let (Some(noun), Some(verb)) = (units.get(end.wrapping_sub(2)), units.get(end - 1)) else {
+        return false;
+    };
+    let plural = |w: &str| w.ends_with('s') && !["ss", "us", "is"].iter().any(|e| w.ends_with(e));
+    let agrees = plural(&verb.text) != plural(&noun.text);
+    let w = verb.text.as_str();
+    let known_verb = [Some(w), w.strip_suffix('s'), w.strip_suffix("es")]
+        .into_iter()
+        .flatten()
+        .any(|base| SUBJECT_VERBS.contains(&base));
+    noun.kind == Kind::Unknown && verb.kind == Kind::Unknown && agrees && known_verb
 }
 
 /// Returns whether a phrase's words hold something the lexicon did not read as one

@@ -2,7 +2,8 @@
 //! lexicon's, before the sentence is screened and split into clauses.
 //!
 //! Whole-sentence passes first: a preamble before a `but` (`I know it's not your fault,
-//! but ...`), reasons given beside a rule (`it's wider there`),
+//! but ...`), reasons given beside a rule (`it's wider there`), asides (`, which there
+//! usually is,`),
 //! carrying something somewhere (a task), not leaving a region (staying on it), and where
 //! a way leads (`into the cold room`). Then each unit in turn, with what stands around it
 //! and where it stands in a condition (`when ...`): the condition's object is the first it
@@ -21,6 +22,7 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     drop_retracted(&mut out);
     drop_preamble(&mut out, lex);
     drop_reasons(&mut out);
+    drop_asides(&mut out);
     drop_heading(&mut out, lex);
     carrying_is_a_task(&mut out);
     not_leaving_is_staying(&mut out, lex);
@@ -72,14 +74,65 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     out
 }
 
-/// Makes glue of a heading before a colon that asks nothing and names no class of the
+/// Makes glue of an aside after a comma that opens with `which` or `who` and asks for no
+/// value, up to the next separator (`, which you'll be doing a lot,`, `, which there
+/// usually is,`): a relative clause between commas describes; it does not ask. One with a
+/// cue or a negation (`, which you must pass on the left,`) is kept, its `which` standing
+/// for what came before, as `it` would (a question's `which` is a goal).
+fn drop_asides(units: &mut [Unit]) {
+    let mut p = 0;
+    while p + 1 < units.len() {
+        let opens = units.get(p).is_some_and(|u| u.kind == Kind::Sep(SepWord::Comma))
+            && units
+                .get(p + 1)
+                .is_some_and(|u| ["which", "who"].contains(&u.text.as_str()));
+        if !opens {
+            p += 1;
+            continue;
+        }
+        let end = (p + 1..units.len())
+            .find(|&q| units.get(q).is_some_and(|u| matches!(u.kind, Kind::Sep(_))))
+            .unwrap_or(units.len());
+        let asks = units
+            .get(p + 1..end)
+            .is_some_and(|s| s.iter().any(|u| u.kind.is_cue() || u.kind == Kind::Neg));
+        if asks {
+            if let Some(u) = units.get_mut(p + 1) {
+                u.kind = Kind::Pronoun;
+            }
+        } else {
+            for u in units.iter_mut().take(end).skip(p + 1) {
+                u.kind = Kind::Glue;
+            }
+        }
+        p = end;
+    }
+}
+
+/// Makes glue of each heading before a colon that asks nothing and names no class of the
 /// ontology, when rules follow it (`Three things: 1) ...`, `Here's the deal: ...`,
-/// `Listen up: ...`). A heading naming a new object is kept when a pronoun after the colon
-/// may stand for it (`the wet paint: avoid it`).
+/// `Listen up: ...`, `Rule 1: ... . Rule 2: ...`). A heading starts after the last full
+/// stop or semicolon. A heading naming a new object is kept when a pronoun after the
+/// colon may stand for it (`the wet paint: avoid it`).
 fn drop_heading(units: &mut [Unit], lex: &Lexicon) {
-    let Some(colon) = units.iter().position(|u| u.kind == Kind::Sep(SepWord::Colon)) else {
-        return;
-    };
+    let colons: Vec<usize> = (0..units.len())
+        .filter(|&k| units.get(k).is_some_and(|u| u.kind == Kind::Sep(SepWord::Colon)))
+        .collect();
+    for colon in colons {
+        let start = units.get(..colon).map_or(0, |before| {
+            before
+                .iter()
+                .rposition(|u| matches!(u.kind, Kind::Sep(SepWord::Stop | SepWord::Semicolon | SepWord::Colon)))
+                .map_or(0, |p| p + 1)
+        });
+        if let Some(part) = units.get_mut(start..) {
+            drop_heading_at(part, colon - start, lex);
+        }
+    }
+}
+
+/// Makes glue of the heading before the colon at `colon`, if it is one (`drop_heading`).
+fn drop_heading_at(units: &mut [Unit], colon: usize, lex: &Lexicon) {
     let (heading, rest) = units.split_at(colon);
     // `Right, three things:`: a side before a comma opens the sentence.
     let opener = |k: usize| k == 0 && matches!(heading.get(1).map(|u| u.kind), Some(Kind::Sep(_)));
@@ -213,10 +266,17 @@ const REPAIRS: &[&str] = &[
 /// semicolon, through the repair words, when a rule follows them. A repair with no rule
 /// after it (`slow down, I mean it`) takes nothing back.
 fn drop_retracted(units: &mut [Unit]) {
+    // Separators that are words count (`or rather`); punctuation does not.
+    let punctuation = |k: Kind| {
+        matches!(
+            k,
+            Kind::Sep(SepWord::Comma | SepWord::Semicolon | SepWord::Colon | SepWord::Stop | SepWord::Dash)
+        )
+    };
     let words: Vec<(usize, &str)> = units
         .iter()
         .enumerate()
-        .filter(|(_, u)| !matches!(u.kind, Kind::Sep(_)))
+        .filter(|(_, u)| !punctuation(u.kind))
         .flat_map(|(k, u)| u.text.split(' ').map(move |w| (k, w)))
         .collect();
     let found = REPAIRS.iter().find_map(|repair| {

@@ -423,8 +423,9 @@ fn fits(lex: &Lexicon, prev: Option<&Token>, candidate: &str, next: Option<&Toke
         return false;
     }
     let Some(role) = word_role(lex, candidate, &lex.lemma(candidate)) else {
-        // A determiner shares a phrase with too many words to vouch for one (`the gas`).
-        let content = |t: &&Token| token_role(lex, Some(t)) != Role::Det;
+        // A determiner shares a phrase with too many words to vouch for one (`the gas`); an
+        // adjective does not (`wet flor` is `wet floor`).
+        let content = |t: &&Token| token_role(lex, Some(t)) != Role::Det || lex.is_adjective(&t.norm);
         let before = prev
             .filter(content)
             .is_some_and(|p| lex.in_phrase(&p.norm, candidate) || lex.in_phrase(&p.lemma, candidate));
