@@ -55,6 +55,7 @@ pub const BANK_FILES: &[(&str, &str)] = bank_files![
     "heldout-16.yaml",
     "heldout-17.yaml",
     "heldout-18.yaml",
+    "heldout-19.yaml",
     "dev-11.yaml",
     "dev-12.yaml",
     "dev-13.yaml",
