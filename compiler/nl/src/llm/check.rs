@@ -81,7 +81,38 @@ pub fn judge(answer: &Answer, sentence: &str, scope: Scope, ctx: &Context) -> Ve
                 other => other,
             }
         }
+        Verdict::Problems {
+            text,
+            problems,
+            diagnostics,
+            tuples,
+        } => grounded_rescue(&tuples, sentence, scope, ctx).unwrap_or(Verdict::Problems {
+            text,
+            problems,
+            diagnostics,
+            tuples,
+        }),
         other => other,
+    }
+}
+
+/// Judges the rules of an answer the checker refused once more after grounding them, when
+/// grounding corrects them: a refusal that rests on a value the sentence never states
+/// (`go slow over the drain channels` answered with `traversable yes` as well, refused by
+/// S201) is the model's addition, not the user's request. Grounding only drops or moves
+/// values to what the sentence's words say, so a refusal of something the sentence asks
+/// for stands.
+fn grounded_rescue(tuples: &[Tuple], sentence: &str, scope: Scope, ctx: &Context) -> Option<Verdict> {
+    if tuples.is_empty() {
+        return None;
+    }
+    let (grounded, corrections) = grounded(tuples.to_vec(), sentence, &ctx.ontology);
+    if corrections.is_empty() {
+        return None;
+    }
+    match recompiled(grounded, sentence, scope, ctx)? {
+        Verdict::Accepted { tuples, text, .. } => Some(with_respelled(tuples, text, corrections, sentence, scope, ctx)),
+        _ => None,
     }
 }
 
@@ -503,6 +534,42 @@ mod tests {
             &ctx,
         );
         assert!(matches!(stated, Verdict::Accepted { .. }), "{stated:?}");
+    }
+
+    #[test]
+    fn a_refusal_resting_on_an_unstated_value_is_grounded_first() {
+        let ctx = Context::embedded();
+        let rule = |speed: Option<&str>, traversable: Option<&str>| RawRule {
+            object: Some("drain channel".into()),
+            side: None,
+            speed: speed.map(str::to_string),
+            traversable: traversable.map(str::to_string),
+            scope: None,
+            kind: None,
+        };
+        // The model added `traversable yes` (S201 for an undeclared object); the sentence
+        // only asks for the speed, which stays.
+        let added = judge(
+            &Answer::Rules(vec![rule(Some("slow"), Some("yes"))]),
+            "go slow over the drain channels",
+            Scope::Offline,
+            &ctx,
+        );
+        assert!(
+            matches!(&added, Verdict::Accepted { tuples, .. } if tuples.len() == 1 && tuples[0].traversable.is_none()),
+            "{added:?}"
+        );
+        // What the sentence asks for is still refused.
+        let asked = judge(
+            &Answer::Rules(vec![rule(None, Some("yes"))]),
+            "drive through the drain channels",
+            Scope::Offline,
+            &ctx,
+        );
+        assert!(
+            matches!(&asked, Verdict::Problems { diagnostics, .. } if diagnostics.iter().any(|d| d.code == "S201")),
+            "{asked:?}"
+        );
     }
 
     #[test]
