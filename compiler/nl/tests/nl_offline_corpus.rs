@@ -244,3 +244,10 @@ fn nineteenth_heldout_batch_accuracy_is_reported() {
     // end first ran on them; the first run's figures are the README's.
     heldout_set(19, "nineteenth", 210);
 }
+
+#[test]
+fn twentieth_heldout_batch_accuracy_is_reported() {
+    // 160 instructions by an author who did not see the parser, committed before any back
+    // end first ran on them; the first run's figures are the README's.
+    heldout_set(20, "twentieth", 155);
+}
