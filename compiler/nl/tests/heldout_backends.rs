@@ -215,3 +215,8 @@ fn heldout_18_offline_llm_and_combined() {
 fn heldout_19_offline_llm_and_combined() {
     snapshot(19);
 }
+
+#[test]
+fn heldout_20_offline_llm_and_combined() {
+    snapshot(20);
+}
