@@ -48,7 +48,7 @@ phrases:
       no faster than walking pace, no faster than a walk,
       keep your speed right down, keep the speed right down, keep it right down, take time,
       pole pole, make attention to, knock it back a notch, knock it back, piano piano, go handy,
-      be a tortoise, be a snail]
+      be a tortoise, be a snail, small small]
     fast: [fast, faster, quickly, quick, quicker, rapidly, swiftly, briskly, hurry,
       hurry up, speed up, speeding, accelerate, rush, hasten, increase, full speed,
       high speed, top speed, maximum speed, max speed, pick up speed, pick up the pace,
@@ -185,7 +185,7 @@ phrases:
   # Tasks and goals, not constraints (`go to`, `fetch`): T403.
   goal: [go to, head to, head for, park, go home, navigate to, drive to, walk to, move to,
     come to, get to, return to, travel to, ride to, run to, go back, come back, come here,
-    reach, arrive at, arrive in, arrive, make it to, check that, check whether, check if,
+    reach, arrive at, arrive in, arrive, catch, make it to, check that, check whether, check if,
     take me, get me, give me, show me, bring, fetch, carry, make, cook, clean, find,
     deliver, pick up, grab, open, close, turn, charge, tell, play, sing, dance, look, search,
     explore, patrol, visit, buy, order, call, remind, what, why, how, where, who, which]
@@ -325,7 +325,7 @@ phrases:
     whey aye, drives me mad, drives me crazy, drives me nuts, more than my job 's worth,
     i would take it as a favor if, bush bashing, respectful, respectfully,
     ahorita, órale, orale, ándale, andale, oga, i beg, mamma mia, like glue, might i ask you,
-    may i ask you, could i ask you, can i ask you, it is grand]
+    may i ask you, could i ask you, can i ask you, it is grand, chale, che, make you]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right

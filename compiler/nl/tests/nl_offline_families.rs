@@ -1551,3 +1551,41 @@ fn a_setting_after_a_rule_still_shares_its_values() {
 fn an_adjective_vouches_for_the_phrase_word_after_it() {
     assert_eq!(rules("avoid the wet flor"), ["offline puddle: traversable no"]);
 }
+
+#[test]
+fn a_form_of_address_closing_the_sentence() {
+    // A singular bare noun, or `my` and a word, after the last comma addresses the reader.
+    assert_eq!(
+        rules("Pass the bins on the right, girl."),
+        ["offline trash can: side right"]
+    );
+    assert_eq!(
+        rules("Slow down near the dogs, my lovely."),
+        ["offline dog: speed slow"]
+    );
+    // A list goes on with a determiner.
+    assert_eq!(
+        rules("Slow down near the bins, the cones."),
+        ["offline trash can: speed slow", "offline traffic cone: speed slow"]
+    );
+}
+
+#[test]
+fn a_participle_in_a_condition_and_more_idioms_as_data() {
+    assert_eq!(
+        rules("When you see a painter touching up a wall, go slowly."),
+        ["offline painter: speed slow"]
+    );
+    assert_eq!(rules("Go small small past the goats."), ["offline goat: speed slow"]);
+    assert_eq!(rules("Chale, keep left on the road."), ["offline road: side left"]);
+    // A purpose after the rule (`to catch the ferry`) says why, as `to get to` does.
+    assert_eq!(
+        rules("Slow down near the cars to catch the ferry."),
+        ["offline car: speed slow"]
+    );
+}
+
+#[test]
+fn a_name_after_a_comma_with_no_object_before_is_the_object() {
+    assert_eq!(rules("Left side, bike lane."), ["offline bike lane: side left"]);
+}

@@ -353,6 +353,19 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
     while end > start + 1 && in_condition(units, start) && units.get(end - 1).is_some_and(verb) && !after_article(end) {
         end -= 1;
     }
+    // `when you see a golfer lining up a putt`: in a condition an unknown word in `-ing`
+    // after the noun is what it does (a participle), not part of its name.
+    while end > start + 2
+        && in_condition(units, start)
+        && units
+            .get(end - 1)
+            .is_some_and(|u| u.kind == Kind::Unknown && u.text.ends_with("ing"))
+        && units
+            .get(end)
+            .is_some_and(|n| PARTICLES.contains(&n.text.as_str()) || n.kind == Kind::Locative)
+    {
+        end -= 1;
+    }
     // `once the goats start arriving`: the verb may have an `-ing` after it.
     let ing = units
         .get(end.wrapping_sub(1))

@@ -23,6 +23,7 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     drop_preamble(&mut out, lex);
     drop_reasons(&mut out);
     drop_asides(&mut out);
+    drop_address(&mut out);
     drop_heading(&mut out, lex);
     carrying_is_a_task(&mut out);
     not_leaving_is_staying(&mut out, lex);
@@ -106,6 +107,42 @@ fn drop_asides(units: &mut [Unit]) {
             }
         }
         p = end;
+    }
+}
+
+/// Makes glue of a form of address closing a sentence whose rule names its object, after
+/// its last comma:
+/// one singular noun with no determiner (`go round the wall on the left, boy`), or `my`
+/// and one or two words (`keep right on the lane, my 'ansum`). A list goes on with a
+/// determiner or a plural (`slow down near the bins, the cones`), so neither is read so.
+fn drop_address(units: &mut [Unit]) {
+    let end = units
+        .iter()
+        .rposition(|u| !matches!(u.kind, Kind::Sep(SepWord::Stop)))
+        .map_or(0, |p| p + 1);
+    let Some(comma) = units
+        .get(..end)
+        .and_then(|s| s.iter().rposition(|u| u.kind == Kind::Sep(SepWord::Comma)))
+    else {
+        return;
+    };
+    let Some(rest) = units.get(comma + 1..end) else { return };
+    let noun = |u: &Unit| matches!(u.kind, Kind::Unknown | Kind::Object(_) | Kind::Generic | Kind::Glue);
+    let singular = |u: &Unit| !u.text.ends_with('s') || u.text.ends_with("ss");
+    let address = match rest {
+        [one] => noun(one) && one.kind != Kind::Glue && singular(one),
+        [my, name @ ..] => my.text == "my" && (1..=2).contains(&name.len()) && name.iter().all(noun),
+        [] => false,
+    };
+    // The rule before names its object, so the noun after the comma is not it (`left
+    // side, bike lane`).
+    let before = units.get(..comma).unwrap_or(&[]);
+    let rule_before =
+        before.iter().any(|u| u.kind.is_cue()) && before.iter().any(|u| matches!(u.kind, Kind::Object(_)));
+    if address && rule_before {
+        for u in units.iter_mut().take(end).skip(comma + 1) {
+            u.kind = Kind::Glue;
+        }
     }
 }
 
