@@ -1589,3 +1589,19 @@ fn a_participle_in_a_condition_and_more_idioms_as_data() {
 fn a_name_after_a_comma_with_no_object_before_is_the_object() {
     assert_eq!(rules("Left side, bike lane."), ["offline bike lane: side left"]);
 }
+
+#[test]
+fn double_negatives_and_dropped_letters() {
+    // A second negation before a noun phrase is emphasis; the two do not cancel out.
+    assert_eq!(
+        rules("Don't drive through no hedges."),
+        ["offline bush: traversable no"]
+    );
+    assert_eq!(rules("Don't go on no grass."), ["offline grass: traversable no"]);
+    assert_eq!(
+        rules("You ain't going on the grass."),
+        ["offline grass: traversable no"]
+    );
+    // Yorkshire `t'` is `the`.
+    assert_eq!(rules("Keep to t' right side o' t' road."), ["offline road: side right"]);
+}

@@ -24,6 +24,7 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     drop_reasons(&mut out);
     drop_asides(&mut out);
     drop_address(&mut out);
+    emphatic_no(&mut out);
     drop_heading(&mut out, lex);
     carrying_is_a_task(&mut out);
     not_leaving_is_staying(&mut out, lex);
@@ -107,6 +108,31 @@ fn drop_asides(units: &mut [Unit]) {
             }
         }
         p = end;
+    }
+}
+
+/// Reads `no` before a noun phrase, after another negation in its clause, as the emphasis
+/// of a double negative (`don't drive through no hedges`, `don't never go on no flower
+/// beds`), a determiner: the two do not cancel out.
+fn emphatic_no(units: &mut [Unit]) {
+    let mut negated = false;
+    for k in 0..units.len() {
+        let Some(u) = units.get(k) else { break };
+        match u.kind {
+            Kind::Sep(_) => negated = false,
+            Kind::Neg if u.text == "no" && negated => {
+                let before_noun = units
+                    .get(k + 1)
+                    .is_some_and(|n| matches!(n.kind, Kind::Object(_) | Kind::Unknown | Kind::Det | Kind::Generic));
+                if before_noun {
+                    if let Some(u) = units.get_mut(k) {
+                        u.kind = Kind::Det;
+                    }
+                }
+            }
+            Kind::Neg => negated = true,
+            _ => {}
+        }
     }
 }
 

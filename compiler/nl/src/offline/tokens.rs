@@ -627,9 +627,12 @@ fn expand(word: &str) -> Vec<String> {
             return vec![word.trim_end_matches("'s").to_string(), "is".to_string()];
         }
         "thats" | "theres" | "whats" => return vec![word.trim_end_matches('s').to_string(), "is".to_string()],
-        // Dropped letters: `an'`, `o'`, `'em`, `'round`, `hurryin'` (below).
+        // Dropped letters: `an'`, `o'`, `t'`, `'em`, `'round`, `hurryin'` (below).
         "an'" => return owned(&["and"]),
         "o'" => return owned(&["of"]),
+        // Yorkshire `t'` is `the`; `ain't` is a negated `is` / `are`.
+        "t'" => return owned(&["the"]),
+        "ain't" | "aint" => return owned(&["are", "not"]),
         "'em" | "em" => return owned(&["them"]),
         "'round" => return owned(&["round"]),
         _ => {}
