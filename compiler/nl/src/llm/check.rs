@@ -81,17 +81,9 @@ pub fn judge(answer: &Answer, sentence: &str, scope: Scope, ctx: &Context) -> Ve
                 other => other,
             }
         }
-        Verdict::Problems {
-            text,
-            problems,
-            diagnostics,
-            tuples,
-        } => grounded_rescue(&tuples, sentence, scope, ctx).unwrap_or(Verdict::Problems {
-            text,
-            problems,
-            diagnostics,
-            tuples,
-        }),
+        refused @ Verdict::Problems { .. } => {
+            grounded_rescue(&refused.tuples(), sentence, scope, ctx).unwrap_or(refused)
+        }
         other => other,
     }
 }
@@ -103,9 +95,6 @@ pub fn judge(answer: &Answer, sentence: &str, scope: Scope, ctx: &Context) -> Ve
 /// values to what the sentence's words say, so a refusal of something the sentence asks
 /// for stands.
 fn grounded_rescue(tuples: &[Tuple], sentence: &str, scope: Scope, ctx: &Context) -> Option<Verdict> {
-    if tuples.is_empty() {
-        return None;
-    }
     let (grounded, corrections) = grounded(tuples.to_vec(), sentence, &ctx.ontology);
     if corrections.is_empty() {
         return None;

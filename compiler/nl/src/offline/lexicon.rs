@@ -468,7 +468,7 @@ impl Lexicon {
             let longer_noun = object && n < len && len <= 6;
             // A three-letter word with a vowel one letter short of an object's name is more
             // likely a word of its own (`ski`, `mic`) than `skid` or `mice` mistyped.
-            let shorter_word = object && n > len && len == 3 && word.contains(['a', 'e', 'i', 'o', 'u', 'y']);
+            let shorter_word = object && n > len && len == 3 && has_vowel(word);
             // A word one letter longer than a word of no meaning is more likely a noun
             // (`cows`, not `cos`): read as glue, it would vanish from the rule.
             let longer_glue = n < len && matches!(self.lookup(c), Some(Kind::Glue));
@@ -490,7 +490,7 @@ impl Lexicon {
             // an edit no typist makes (`fam`, a replaced letter in a short word) leaves the
             // one likely candidate (`from`) unrivalled. A word with vowels may be a real
             // word the lexicon does not know (`skis` is not `skids`).
-            ([_, _, ..], [one]) if !word.contains(['a', 'e', 'i', 'o', 'u', 'y']) => vec![(*one).clone()],
+            ([_, _, ..], [one]) if !has_vowel(word) => vec![(*one).clone()],
             _ => Vec::new(),
         }
     }
@@ -624,6 +624,12 @@ fn all_slips(a: &str, b: &str) -> bool {
     a.chars().zip(b.chars()).filter(|(x, y)| x != y).all(|(x, y)| {
         matches!((key(x), key(y)), (Some((r1, c1)), Some((r2, c2))) if r1.abs_diff(r2) <= 1 && c1.abs_diff(c2) <= 1)
     })
+}
+
+/// Returns whether a word has a vowel (`y` counting as one): a word without is typed
+/// without them (`frm`), not an English word.
+fn has_vowel(word: &str) -> bool {
+    word.contains(['a', 'e', 'i', 'o', 'u', 'y'])
 }
 
 /// Returns whether two words differ by one swap of adjacent letters.

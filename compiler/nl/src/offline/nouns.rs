@@ -355,11 +355,10 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
     }
     // `when you see a golfer lining up a putt`: in a condition an unknown word in `-ing`
     // after the noun is what it does (a participle), not part of its name.
+    let unknown_ing = |u: &Unit| u.kind == Kind::Unknown && u.text.ends_with("ing");
     while end > start + 2
         && in_condition(units, start)
-        && units
-            .get(end - 1)
-            .is_some_and(|u| u.kind == Kind::Unknown && u.text.ends_with("ing"))
+        && units.get(end - 1).is_some_and(unknown_ing)
         && units
             .get(end)
             .is_some_and(|n| PARTICLES.contains(&n.text.as_str()) || n.kind == Kind::Locative)
@@ -367,11 +366,12 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
         end -= 1;
     }
     // `once the goats start arriving`: the verb may have an `-ing` after it.
-    let ing = units
-        .get(end.wrapping_sub(1))
-        .is_some_and(|u| u.kind == Kind::Unknown && u.text.ends_with("ing"));
-    let at = if ing { end - 1 } else { end };
-    if at >= start + 3 && in_condition(units, start) && subject_verb(units, at) {
+    let at = if units.get(end.wrapping_sub(1)).is_some_and(unknown_ing) {
+        end - 1
+    } else {
+        end
+    };
+    if at >= start + 3 && in_condition(units, start) && subject_verb(units, at, lex) {
         end = at - 1;
     }
     end
@@ -388,11 +388,12 @@ const SUBJECT_VERBS: &[&str] = &[
 /// Returns whether the last word of `..end`, after an unknown noun, is its verb: a verb of
 /// [`SUBJECT_VERBS`] that agrees with the noun (a singular noun and `falls`, a plural
 /// one and `start`), so `the hay bales` and `the bin lorries` keep their names.
-fn subject_verb(units: &[Unit], end: usize) -> bool {
+fn subject_verb(units: &[Unit], end: usize, lex: &Lexicon) -> bool {
     let (Some(noun), Some(verb)) = (units.get(end.wrapping_sub(2)), units.get(end - 1)) else {
         return false;
     };
-    let plural = |w: &str| w.ends_with('s') && !["ss", "us", "is"].iter().any(|e| w.ends_with(e));
+    // A plural by the lexicon's own rule (its singular differs); a verb in `-s` reads so too.
+    let plural = |w: &str| lex.singular(w) != w;
     let agrees = plural(&verb.text) != plural(&noun.text);
     let w = verb.text.as_str();
     let known_verb = [Some(w), w.strip_suffix('s'), w.strip_suffix("es")]
