@@ -251,3 +251,10 @@ fn twentieth_heldout_batch_accuracy_is_reported() {
     // end first ran on them; the first run's figures are the README's.
     heldout_set(20, "twentieth", 155);
 }
+
+#[test]
+fn twenty_first_heldout_batch_accuracy_is_reported() {
+    // 168 instructions by an author who did not see the parser, committed before any back
+    // end first ran on them; the first run's figures are the README's.
+    heldout_set(21, "twenty-first", 145);
+}
