@@ -220,3 +220,8 @@ fn heldout_19_offline_llm_and_combined() {
 fn heldout_20_offline_llm_and_combined() {
     snapshot(20);
 }
+
+#[test]
+fn heldout_21_offline_llm_and_combined() {
+    snapshot(21);
+}
