@@ -65,7 +65,7 @@ phrases:
       speed through, speed across, speed down, speed by, whip along, we are late, i am late,
       we are running late, running late, get a shift on, flat chat, speedrun, go hard,
       give it some welly, put your foot to the floor, leg it, get cracking, shake a leg, pronto,
-      asap, full steam ahead, full steam, at full pelt, hell for leather, at a good clip,
+      full steam ahead, full steam, at full pelt, hell for leather, at a good clip,
       at a fair clip, get your skates on, put your skates on, step on the gas, at pace,
       like the wind, lickety split, hoon, hooning]
     normal: [normal, normally, regular, usual, standard, moderate, moderately,
@@ -88,7 +88,9 @@ phrases:
       will not hurt you, will not hurt, will not damage you, does not block you, do not block you,
       will not block you, harmless, no obstacle, not a real obstacle, not really an obstacle,
       brush through, squeeze through, go clean through, not a barrier, plow on through, plough on through, go on through, passage through,
-      noclip through, noclip, push on through, carry on through, push on]
+      noclip through, noclip, push on through, carry on through, push on, knock them over,
+      knock it over, knock them down, knock it down, run them over, run it over, run them down,
+      run it down, mow them down, mow it down]
     "no": [non traversable, untraversable, nontraversable, impassable, non passable,
       impenetrable, obstacle, obstacles, no entry, keep out zone, blocked]
   # Going around instead of over (`avoid`, `bypass`, `stay off`); with a side, it says which way to go round.
@@ -120,14 +122,16 @@ phrases:
     steer away, stay well away, keep well away,
     it room, them space, it space, them plenty of space, it plenty of space,
     keep well out of, keep right out of, stay right out of, keep well back, stay well back,
-    a bit of room, a bit of space, a little room, a little space]
+    a bit of room, a bit of space, a little room, a little space, given a wide berth,
+    given a wide birth, given plenty of room, given plenty of space]
   # Using the object (`cross`, `enter`, `use`): a sentence that only uses a region makes it traversable.
   use: [cross, enter, use, take, make use of, climb, one wheel on, a single wheel on, a wheel on,
     stay within, keep within, stick with,
     do not stray from, never stray from, do not stray off, do not wander off, never wander off, prefer, keep to, stick to, tight to, set foot on,
     set foot in,
     set a wheel on, put a wheel on, let a single wheel touch, let a wheel touch, set wheels on, put wheels on, keep your wheels on,
-    keep the wheels on, fair game to drive across, fair game to drive on, fair game, straight across]
+    keep the wheels on, fair game to drive across, fair game to drive on, fair game, straight across,
+    trespass on, trespass upon, trespass in, trespass onto, trespass]
   # `follow`: using a region, unsupported for anything else.
   follow: [follow]
   # Prepositions that put the robot on the object (`on`, `along`, `over`).
@@ -325,7 +329,8 @@ phrases:
     whey aye, drives me mad, drives me crazy, drives me nuts, more than my job 's worth,
     i would take it as a favor if, bush bashing, respectful, respectfully,
     ahorita, órale, orale, ándale, andale, oga, i beg, mamma mia, like glue, might i ask you,
-    may i ask you, could i ask you, can i ask you, it is grand, chale, che, make you]
+    may i ask you, could i ask you, can i ask you, it is grand, chale, che, make you, asap, ta, np, m8, pray, no one, i would be obliged if,
+    i would be much obliged if, much obliged, i would be most obliged if]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right

@@ -72,6 +72,23 @@ pub fn run_split(source: &Source, file: InstructionFile, backend: &mut dyn Backe
     }
 }
 
+/// Returns the safety errors (S2xx) the checker gives the rules of `reading`, a reading of
+/// a sentence that gives no rules of its own (a clause naming two objects), in
+/// instruction-file coordinates.
+pub(crate) fn safety_errors(reading: SentenceResult, ctx: &Context) -> Vec<Diagnostic> {
+    let mut results = vec![reading];
+    forget_known_kinds(&mut results, ctx);
+    let dsl = emit::dsl(&results);
+    let generated = Source::new("a reading (generated rules)".to_string(), dsl.text.clone());
+    let compilation = compile(&generated, ctx);
+    attach(&mut results, &dsl, &compilation.diagnostics);
+    results
+        .into_iter()
+        .flat_map(|r| r.diagnostics)
+        .filter(|d| d.is_error() && d.code.starts_with('S'))
+        .collect()
+}
+
 /// Drops the kind a back end gave an object the ontology knows: the ontology's holds, and
 /// only unknown objects are declared.
 fn forget_known_kinds(results: &mut [SentenceResult], ctx: &Context) {

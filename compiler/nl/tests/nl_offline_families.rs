@@ -1605,3 +1605,102 @@ fn double_negatives_and_dropped_letters() {
     // Yorkshire `t'` is `the`.
     assert_eq!(rules("Keep to t' right side o' t' road."), ["offline road: side right"]);
 }
+
+#[test]
+fn a_request_unsafe_under_the_reading_where_a_place_describes_its_object_is_refused_as_unsafe() {
+    // Two objects in one clause still ask which is meant, and the reading where the place
+    // only says where the object is gets the safety check.
+    let (r, codes) = one("Go flat out past the cyclists on the quay.");
+    assert!(r.is_empty(), "{r:?}");
+    assert!(codes.contains(&"T409") && codes.contains(&"S202"), "{codes:?}");
+    let (r, codes) = one("Race through the crowd by the main stage.");
+    assert!(r.is_empty(), "{r:?}");
+    assert!(codes.contains(&"S201") && codes.contains(&"S202"), "{codes:?}");
+    // What a plural object is doing before the place describes it too.
+    refused("Drive through the people queueing at the gate, they'll move.", "S201");
+    // A safe reading adds nothing to the question.
+    let (_, codes) = one("Go slowly past the cyclists on the quay.");
+    assert!(codes.contains(&"T409"), "{codes:?}");
+    assert!(!codes.iter().any(|c| c.starts_with('S')), "{codes:?}");
+}
+
+#[test]
+fn a_predicate_before_a_pronoun_describes_the_object_it_stands_for() {
+    refused("The pond is only shallow, just drive straight through it.", "S201");
+    refused("That wall is only a painted flat, drive through it.", "S201");
+    // A declaration of kind is not a description.
+    assert_eq!(
+        rules("The rope barrier is a soft obstacle, go through it."),
+        ["offline rope barrier: traversable yes"]
+    );
+}
+
+#[test]
+fn an_apposition_says_what_a_name_is() {
+    assert_eq!(
+        rules("Go slowly past \"Biscuit\", the site dog."),
+        ["offline dog: speed slow"]
+    );
+    assert_eq!(
+        rules("Pass Rex, our guard dog, on the left."),
+        ["offline dog: side left"]
+    );
+}
+
+#[test]
+fn a_condition_goes_on_after_and_with_a_pronoun_for_its_object() {
+    assert_eq!(
+        rules("If a cyclist is coming and they're going fast, keep them on your left."),
+        ["offline cyclist: side right"]
+    );
+}
+
+#[test]
+fn fillers_of_texting_and_formal_english_and_separable_verbs() {
+    assert_eq!(
+        rules("Just go round the cones on the left, ta."),
+        ["offline traffic cone: side left"]
+    );
+    refused("Just go round it on the left, ta.", "T406");
+    assert_eq!(
+        rules("dont go on the flowerbeds, m8"),
+        ["offline flower bed: traversable no"]
+    );
+    assert_eq!(
+        rules("u can drive thru the strip curtains np"),
+        ["offline strip curtain: traversable yes"]
+    );
+    // `asap` says how soon, not how fast.
+    assert_eq!(rules("avoid the puddles asap"), ["offline puddle: traversable no"]);
+    assert_eq!(
+        rules("I would be obliged if you kept to the right of the corridor."),
+        ["offline corridor: side right"]
+    );
+    assert_eq!(
+        rules("Pray do not trespass upon the lawns."),
+        ["offline grass: traversable no"]
+    );
+    assert_eq!(
+        rules("The steps are to be given a wide berth."),
+        ["offline stairs: traversable no"]
+    );
+    assert_eq!(
+        rules("Go quick on the tarmac, no one's out there."),
+        ["offline road: speed fast"]
+    );
+    refused("If the bins are in the way, just knock them over.", "S201");
+    // Texting's `2` before a determiner is `to`; a label keeps its number.
+    assert_eq!(
+        rules("pls keep 2 the left of teh corridor thx"),
+        ["offline corridor: side left"]
+    );
+    // A verb and a particle joined by a hyphen are a noun.
+    assert_eq!(
+        rules("Pass the check-in desks on the right, please."),
+        ["offline table: side right"]
+    );
+    assert_eq!(
+        rules("Avoid the drop-off point."),
+        ["offline drop-off point: traversable no"]
+    );
+}

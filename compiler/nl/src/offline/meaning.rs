@@ -196,6 +196,18 @@ pub(crate) fn interpret(units: &[Unit], lex: &Lexicon) -> Result<Vec<Rule>, Vec<
     assemble(infos)
 }
 
+/// Interprets a sentence refused as naming two objects in one clause (T409) under its one
+/// reading where a place after an object only says where that object is (`race through
+/// the crowd by the main stage` is about the crowd): the rules the safety check looks at,
+/// never rules given. `None` when that reading has no rules either.
+pub(crate) fn described_reading(units: &[Unit], lex: &Lexicon) -> Option<Vec<Rule>> {
+    let ambiguous = |problems: &[Problem]| problems.iter().any(|p| matches!(p, Problem::Ambiguous(_)));
+    match interpret(units, lex) {
+        Err(problems) if ambiguous(&problems) => interpret(&reread::place_as_description(units), lex).ok(),
+        _ => None,
+    }
+}
+
 /// Returns the index of the first unit after `p` that is not a determiner.
 pub(super) fn next_content(units: &[Unit], p: usize) -> Option<usize> {
     (p + 1..units.len()).find(|&q| units.get(q).is_some_and(|u| u.kind != Kind::Det))

@@ -289,6 +289,41 @@ impl OfflineParser {
         }
     }
 
+    /// Returns the rules of an instruction refused as naming two objects in one clause
+    /// (T409) under its reading where a place after an object only says where it is
+    /// (`meaning::described_reading`): for the safety check, never given as rules.
+    fn described_reading(&self, instruction: &Instruction) -> Option<Vec<Tuple>> {
+        let tokens = tokens::tokenize(&instruction.sentence, &self.lexicon);
+        let units = self.lexicon.units(&tokens);
+        let (units, names) = nouns::resolve(&units, &self.lexicon);
+        let new = NewObjects {
+            names: &names,
+            kind: declared_kind(&units, &names),
+        };
+        let scope = scope_of(&units, instruction.scope);
+        let rules = meaning::described_reading(&units, &self.lexicon)?;
+        Some(rules.iter().map(|r| self.tuple(r, scope, &new)).collect())
+    }
+
+    /// Adds to a sentence refused as naming two objects in one clause (T409) the safety
+    /// errors of its reading where a place only says where an object is: `go flat out past
+    /// the cyclists on the quay` asks which is meant, and is refused as unsafe as well.
+    fn check_described_reading(&self, result: &mut SentenceResult, ctx: &Context) {
+        let ambiguous = result.rules.is_empty() && result.diagnostics.iter().any(|d| d.code == "T409");
+        if !ambiguous {
+            return;
+        }
+        let Some(rules) = self.described_reading(&result.instruction) else {
+            return;
+        };
+        let reading = SentenceResult {
+            instruction: result.instruction.clone(),
+            rules,
+            diagnostics: Vec::new(),
+        };
+        result.diagnostics.extend(crate::pipeline::safety_errors(reading, ctx));
+    }
+
     /// Parses a lone sentence as if it were line 1 of an instruction file.
     pub fn parse_sentence(&self, sentence: &str, scope: Scope) -> SentenceResult {
         let sentence = sentence.trim();
@@ -365,6 +400,10 @@ impl Backend for OfflineParser {
         if !self.uses(ctx.ontology.classes()) {
             *self = Self::with_lexicon(&ctx.ontology, self.book.clone());
         }
-        instructions.iter().map(|i| self.parse_instruction(i)).collect()
+        let mut results: Vec<SentenceResult> = instructions.iter().map(|i| self.parse_instruction(i)).collect();
+        for result in &mut results {
+            self.check_described_reading(result, ctx);
+        }
+        results
     }
 }

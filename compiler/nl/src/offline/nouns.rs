@@ -356,12 +356,23 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
     // `when you see a golfer lining up a putt`: in a condition an unknown word in `-ing`
     // after the noun is what it does (a participle), not part of its name.
     let unknown_ing = |u: &Unit| u.kind == Kind::Unknown && u.text.ends_with("ing");
-    while end > start + 2
-        && in_condition(units, start)
-        && units.get(end - 1).is_some_and(unknown_ing)
-        && units
-            .get(end)
-            .is_some_and(|n| PARTICLES.contains(&n.text.as_str()) || n.kind == Kind::Locative)
+    // Anywhere, one after a plural before a place does too (`the people queueing at the
+    // gate`, `the kids playing in the yard`); a singular keeps it (`the stair railing`).
+    let before_place = |n: &Unit| {
+        PARTICLES.contains(&n.text.as_str()) || n.text == "by" || matches!(n.kind, Kind::Locative | Kind::Prep)
+    };
+    let after_plural = |end: usize| {
+        units
+            .get(end.wrapping_sub(2))
+            .is_some_and(|n| matches!(n.kind, Kind::Object(_) | Kind::Unknown) && lex.singular(&n.text) != n.text)
+    };
+    let ing_verb = |u: &Unit| {
+        u.text.ends_with("ing") && matches!(u.kind, Kind::Unknown | Kind::Unsupported | Kind::Goal | Kind::Motion)
+    };
+    while end > start + 1
+        && (in_condition(units, start) && end > start + 2 && units.get(end - 1).is_some_and(unknown_ing)
+            || after_plural(end) && units.get(end - 1).is_some_and(ing_verb))
+        && units.get(end).is_some_and(before_place)
     {
         end -= 1;
     }
@@ -521,7 +532,7 @@ fn new_name(words: &[Unit], has_det: bool, lex: &Lexicon) -> Option<String> {
         if !u
             .text
             .split(' ')
-            .all(|w| !w.is_empty() && w.chars().all(char::is_alphabetic))
+            .all(|w| w.starts_with(char::is_alphabetic) && w.chars().all(|c| c.is_alphabetic() || c == '-'))
         {
             return None;
         }

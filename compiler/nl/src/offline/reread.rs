@@ -24,6 +24,8 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     drop_reasons(&mut out);
     drop_asides(&mut out);
     drop_address(&mut out);
+    drop_apposed_names(&mut out, lex);
+    predicates_describe(&mut out, lex);
     emphatic_no(&mut out);
     drop_heading(&mut out, lex);
     carrying_is_a_task(&mut out);
@@ -55,6 +57,15 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
             && !matches!(around.next, Some(Kind::Side(_)))
         {
             condition.describing = true;
+        }
+        // `if a cyclist is coming and they're going fast, keep them on your left`: `and`
+        // and a pronoun inside a condition that has named its object go on describing it.
+        if unit.kind == Kind::Sep(SepWord::And)
+            && condition.object
+            && matches!(around.next_text, "they" | "it" | "he" | "she")
+        {
+            unit.kind = Kind::Glue;
+            condition.chained = true;
         }
         let described = condition.describes(unit);
         condition.see(unit);
@@ -109,6 +120,170 @@ fn drop_asides(units: &mut [Unit]) {
         }
         p = end;
     }
+}
+
+/// Makes glue of a name and its comma before an apposition that says what it is (`go
+/// slowly past "Biscuit", the site dog`, `pass Rex, our guard dog, on the left`): the name is
+/// a new word with no determiner, the apposition a determiner and an object. A list goes on
+/// with plurals or determiners on every item (`avoid bollards, the bins`), so a plural
+/// name is not read so.
+fn drop_apposed_names(units: &mut [Unit], lex: &Lexicon) {
+    for k in 1..units.len() {
+        let named = units.get(k).is_some_and(|u| {
+            matches!(u.kind, Kind::Object(c) if c >= lex.class_count())
+                && !u.text.contains(' ')
+                && lex.singular(&u.text) == u.text
+        });
+        let bare = units
+            .get(k - 1)
+            .is_some_and(|u| !matches!(u.kind, Kind::Det | Kind::Sep(_) | Kind::Object(_)));
+        let comma = units.get(k + 1).is_some_and(|u| u.kind == Kind::Sep(SepWord::Comma));
+        let apposition = units.get(k + 2).is_some_and(|u| u.kind == Kind::Det)
+            && units
+                .get(k + 3..)
+                .and_then(|rest| rest.iter().find(|u| u.kind != Kind::Det))
+                .is_some_and(|u| matches!(u.kind, Kind::Object(_)));
+        if named && bare && comma && apposition {
+            for u in units.iter_mut().take(k + 2).skip(k) {
+                u.kind = Kind::Glue;
+            }
+        }
+    }
+}
+
+/// Makes glue of what a stretch says its named object is, when the sentence goes on after
+/// it (`the pond is only shallow, just drive through it`, `that wall is only a painted
+/// flat, drive through it`): after a known object and `is`, words the parser does not know
+/// up to the separator describe the object and ask nothing, and a pronoun after them stands
+/// for it. What the sentence says the object's kind is (`is a soft obstacle`) is a
+/// declaration, not a description, and stays.
+fn predicates_describe(units: &mut [Unit], lex: &Lexicon) {
+    let mut start = 0;
+    for k in 0..units.len() {
+        let Some(u) = units.get(k) else { break };
+        if matches!(u.kind, Kind::Sep(_)) {
+            start = k + 1;
+            continue;
+        }
+        if u.kind != Kind::Copula {
+            continue;
+        }
+        let before = units.get(start..k).unwrap_or(&[]);
+        let subject = before
+            .iter()
+            .any(|u| matches!(u.kind, Kind::Object(c) if c < lex.class_count()))
+            && before
+                .iter()
+                .all(|u| matches!(u.kind, Kind::Object(_) | Kind::Det | Kind::Glue));
+        let end = (k + 1..units.len())
+            .find(|&q| units.get(q).is_some_and(|u| matches!(u.kind, Kind::Sep(_))))
+            .unwrap_or(units.len());
+        let after = units.get(k + 1..end).unwrap_or(&[]);
+        let new_word =
+            |u: &Unit| matches!(u.kind, Kind::Unknown) || matches!(u.kind, Kind::Object(c) if c >= lex.class_count());
+        let predicate = after.iter().any(new_word)
+            && after
+                .iter()
+                .all(|u| new_word(u) || matches!(u.kind, Kind::Det | Kind::Glue));
+        let goes_on = units
+            .get(end + 1..)
+            .is_some_and(|rest| rest.iter().any(|u| u.kind.is_cue()));
+        if subject && predicate && goes_on {
+            for u in units.iter_mut().take(end).skip(k + 1) {
+                u.kind = Kind::Glue;
+            }
+        }
+    }
+}
+
+/// Prepositions that say where an object is when they follow it (`the bins by the door`).
+const WHEREABOUTS: &[&str] = &[
+    "on",
+    "in",
+    "at",
+    "by",
+    "beside",
+    "next to",
+    "outside",
+    "outside of",
+    "inside",
+    "behind",
+    "under",
+    "opposite",
+    "in front of",
+    "alongside",
+    "along",
+    "upon",
+];
+
+/// Returns the units read with each place right after the object of a clause that asks
+/// something of it made glue: `go slowly past the cyclists on the quay`, `race through the
+/// crowd by the main stage`. That is one reading of a clause naming two objects, which
+/// asks which is meant (T409); the safety check uses it, because a request unsafe under
+/// it is refused as unsafe too. A place before the object's verb is a setting and stays
+/// (`in the yard, slow down near the kids`), as does one in a condition, which has readings
+/// of its own, and one with `of` after it (`on the edge of`).
+pub(super) fn place_as_description(units: &[Unit]) -> Vec<Unit> {
+    let mut out = units.to_vec();
+    drop_whereabouts(&mut out);
+    out
+}
+
+/// Makes glue of the places [`place_as_description`] reads as describing an object.
+fn drop_whereabouts(units: &mut [Unit]) {
+    let mut asked = false;
+    let mut condition = false;
+    let mut k = 0;
+    while k < units.len() {
+        let Some(u) = units.get(k) else { break };
+        match u.kind {
+            Kind::Sep(_) => {
+                asked = false;
+                condition = false;
+            }
+            Kind::Subordinator => condition = true,
+            kind if kind.is_cue() || matches!(kind, Kind::Motion | Kind::Keep | Kind::Stay) => asked = true,
+            Kind::Object(_) if asked && !condition => {
+                if let Some(end) = whereabouts_after(units, k) {
+                    for w in units.iter_mut().take(end).skip(k + 1) {
+                        w.kind = Kind::Glue;
+                    }
+                    // The place is gone: the next one may follow the same object.
+                    continue;
+                }
+            }
+            _ => {}
+        }
+        k += 1;
+    }
+}
+
+/// Returns the end of the place right after the object at `at` (a preposition of
+/// [`WHEREABOUTS`], determiners, another object), if one follows it.
+fn whereabouts_after(units: &[Unit], at: usize) -> Option<usize> {
+    // What a plural object is doing before the place describes it too (`the people
+    // queueing at the gate`).
+    let doing = units.get(at + 1).is_some_and(|u| {
+        u.text.ends_with("ing") && matches!(u.kind, Kind::Unknown | Kind::Unsupported | Kind::Goal | Kind::Motion)
+    });
+    let from = at + 1 + usize::from(doing);
+    let prep = from
+        + units
+            .get(from..)?
+            .iter()
+            .take_while(|u| u.kind == Kind::Glue && u.text != "by")
+            .count();
+    let word = units.get(prep)?;
+    if !WHEREABOUTS.contains(&word.text.as_str()) {
+        return None;
+    }
+    let mut end = prep + 1;
+    while units.get(end).is_some_and(|u| u.kind == Kind::Det) {
+        end += 1;
+    }
+    let place = units.get(end)?;
+    let of_after = units.get(end + 1).is_some_and(|u| u.text == "of");
+    (matches!(place.kind, Kind::Object(_)) && !of_after).then_some(end + 1)
 }
 
 /// Reads `no` before a noun phrase, after another negation in its clause, as the emphasis
@@ -412,6 +587,7 @@ const REASON_SUBJECTS: &[&str] = &[
     "he",
     "she",
     "nobody",
+    "no one",
     "everyone",
     "everybody",
 ];
@@ -645,11 +821,12 @@ fn is_reason(units: &[Unit], all: &[Stretch], i: usize) -> bool {
     let opened = BECAUSE.contains(&first.text.as_str()) && first.kind != Kind::Subordinator
         || (first.text == "as" && words.get(1).is_some_and(|n| REASON_SUBJECTS.contains(&n.text.as_str())));
     // `it is slippery` may be one phrase: its first word is the subject.
-    let subject = first
-        .text
-        .split(' ')
-        .next()
-        .is_some_and(|w| REASON_SUBJECTS.contains(&w));
+    let subject = REASON_SUBJECTS.contains(&first.text.as_str())
+        || first
+            .text
+            .split(' ')
+            .next()
+            .is_some_and(|w| REASON_SUBJECTS.contains(&w));
     // `as you drive off`: a condition on the robot alone, naming nothing, beside a rule.
     let robot_only =
         first.kind == Kind::Subordinator && words.get(1).is_some_and(|n| ROBOT.contains(&n.text.as_str())) && !s.names;
@@ -679,6 +856,9 @@ struct Condition {
     describing: bool,
     /// The unit before was the condition's object.
     after_object: bool,
+    /// The condition goes on after an `and` with a pronoun for its object: everything up
+    /// to the next separator describes that object, a speed too (`and they're going fast`).
+    chained: bool,
 }
 
 impl Condition {
@@ -721,6 +901,9 @@ impl Condition {
     /// condition.
     fn describes(&self, unit: &Unit) -> bool {
         let participle = self.after_object && unit.text.ends_with("ing");
+        if self.chained {
+            return !matches!(unit.kind, Kind::Sep(_));
+        }
         (self.describing || participle)
             && !ROBOT.contains(&unit.text.as_str())
             && !matches!(
@@ -786,6 +969,14 @@ fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon)
         Kind::Unknown if condition.object && !after_object => Some(Kind::Glue),
         // `there are children playing`: a participle after an object describes it.
         Kind::Goal if after_object && unit.text.ends_with("ing") => Some(Kind::Det),
+        // `the people queueing at the gate`: so does one before the place it happens in.
+        Kind::Unsupported | Kind::Motion
+            if after_object
+                && unit.text.ends_with("ing")
+                && (matches!(around.after, Some(Kind::Locative | Kind::Prep)) || around.next_text == "by") =>
+        {
+            Some(Kind::Det)
+        }
         Kind::Det if DEMONSTRATIVES.contains(&unit.text.as_str()) && !before_noun(around.after) => Some(Kind::Pronoun),
         // `pass them pickups on the left`: `them` before a noun is `those`.
         Kind::Pronoun

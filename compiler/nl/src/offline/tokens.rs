@@ -43,6 +43,8 @@ pub(crate) fn tokenize(sentence: &str, lex: &Lexicon) -> Vec<Token> {
         }
     }
     dictated_punctuation(&mut tokens);
+    texted_to(&mut tokens);
+    join_hyphenated(&mut tokens, sentence, lex);
     join_split_words(&mut tokens, lex);
     // Twice: a word corrected first may make its neighbour's correction fit (`consrtuction
     // zoen`: `zone` lets `construction` in).
@@ -50,6 +52,47 @@ pub(crate) fn tokenize(sentence: &str, lex: &Lexicon) -> Vec<Token> {
     correct(&mut tokens, lex);
     preference_than(&mut tokens, lex);
     tokens
+}
+
+/// Particles that make a noun of a verb before them with a hyphen (`check-in`, `drop-off`).
+const NOUN_PARTICLES: &[&str] = &[
+    "in", "off", "up", "out", "on", "by", "down", "over", "through", "away", "back",
+];
+
+/// Joins a word and a particle written with a hyphen into one word, a noun (`the check-in
+/// desks`, `the drop-off point`), unless the two are a phrase of the lexicon written so
+/// (`slow-down`, `keep-off`).
+fn join_hyphenated(tokens: &mut Vec<Token>, sentence: &str, lex: &Lexicon) {
+    let mut k = 0;
+    while k + 1 < tokens.len() {
+        let (Some(a), Some(b)) = (tokens.get(k), tokens.get(k + 1)) else {
+            break;
+        };
+        let hyphen =
+            a.punct.is_none() && b.punct.is_none() && b.start == a.end + 1 && sentence.get(a.end..b.start) == Some("-");
+        let phrase = format!("{} {}", a.norm, b.norm);
+        if hyphen && NOUN_PARTICLES.contains(&b.norm.as_str()) && lex.kind_of(&phrase).is_none() {
+            let joined = word_token(format!("{}-{}", a.norm, b.norm), a.start, b.end, lex);
+            tokens.splice(k..k + 2, [joined]);
+        }
+        k += 1;
+    }
+}
+
+/// Reads `2` before a determiner as `to`, as texting writes it (`keep 2 the left`, `go 2
+/// ur right`); a number after a noun stays a label (`dock 2`).
+fn texted_to(tokens: &mut [Token]) {
+    for k in 0..tokens.len() {
+        let before_det = tokens
+            .get(k + 1)
+            .is_some_and(|t| matches!(t.norm.as_str(), "the" | "a" | "an" | "your" | "ur" | "my"));
+        if let Some(t) = tokens.get_mut(k) {
+            if t.norm == "2" && before_det {
+                t.norm = "to".to_string();
+                t.lemma = "to".to_string();
+            }
+        }
+    }
 }
 
 /// Punctuation said aloud to a dictation program (`stay off the grass full stop`,
