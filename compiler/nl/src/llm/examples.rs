@@ -57,6 +57,7 @@ pub const BANK_FILES: &[(&str, &str)] = bank_files![
     "heldout-18.yaml",
     "heldout-19.yaml",
     "heldout-20.yaml",
+    "heldout-21.yaml",
     "dev-11.yaml",
     "dev-12.yaml",
     "dev-13.yaml",
