@@ -258,3 +258,10 @@ fn twenty_first_heldout_batch_accuracy_is_reported() {
     // end first ran on them; the first run's figures are the README's.
     heldout_set(21, "twenty-first", 165);
 }
+
+#[test]
+fn twenty_second_heldout_batch_accuracy_is_reported() {
+    // 168 instructions by an author who did not see the parser, committed before any back
+    // end first ran on them; the first run's figures are the README's.
+    heldout_set(22, "twenty-second", 140);
+}
