@@ -225,3 +225,8 @@ fn heldout_20_offline_llm_and_combined() {
 fn heldout_21_offline_llm_and_combined() {
     snapshot(21);
 }
+
+#[test]
+fn heldout_22_offline_llm_and_combined() {
+    snapshot(22);
+}
