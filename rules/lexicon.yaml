@@ -47,7 +47,7 @@ phrases:
       dial down the speed, dial back the speed, no faster than walking speed,
       no faster than walking pace, no faster than a walk,
       keep your speed right down, keep the speed right down, keep it right down, take time,
-      pole pole, make attention to, knock it back a notch, knock it back, piano piano, go handy,
+      pole pole, take it nice and slow, take it nice and steady, make attention to, knock it back a notch, knock it back, piano piano, go handy,
       be a tortoise, be a snail, small small]
     fast: [fast, faster, quickly, quick, quicker, rapidly, swiftly, briskly, hurry,
       hurry up, speed up, speeding, accelerate, rush, hasten, increase, full speed,
@@ -67,7 +67,8 @@ phrases:
       give it some welly, put your foot to the floor, leg it, get cracking, shake a leg, pronto,
       full steam ahead, full steam, at full pelt, hell for leather, at a good clip,
       at a fair clip, get your skates on, put your skates on, step on the gas, at pace,
-      like the wind, lickety split, hoon, hooning]
+      like the wind, lickety split, hoon, hooning, blast past, blast along, blast through,
+      blast down]
     normal: [normal, normally, regular, usual, standard, moderate, moderately,
       default speed, cruising speed, average, ordinary, steady, go steady, steady pace,
       even pace, usual pace, normal pace, regular pace, normal speed, at normal speed,
@@ -145,7 +146,7 @@ phrases:
   motion: [go, walk, drive, move, ride, travel, navigate, proceed, roll, step, tread, run,
     come, pass, overtake, continue, operate, cruise, veer, steer, push, squeeze, cut, head, pull,
     glide, scoot, wander, stroll, amble, march, trundle, get, gang, come up on,
-    carry on, plough, plow, barge, make a beeline, beeline, go straight, drive straight]
+    carry on, plough, plow, barge, make a beeline, beeline, go straight, drive straight, bump down, bump over]
   # Staying somewhere (`stay`, `hug`).
   stay: [stay, remain, stick, hug, maintain, favour, favor, lean, bias, drift, tend, bide, stay glued to,
     stay tucked in, keep tucked in,
@@ -157,7 +158,9 @@ phrases:
   # Negations: each applies to the nearest cue.
   negation: [not, "no", never, dnt, dinnae, dinna, do not you never, do not never, neither, instead of, rather than, no need to, no call to, without, nor, under no circumstances,
     at no point, in no case, by no means, refrain from, it would be a shame if,
-    it would be a pity if]
+    it would be a pity if, why would you ever, why would you, why on earth would you,
+    why in the world would you, why would anyone ever, why would anyone, i do not want you,
+    i do not want you to, we do not want you, we do not want you to, i would not want you to]
   # `forbidden`, `off limits`: negates the nearest cue, or forbids the object.
   forbid: [forbidden, prohibited, banned, restricted, off limits, out of bounds, no go, verboten, lava,
     no go zone, negative on, bawal, for looking at, only for looking at,
@@ -330,7 +333,12 @@ phrases:
     i would take it as a favor if, bush bashing, respectful, respectfully,
     ahorita, órale, orale, ándale, andale, oga, i beg, mamma mia, like glue, might i ask you,
     may i ask you, could i ask you, can i ask you, it is grand, chale, che, make you, asap, ta, np, m8, pray, no one, i would be obliged if,
-    i would be much obliged if, much obliged, i would be most obliged if]
+    i would be much obliged if, much obliged, i would be most obliged if, for goodness sake,
+    for goodness 's sake, for god 's sake, for gods sake, for heaven 's sake, for heavens sake,
+    for pete 's sake, for petes sake, for crying out loud, than last time, than you did last time,
+    than you did yesterday, than yesterday, than before, than usual, than you usually do,
+    will not bite, will not bite you, does not bite, holds everyone up, hold everyone up,
+    holds people up, holds things up, dude]
 # Chinese phrasings and the English words they stand for (an empty string is a particle).
 chinese:
   靠右: keep right
@@ -446,6 +454,8 @@ chinese:
   如果: if
   当: when
   就: ""
+  就行: ""
+  就好: ""
   们: ""
   请勿: do not
   千万: ""
@@ -645,7 +655,7 @@ homophones:
   dawn: down
   stares: stairs
   sloe: slow
-real_words: [tar, tarp, pot, boot, bolt, tight, night, light, fight, sight, bright, slight, steep, slide, slope, glide,
+real_words: [hood, tar, tarp, pot, boot, bolt, tight, night, light, fight, sight, bright, slight, steep, slide, slope, glide,
   lift, leaf, loft, lest, lent, rest, rode, ride, wade, wider, sides, stray, strip, sleep,
   slot, flow, glow, blow, show, snow, pass, past, paste, vast, last, cast, mast, fist, fat,
   fun, pat, pet, bat, bet, rim, ran, ram, rig, rag, mid, med, new, now, not, nut, net,

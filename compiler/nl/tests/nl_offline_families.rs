@@ -1704,3 +1704,57 @@ fn fillers_of_texting_and_formal_english_and_separable_verbs() {
         ["offline drop-off point: traversable no"]
     );
 }
+
+#[test]
+fn a_consequence_after_a_condition_is_read_not_dropped_as_a_reason() {
+    // The condition alone would be the rule the sentence warns against.
+    let (r, _) = one("If you go on the flower beds again, I'll unplug you.");
+    assert!(!r.contains(&"offline flower bed: traversable yes".to_string()), "{r:?}");
+    // A reason after a rule is still a reason.
+    assert_eq!(
+        rules("When you see a jogger, slow down, they scare easily."),
+        ["offline pedestrian: speed slow"]
+    );
+}
+
+#[test]
+fn reported_speech_and_rhetorical_questions() {
+    assert_eq!(
+        rules("My area manager says the robot keeps left in the main hall."),
+        ["offline corridor: side left"]
+    );
+    assert_eq!(
+        rules("The boss said that you should slow down near the forklifts."),
+        ["offline forklift: speed slow"]
+    );
+    assert_eq!(
+        rules("Why would you ever drive on the grass?"),
+        ["offline grass: traversable no"]
+    );
+}
+
+#[test]
+fn comparisons_exclamations_and_more_idioms_as_data() {
+    assert_eq!(
+        rules("Go past the pensioners more slowly than you did yesterday."),
+        ["offline pedestrian: speed slow"]
+    );
+    assert_eq!(
+        rules("KEEP OFF THE GRASS FOR GOODNESS SAKE"),
+        ["offline grass: traversable no"]
+    );
+    assert_eq!(
+        rules("That hedge won't bite, just barge through it."),
+        ["offline bush: traversable yes"]
+    );
+    refused("Blast past the cyclists as fast as you can.", "S202");
+    assert_eq!(rules("穿过门帘就行"), ["offline curtain: traversable yes"]);
+    assert_eq!(
+        rules("I don't want you going slowly on the service road, it holds everyone up."),
+        ["offline road: speed normal"]
+    );
+    assert_eq!(
+        rules("Take it nice and slow, dear, it is very busy in here."),
+        ["offline robot: speed slow"]
+    );
+}

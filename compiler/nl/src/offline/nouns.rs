@@ -125,6 +125,8 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
     let prev = k.checked_sub(1).and_then(|p| units.get(p)).filter(|_| k > start);
     let after_modifier = prev.is_some_and(|p| matches!(p.kind, Kind::Det | Kind::Unknown));
     match u.kind {
+        // `my area manager says ...`: a verb of saying after a noun is its subject's.
+        Kind::Unknown if k > start && REPORTING.contains(&u.text.as_str()) => false,
         // `go thrugh the curtain`: an article after an unknown word starts a phrase of its
         // own; the unknown word is no modifier of it.
         Kind::Det if prev.is_some_and(|p| p.kind == Kind::Unknown) && ARTICLES.contains(&u.text.as_str()) => false,
@@ -179,6 +181,12 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
         _ => false,
     }
 }
+
+/// Verbs that report what someone else says (`my manager says ...`): never part of a
+/// name, and with their subject an opener the rule follows.
+pub(super) const REPORTING: &[&str] = &[
+    "says", "said", "reckons", "reckoned", "insists", "insisted", "tells", "told", "wants", "wanted",
+];
 
 /// Particles of phrasal verbs (`drive off`, `head out`), never a name alone.
 const PARTICLES: &[&str] = &["off", "out", "away", "back", "up", "down", "on", "along"];

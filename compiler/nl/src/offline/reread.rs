@@ -11,6 +11,7 @@
 
 use super::lexicon::{Kind, Lexicon, SepWord, Side, Unit};
 use super::meaning::next_content;
+use super::nouns::REPORTING;
 
 /// Reads `go to the right` as motion, and `follow` as using a region or as unsupported;
 /// a demonstrative with no noun after it (`near those`) and a lone generic noun after a
@@ -20,6 +21,7 @@ use super::meaning::next_content;
 pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     let mut out = units.to_vec();
     drop_retracted(&mut out);
+    drop_reported(&mut out);
     drop_preamble(&mut out, lex);
     drop_reasons(&mut out);
     drop_asides(&mut out);
@@ -642,6 +644,45 @@ fn drop_reasons(units: &mut [Unit]) {
     }
 }
 
+/// Returns whether stretch `i` is what follows a condition that no other stretch asks
+/// anything after (`if you go on the flower beds again, I'll unplug you`): a consequence,
+/// a threat or a promise, whose sense the parser cannot weigh, so it is read, not dropped as
+/// a reason (the condition alone would otherwise become the rule it warns against).
+fn consequence(units: &[Unit], all: &[Stretch], i: usize) -> bool {
+    let Some(before) = i.checked_sub(1) else { return false };
+    let after_condition = all
+        .get(before)
+        .and_then(|b| units.get(b.start))
+        .is_some_and(|u| u.kind == Kind::Subordinator);
+    after_condition && !all.iter().enumerate().any(|(k, b)| k != i && k != before && b.rules)
+}
+
+/// Makes glue of a reporting opener before a rule (`my area manager says the robot keeps
+/// left in the main hall`, `the boss said that ...`): a subject of a few words, its verb of
+/// saying ([`REPORTING`]) and a `that`. What is reported is the rule.
+fn drop_reported(units: &mut [Unit]) {
+    let Some(verb) = units.iter().take(6).position(|u| REPORTING.contains(&u.text.as_str())) else {
+        return;
+    };
+    let subject = units.get(..verb).unwrap_or(&[]);
+    let named = !subject.is_empty()
+        && subject.iter().all(|u| {
+            matches!(
+                u.kind,
+                Kind::Det | Kind::Object(_) | Kind::Unknown | Kind::Glue | Kind::Generic
+            )
+        });
+    let end = verb + 1 + usize::from(units.get(verb + 1).is_some_and(|u| u.text == "that"));
+    let asks = units
+        .get(end..)
+        .is_some_and(|rest| rest.iter().any(|u| u.kind.is_cue()));
+    if named && asks {
+        for u in units.iter_mut().take(end) {
+            u.kind = Kind::Glue;
+        }
+    }
+}
+
 /// Makes glue of what a sentence says before a `but` that rules follow, when it names no
 /// class of the ontology (nor a new object a pronoun after it may stand for) and asks
 /// nothing of the robot: `I know it's not your fault, because they're only
@@ -774,16 +815,23 @@ fn describes(words: &[Unit]) -> bool {
         return true;
     }
     const LINKING: &[&str] = &[
-        "is", "are", "gets", "get", "becomes", "become", "seems", "seem", "looks", "look", "has", "have", "sticks",
-        "stick", "juts", "jut",
+        "is", "are", "gets", "get", "got", "becomes", "become", "seems", "seem", "looks", "look", "has", "have",
+        "sticks", "stick", "juts", "jut",
     ];
     let Some(first) = words.first() else { return false };
     let mut first_words = first.text.split(' ');
     let pronoun = first_words.next().is_some_and(|w| matches!(w, "it" | "they"));
+    // `they just got shampooed`: an adverb of glue may stand before the verb.
+    let verb_at = words
+        .iter()
+        .skip(1)
+        .position(|u| u.kind != Kind::Glue || u.text.split(' ').next().is_some_and(|w| LINKING.contains(&w)))
+        .map_or(1, |p| p + 1);
     let second = first_words
         .next()
-        .or_else(|| words.get(1).and_then(|u| u.text.split(' ').next()));
-    let copula = second.is_some_and(|w| LINKING.contains(&w)) || words.get(1).is_some_and(|u| u.kind == Kind::Copula);
+        .or_else(|| words.get(verb_at).and_then(|u| u.text.split(' ').next()));
+    let copula =
+        second.is_some_and(|w| LINKING.contains(&w)) || words.get(verb_at).is_some_and(|u| u.kind == Kind::Copula);
     pronoun && copula
 }
 
@@ -794,6 +842,9 @@ fn is_reason(units: &[Unit], all: &[Stretch], i: usize) -> bool {
         return false;
     };
     let Some(first) = words.first() else { return false };
+    if consequence(units, all, i) {
+        return false;
+    }
     // `hug the right edge because the snowcats use the middle`: what a `because` stretch
     // says others do is no request, beside a rule of the sentence's own.
     // `put your foot down on the service road, nobody uses it`: what someone else does
