@@ -256,9 +256,7 @@ impl OfflineParser {
 
     /// Parses one instruction into its rules, or diagnostics saying why there are none.
     pub fn parse_instruction(&self, instruction: &Instruction) -> SentenceResult {
-        let tokens = tokens::tokenize(&instruction.sentence, &self.lexicon);
-        let units = self.lexicon.units(&tokens);
-        let (units, names) = nouns::resolve(&units, &self.lexicon);
+        let (tokens, units, names) = self.read(&instruction.sentence);
         let mut diagnostics: Vec<_> = (0..tokens.len())
             .filter_map(|k| report::correction(tokens.get(k..).unwrap_or(&[]), instruction))
             .collect();
@@ -293,9 +291,7 @@ impl OfflineParser {
     /// (T409) under its reading where a place after an object only says where it is
     /// (`meaning::described_reading`): for the safety check, never given as rules.
     fn described_reading(&self, instruction: &Instruction) -> Option<Vec<Tuple>> {
-        let tokens = tokens::tokenize(&instruction.sentence, &self.lexicon);
-        let units = self.lexicon.units(&tokens);
-        let (units, names) = nouns::resolve(&units, &self.lexicon);
+        let (_, units, names) = self.read(&instruction.sentence);
         let new = NewObjects {
             names: &names,
             kind: declared_kind(&units, &names),
@@ -309,8 +305,7 @@ impl OfflineParser {
     /// errors of its reading where a place only says where an object is: `go flat out past
     /// the cyclists on the quay` asks which is meant, and is refused as unsafe as well.
     fn check_described_reading(&self, result: &mut SentenceResult, ctx: &Context) {
-        let ambiguous = result.rules.is_empty() && result.diagnostics.iter().any(|d| d.code == "T409");
-        if !ambiguous {
+        if !result.rules.is_empty() {
             return;
         }
         let Some(rules) = self.described_reading(&result.instruction) else {
@@ -322,6 +317,15 @@ impl OfflineParser {
             diagnostics: Vec::new(),
         };
         result.diagnostics.extend(crate::pipeline::safety_errors(reading, ctx));
+    }
+
+    /// Reads a sentence into its tokens, its units with noun phrases resolved, and the
+    /// names of the new objects it names.
+    fn read(&self, sentence: &str) -> (Vec<tokens::Token>, Vec<lexicon::Unit>, Vec<String>) {
+        let tokens = tokens::tokenize(sentence, &self.lexicon);
+        let units = self.lexicon.units(&tokens);
+        let (units, names) = nouns::resolve(&units, &self.lexicon);
+        (tokens, units, names)
     }
 
     /// Parses a lone sentence as if it were line 1 of an instruction file.
