@@ -1599,6 +1599,10 @@ fn double_negatives_and_dropped_letters() {
     );
     assert_eq!(rules("Don't go on no grass."), ["offline grass: traversable no"]);
     assert_eq!(
+        rules("Don't go driving on no graves."),
+        ["offline grave: traversable no"]
+    );
+    assert_eq!(
         rules("You ain't going on the grass."),
         ["offline grass: traversable no"]
     );
@@ -1756,5 +1760,11 @@ fn comparisons_exclamations_and_more_idioms_as_data() {
     assert_eq!(
         rules("Take it nice and slow, dear, it is very busy in here."),
         ["offline robot: speed slow"]
+    );
+    // A time in a description asks nothing; as a scope cue it still makes the sentence's
+    // rules online (convention 16).
+    assert_eq!(
+        rules("Keep to the middle of the passageway, it is rocking a lot today."),
+        ["online corridor: side middle"]
     );
 }

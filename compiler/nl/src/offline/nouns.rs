@@ -466,7 +466,14 @@ fn object_position(units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> b
             .is_some_and(|u| matches!(u.kind, Kind::Object(_)));
     // `Lighting stands: pass them on the left`: a heading that is only a name.
     let heading = prev.is_none() && units.get(end).is_some_and(|n| n.kind == Kind::Sep(SepWord::Colon));
-    has_det || after_cue || subject || existential || listed || heading
+    // `don't go driving on no graves`: a double negative's `no` after a place or a verb
+    // stands where a determiner would.
+    let after_no = prev.is_some_and(|p| p.kind == Kind::Neg && p.text == "no")
+        && start
+            .checked_sub(2)
+            .and_then(|p| units.get(p))
+            .is_some_and(|u| matches!(u.kind, Kind::Locative | Kind::Prep | Kind::Trav(_)) || takes_object(u, lex));
+    has_det || after_cue || subject || existential || listed || heading || after_no
 }
 
 /// A known class followed by an unknown word is a compound (`the dog bowl`) only where a

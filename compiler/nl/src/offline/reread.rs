@@ -767,8 +767,9 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
             let subject = words
                 .first()
                 .is_some_and(|u| REASON_SUBJECTS.contains(&u.text.as_str()));
-            // `it's darker on the right at night`, `it's being left to grow`: a side or a
-            // time in a description of what `it` / `they` is asks nothing.
+            // `it's darker on the right at night`, `it's being left to grow`, `it is rocking
+            // today`: a side or a time in a description of what `it` / `they` is asks
+            // nothing (a scope cue still makes the sentence's rules online).
             let described = describes(words);
             Stretch {
                 start,
@@ -779,7 +780,7 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
                         && !(described
                             && matches!(
                                 u.kind,
-                                Kind::Side(_) | Kind::Situation | Kind::Unsupported | Kind::Holder
+                                Kind::Side(_) | Kind::Situation | Kind::Unsupported | Kind::Holder | Kind::ScopeCue
                             ))
                 }),
                 rules: words
