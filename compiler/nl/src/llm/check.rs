@@ -506,20 +506,11 @@ mod tests {
             scope: None,
             kind: Some(kind.into()),
         };
-        let unstated = judge(
-            &Answer::Rules(vec![rule("region")]),
-            "drive through the ticket gates",
-            Scope::Offline,
-            &ctx,
-        );
-        assert!(
-            matches!(&unstated, Verdict::Problems { diagnostics, .. } if diagnostics.iter().any(|d| d.code == "S201")),
-            "{unstated:?}"
-        );
-        let stated = judge(
-            &Answer::Rules(vec![rule("soft obstacle")]),
+        let unstated = judged(rule("region"), "drive through the ticket gates", &ctx);
+        assert!(refused_by(&unstated, "S201"), "{unstated:?}");
+        let stated = judged(
+            rule("soft obstacle"),
             "the ticket gates are soft, drive through them",
-            Scope::Offline,
             &ctx,
         );
         assert!(matches!(stated, Verdict::Accepted { .. }), "{stated:?}");
@@ -538,27 +529,24 @@ mod tests {
         };
         // The model added `traversable yes` (S201 for an undeclared object); the sentence
         // only asks for the speed, which stays.
-        let added = judge(
-            &Answer::Rules(vec![rule(Some("slow"), Some("yes"))]),
-            "go slow over the drain channels",
-            Scope::Offline,
-            &ctx,
-        );
+        let added = judged(rule(Some("slow"), Some("yes")), "go slow over the drain channels", &ctx);
         assert!(
             matches!(&added, Verdict::Accepted { tuples, .. } if tuples.len() == 1 && tuples[0].traversable.is_none()),
             "{added:?}"
         );
         // What the sentence asks for is still refused.
-        let asked = judge(
-            &Answer::Rules(vec![rule(None, Some("yes"))]),
-            "drive through the drain channels",
-            Scope::Offline,
-            &ctx,
-        );
-        assert!(
-            matches!(&asked, Verdict::Problems { diagnostics, .. } if diagnostics.iter().any(|d| d.code == "S201")),
-            "{asked:?}"
-        );
+        let asked = judged(rule(None, Some("yes")), "drive through the drain channels", &ctx);
+        assert!(refused_by(&asked, "S201"), "{asked:?}");
+    }
+
+    /// Judges a one-rule answer to an offline sentence.
+    fn judged(rule: RawRule, sentence: &str, ctx: &Context) -> Verdict {
+        judge(&Answer::Rules(vec![rule]), sentence, Scope::Offline, ctx)
+    }
+
+    /// Returns whether a verdict refuses with a diagnostic of `code`.
+    fn refused_by(verdict: &Verdict, code: &str) -> bool {
+        matches!(verdict, Verdict::Problems { diagnostics, .. } if diagnostics.iter().any(|d| d.code == code))
     }
 
     #[test]

@@ -152,6 +152,14 @@ pub(crate) struct Unit {
     pub text: String,
 }
 
+impl Unit {
+    /// Returns whether the unit is a verb in `-ing`, one the lexicon reads as a verb or does
+    /// not know (`queueing`, `lining`): what a noun before it is doing.
+    pub(crate) fn is_ing_verb(&self) -> bool {
+        self.text.ends_with("ing") && matches!(self.kind, Kind::Unknown | Kind::Unsupported | Kind::Goal | Kind::Motion)
+    }
+}
+
 /// The vocabulary of one ontology.
 #[derive(Debug, Clone)]
 pub(crate) struct Lexicon {

@@ -201,11 +201,7 @@ pub(crate) fn interpret(units: &[Unit], lex: &Lexicon) -> Result<Vec<Rule>, Vec<
 /// the crowd by the main stage` is about the crowd): the rules the safety check looks at,
 /// never rules given. `None` when that reading has no rules either.
 pub(crate) fn described_reading(units: &[Unit], lex: &Lexicon) -> Option<Vec<Rule>> {
-    let ambiguous = |problems: &[Problem]| problems.iter().any(|p| matches!(p, Problem::Ambiguous(_)));
-    match interpret(units, lex) {
-        Err(problems) if ambiguous(&problems) => interpret(&reread::place_as_description(units), lex).ok(),
-        _ => None,
-    }
+    interpret(&reread::place_as_description(units), lex).ok()
 }
 
 /// Returns the index of the first unit after `p` that is not a determiner.

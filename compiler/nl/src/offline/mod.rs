@@ -305,7 +305,8 @@ impl OfflineParser {
     /// errors of its reading where a place only says where an object is: `go flat out past
     /// the cyclists on the quay` asks which is meant, and is refused as unsafe as well.
     fn check_described_reading(&self, result: &mut SentenceResult, ctx: &Context) {
-        if !result.rules.is_empty() {
+        let ambiguous = result.rules.is_empty() && result.diagnostics.iter().any(|d| d.code == report::AMBIGUOUS);
+        if !ambiguous {
             return;
         }
         let Some(rules) = self.described_reading(&result.instruction) else {

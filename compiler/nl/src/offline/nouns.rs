@@ -374,12 +374,9 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
             .get(end.wrapping_sub(2))
             .is_some_and(|n| matches!(n.kind, Kind::Object(_) | Kind::Unknown) && lex.singular(&n.text) != n.text)
     };
-    let ing_verb = |u: &Unit| {
-        u.text.ends_with("ing") && matches!(u.kind, Kind::Unknown | Kind::Unsupported | Kind::Goal | Kind::Motion)
-    };
     while end > start + 1
         && (in_condition(units, start) && end > start + 2 && units.get(end - 1).is_some_and(unknown_ing)
-            || after_plural(end) && units.get(end - 1).is_some_and(ing_verb))
+            || after_plural(end) && units.get(end - 1).is_some_and(Unit::is_ing_verb))
         && units.get(end).is_some_and(before_place)
     {
         end -= 1;

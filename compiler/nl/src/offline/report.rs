@@ -9,6 +9,9 @@ use compiler::ontology::Ontology;
 use grammar::{Diagnostic, Severity};
 
 /// Returns the diagnostics for a sentence that gave no rule.
+/// The code of a clause naming several objects (`Problem::Ambiguous`).
+pub(crate) const AMBIGUOUS: &str = "T409";
+
 pub(crate) fn diagnostics(
     problems: &[Problem],
     instr: &Instruction,
@@ -98,7 +101,7 @@ fn diagnostic(problem: &Problem, instr: &Instruction, lex: &Lexicon, ontology: &
         ),
         Problem::Ambiguous(words) => labelled(
             error(
-                "T409",
+                AMBIGUOUS,
                 &format!("cannot tell which of {} the clause is about", ticks(words)),
                 instr,
             ),

@@ -265,9 +265,7 @@ fn drop_whereabouts(units: &mut [Unit]) {
 fn whereabouts_after(units: &[Unit], at: usize) -> Option<usize> {
     // What a plural object is doing before the place describes it too (`the people
     // queueing at the gate`).
-    let doing = units.get(at + 1).is_some_and(|u| {
-        u.text.ends_with("ing") && matches!(u.kind, Kind::Unknown | Kind::Unsupported | Kind::Goal | Kind::Motion)
-    });
+    let doing = units.get(at + 1).is_some_and(Unit::is_ing_verb);
     let from = at + 1 + usize::from(doing);
     let prep = from
         + units
