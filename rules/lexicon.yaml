@@ -281,7 +281,7 @@ phrases:
     i would appreciate it if, if it is not too much trouble, i would be very grateful if,
     i would be grateful if, happen to be, so much as, totally, overall, terribly, so that,
     do not forget to, never forget to, under any circumstances,
-    in any circumstances, for any reason, whatever happens, dear, ja, por favor, gracias,
+    in any circumstances, for any reason, whatever happens, whatever you do, whatever else you do, no matter what, dear, ja, por favor, gracias,
     danke, bitte, erm, er, hmm, maybe, perhaps, it is icy, it is wet, it is slippery,
     it is raining, it is snowing, it is dark, it is late, it is quicker, it is easier, it is faster,
     it is shorter, it is empty, it is quiet, it is busy, it is shallow, unless told otherwise,

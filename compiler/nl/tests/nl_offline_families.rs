@@ -1768,3 +1768,40 @@ fn comparisons_exclamations_and_more_idioms_as_data() {
         ["online corridor: side middle"]
     );
 }
+
+#[test]
+fn letting_an_object_end_up_on_a_side_holds_it_there() {
+    // The object is where `your` says as the robot sees it, so the robot takes the other side.
+    assert_eq!(
+        rules("Whatever you do, don't let the bins end up on your right."),
+        ["offline trash can: side right"]
+    );
+    assert_eq!(
+        rules("let the cyclists stay on your left"),
+        ["offline cyclist: side right"]
+    );
+    // Without a side of the robot's own, `let` is still yielding, which no rule expresses.
+    refused("Let the people pass.", "T405");
+    refused("let the cones end up on the left", "T405");
+}
+
+#[test]
+fn a_verbless_negated_place_is_a_rule_that_a_reason_may_follow() {
+    assert_eq!(
+        rules("Not on the rugs, please, they just got shampooed."),
+        ["offline carpet: traversable no"]
+    );
+    assert_eq!(
+        rules("Not on the grass, please, it was just mowed."),
+        ["offline grass: traversable no"]
+    );
+}
+
+#[test]
+fn an_ontology_noun_after_a_determiner_is_a_noun_even_where_a_verb_could_stand() {
+    // `steps` is a form of `step` (a motion verb) and a name of stairs.
+    assert_eq!(
+        rules("Give the steps a wide berth."),
+        ["offline stairs: traversable no"]
+    );
+}

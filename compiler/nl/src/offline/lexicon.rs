@@ -534,7 +534,7 @@ impl Lexicon {
             let surface_kind = self.lookup(&surface);
             let lemma_kind = if lemmas == surface { None } else { self.lookup(&lemmas) };
             match (surface_kind, lemma_kind) {
-                (Some(Kind::Object(_)), Some(verb)) if n == 1 && self.verb_reading(tokens, i + 1) => return (verb, 1),
+                (Some(Kind::Object(_)), Some(verb)) if n == 1 && self.verb_reading(tokens, i) => return (verb, 1),
                 (Some(kind), _) | (None, Some(kind)) => return (kind, n),
                 (None, None) => {}
             }
@@ -542,11 +542,15 @@ impl Lexicon {
         (Kind::Unknown, 1)
     }
 
-    /// Returns whether the token at `next` starts a noun phrase, so the word before it reads as a verb.
-    fn verb_reading(&self, tokens: &[Token], next: usize) -> bool {
-        tokens.get(next).is_some_and(|t| {
-            t.punct.is_none() && matches!(self.lookup(&t.norm), Some(Kind::Det) | Some(Kind::Object(_)))
-        })
+    /// Returns whether the object word at `i` reads as a verb: a noun phrase starts after
+    /// it, and no determiner stands before it (`give the steps a wide berth` names stairs).
+    fn verb_reading(&self, tokens: &[Token], i: usize) -> bool {
+        let is_det = |t: &Token| t.punct.is_none() && matches!(self.lookup(&t.norm), Some(Kind::Det));
+        let after_det = i.checked_sub(1).and_then(|p| tokens.get(p)).is_some_and(is_det);
+        !after_det
+            && tokens.get(i + 1).is_some_and(|t| {
+                t.punct.is_none() && matches!(self.lookup(&t.norm), Some(Kind::Det) | Some(Kind::Object(_)))
+            })
     }
 }
 

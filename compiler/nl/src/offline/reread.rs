@@ -32,6 +32,7 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     drop_heading(&mut out, lex);
     carrying_is_a_task(&mut out);
     not_leaving_is_staying(&mut out, lex);
+    letting_is_holding(&mut out);
     drop_destinations(&mut out);
     drop_purposes(&mut out);
     let mut condition = Condition::default();
@@ -424,6 +425,46 @@ fn not_leaving_is_staying(units: &mut [Unit], lex: &Lexicon) {
     }
 }
 
+/// Reads `let the bins end up on your right` as holding them there (`keep the bins on your
+/// right`): `let`, an object, then a side of the robot's own (`your`) in the same stretch.
+/// A `let` without that side stays unsupported (`let the people pass` is yielding).
+fn letting_is_holding(units: &mut [Unit]) {
+    for p in 0..units.len() {
+        if !units
+            .get(p)
+            .is_some_and(|u| u.kind == Kind::Unsupported && u.text == "let")
+        {
+            continue;
+        }
+        let rest: Vec<&Unit> = units
+            .get(p + 1..)
+            .unwrap_or(&[])
+            .iter()
+            .take_while(|u| !matches!(u.kind, Kind::Sep(_)))
+            .collect();
+        let object = rest
+            .iter()
+            .find(|u| u.kind != Kind::Det)
+            .is_some_and(|u| matches!(u.kind, Kind::Object(_)));
+        let own_side = rest.windows(2).any(|w| {
+            w.first()
+                .is_some_and(|u| u.text.split(' ').any(|t| super::lexicon::YOUR.contains(&t)))
+                && w.get(1).is_some_and(|u| matches!(u.kind, Kind::Side(_)))
+        });
+        if object && own_side {
+            let count = rest.len();
+            for u in units.iter_mut().skip(p + 1).take(count) {
+                if matches!(u.kind, Kind::Copula | Kind::Stay | Kind::Motion) {
+                    u.kind = Kind::Glue;
+                }
+            }
+            if let Some(u) = units.get_mut(p) {
+                u.kind = Kind::Holder;
+            }
+        }
+    }
+}
+
 /// Reads `take the crates to dock 3` as a task: `take` with `to` and a place after its object.
 fn carrying_is_a_task(units: &mut [Unit]) {
     for p in 0..units.len() {
@@ -781,9 +822,11 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
                                 Kind::Side(_) | Kind::Situation | Kind::Unsupported | Kind::Holder | Kind::ScopeCue
                             ))
                 }),
+                // `not on the rugs`: a negated place is a rule without a verb.
                 rules: words
                     .iter()
-                    .any(|u| u.kind.is_cue() || matches!(u.kind, Kind::Motion | Kind::Keep | Kind::Stay)),
+                    .any(|u| u.kind.is_cue() || matches!(u.kind, Kind::Motion | Kind::Keep | Kind::Stay))
+                    || (words.iter().any(|u| u.kind == Kind::Neg) && words.iter().any(|u| u.kind == Kind::Locative)),
                 names: words.iter().any(|u| matches!(u.kind, Kind::Object(_))),
             }
         })
