@@ -230,3 +230,8 @@ fn heldout_21_offline_llm_and_combined() {
 fn heldout_22_offline_llm_and_combined() {
     snapshot(22);
 }
+
+#[test]
+fn heldout_23_offline_llm_and_combined() {
+    snapshot(23);
+}
