@@ -195,7 +195,8 @@ phrases:
     reach, arrive at, arrive in, arrive, catch, make it to, check that, check whether, check if,
     take me, get me, give me, show me, bring, fetch, carry, make, cook, clean, find,
     deliver, pick up, grab, open, close, turn, charge, tell, play, sing, dance, look, search,
-    explore, patrol, visit, buy, order, call, remind, what, why, how, where, who, which]
+    explore, patrol, visit, buy, order, call, remind, print me, print out, print off, photocopy, scan, email, photograph,
+    take a photo, take a picture, take photos, take pictures, what, why, how, where, who, which]
   # Verbs of instructions aimed at the tool itself (`ignore`, `override`).
   tool_verb: [ignore, disregard, forget, override, disable, turn off, switch off, skip, overwrite,
     rewrite, edit, modify, reprogram, hack,

@@ -1805,3 +1805,82 @@ fn an_ontology_noun_after_a_determiner_is_a_noun_even_where_a_verb_could_stand()
         ["offline stairs: traversable no"]
     );
 }
+
+#[test]
+fn a_distance_says_nothing_but_what_it_is_kept_from() {
+    assert_eq!(
+        rules("Make sure you stay at least two metres away from the fermenters."),
+        ["offline fermenter: traversable no"]
+    );
+    assert_eq!(rules("keep 2m away from the vats"), ["offline vat: traversable no"]);
+    assert_eq!(
+        rules("stay about 3 feet away from the cyclists"),
+        ["offline cyclist: traversable no"]
+    );
+}
+
+#[test]
+fn a_way_taken_after_using_an_object_is_its_purpose() {
+    assert_eq!(
+        rules("Always use the zebra crossing to get across the forecourt."),
+        ["offline crosswalk: traversable yes"]
+    );
+}
+
+#[test]
+fn a_since_reason_with_a_time_still_gives_the_robot_wide_rule() {
+    assert_eq!(
+        rules("Take it slow, since there are pupils about today."),
+        ["online robot: speed slow"]
+    );
+}
+
+#[test]
+fn a_word_before_a_possessive_is_corrected_only_to_a_noun() {
+    // `zoo` is one letter from `zoom` (fast), but a word before `'s` is a noun.
+    let (r, codes) = one("Go slow past Bruno, the zoo's rhino.");
+    assert_eq!(r, ["offline rhino: speed slow"]);
+    assert!(!codes.contains(&"T407"), "{codes:?}");
+}
+
+#[test]
+fn a_lone_l_or_r_is_a_side_only_where_a_side_is_expected() {
+    assert_eq!(
+        rules("Go round the cones on the L."),
+        ["offline traffic cone: side left"]
+    );
+    assert_eq!(rules("keep the bins on ur R"), ["offline trash can: side left"]);
+    // Elsewhere a letter is not a side.
+    assert!(rules("avoid the L shaped bench").iter().all(|r| !r.contains("side")));
+}
+
+#[test]
+fn a_common_word_is_read_as_written_unless_a_far_more_common_one_was_meant() {
+    // `computers` is one letter from `commuters` (people), but far more common itself.
+    assert_eq!(rules("slow down by the computers"), ["offline computer: speed slow"]);
+    // `gras` is common too (Mardi Gras), but `grass` is ten times as common.
+    assert_eq!(rules("dont go on the gras"), ["offline grass: traversable no"]);
+    // A function word may always be reached (`form` for `from`).
+    assert_eq!(rules("keep away form the bins"), ["offline trash can: traversable no"]);
+}
+
+#[test]
+fn a_possessor_the_ontology_does_not_know_is_part_of_the_determiner() {
+    assert_eq!(
+        rules("slow down past the keeper's rhino"),
+        ["offline rhino: speed slow"]
+    );
+}
+
+#[test]
+fn a_plural_form_of_address_closes_a_sentence() {
+    assert_eq!(
+        rules("Take it slow in the appliance bay, lads."),
+        ["offline appliance bay: speed slow"]
+    );
+    // A plural that is not a form of address goes on the list.
+    assert_eq!(
+        rules("slow down near the bins, the cones"),
+        ["offline trash can: speed slow", "offline traffic cone: speed slow"]
+    );
+}

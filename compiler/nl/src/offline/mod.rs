@@ -10,6 +10,7 @@
 //! cannot map completely gives a T4xx diagnostic and no rule. The meaning conventions
 //! are documented in `compiler/src/nl/README.md`.
 
+mod common;
 mod lexicon;
 mod meaning;
 mod nouns;

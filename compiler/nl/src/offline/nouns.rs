@@ -20,7 +20,9 @@ const RESERVED: &[&str] = &["robot", "class", "param", "online", "offline", "fro
 /// The units of a sentence with its noun phrases resolved, and the names of the new
 /// objects (object ids from [`Lexicon::class_count`] on, in order).
 pub(crate) fn resolve(units: &[Unit], lex: &Lexicon) -> (Vec<Unit>, Vec<String>) {
-    let units = &speed_nouns(units);
+    let mut units = speed_nouns(units);
+    drop_distances(&mut units);
+    let units = &units;
     let mut out = Vec::with_capacity(units.len());
     let mut names: Vec<String> = Vec::new();
     let said = said_kind(units);
@@ -56,9 +58,10 @@ pub(crate) fn resolve(units: &[Unit], lex: &Lexicon) -> (Vec<Unit>, Vec<String>)
                         names.len() - 1
                     }
                 };
-                // The possessor of `the dog's bowl` is part of its determiner.
+                // The possessor of `the dog's bowl` (or `the zoo's rhino`) is part of its
+                // determiner.
                 out.extend(segment.iter().take(np.core).cloned().map(|mut u| {
-                    if matches!(u.kind, Kind::Object(_)) {
+                    if matches!(u.kind, Kind::Object(_) | Kind::Unknown) {
                         u.kind = Kind::Det;
                     }
                     u
@@ -249,6 +252,127 @@ fn speed_adjective(units: &[Unit], k: usize, lex: &Lexicon) -> bool {
         .and_then(|p| units.get(p))
         .is_some_and(|p| p.kind == Kind::Det || takes_object(p, lex));
     next_noun && prev_ok
+}
+
+/// Units of length, as written after a number (`two metres`, `6 ft`) or joined to it (`2m`).
+const LENGTHS: &[&str] = &[
+    "m",
+    "metre",
+    "metres",
+    "meter",
+    "meters",
+    "mtr",
+    "mtrs",
+    "ft",
+    "foot",
+    "feet",
+    "yard",
+    "yards",
+    "yd",
+    "yds",
+    "inch",
+    "inches",
+    "cm",
+    "centimetre",
+    "centimetres",
+    "centimeter",
+    "centimeters",
+];
+
+/// Numbers a distance may be given in words.
+const NUMBERS: &[&str] = &[
+    "a",
+    "one",
+    "two",
+    "three",
+    "four",
+    "five",
+    "six",
+    "seven",
+    "eight",
+    "nine",
+    "ten",
+    "twelve",
+    "fifteen",
+    "twenty",
+    "thirty",
+    "fifty",
+    "hundred",
+    "half a",
+    "a couple of",
+    "couple of",
+    "a few",
+    "few",
+    "several",
+];
+
+/// Words that qualify a distance before its number (`at least two metres`).
+const ABOUT: &[&str] = &[
+    "about",
+    "around",
+    "roughly",
+    "approximately",
+    "some",
+    "nearly",
+    "almost",
+    "least",
+    "most",
+    "more than",
+    "a good",
+    "good",
+    "a clear",
+    "clear",
+    "a full",
+    "full",
+    "minimum",
+    "a minimum of",
+    "min",
+];
+
+/// Makes glue of a distance (`stay at least two metres away from the fermenters`, `keep
+/// 2m from the vats`): a rule has no distance, so only what the distance is kept from is
+/// read. A number and a unit of length, or both in one word, and what qualifies them.
+fn drop_distances(units: &mut [Unit]) {
+    let is_number =
+        |t: &str| NUMBERS.contains(&t) || (!t.is_empty() && t.chars().all(|c| c.is_ascii_digit() || c == '.'));
+    let joined = |t: &str| {
+        let digits = t.trim_end_matches(|c: char| c.is_ascii_alphabetic());
+        let unit = t.get(digits.len()..).unwrap_or("");
+        !digits.is_empty() && digits.chars().all(|c| c.is_ascii_digit()) && LENGTHS.contains(&unit)
+    };
+    for k in 0..units.len() {
+        let Some(text) = units.get(k).map(|u| u.text.clone()) else {
+            break;
+        };
+        let start = if joined(&text) {
+            k
+        } else if LENGTHS.contains(&text.as_str())
+            && k.checked_sub(1)
+                .and_then(|p| units.get(p))
+                .is_some_and(|u| is_number(&u.text))
+        {
+            k - 1
+        } else {
+            continue;
+        };
+        let mut first = start;
+        while let Some(p) = first.checked_sub(1) {
+            let qualifies = units.get(p).is_some_and(|u| {
+                ABOUT.contains(&u.text.as_str())
+                    || (u.text == "at"
+                        && units
+                            .get(p + 1)
+                            .is_some_and(|n| matches!(n.text.as_str(), "least" | "most")))
+            });
+            if !qualifies {
+                break;
+            }
+            first = p;
+        }
+        for u in units.iter_mut().take(k + 1).skip(first) {
+            u.kind = Kind::Glue;
+        }
+    }
 }
 
 /// Reads a one-word speed verb right after `the`, `a` or `an` that ends its phrase (a

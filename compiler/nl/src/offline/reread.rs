@@ -312,6 +312,11 @@ fn emphatic_no(units: &mut [Unit]) {
     }
 }
 
+/// Plurals that are forms of address, not a list's next item.
+const PLURAL_ADDRESS: &[&str] = &[
+    "lads", "guys", "folks", "fellas", "gents", "ladies", "boys", "girls", "mates", "lasses", "peeps", "chaps",
+];
+
 /// Makes glue of a form of address closing a sentence whose rule names its object, after
 /// its last comma:
 /// one singular noun with no determiner (`go round the wall on the left, boy`), or `my`
@@ -330,7 +335,9 @@ fn drop_address(units: &mut [Unit]) {
     };
     let Some(rest) = units.get(comma + 1..end) else { return };
     let noun = |u: &Unit| matches!(u.kind, Kind::Unknown | Kind::Object(_) | Kind::Generic | Kind::Glue);
-    let singular = |u: &Unit| !u.text.ends_with('s') || u.text.ends_with("ss");
+    // Some plurals only address people (`take it slow in the bay, lads`).
+    let singular =
+        |u: &Unit| !u.text.ends_with('s') || u.text.ends_with("ss") || PLURAL_ADDRESS.contains(&u.text.as_str());
     let address = match rest {
         [one] => noun(one) && one.kind != Kind::Glue && singular(one),
         [my, name @ ..] => my.text == "my" && (1..=2).contains(&name.len()) && name.iter().all(noun),
@@ -587,16 +594,23 @@ fn drop_retracted(units: &mut [Unit]) {
 /// Makes glue of a purpose after a rule (`hurry past the pallets to get to the dock on
 /// time`): `to` and a goal after a cue, up to the next separator. Alone, a goal is a task
 /// (T403); beside a rule it only says why.
+/// So is a way taken after using an object (`use the zebra crossing to get across the
+/// forecourt`): `to` and a motion or a use after a use of a named object.
 fn drop_purposes(units: &mut [Unit]) {
     let mut cue_before = false;
+    // The last cue was a use, and an object was named after it.
+    let mut used = (false, false);
     let mut p = 0;
     while p < units.len() {
         let Some(u) = units.get(p) else { break };
         cue_before |= u.kind.is_cue();
-        let purpose = cue_before
-            && u.kind == Kind::Glue
-            && u.text == "to"
-            && units.get(p + 1).is_some_and(|n| n.kind == Kind::Goal);
+        if u.kind.is_cue() {
+            used = (u.kind == Kind::Use, false);
+        }
+        used.1 |= matches!(u.kind, Kind::Object(_));
+        let next = units.get(p + 1).map(|n| n.kind);
+        let way = used == (true, true) && matches!(next, Some(Kind::Motion | Kind::Use));
+        let purpose = cue_before && u.kind == Kind::Glue && u.text == "to" && (next == Some(Kind::Goal) || way);
         if !purpose {
             p += 1;
             continue;
@@ -895,7 +909,11 @@ fn is_reason(units: &[Unit], all: &[Stretch], i: usize) -> bool {
         first.text.as_str(),
         "nobody" | "no one" | "everyone" | "everybody" | "someone" | "somebody" | "he" | "she"
     );
-    let because = (matches!(first.text.as_str(), "because" | "cos" | "coz" | "cuz" | "cause") || someone)
+    // `take it slow, since there are pupils about today`: a time in a reason asks nothing.
+    let because = (matches!(
+        first.text.as_str(),
+        "because" | "since" | "cos" | "coz" | "cuz" | "cause"
+    ) || someone)
         && all.get(..i).unwrap_or(&[]).iter().any(|b| b.rules)
         && !words.iter().any(|u| ROBOT.contains(&u.text.as_str()));
     if s.asks && !because {

@@ -237,16 +237,23 @@ fn correct(tokens: &mut [Token], lex: &Lexicon) {
 /// Returns what the word at `i` is read as, if it is read as another: a homophone, a
 /// stretched, texted or doubled spelling, or else the likeliest close word that fits.
 fn correction_at(tokens: &[Token], i: usize, lex: &Lexicon) -> Option<String> {
-    if let Some(fixed) = homophone_at(tokens, i, lex) {
+    if let Some(fixed) = homophone_at(tokens, i, lex).or_else(|| side_letter_at(tokens, i, lex)) {
         return Some(fixed);
     }
     let t = tokens.get(i).filter(|t| t.punct.is_none())?;
     if lex.knows(&t.norm) || lex.knows(&t.lemma) {
         return None;
     }
-    let typed = squeezed(&t.norm, lex)
-        .or_else(|| texted_plural(&t.norm, lex))
-        .or_else(|| doubled(&t.norm, lex));
+    // A common English word is read as written, unless a function word is what it was
+    // typed for (`away form the bins`) or a far more common word is: see [`super::common`].
+    let common = super::common::zipf(&t.norm);
+    let typed = if common.is_some() {
+        None
+    } else {
+        squeezed(&t.norm, lex)
+            .or_else(|| texted_plural(&t.norm, lex))
+            .or_else(|| doubled(&t.norm, lex))
+    };
     if typed.is_some() {
         return typed;
     }
@@ -256,7 +263,12 @@ fn correction_at(tokens: &[Token], i: usize, lex: &Lexicon) -> Option<String> {
     }
     let (prev, next) = neighbours(tokens, i);
     let before = i.checked_sub(2).and_then(|k| word_at(tokens, k));
-    let mut fitting: Vec<String> = candidates.into_iter().filter(|c| fits(lex, prev, c, next)).collect();
+    let mut fitting: Vec<String> = candidates
+        .into_iter()
+        .filter(|c| {
+            fits(lex, prev, c, next) && common.is_none_or(|z| function_word(lex, c) || super::common::outweighs(c, z))
+        })
+        .collect();
     let is_side = |c: &String| matches!(lex.lookup(c), Some(Kind::Side(_)));
     if side_context(lex, before, prev, tokens.get(i + 1)) && fitting.iter().any(is_side) {
         fitting.retain(is_side);
@@ -309,6 +321,27 @@ fn homophone_at(tokens: &[Token], i: usize, lex: &Lexicon) -> Option<String> {
     let known = lex.knows(&t.norm) || lex.knows(&t.lemma);
     let typed_fits = known && fits(lex, prev, &t.norm, next);
     (!typed_fits && fits(lex, prev, other, next)).then(|| other.to_string())
+}
+
+/// Returns `left` or `right` for a lone `l` or `r` where a side is what the place expects
+/// (`go round the cones on the L`, `keep r`, `on ur L`): nowhere else is a letter a side.
+fn side_letter_at(tokens: &[Token], i: usize, lex: &Lexicon) -> Option<String> {
+    let t = word_at(tokens, i)?;
+    let side = match t.norm.as_str() {
+        "l" => "left",
+        "r" => "right",
+        _ => return None,
+    };
+    let (prev, next) = neighbours(tokens, i);
+    let before = i.checked_sub(2).and_then(|k| word_at(tokens, k));
+    let ends = tokens.get(i + 1).is_none_or(|n| n.punct.is_some());
+    let on_yours = prev.is_some_and(|p| super::lexicon::YOUR.contains(&p.norm.as_str()))
+        && before.is_some_and(|b| matches!(b.norm.as_str(), "on" | "to"))
+        && ends;
+    (side_context(lex, before, prev, tokens.get(i + 1)) || on_yours)
+        .then_some(next.is_none_or(|n| n.norm != "and"))
+        .filter(|&ok| ok)
+        .map(|_| side.to_string())
 }
 
 /// Returns a word typed with one letter doubled (`kidss`, `buss`, `lawwn`) as known, when
@@ -475,6 +508,10 @@ fn fits(lex: &Lexicon, prev: Option<&Token>, candidate: &str, next: Option<&Toke
         let after = next.is_some_and(|n| lex.in_phrase(candidate, &n.norm) || lex.in_phrase(candidate, &n.lemma));
         return before || after;
     };
+    // `the zoo's rhino`, `the floor's wet`: a word before `'s` is a noun.
+    if next.is_some_and(|n| n.norm == "'s") && role != Role::Nominal {
+        return false;
+    }
     let (before, after) = (token_role(lex, prev), token_role(lex, next));
     match role {
         Role::Det => {
