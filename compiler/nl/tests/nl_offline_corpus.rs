@@ -272,3 +272,10 @@ fn twenty_third_heldout_batch_accuracy_is_reported() {
     // end first ran on them; the first run's figures are the README's.
     heldout_set(23, "twenty-third", 168);
 }
+
+#[test]
+fn twenty_fourth_heldout_batch_accuracy_is_reported() {
+    // 168 instructions by an author who did not see the parser, committed before any back
+    // end first ran on them; the first run's figures are the README's.
+    heldout_set(24, "twenty-fourth", 168);
+}
