@@ -235,3 +235,8 @@ fn heldout_22_offline_llm_and_combined() {
 fn heldout_23_offline_llm_and_combined() {
     snapshot(23);
 }
+
+#[test]
+fn heldout_24_offline_llm_and_combined() {
+    snapshot(24);
+}
