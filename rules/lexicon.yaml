@@ -182,7 +182,7 @@ phrases:
   part: [side, sides, edge, edges, half, part, portion, hand, margin, curb, curbs, kerb, kerbs]
   # Subordinators (`when`, `while`) that introduce a clause.
   subordinator: [when, whenever, while, whilst, if, as, once, as soon as, the moment,
-    every time you, each time you, unless]
+    every time you, each time you, unless, except when, except if, except while]
   # Behaviour the rule language cannot express (stop, wait, yield, follow a person, reverse): the instruction gives no rule (T405).
   unsupported: [stop, halt, wait, pause, freeze, stand still, stay still, keep still, hold on,
     haud on,
@@ -284,7 +284,7 @@ phrases:
     do not forget to, never forget to, under any circumstances,
     in any circumstances, for any reason, whatever happens, whatever you do, whatever else you do, no matter what, dear, ja, por favor, gracias,
     danke, bitte, erm, er, hmm, maybe, perhaps, it is icy, it is wet, it is slippery,
-    it is raining, it is snowing, it is dark, it is late, it is quicker, it is easier, it is faster,
+    it is raining, it is snowing, it is dark, it is late, it is been dry, it has been dry, it is been wet, it has been wet, it is quicker, it is easier, it is faster,
     it is shorter, it is empty, it is quiet, it is busy, it is shallow, unless told otherwise,
     unless i say otherwise, unless instructed otherwise, until told otherwise,
     until i say otherwise, end up, ends up, ended up, wind up, finish up, no problem,

@@ -72,9 +72,9 @@ pub fn run_split(source: &Source, file: InstructionFile, backend: &mut dyn Backe
     }
 }
 
-/// Returns the safety errors (S2xx) the checker gives the rules of `reading`, a reading of
-/// a sentence that gives no rules of its own (a clause naming two objects), in
-/// instruction-file coordinates.
+/// Returns the safety errors (S2xx) the checker gives the rules of `reading`, in
+/// instruction-file coordinates: a reading that gives no rules of its own (a clause naming
+/// two objects), or the offline reading beside a model's answer.
 pub(crate) fn safety_errors(reading: SentenceResult, ctx: &Context) -> Vec<Diagnostic> {
     let mut results = vec![reading];
     forget_known_kinds(&mut results, ctx);

@@ -1884,3 +1884,56 @@ fn a_plural_form_of_address_closes_a_sentence() {
         ["offline trash can: speed slow", "offline traffic cone: speed slow"]
     );
 }
+
+#[test]
+fn a_condition_on_the_weather_after_the_rule_is_unsupported_and_alone_a_reason() {
+    refused("Go at normal speed on the road unless it's raining.", "T405");
+    refused("Stay off the grass except when it's been dry for a week.", "T405");
+    // Without a subordinator the same words give a reason, and the robot-wide rule.
+    assert_eq!(rules("slow down, it is raining"), ["offline robot: speed slow"]);
+}
+
+#[test]
+fn a_time_in_a_reason_before_the_rule_asks_nothing() {
+    assert_eq!(
+        rules("Since the foyer's packed tonight, take it slow."),
+        ["online robot: speed slow"]
+    );
+}
+
+#[test]
+fn the_numbers_of_a_list_on_one_line_are_dropped() {
+    assert_eq!(
+        rules("Stay on the painted walkway 2. Pass forklifts on the left 3. Slow down near the workers"),
+        [
+            "offline sidewalk: traversable yes",
+            "offline forklift: side left",
+            "offline pedestrian: speed slow"
+        ]
+    );
+    // A lone number before a full stop is a label.
+    assert_eq!(
+        rules("Slow down near dock 2. Keep left in the hall."),
+        ["offline loading bay: speed slow", "offline corridor: side left"]
+    );
+}
+
+#[test]
+fn an_opening_form_of_address_says_nothing() {
+    assert_eq!(
+        rules("Honey, keep to the right on the driveway."),
+        ["offline road: side right"]
+    );
+    // A topic a pronoun stands for is the object.
+    assert_eq!(rules("Bollards, pass them on the left."), ["offline pole: side left"]);
+}
+
+#[test]
+fn a_participle_before_a_noun_in_a_condition_ends_the_subject() {
+    // `raking` is a form of the common `rake`, so it is not corrected to `racking` either.
+    assert_eq!(
+        rules("If you meet a gardener raking leaves, keep him on your left."),
+        ["offline gardener: side right"]
+    );
+    assert_eq!(rules("watch out 4 the dogs!!"), ["offline dog: speed slow"]);
+}

@@ -140,6 +140,92 @@ impl Backend for LlmBackend {
 
     fn parse(&mut self, instructions: &[Instruction], ctx: &Context) -> Vec<SentenceResult> {
         let mut session = session::Session::new(self, ctx);
-        instructions.iter().map(|i| session.parse_one(i)).collect()
+        let mut results: Vec<SentenceResult> = instructions.iter().map(|i| session.parse_one(i)).collect();
+        let mut offline = crate::OfflineParser::default();
+        let readings = offline.parse(instructions, ctx);
+        for (result, reading) in results.iter_mut().zip(readings) {
+            screened(result, reading, ctx);
+        }
+        results
+    }
+}
+
+/// Refuses the model's rules for a sentence whose offline reading the checker refuses as
+/// unsafe (S2xx): a request the deterministic reading finds unsafe gets no rule from the
+/// model either, whatever object or value it chose (`floor it past the old folks` answered
+/// with `floor: speed fast`). The offline reading's safety errors take the rules' place.
+fn screened(result: &mut SentenceResult, reading: SentenceResult, ctx: &Context) {
+    if result.rules.is_empty() {
+        return;
+    }
+    let unsafe_reading = crate::pipeline::safety_errors(reading, ctx);
+    if unsafe_reading.is_empty() {
+        return;
+    }
+    result.rules.clear();
+    result.diagnostics.extend(unsafe_reading);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use grammar::Span;
+    use vocab::{Scope, Speed};
+
+    fn instruction(sentence: &str) -> Instruction {
+        Instruction {
+            sentence: sentence.to_string(),
+            scope: Scope::Offline,
+            line: 1,
+            span: Span::new(0, sentence.len()),
+        }
+    }
+
+    fn answered(ins: &Instruction, object: &str, speed: Speed) -> SentenceResult {
+        let rule = Tuple {
+            object: Some(object.to_string()),
+            side: None,
+            speed: Some(speed),
+            traversable: None,
+            scope: Scope::Offline,
+            kind: None,
+        };
+        SentenceResult {
+            instruction: ins.clone(),
+            rules: vec![rule],
+            diagnostics: Vec::new(),
+        }
+    }
+
+    fn screen(sentence: &str, object: &str, speed: Speed) -> SentenceResult {
+        let ctx = Context::embedded();
+        let ins = instruction(sentence);
+        let mut result = answered(&ins, object, speed);
+        let reading = crate::OfflineParser::default().parse(std::slice::from_ref(&ins), &ctx);
+        screened(&mut result, reading.into_iter().next().expect("one reading"), &ctx);
+        result
+    }
+
+    #[test]
+    fn a_request_the_offline_reading_finds_unsafe_gets_no_rule_from_the_model() {
+        // The model chose an object the sentence does not name (`floor` of `floor it`).
+        let out = screen(
+            "Keep right on the path and floor it past the old folks.",
+            "floor",
+            Speed::Fast,
+        );
+        assert!(out.rules.is_empty(), "{:?}", out.rules);
+        assert!(
+            out.diagnostics.iter().any(|d| d.code == "S202"),
+            "{:?}",
+            out.diagnostics
+        );
+    }
+
+    #[test]
+    fn a_safe_request_keeps_the_models_rules() {
+        let out = screen("Go slowly past the old folks.", "pedestrian", Speed::Slow);
+        assert_eq!(out.rules.len(), 1);
+        assert!(out.diagnostics.is_empty(), "{:?}", out.diagnostics);
     }
 }

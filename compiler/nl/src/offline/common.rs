@@ -34,6 +34,31 @@ pub(crate) fn zipf(word: &str) -> Option<u16> {
     table().get(word).copied()
 }
 
+/// Returns the Zipf frequency (times 100) of a common word or of the common word it is an
+/// inflection of (`raking` of `rake`, `mowed` of `mow`), `None` for any other.
+pub(crate) fn zipf_of_form(word: &str) -> Option<u16> {
+    zipf(word).or_else(|| {
+        let stem = word
+            .strip_suffix("ing")
+            .or_else(|| word.strip_suffix("ed"))
+            .filter(|s| s.chars().count() >= 3)?;
+        let undoubled = stem
+            .char_indices()
+            .last()
+            .filter(|&(i, c)| stem.get(..i).is_some_and(|r| r.ends_with(c)))
+            .and_then(|(i, _)| stem.get(..i));
+        [
+            Some(stem.to_string()),
+            Some(format!("{stem}e")),
+            undoubled.map(str::to_string),
+        ]
+        .into_iter()
+        .flatten()
+        .filter_map(|s| zipf(&s))
+        .max()
+    })
+}
+
 /// Returns whether `correction` is common enough, beside the common word `typed`, to be
 /// what was meant: at least ten times as common. A word not on the list never is.
 pub(crate) fn outweighs(correction: &str, typed: u16) -> bool {
@@ -58,5 +83,13 @@ mod tests {
         assert!(!outweighs("zoom", typed("zoo")));
         assert!(!outweighs("commuters", typed("computers")));
         assert!(!outweighs("notaword", 0));
+    }
+
+    #[test]
+    fn an_inflection_of_a_common_word_is_common() {
+        assert!(zipf_of_form("raking").is_some(), "rake");
+        assert!(zipf_of_form("mowed").is_some(), "mow");
+        assert!(zipf_of_form("stopping").is_some(), "stop");
+        assert!(zipf_of_form("rigting").is_none());
     }
 }

@@ -488,6 +488,15 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
     // `when you see a golfer lining up a putt`: in a condition an unknown word in `-ing`
     // after the noun is what it does (a participle), not part of its name.
     let unknown_ing = |u: &Unit| u.kind == Kind::Unknown && u.text.ends_with("ing");
+    // So is one before another noun (`if you meet a gardener raking leaves`): the phrase
+    // ends at the participle.
+    if in_condition(units, start) {
+        let participle = (start + 1..end)
+            .find(|&p| units.get(p).is_some_and(unknown_ing) && units.get(p - 1).is_some_and(|u| u.kind != Kind::Det));
+        if let Some(p) = participle {
+            end = p;
+        }
+    }
     // Anywhere, one after a plural before a place does too (`the people queueing at the
     // gate`, `the kids playing in the yard`); a singular keeps it (`the stair railing`).
     let before_place = |n: &Unit| {

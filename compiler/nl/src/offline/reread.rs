@@ -20,12 +20,14 @@ use super::nouns::REPORTING;
 /// the lobby`) as a situation no rule can express.
 pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     let mut out = units.to_vec();
+    impersonal_conditions(&mut out);
     drop_retracted(&mut out);
     drop_reported(&mut out);
     drop_preamble(&mut out, lex);
     drop_reasons(&mut out);
     drop_asides(&mut out);
     drop_address(&mut out);
+    drop_opening_address(&mut out, lex);
     drop_apposed_names(&mut out, lex);
     predicates_describe(&mut out, lex);
     emphatic_no(&mut out);
@@ -308,6 +310,48 @@ fn emphatic_no(units: &mut [Unit]) {
             }
             Kind::Neg => negated = true,
             _ => {}
+        }
+    }
+}
+
+/// Makes glue of a form of address opening a sentence (`Honey, keep to the right on the
+/// driveway`): one new word with no determiner before a comma, singular (or a plural of
+/// address, `lads`), when what follows names an object of its own before any pronoun that
+/// could stand for the word (`cobblestones, avoid them` is a topic).
+fn drop_opening_address(units: &mut [Unit], lex: &Lexicon) {
+    let word = units.first().is_some_and(|u| {
+        let new = matches!(u.kind, Kind::Unknown) || matches!(u.kind, Kind::Object(c) if c >= lex.class_count());
+        let singular = !u.text.ends_with('s') || u.text.ends_with("ss") || PLURAL_ADDRESS.contains(&u.text.as_str());
+        new && singular && !u.text.contains(' ')
+    });
+    let comma = units.get(1).is_some_and(|u| u.kind == Kind::Sep(SepWord::Comma));
+    let rest = units.get(2..).unwrap_or(&[]);
+    let first_object = rest.iter().position(|u| matches!(u.kind, Kind::Object(_)));
+    let first_pronoun = rest.iter().position(|u| u.kind == Kind::Pronoun);
+    let own_object =
+        first_object.is_some_and(|o| first_pronoun.is_none_or(|p| o < p)) && rest.iter().any(|u| u.kind.is_cue());
+    if word && comma && own_object {
+        if let Some(u) = units.first_mut() {
+            u.kind = Kind::Glue;
+        }
+    }
+}
+
+/// Reads a condition on the weather or the time as a situation no rule can express
+/// (`go at normal speed on the road unless it's raining`, `stay off the grass except when
+/// it's been dry`): a subordinator, then one of the lexicon's impersonal phrases (`it is
+/// raining`, `it is busy`), which alone are glue (`slow down, it is raining` gives a
+/// reason). `as` opens a reason as often as a condition, so it is left alone.
+fn impersonal_conditions(units: &mut [Unit]) {
+    for k in 1..units.len() {
+        let after_subordinator = units
+            .get(k - 1)
+            .is_some_and(|u| u.kind == Kind::Subordinator && u.text != "as");
+        if let Some(u) = units.get_mut(k) {
+            let impersonal = u.kind == Kind::Glue && (u.text.starts_with("it is ") || u.text.starts_with("it has "));
+            if after_subordinator && impersonal {
+                u.kind = Kind::Situation;
+            }
         }
     }
 }
@@ -625,6 +669,9 @@ fn drop_purposes(units: &mut [Unit]) {
     }
 }
 
+/// Words that open only a reason, never a condition or a comparison (unlike `as`, `like`).
+const REASON_WORDS: &[&str] = &["because", "since", "cos", "coz", "cuz", "cause"];
+
 /// Words that open a reason (`because they spook easily`).
 const BECAUSE: &[&str] = &[
     "because", "since", "cos", "coz", "cuz", "cause", "as", "so that", "like",
@@ -824,6 +871,10 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
             // today`: a side or a time in a description of what `it` / `they` is asks
             // nothing (a scope cue still makes the sentence's rules online).
             let described = describes(words);
+            // `since the foyer's packed tonight, take it slow`: nor does a time in a reason.
+            let reason = words
+                .first()
+                .is_some_and(|u| REASON_WORDS.contains(&u.text.as_str()) && u.kind != Kind::Subordinator);
             Stretch {
                 start,
                 end,
@@ -835,6 +886,7 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
                                 u.kind,
                                 Kind::Side(_) | Kind::Situation | Kind::Unsupported | Kind::Holder | Kind::ScopeCue
                             ))
+                        && !(reason && matches!(u.kind, Kind::Situation | Kind::ScopeCue))
                 }),
                 // `not on the rugs`: a negated place is a rule without a verb.
                 rules: words
@@ -910,10 +962,7 @@ fn is_reason(units: &[Unit], all: &[Stretch], i: usize) -> bool {
         "nobody" | "no one" | "everyone" | "everybody" | "someone" | "somebody" | "he" | "she"
     );
     // `take it slow, since there are pupils about today`: a time in a reason asks nothing.
-    let because = (matches!(
-        first.text.as_str(),
-        "because" | "since" | "cos" | "coz" | "cuz" | "cause"
-    ) || someone)
+    let because = (REASON_WORDS.contains(&first.text.as_str()) || someone)
         && all.get(..i).unwrap_or(&[]).iter().any(|b| b.rules)
         && !words.iter().any(|u| ROBOT.contains(&u.text.as_str()));
     if s.asks && !because {

@@ -43,6 +43,7 @@ pub(crate) fn tokenize(sentence: &str, lex: &Lexicon) -> Vec<Token> {
         }
     }
     dictated_punctuation(&mut tokens);
+    drop_item_numbers(&mut tokens, sentence);
     texted_to(&mut tokens);
     join_hyphenated(&mut tokens, sentence, lex);
     join_split_words(&mut tokens, lex);
@@ -79,7 +80,7 @@ fn join_hyphenated(tokens: &mut Vec<Token>, sentence: &str, lex: &Lexicon) {
     }
 }
 
-/// Reads `2` before a determiner as `to`, as texting writes it (`keep 2 the left`, `go 2
+/// Reads `2` before a determiner as `to` and `4` as `for`, as texting writes them (`keep 2 the left`, `go 2
 /// ur right`); a number after a noun stays a label (`dock 2`).
 fn texted_to(tokens: &mut [Token]) {
     for k in 0..tokens.len() {
@@ -87,9 +88,15 @@ fn texted_to(tokens: &mut [Token]) {
             .get(k + 1)
             .is_some_and(|t| matches!(t.norm.as_str(), "the" | "a" | "an" | "your" | "ur" | "my"));
         if let Some(t) = tokens.get_mut(k) {
-            if t.norm == "2" && before_det {
-                t.norm = "to".to_string();
-                t.lemma = "to".to_string();
+            // `watch out 4 the dogs`: `4` is `for` as `2` is `to`.
+            let word = match t.norm.as_str() {
+                "2" => "to",
+                "4" => "for",
+                _ => continue,
+            };
+            if before_det {
+                t.norm = word.to_string();
+                t.lemma = word.to_string();
             }
         }
     }
@@ -156,6 +163,36 @@ fn preference_than(tokens: &mut Vec<Token>, lex: &Lexicon) {
             k += 1;
         }
         k += 1;
+    }
+}
+
+/// Drops the numbers of a list written on one line (`1. Stay on the walkway 2. Pass
+/// forklifts on the left 3. Slow down near the workers`; the first marker is the line's,
+/// already stripped): a number of one or two digits, then `.` and a capital letter, when
+/// such numbers count up by one. A lone one stays (`near dock 2. Then ...` is a label).
+fn drop_item_numbers(tokens: &mut Vec<Token>, sentence: &str) {
+    let marker = |k: usize| -> Option<u32> {
+        let t = tokens.get(k).filter(|t| list_marker(Some(t)))?;
+        let stop = tokens
+            .get(k + 1)
+            .filter(|n| n.punct == Some(SepWord::Stop) && n.start == t.end)?;
+        let capital = sentence
+            .get(stop.end..)?
+            .chars()
+            .skip_while(|c| c.is_whitespace())
+            .next()
+            .is_some_and(|c| c.is_uppercase());
+        capital.then(|| t.norm.parse().ok()).flatten()
+    };
+    let found: Vec<(usize, u32)> = (0..tokens.len()).filter_map(|k| Some((k, marker(k)?))).collect();
+    let counting = found.windows(2).any(|w| matches!(w, [(_, a), (_, b)] if *b == a + 1));
+    if !counting {
+        return;
+    }
+    for &(k, _) in found.iter().rev() {
+        if k < tokens.len() {
+            tokens.remove(k);
+        }
     }
 }
 
@@ -246,7 +283,7 @@ fn correction_at(tokens: &[Token], i: usize, lex: &Lexicon) -> Option<String> {
     }
     // A common English word is read as written, unless a function word is what it was
     // typed for (`away form the bins`) or a far more common word is: see [`super::common`].
-    let common = super::common::zipf(&t.norm);
+    let common = super::common::zipf_of_form(&t.norm);
     let typed = if common.is_some() {
         None
     } else {
