@@ -60,6 +60,7 @@ pub const BANK_FILES: &[(&str, &str)] = bank_files![
     "heldout-21.yaml",
     "heldout-22.yaml",
     "heldout-23.yaml",
+    "heldout-24.yaml",
     "dev-11.yaml",
     "dev-12.yaml",
     "dev-13.yaml",
