@@ -179,8 +179,7 @@ fn drop_item_numbers(tokens: &mut Vec<Token>, sentence: &str) {
         let capital = sentence
             .get(stop.end..)?
             .chars()
-            .skip_while(|c| c.is_whitespace())
-            .next()
+            .find(|c| !c.is_whitespace())
             .is_some_and(|c| c.is_uppercase());
         capital.then(|| t.norm.parse().ok()).flatten()
     };
