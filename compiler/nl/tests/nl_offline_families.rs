@@ -1817,6 +1817,8 @@ fn a_distance_says_nothing_but_what_it_is_kept_from() {
         rules("stay about 3 feet away from the cyclists"),
         ["offline cyclist: traversable no"]
     );
+    // Only a distance something is kept from: `a yard` here is a place.
+    assert_eq!(rules("slow down in a yard"), ["offline yard: speed slow"]);
 }
 
 #[test]

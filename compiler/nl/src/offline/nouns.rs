@@ -329,9 +329,34 @@ const ABOUT: &[&str] = &[
     "min",
 ];
 
+/// Words after a distance that say it is kept from something.
+const KEPT: &[&str] = &[
+    "away",
+    "from",
+    "back",
+    "clear",
+    "of",
+    "off",
+    "between",
+    "apart",
+    "behind",
+    "ahead",
+    "gap",
+    "distance",
+    "clearance",
+    "either",
+    "to",
+    "around",
+    "round",
+    "past",
+    "beside",
+    "out",
+];
+
 /// Makes glue of a distance (`stay at least two metres away from the fermenters`, `keep
 /// 2m from the vats`): a rule has no distance, so only what the distance is kept from is
-/// read. A number and a unit of length, or both in one word, and what qualifies them.
+/// read. A number and a unit of length, or both in one word, before a word of keeping
+/// ([`KEPT`]), and what qualifies them.
 fn drop_distances(units: &mut [Unit]) {
     let is_number =
         |t: &str| NUMBERS.contains(&t) || (!t.is_empty() && t.chars().all(|c| c.is_ascii_digit() || c == '.'));
@@ -355,6 +380,14 @@ fn drop_distances(units: &mut [Unit]) {
         } else {
             continue;
         };
+        // A distance is kept from something (`two metres away from`, `2m from`, `a metre
+        // clear of`); `avoid a yard` names a yard.
+        let kept = units
+            .get(k + 1)
+            .is_some_and(|n| n.text.split(' ').next().is_some_and(|w| KEPT.contains(&w)));
+        if !kept {
+            continue;
+        }
         let mut first = start;
         while let Some(p) = first.checked_sub(1) {
             let qualifies = units.get(p).is_some_and(|u| {
