@@ -358,8 +358,6 @@ const KEPT: &[&str] = &[
 /// read. A number and a unit of length, or both in one word, before a word of keeping
 /// ([`KEPT`]), and what qualifies them.
 fn drop_distances(units: &mut [Unit]) {
-    let is_number =
-        |t: &str| NUMBERS.contains(&t) || (!t.is_empty() && t.chars().all(|c| c.is_ascii_digit() || c == '.'));
     let joined = |t: &str| {
         let digits = t.trim_end_matches(|c: char| c.is_ascii_alphabetic());
         let unit = t.get(digits.len()..).unwrap_or("");
@@ -374,7 +372,7 @@ fn drop_distances(units: &mut [Unit]) {
         } else if LENGTHS.contains(&text.as_str())
             && k.checked_sub(1)
                 .and_then(|p| units.get(p))
-                .is_some_and(|u| is_number(&u.text))
+                .is_some_and(|u| is_number(u) || NUMBERS.contains(&u.text.as_str()))
         {
             k - 1
         } else {

@@ -321,8 +321,7 @@ fn emphatic_no(units: &mut [Unit]) {
 fn drop_opening_address(units: &mut [Unit], lex: &Lexicon) {
     let word = units.first().is_some_and(|u| {
         let new = matches!(u.kind, Kind::Unknown) || matches!(u.kind, Kind::Object(c) if c >= lex.class_count());
-        let singular = !u.text.ends_with('s') || u.text.ends_with("ss") || PLURAL_ADDRESS.contains(&u.text.as_str());
-        new && singular && !u.text.contains(' ')
+        new && addresses(&u.text) && !u.text.contains(' ')
     });
     let comma = units.get(1).is_some_and(|u| u.kind == Kind::Sep(SepWord::Comma));
     let rest = units.get(2..).unwrap_or(&[]);
@@ -361,6 +360,13 @@ const PLURAL_ADDRESS: &[&str] = &[
     "lads", "guys", "folks", "fellas", "gents", "ladies", "boys", "girls", "mates", "lasses", "peeps", "chaps",
 ];
 
+/// Returns whether a word may be a form of address by its number: a singular, or a plural
+/// that only addresses people (`take it slow in the bay, lads`); any other plural goes on a
+/// list (`slow down near the bins, the cones`).
+fn addresses(word: &str) -> bool {
+    !word.ends_with('s') || word.ends_with("ss") || PLURAL_ADDRESS.contains(&word)
+}
+
 /// Makes glue of a form of address closing a sentence whose rule names its object, after
 /// its last comma:
 /// one singular noun with no determiner (`go round the wall on the left, boy`), or `my`
@@ -379,11 +385,8 @@ fn drop_address(units: &mut [Unit]) {
     };
     let Some(rest) = units.get(comma + 1..end) else { return };
     let noun = |u: &Unit| matches!(u.kind, Kind::Unknown | Kind::Object(_) | Kind::Generic | Kind::Glue);
-    // Some plurals only address people (`take it slow in the bay, lads`).
-    let singular =
-        |u: &Unit| !u.text.ends_with('s') || u.text.ends_with("ss") || PLURAL_ADDRESS.contains(&u.text.as_str());
     let address = match rest {
-        [one] => noun(one) && one.kind != Kind::Glue && singular(one),
+        [one] => noun(one) && one.kind != Kind::Glue && addresses(&one.text),
         [my, name @ ..] => my.text == "my" && (1..=2).contains(&name.len()) && name.iter().all(noun),
         [] => false,
     };
@@ -672,10 +675,13 @@ fn drop_purposes(units: &mut [Unit]) {
 /// Words that open only a reason, never a condition or a comparison (unlike `as`, `like`).
 const REASON_WORDS: &[&str] = &["because", "since", "cos", "coz", "cuz", "cause"];
 
-/// Words that open a reason (`because they spook easily`).
-const BECAUSE: &[&str] = &[
-    "because", "since", "cos", "coz", "cuz", "cause", "as", "so that", "like",
-];
+/// Words that open a reason as often as something else (`as`, `so that`, `like`).
+const MAYBE_REASON_WORDS: &[&str] = &["as", "so that", "like"];
+
+/// Returns whether a word opens a reason (`because they spook easily`, `as it's wet`).
+fn opens_reason(word: &str) -> bool {
+    REASON_WORDS.contains(&word) || MAYBE_REASON_WORDS.contains(&word)
+}
 
 /// Subjects of a reason (`it is wider there`, `they are rubber`, `i have just planted them`).
 const REASON_SUBJECTS: &[&str] = &[
@@ -848,7 +854,7 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
     let mut start = 0;
     for (k, u) in units.iter().enumerate() {
         let sep = matches!(u.kind, Kind::Sep(_));
-        if sep || (k > start && BECAUSE.contains(&u.text.as_str())) {
+        if sep || (k > start && opens_reason(&u.text)) {
             if k > start {
                 bounds.push((start, k));
             }
@@ -978,7 +984,7 @@ fn is_reason(units: &[Unit], all: &[Stretch], i: usize) -> bool {
         return after_named_rule;
     }
     let rule_elsewhere = all.iter().enumerate().any(|(k, b)| k != i && b.rules);
-    let opened = BECAUSE.contains(&first.text.as_str()) && first.kind != Kind::Subordinator
+    let opened = opens_reason(&first.text) && first.kind != Kind::Subordinator
         || (first.text == "as" && words.get(1).is_some_and(|n| REASON_SUBJECTS.contains(&n.text.as_str())));
     // `it is slippery` may be one phrase: its first word is the subject.
     let subject = REASON_SUBJECTS.contains(&first.text.as_str())

@@ -374,10 +374,8 @@ fn side_letter_at(tokens: &[Token], i: usize, lex: &Lexicon) -> Option<String> {
     let on_yours = prev.is_some_and(|p| super::lexicon::YOUR.contains(&p.norm.as_str()))
         && before.is_some_and(|b| matches!(b.norm.as_str(), "on" | "to"))
         && ends;
-    (side_context(lex, before, prev, tokens.get(i + 1)) || on_yours)
-        .then_some(next.is_none_or(|n| n.norm != "and"))
-        .filter(|&ok| ok)
-        .map(|_| side.to_string())
+    let expected = side_context(lex, before, prev, tokens.get(i + 1)) || on_yours;
+    (expected && next.is_none_or(|n| n.norm != "and")).then(|| side.to_string())
 }
 
 /// Returns a word typed with one letter doubled (`kidss`, `buss`, `lawwn`) as known, when
