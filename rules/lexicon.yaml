@@ -117,7 +117,7 @@ phrases:
     keep the wheels out of, keep a respectful distance from, a respectful distance,
     keep a good distance from, a good distance, a healthy distance, a fair distance,
     leave room for, leave space for, give room to, give space to, stay well out of,
-    a good bit of space, a good bit of room, keep the robot off, out of the way of,
+    a good bit of space, a good bit of room, keep the robot off, out of the way of, clear of, well clear of,
     keep out of the way of, stay out of the way of, loads of room, loads of space,
     heaps of room, heaps of space, tons of room, tons of space, them room, steer well away from,
     steer away, stay well away, keep well away,

@@ -1939,3 +1939,40 @@ fn a_participle_before_a_noun_in_a_condition_ends_the_subject() {
     );
     assert_eq!(rules("watch out 4 the dogs!!"), ["offline dog: speed slow"]);
 }
+
+#[test]
+fn a_new_object_opening_the_sentence_is_its_topic() {
+    assert_eq!(
+        rules("Cobblestones, avoid them."),
+        ["offline cobblestone: traversable no"]
+    );
+    assert_eq!(
+        rules("Wet cement, stay off it."),
+        ["offline wet cement: traversable no"]
+    );
+    // `them` before a noun is its determiner, so `lads` is a form of address.
+    assert_eq!(
+        rules("Lads, keep them bins on your left"),
+        ["offline trash can: side right"]
+    );
+    // One unknown singular word may be a name: no rule.
+    assert_eq!(rules("Marco, slow down near it"), Vec::<String>::new());
+}
+
+#[test]
+fn room_given_to_an_object_keeps_away_from_it() {
+    assert_eq!(rules("give the cyclists room"), ["offline cyclist: traversable no"]);
+    assert_eq!(
+        rules("Give the bins two metres of space, please."),
+        ["offline trash can: traversable no"]
+    );
+    assert_eq!(
+        rules("keep a metre clear of the cones"),
+        ["offline traffic cone: traversable no"]
+    );
+    // A room that does not end the clause is part of a name.
+    assert_eq!(
+        rules("give the staff room a wide berth"),
+        ["offline staff room: traversable no"]
+    );
+}

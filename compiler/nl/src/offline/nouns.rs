@@ -22,6 +22,7 @@ const RESERVED: &[&str] = &["robot", "class", "param", "online", "offline", "fro
 pub(crate) fn resolve(units: &[Unit], lex: &Lexicon) -> (Vec<Unit>, Vec<String>) {
     let mut units = speed_nouns(units);
     drop_distances(&mut units);
+    given_room(&mut units);
     let units = &units;
     let mut out = Vec::with_capacity(units.len());
     let mut names: Vec<String> = Vec::new();
@@ -406,6 +407,53 @@ fn drop_distances(units: &mut [Unit]) {
     }
 }
 
+/// Words for the room given to something (`give the cyclists room`).
+const ROOM: &[&str] = &["room", "space", "clearance", "berth", "leeway"];
+
+/// Verbs that give room to what follows them.
+const GIVE: &[&str] = &["give", "gives", "giving", "allow", "allowing"];
+
+/// Reads the room given to an object as keeping away from it (`give the cyclists room`,
+/// `give the bins a metre of space`): a word of [`ROOM`] ending its clause after `give`
+/// (or `allow`) and a noun phrase, with only a distance (already glue) and `of` between.
+/// The phrase stays the object; `give the staff room a wide berth` keeps its name, since
+/// its `room` does not end the clause.
+fn given_room(units: &mut [Unit]) {
+    for k in 1..units.len() {
+        let ends = units
+            .get(k + 1)
+            .is_none_or(|n| matches!(n.kind, Kind::Sep(_)) || n.text == "please");
+        let room = units
+            .get(k)
+            .is_some_and(|u| u.kind == Kind::Unknown && ROOM.contains(&u.text.as_str()));
+        if !(ends && room) {
+            continue;
+        }
+        let mut p = k - 1;
+        while p > 0
+            && units
+                .get(p)
+                .is_some_and(|u| u.kind == Kind::Glue && !GIVE.contains(&u.text.as_str()))
+        {
+            p -= 1;
+        }
+        let phrase_end = p;
+        while p > 0
+            && units
+                .get(p)
+                .is_some_and(|u| matches!(u.kind, Kind::Det | Kind::Object(_) | Kind::Unknown))
+        {
+            p -= 1;
+        }
+        let given = p < phrase_end && units.get(p).is_some_and(|u| GIVE.contains(&u.text.as_str()));
+        if given {
+            if let Some(u) = units.get_mut(k) {
+                u.kind = Kind::Avoid;
+            }
+        }
+    }
+}
+
 /// Reads a one-word speed verb right after `the`, `a` or `an` that ends its phrase (a
 /// separator, a preposition or the end after it) as a noun (`avoid the barrel next to
 /// the gate`, `mind the rush.`): a speed word before another word describes it (`the slow
@@ -634,7 +682,37 @@ fn object_position(units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> b
             .checked_sub(2)
             .and_then(|p| units.get(p))
             .is_some_and(|u| matches!(u.kind, Kind::Locative | Kind::Prep | Kind::Trav(_)) || takes_object(u, lex));
-    has_det || after_cue || subject || existential || listed || heading || after_no
+    has_det || after_cue || subject || existential || listed || heading || after_no || topic(units, start, end, lex)
+}
+
+/// Returns the position of the first pronoun that stands for a thing; one before a noun
+/// is its determiner (`keep them bins on your left`).
+pub(super) fn first_pronoun(units: &[Unit]) -> Option<usize> {
+    units.iter().enumerate().position(|(q, u)| {
+        u.kind == Kind::Pronoun
+            && units
+                .get(q + 1)
+                .is_none_or(|n| !matches!(n.kind, Kind::Object(_) | Kind::Unknown | Kind::Det))
+    })
+}
+
+/// `Cobblestones, avoid them`: a phrase opening the sentence before a comma is its topic
+/// when a pronoun after the comma comes before any object that could be its antecedent
+/// instead (not `Honey, keep to the right on the driveway`, a form of address). One
+/// unknown singular word may be a name as well (`Marco, slow down near it`), so it is
+/// left to ask which thing is meant; a plural, a known class or several words are not.
+fn topic(units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> bool {
+    let comma = units.get(end).is_some_and(|n| n.kind == Kind::Sep(SepWord::Comma));
+    let rest = units.get(end + 1..).unwrap_or(&[]);
+    let pronoun = first_pronoun(rest);
+    let object = rest.iter().position(|u| matches!(u.kind, Kind::Object(_)));
+    let before_object = pronoun.is_some_and(|p| object.is_none_or(|o| p < o));
+    let words = units.get(start..end).unwrap_or(&[]);
+    let thing = match words {
+        [one] if one.kind == Kind::Unknown => lex.singular(&one.text) != one.text,
+        _ => true,
+    };
+    start == 0 && comma && before_object && thing
 }
 
 /// A known class followed by an unknown word is a compound (`the dog bowl`) only where a

@@ -326,7 +326,7 @@ fn drop_opening_address(units: &mut [Unit], lex: &Lexicon) {
     let comma = units.get(1).is_some_and(|u| u.kind == Kind::Sep(SepWord::Comma));
     let rest = units.get(2..).unwrap_or(&[]);
     let first_object = rest.iter().position(|u| matches!(u.kind, Kind::Object(_)));
-    let first_pronoun = rest.iter().position(|u| u.kind == Kind::Pronoun);
+    let first_pronoun = super::nouns::first_pronoun(rest);
     let own_object =
         first_object.is_some_and(|o| first_pronoun.is_none_or(|p| o < p)) && rest.iter().any(|u| u.kind.is_cue());
     if word && comma && own_object {
