@@ -279,3 +279,8 @@ fn twenty_fourth_heldout_batch_accuracy_is_reported() {
     // end first ran on them; the first run's figures are the README's.
     heldout_set(24, "twenty-fourth", 168);
 }
+
+#[test]
+fn twenty_fifth_heldout_batch_accuracy_is_reported() {
+    heldout_set(25, "twenty-fifth", 168);
+}
