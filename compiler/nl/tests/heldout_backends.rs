@@ -240,3 +240,8 @@ fn heldout_23_offline_llm_and_combined() {
 fn heldout_24_offline_llm_and_combined() {
     snapshot(24);
 }
+
+#[test]
+fn heldout_25_offline_llm_and_combined() {
+    snapshot(25);
+}
