@@ -1976,3 +1976,55 @@ fn room_given_to_an_object_keeps_away_from_it() {
         ["offline staff room: traversable no"]
     );
 }
+
+#[test]
+fn a_closing_form_of_address_after_a_negated_place_or_a_bare_side_says_nothing() {
+    assert_eq!(
+        rules("Don't drive on the lawn, boy."),
+        ["offline grass: traversable no"]
+    );
+    // An unknown short word closing the sentence is a tag: the side still has no object.
+    refused("Stick to your right, hon.", "T406");
+    assert_eq!(
+        rules("keep right on the sidewalk, hon"),
+        ["offline sidewalk: side right"]
+    );
+    // `proper` only stresses the speed.
+    assert_eq!(rules("Go proper slow past the kids."), ["offline child: speed slow"]);
+}
+
+#[test]
+fn a_verb_run_into_a_preposition_is_split() {
+    assert_eq!(rules("Stayon the footpath"), ["offline sidewalk: traversable yes"]);
+    assert_eq!(rules("drive slowly pastthe bins"), ["offline trash can: speed slow"]);
+}
+
+#[test]
+fn room_given_to_no_object_of_its_own_asks_which() {
+    refused("Give the other robots a wide berth.", "T406");
+    // A place after `to` makes `take` a task, a part naming one too.
+    refused("Take the shoe racks to the side entrance.", "T403");
+}
+
+#[test]
+fn being_on_a_region_is_staying_on_it() {
+    assert_eq!(
+        rules("You should be on the footpath."),
+        ["offline sidewalk: traversable yes"]
+    );
+    assert_eq!(
+        rules("The robot must be in the bike lane at all times"),
+        ["offline bike lane: traversable yes"]
+    );
+    // A named subject is described, not the robot told.
+    let described = rules("the bins should be on the footpath");
+    assert!(
+        described.iter().all(|r| !r.contains("traversable yes")),
+        "{described:?}"
+    );
+    // A negated question may ask the opposite: no rule.
+    assert_eq!(
+        rules("shouldn't you be on the footpath rather than the cycle lane?"),
+        Vec::<String>::new()
+    );
+}

@@ -411,7 +411,7 @@ fn drop_distances(units: &mut [Unit]) {
 const ROOM: &[&str] = &["room", "space", "clearance", "berth", "leeway"];
 
 /// Verbs that give room to what follows them.
-const GIVE: &[&str] = &["give", "gives", "giving", "allow", "allowing"];
+pub(super) const GIVE: &[&str] = &["give", "gives", "giving", "allow", "allowing"];
 
 /// Reads the room given to an object as keeping away from it (`give the cyclists room`,
 /// `give the bins a metre of space`): a word of [`ROOM`] ending its clause after `give`

@@ -35,11 +35,13 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     carrying_is_a_task(&mut out);
     not_leaving_is_staying(&mut out, lex);
     letting_is_holding(&mut out);
+    being_is_staying(&mut out);
     drop_destinations(&mut out);
     drop_purposes(&mut out);
     let mut condition = Condition::default();
     // What the units before say, as reread: kept as the loop goes instead of searched back.
     let mut content_before = None;
+    let mut given = false;
     let mut after_never = false;
     let mut negated = false;
     for p in 0..out.len() {
@@ -48,6 +50,7 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
             after: out.get(p + 1).map(|u| u.kind),
             before: p.checked_sub(1).and_then(|q| out.get(q)).map(|u| u.kind),
             content_before,
+            given,
             // Rereading changes kinds only, so the texts are the input's.
             next_text: units.get(p + 1).map_or("", |u| u.text.as_str()),
             after_never,
@@ -81,6 +84,7 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
         }
         if unit.kind != Kind::Det {
             content_before = Some(unit.kind);
+            given = super::nouns::GIVE.contains(&unit.text.as_str());
         }
         if unit.kind != Kind::Glue {
             after_never = unit.kind == Kind::Neg && unit.text == "never";
@@ -393,8 +397,9 @@ fn drop_address(units: &mut [Unit]) {
     // The rule before names its object, so the noun after the comma is not it (`left
     // side, bike lane`).
     let before = units.get(..comma).unwrap_or(&[]);
-    let rule_before =
-        before.iter().any(|u| u.kind.is_cue()) && before.iter().any(|u| matches!(u.kind, Kind::Object(_)));
+    // `don't drive on the lawn, boy`: a negated place is a rule too.
+    let rule_before = before.iter().any(|u| u.kind.is_cue() || u.kind == Kind::Neg)
+        && before.iter().any(|u| matches!(u.kind, Kind::Object(_)));
     if address && rule_before {
         for u in units.iter_mut().take(end).skip(comma + 1) {
             u.kind = Kind::Glue;
@@ -479,6 +484,39 @@ fn not_leaving_is_staying(units: &mut [Unit], lex: &Lexicon) {
     }
 }
 
+/// Reads `be on the footpath` (`you should be on the footpath`, `the robot must be in
+/// the bike lane`) as staying there: `be` with no subject but the robot, a modal or
+/// politeness before it in its stretch, then `on`, `in` or `within`. A negation before it
+/// (`shouldn't you be on the footpath?`) may be a question that asks the opposite, so it
+/// is left alone, as is a named subject (`the bins should be on the left` describes).
+fn being_is_staying(units: &mut [Unit]) {
+    for p in 0..units.len() {
+        let be = units.get(p).is_some_and(|u| u.kind == Kind::Copula && u.text == "be");
+        let place = units
+            .get(p + 1)
+            .is_some_and(|u| u.kind == Kind::Locative && matches!(u.text.as_str(), "on" | "in" | "within"));
+        if !(be && place) {
+            continue;
+        }
+        let start = units
+            .get(..p)
+            .unwrap_or(&[])
+            .iter()
+            .rposition(|u| matches!(u.kind, Kind::Sep(_)))
+            .map_or(0, |q| q + 1);
+        let only_the_robot = units
+            .get(start..p)
+            .unwrap_or(&[])
+            .iter()
+            .all(|u| matches!(u.kind, Kind::Glue | Kind::Det) || matches!(u.text.as_str(), "robot" | "bot"));
+        if only_the_robot {
+            if let Some(u) = units.get_mut(p) {
+                u.kind = Kind::Stay;
+            }
+        }
+    }
+}
+
 /// Reads `let the bins end up on your right` as holding them there (`keep the bins on your
 /// right`): `let`, an object, then a side of the robot's own (`your`) in the same stretch.
 /// A `let` without that side stays unsupported (`let the people pass` is yielding).
@@ -537,7 +575,8 @@ fn carrying_is_a_task(units: &mut [Unit]) {
             seen_object |= matches!(u.kind, Kind::Object(_));
             if seen_object && u.text == "to" {
                 let next = words.find(|n| n.kind != Kind::Det);
-                to_place = next.is_some_and(|n| matches!(n.kind, Kind::Object(_) | Kind::Unknown));
+                // `to the side entrance`: a part names a place too.
+                to_place = next.is_some_and(|n| matches!(n.kind, Kind::Object(_) | Kind::Unknown | Kind::Part));
                 break;
             }
         }
@@ -1089,6 +1128,8 @@ struct Around<'a> {
     before: Option<Kind>,
     /// The previous unit that is not a determiner.
     content_before: Option<Kind>,
+    /// That unit is a verb of giving (`give the other robots a wide berth`).
+    given: bool,
     /// The text of the next unit.
     next_text: &'a str,
     /// The previous unit that is not glue is `never`.
@@ -1152,14 +1193,17 @@ fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon)
         }
         // `near the other robots`, `around that area`: a noun of no object of its own where
         // an object belongs says no more than `it` (a robot-wide rule would be a guess).
-        Kind::Generic if matches!(around.content_before, Some(Kind::Prep | Kind::Avoid | Kind::Approach)) => {
+        Kind::Generic
+            if matches!(around.content_before, Some(Kind::Prep | Kind::Avoid | Kind::Approach)) || around.given =>
+        {
             Some(Kind::Pronoun)
         }
         Kind::Goal if around.before == Some(Kind::Copula) => Some(Kind::Det),
-        // `keep right on the bike path, eh`: one short new word alone after a comma at the
-        // end of a sentence is a tag or a form of address, not an object.
-        Kind::Object(c)
-            if c >= lex.class_count()
+        // `keep right on the bike path, eh`, `stick to your right, hon`: one short new or
+        // unknown word alone after a comma at the end of a sentence is a tag or a form of
+        // address, not an object.
+        Kind::Object(_) | Kind::Unknown
+            if (unit.kind == Kind::Unknown || matches!(unit.kind, Kind::Object(c) if c >= lex.class_count()))
                 && around.before == Some(Kind::Sep(SepWord::Comma))
                 && matches!(around.after, None | Some(Kind::Sep(SepWord::Stop)))
                 && !unit.text.contains(' ')

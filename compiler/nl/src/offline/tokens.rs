@@ -649,12 +649,14 @@ fn push_word(tokens: &mut Vec<Token>, raw: &str, start: usize, end: usize, lex: 
 /// Splits an unknown word that is a known two-word phrase written as one (`slowdown`,
 /// `carpark`), each part at least three letters long; or else two words run together
 /// where one is an article (`inthe`, `thegrass`) or a verb of keeping or moving runs into
-/// a side or a speed (`keepleft`, `goslow`), when only one split reads so. Two content
-/// words are never split (`indoors` is not `in doors`).
+/// a side, a speed or a preposition (`keepleft`, `goslow`, `stayon`), when only one split
+/// reads so. Two content words are never split (`indoors` is not `in doors`), nor a
+/// common English word into a verb and a preposition (`goat`).
 fn run_together(word: &str, lex: &Lexicon) -> Option<(String, String)> {
     if !word.is_ascii() || word.len() < 5 || lex.knows(word) || lex.knows(&lex.lemma(word)) || lex.is_real_word(word) {
         return None;
     }
+    let common = super::common::zipf_of_form(word).is_some();
     let phrase = (3..=word.len().saturating_sub(3)).find_map(|k| {
         let (a, b) = word.split_at(k);
         lex.lookup(&format!("{a} {b}")).map(|_| (a.to_string(), b.to_string()))
@@ -690,6 +692,7 @@ fn run_together(word: &str, lex: &Lexicon) -> Option<(String, String)> {
         (article(a) && beside_article(b))
             || (article(b) && beside_article(a))
             || (mover && matches!(kind(b), Some(Kind::Side(_) | Kind::Speed(_))))
+            || (mover && !common && matches!(kind(b), Some(Kind::Locative | Kind::Prep)))
     };
     let splits: Vec<(String, String)> = (2..=word.len() - 2)
         .filter_map(|k| word.split_at_checked(k))
