@@ -61,6 +61,7 @@ pub const BANK_FILES: &[(&str, &str)] = bank_files![
     "heldout-22.yaml",
     "heldout-23.yaml",
     "heldout-24.yaml",
+    "heldout-25.yaml",
     "dev-11.yaml",
     "dev-12.yaml",
     "dev-13.yaml",
