@@ -284,3 +284,8 @@ fn twenty_fourth_heldout_batch_accuracy_is_reported() {
 fn twenty_fifth_heldout_batch_accuracy_is_reported() {
     heldout_set(25, "twenty-fifth", 168);
 }
+
+#[test]
+fn twenty_sixth_heldout_batch_accuracy_is_reported() {
+    heldout_set(26, "twenty-sixth", 168);
+}
