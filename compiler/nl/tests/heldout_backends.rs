@@ -245,3 +245,8 @@ fn heldout_24_offline_llm_and_combined() {
 fn heldout_25_offline_llm_and_combined() {
     snapshot(25);
 }
+
+#[test]
+fn heldout_26_offline_llm_and_combined() {
+    snapshot(26);
+}
