@@ -117,7 +117,7 @@ phrases:
     keep the wheels out of, keep a respectful distance from, a respectful distance,
     keep a good distance from, a good distance, a healthy distance, a fair distance,
     leave room for, leave space for, give room to, give space to, stay well out of,
-    a good bit of space, a good bit of room, keep the robot off, out of the way of, clear of, well clear of,
+    a good bit of space, a good bit of room, keep the robot off, out of the way of, clear of, well clear of, back from, well back from,
     keep out of the way of, stay out of the way of, loads of room, loads of space,
     heaps of room, heaps of space, tons of room, tons of space, them room, steer well away from,
     steer away, stay well away, keep well away,
@@ -190,7 +190,7 @@ phrases:
     has priority, priority, let, honk, beep, signal, reverse,
     back up, turn around, stay behind, queue, make way, stay put, hold position, pull over]
   # Tasks and goals, not constraints (`go to`, `fetch`): T403.
-  goal: [go to, head to, head for, park, go home, navigate to, drive to, walk to, move to,
+  goal: [go to, head to, head for, head up to, head over to, head down to, head back to, head off to, make your way to, park, go home, navigate to, drive to, walk to, move to,
     come to, get to, return to, travel to, ride to, run to, go back, come back, come here,
     reach, arrive at, arrive in, arrive, catch, make it to, check that, check whether, check if,
     take me, get me, give me, show me, bring, fetch, carry, make, cook, clean, find,
@@ -239,7 +239,7 @@ phrases:
     right now, at the moment, for the moment, for the time being, for the next stretch,
     for this stretch, for the next bit, for the rest of the trip, for the rest of the way,
     for the rest of the journey, for the rest of today, for the rest of the day, on this trip, for this trip, just for now, for today, today, tonight,
-    until further notice]
+    until further notice, effective immediately, with immediate effect, as of now, starting now]
   # Times and weather: a condition no rule can express (T405).
   situation: [during, in the mornings, in the evenings, in the afternoons, at nights,
     it is been raining, it has been raining, it is been snowing, it has been snowing, at night, in the dark, after dark, it rains, it snows, it pours, it drizzles,
@@ -262,7 +262,7 @@ phrases:
     may, might, need, needs, has, had, got, gotta, ought, to, of, for, from, give, about,
     before, please, kindly, pls, plz, always, also, just, only, too,
     as well, so, now, at all times, all the time, whenever possible,
-    if possible, where possible, when possible, really, proper, definitely, absolutely, strictly,
+    if possible, where possible, when possible, really, proper, already, oh, oh brilliant, oh great, oh wonderful, oh lovely, oh fantastic, oh perfect, oh sure, yeah right, requested to, asked to, instructed to, obliged to, meant to, supposed to, definitely, absolutely, strictly,
     preferably, ideally, generally, usually, typically, in general, ok, okay, um, uh, hey,
     hi, hello, thanks, thank you, make sure, make sure to, be sure, be sure to, ensure,
     remember, remember to, try, try to, i want you to, i would like you to, would like,

@@ -2028,3 +2028,66 @@ fn being_on_a_region_is_staying_on_it() {
         Vec::<String>::new()
     );
 }
+
+#[test]
+fn fillers_of_a_formal_or_a_chatty_voice_say_nothing() {
+    assert_eq!(
+        rules("The robot is requested to keep to the left of the hallway."),
+        ["offline corridor: side left"]
+    );
+    assert_eq!(rules("Slow down near the dogs already."), ["offline dog: speed slow"]);
+    assert_eq!(rules("Oh, and stay off the grass."), ["offline grass: traversable no"]);
+    // A change that takes effect now is a scope cue, as `from now on` is.
+    assert_eq!(
+        rules("Effective immediately, stay off the lawn."),
+        ["online grass: traversable no"]
+    );
+    assert_eq!(
+        rules("Keep three feet back from the bins."),
+        ["offline trash can: traversable no"]
+    );
+    refused("Head over to the reception desk.", "T403");
+}
+
+#[test]
+fn what_others_do_after_a_rule_is_a_reason() {
+    assert_eq!(
+        rules("Slow down near the joggers, they come racing round the bend."),
+        ["offline pedestrian: speed slow"]
+    );
+    // Without a comma, `they` and a copula after the rule's object start the reason.
+    assert_eq!(
+        rules("KEEP OFF THE GRASS IT WAS JUST SEEDED"),
+        ["offline grass: traversable no"]
+    );
+    // `them` is no subject: `keep them on your left` is still the rule.
+    assert_eq!(
+        rules("pass the bins and keep them on your left"),
+        ["offline trash can: side right"]
+    );
+}
+
+#[test]
+fn a_subject_in_a_condition_ends_at_a_participle_and_before_is() {
+    assert_eq!(
+        rules("If you see a porter carrying boxes, keep him on your left."),
+        ["offline pedestrian: side right"]
+    );
+    assert_eq!(
+        rules("When a bike trailer is parked, pass it on the left."),
+        ["offline bike trailer: side left"]
+    );
+    // `Look,` opening a sentence asks only for attention.
+    assert_eq!(
+        rules("Look, it's not your fault, but please slow down near the residents."),
+        ["offline pedestrian: speed slow"]
+    );
+}
+
+#[test]
+fn a_sarcastic_opener_says_nothing() {
+    assert_eq!(
+        rules("Oh great. Why would you ever drive through the flower beds?"),
+        ["offline flower bed: traversable no"]
+    );
+}

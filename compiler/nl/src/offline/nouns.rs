@@ -567,11 +567,12 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
     // `when you see a golfer lining up a putt`: in a condition an unknown word in `-ing`
     // after the noun is what it does (a participle), not part of its name.
     let unknown_ing = |u: &Unit| u.kind == Kind::Unknown && u.text.ends_with("ing");
-    // So is one before another noun (`if you meet a gardener raking leaves`): the phrase
-    // ends at the participle.
+    // So is one before another noun (`if you meet a gardener raking leaves`, `a beekeeper
+    // carrying frames`, a known verb too): the phrase ends at the participle.
     if in_condition(units, start) {
-        let participle = (start + 1..end)
-            .find(|&p| units.get(p).is_some_and(unknown_ing) && units.get(p - 1).is_some_and(|u| u.kind != Kind::Det));
+        let participle = (start + 1..end).find(|&p| {
+            units.get(p).is_some_and(Unit::is_ing_verb) && units.get(p - 1).is_some_and(|u| u.kind != Kind::Det)
+        });
         if let Some(p) = participle {
             end = p;
         }
@@ -727,7 +728,11 @@ fn compound_verb(words: &[Unit], units: &[Unit], start: usize, end: usize) -> bo
     // `a cleaner mopping the floor`: a word in `-ing` after the noun is what it does.
     let participle = words.iter().any(|u| u.kind == Kind::Unknown && u.text.ends_with("ing"));
     let doing = in_condition(units, start) && participle;
-    known_modifier && (subject_here || doing || units.get(end).is_some_and(|n| n.kind == Kind::Unknown))
+    // `when a dog sled is coming in`: before `is` the last word is the subject's noun, no verb.
+    let before_copula = units.get(end).is_some_and(|n| n.kind == Kind::Copula) && !participle;
+    known_modifier
+        && !before_copula
+        && (subject_here || doing || units.get(end).is_some_and(|n| n.kind == Kind::Unknown))
 }
 
 /// Returns whether a unit is a number (`3`).

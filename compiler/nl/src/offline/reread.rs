@@ -20,9 +20,14 @@ use super::nouns::REPORTING;
 /// the lobby`) as a situation no rule can express.
 pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     let mut out = units.to_vec();
+    split_run_on_descriptions(&mut out);
+    // The texts the loop below reads are those of the split sentence.
+    let split = out.clone();
+    let units = split.as_slice();
     impersonal_conditions(&mut out);
     drop_retracted(&mut out);
     drop_reported(&mut out);
+    drop_discourse_opener(&mut out);
     drop_preamble(&mut out, lex);
     drop_reasons(&mut out);
     drop_asides(&mut out);
@@ -337,6 +342,35 @@ fn drop_opening_address(units: &mut [Unit], lex: &Lexicon) {
         if let Some(u) = units.first_mut() {
             u.kind = Kind::Glue;
         }
+    }
+}
+
+/// Starts a stretch of its own at `they` or `it` right after the object of a rule and
+/// before `is` / `are` / `were` (`STAY OFF THE FLOWERBEDS THEY WERE JUST PLANTED`), as a
+/// comma would: what follows describes the object, and is read as a reason is.
+fn split_run_on_descriptions(units: &mut Vec<Unit>) {
+    let mut k = 1;
+    while k + 1 < units.len() {
+        let after_object = units.get(k - 1).is_some_and(|u| matches!(u.kind, Kind::Object(_)));
+        let pronoun = units
+            .get(k)
+            .is_some_and(|u| u.kind == Kind::Pronoun && matches!(u.text.as_str(), "they" | "it"));
+        let copula = units.get(k + 1).is_some_and(|u| u.kind == Kind::Copula);
+        let rule_before = units.get(..k).is_some_and(|b| b.iter().any(|u| u.kind.is_cue()));
+        if after_object && pronoun && copula && rule_before {
+            let at = units.get(k).map_or(0, |u| u.start);
+            units.insert(
+                k,
+                Unit {
+                    kind: Kind::Sep(SepWord::Comma),
+                    start: at,
+                    end: at,
+                    text: String::new(),
+                },
+            );
+            k += 1;
+        }
+        k += 1;
     }
 }
 
@@ -828,6 +862,18 @@ fn drop_reported(units: &mut [Unit]) {
     }
 }
 
+/// Makes glue of a verb of attention opening a sentence before a comma (`Look, I know
+/// you're new, but ...`, `Listen, ...`): it asks the reader to attend, not to look.
+fn drop_discourse_opener(units: &mut [Unit]) {
+    let opener = units
+        .first()
+        .is_some_and(|u| matches!(u.text.as_str(), "look" | "listen" | "see"));
+    let comma = units.get(1).is_some_and(|u| u.kind == Kind::Sep(SepWord::Comma));
+    if let (true, true, Some(u)) = (opener, comma, units.first_mut()) {
+        u.kind = Kind::Glue;
+    }
+}
+
 /// Makes glue of what a sentence says before a `but` that rules follow, when it names no
 /// class of the ontology (nor a new object a pronoun after it may stand for) and asks
 /// nothing of the robot: `I know it's not your fault, because they're only
@@ -988,6 +1034,21 @@ fn describes(words: &[Unit]) -> bool {
     pronoun && copula
 }
 
+/// Returns whether a stretch says how others move (`they come flying down from the top
+/// station`): `they`, `he` or `she`, then a verb of motion or speed, with no word for the
+/// robot.
+fn others_move(words: &[Unit]) -> bool {
+    let others = words
+        .first()
+        .is_some_and(|u| matches!(u.text.as_str(), "they" | "he" | "she"));
+    let moving = words
+        .iter()
+        .skip(1)
+        .find(|u| u.kind != Kind::Glue)
+        .is_some_and(|u| matches!(u.kind, Kind::Motion | Kind::Speed(_)));
+    others && moving && !words.iter().any(|u| ROBOT.contains(&u.text.as_str()))
+}
+
 /// Returns whether stretch `i` gives a reason beside the sentence's rules.
 fn is_reason(units: &[Unit], all: &[Stretch], i: usize) -> bool {
     let Some(s) = all.get(i) else { return false };
@@ -1005,7 +1066,7 @@ fn is_reason(units: &[Unit], all: &[Stretch], i: usize) -> bool {
     let someone = matches!(
         first.text.as_str(),
         "nobody" | "no one" | "everyone" | "everybody" | "someone" | "somebody" | "he" | "she"
-    );
+    ) || others_move(words);
     // `take it slow, since there are pupils about today`: a time in a reason asks nothing.
     let because = (REASON_WORDS.contains(&first.text.as_str()) || someone)
         && all.get(..i).unwrap_or(&[]).iter().any(|b| b.rules)
