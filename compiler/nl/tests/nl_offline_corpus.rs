@@ -289,3 +289,8 @@ fn twenty_fifth_heldout_batch_accuracy_is_reported() {
 fn twenty_sixth_heldout_batch_accuracy_is_reported() {
     heldout_set(26, "twenty-sixth", 168);
 }
+
+#[test]
+fn twenty_seventh_heldout_batch_accuracy_is_reported() {
+    heldout_set(27, "twenty-seventh", 168);
+}
