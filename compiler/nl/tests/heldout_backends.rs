@@ -250,3 +250,8 @@ fn heldout_25_offline_llm_and_combined() {
 fn heldout_26_offline_llm_and_combined() {
     snapshot(26);
 }
+
+#[test]
+fn heldout_27_offline_llm_and_combined() {
+    snapshot(27);
+}
