@@ -117,7 +117,7 @@ phrases:
     keep the wheels out of, keep a respectful distance from, a respectful distance,
     keep a good distance from, a good distance, a healthy distance, a fair distance,
     leave room for, leave space for, give room to, give space to, stay well out of,
-    a good bit of space, a good bit of room, keep the robot off, out of the way of, clear of, well clear of, back from, well back from,
+    a good bit of space, a good bit of room, keep the robot off, out of the way of,
     keep out of the way of, stay out of the way of, loads of room, loads of space,
     heaps of room, heaps of space, tons of room, tons of space, them room, steer well away from,
     steer away, stay well away, keep well away,
@@ -230,7 +230,7 @@ phrases:
     toward, towards, alongside, among, amongst, amid, in front of, by the side of, round,
     near to, in the vicinity of, in the presence of, surrounding, nr]
   # Nouns with no object of their own (`area`, `zone`, `robot`, `bot`: alone, the robot itself); the head of a new object's name (`charging area`, `delivery robot`).
-  generic: [area, areas, zone, zones, section, sections, spot, spots, place, places, stretch,
+  generic: [others, area, areas, zone, zones, section, sections, spot, spots, place, places, stretch,
     robot, robots, bot, bots]
   # `is`, `are`: between a subject and what is said of it.
   copula: [is, are, am, was, were, be, been, being, counts as, count as]
@@ -259,10 +259,10 @@ phrases:
   # Words and phrases with no meaning of their own: subjects, auxiliaries, politeness, hedges, prepositions of place, nouns such as `speed`.
   glue: [right away, all right, right next to, go ahead and, you, mind you, mind and,
     yourself, we, us, i, me, there, here, do, does, did, should, must, shall, will, would, can, could,
-    may, might, need, needs, has, had, got, gotta, ought, to, of, for, from, give, about,
+    may, might, need, needs, has, had, got, gotta, ought, to, of, for, from, give, allow, about,
     before, please, kindly, pls, plz, always, also, just, only, too,
     as well, so, now, at all times, all the time, whenever possible,
-    if possible, where possible, when possible, really, proper, already, oh, oh brilliant, oh great, oh wonderful, oh lovely, oh fantastic, oh perfect, oh sure, yeah right, requested to, asked to, instructed to, obliged to, meant to, supposed to, definitely, absolutely, strictly,
+    if possible, where possible, when possible, really, proper, already, mister robot, mr robot, requested to, asked to, instructed to, obliged to, definitely, absolutely, strictly,
     preferably, ideally, generally, usually, typically, in general, ok, okay, um, uh, hey,
     hi, hello, thanks, thank you, make sure, make sure to, be sure, be sure to, ensure,
     remember, remember to, try, try to, i want you to, i would like you to, would like,
@@ -324,7 +324,7 @@ phrases:
     ur the best, on purpose, deliberately, intentionally, purposely, accordingly,
     you will want to, you would want to, you will wanna, i would sooner you, i would sooner,
     would sooner you, would sooner,
-    brother, sister, boss, chief, sir, madam, maam, love, soldier, friend, darling, hun, kuya,
+    brother, sister, boss, chief, sir, madam, maam, love, soldier, friend, darling, hun, hon, luv, sweetie, kuya,
     ey, la, sorry, bravo, would it hurt to, would it hurt you to, you are right to, ya right to,
     yer right to, you are alright to, you are all right to, you are fine to, you are good to,
     you are ok to, you know the one, you know which one, i would take it as a personal favour if,

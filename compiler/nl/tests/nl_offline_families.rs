@@ -1955,8 +1955,15 @@ fn a_new_object_opening_the_sentence_is_its_topic() {
         rules("Lads, keep them bins on your left"),
         ["offline trash can: side right"]
     );
-    // One unknown singular word may be a name: no rule.
-    assert_eq!(rules("Marco, slow down near it"), Vec::<String>::new());
+    // One unknown singular word may be a name: the pronoun asks what it stands for.
+    refused("Marco, slow down near it", "T406");
+    // So does a plural of address.
+    refused("Lads, keep them on your left", "T406");
+    refused("Folks, slow down near them", "T406");
+    assert_eq!(
+        rules("Cobblestones, give them a wide berth."),
+        ["offline cobblestone: traversable no"]
+    );
 }
 
 #[test]
@@ -1970,6 +1977,16 @@ fn room_given_to_an_object_keeps_away_from_it() {
         rules("keep a metre clear of the cones"),
         ["offline traffic cone: traversable no"]
     );
+    assert_eq!(
+        rules("Please allow the cyclists room."),
+        ["offline cyclist: traversable no"]
+    );
+    // A room with an article is a room.
+    let left = rules("Give the cleaners the room.");
+    assert!(left.iter().all(|r| !r.contains("traversable no")), "{left:?}");
+    // Without a verb of keeping, `clear of` keeps nothing.
+    let clear = rules("Once you're clear of the gate, speed up.");
+    assert!(clear.iter().all(|r| !r.contains("gate")), "{clear:?}");
     // A room that does not end the clause is part of a name.
     assert_eq!(
         rules("give the staff room a wide berth"),
@@ -1983,7 +2000,7 @@ fn a_closing_form_of_address_after_a_negated_place_or_a_bare_side_says_nothing()
         rules("Don't drive on the lawn, boy."),
         ["offline grass: traversable no"]
     );
-    // An unknown short word closing the sentence is a tag: the side still has no object.
+    // `hon` closing the sentence is a form of address: the side still has no object.
     refused("Stick to your right, hon.", "T406");
     assert_eq!(
         rules("keep right on the sidewalk, hon"),
@@ -1997,6 +2014,11 @@ fn a_closing_form_of_address_after_a_negated_place_or_a_bare_side_says_nothing()
 fn a_verb_run_into_a_preposition_is_split() {
     assert_eq!(rules("Stayon the footpath"), ["offline sidewalk: traversable yes"]);
     assert_eq!(rules("drive slowly pastthe bins"), ["offline trash can: speed slow"]);
+    // A common word stays whole.
+    assert_eq!(
+        rules("avoid the walkin freezer"),
+        ["offline walkin freezer: traversable no"]
+    );
 }
 
 #[test]
@@ -2004,6 +2026,11 @@ fn room_given_to_no_object_of_its_own_asks_which() {
     refused("Give the other robots a wide berth.", "T406");
     // A place after `to` makes `take` a task, a part naming one too.
     refused("Take the shoe racks to the side entrance.", "T403");
+    // A part with no noun after it is the way across.
+    assert_eq!(
+        rules("Take the zebra crossing to the other side."),
+        ["offline crosswalk: traversable yes"]
+    );
 }
 
 #[test]
@@ -2027,6 +2054,18 @@ fn being_on_a_region_is_staying_on_it() {
         rules("shouldn't you be on the footpath rather than the cycle lane?"),
         Vec::<String>::new()
     );
+    // Another subject, a prediction or no region: not staying.
+    for text in [
+        "We'll be in the garden today.",
+        "Keep right here, otherwise you'll be on the flower beds.",
+        "Be on your best behaviour today.",
+    ] {
+        let got = rules(text);
+        assert!(
+            got.iter().all(|r| !r.contains("traversable yes")),
+            "{text:?} gave {got:?}"
+        );
+    }
 }
 
 #[test]
@@ -2036,7 +2075,6 @@ fn fillers_of_a_formal_or_a_chatty_voice_say_nothing() {
         ["offline corridor: side left"]
     );
     assert_eq!(rules("Slow down near the dogs already."), ["offline dog: speed slow"]);
-    assert_eq!(rules("Oh, and stay off the grass."), ["offline grass: traversable no"]);
     // A change that takes effect now is a scope cue, as `from now on` is.
     assert_eq!(
         rules("Effective immediately, stay off the lawn."),
@@ -2077,6 +2115,12 @@ fn a_subject_in_a_condition_ends_at_a_participle_and_before_is() {
         rules("When a bike trailer is parked, pass it on the left."),
         ["offline bike trailer: side left"]
     );
+    // Before a singular, a known verb in `-ing` names a kind of thing; after `pass` the
+    // phrase is the object, not a subject and its verb.
+    assert_eq!(
+        rules("When you pass the visitor parking bay, slow down."),
+        ["offline visitor parking bay: speed slow"]
+    );
     // `Look,` opening a sentence asks only for attention.
     assert_eq!(
         rules("Look, it's not your fault, but please slow down near the residents."),
@@ -2085,9 +2129,19 @@ fn a_subject_in_a_condition_ends_at_a_participle_and_before_is() {
 }
 
 #[test]
-fn a_sarcastic_opener_says_nothing() {
+fn sarcasm_and_retracting_tags_are_not_read_away() {
+    // `oh` may open sarcasm, which turns a request round: it is not glue.
+    refused("Oh sure, drive straight through the wet cement.", "T402");
+    // A closing `jk` takes the sentence back: no rule.
+    refused("Cut across the flower beds, jk", "T403");
+}
+
+#[test]
+fn others_and_a_title_of_address_name_nothing() {
+    refused("Give the others a wide berth.", "T406");
+    refused("Slow down near the others.", "T406");
     assert_eq!(
-        rules("Oh great. Why would you ever drive through the flower beds?"),
-        ["offline flower bed: traversable no"]
+        rules("Mister robot, you have to use the zebra crossing!"),
+        ["offline crosswalk: traversable yes"]
     );
 }

@@ -404,6 +404,18 @@ fn drop_distances(units: &mut [Unit]) {
         for u in units.iter_mut().take(k + 1).skip(first) {
             u.kind = Kind::Glue;
         }
+        // `keep a metre clear of the bins`, `stay three feet back from the cones`: with the
+        // distance gone, a verb of keeping and `clear` or `back` keep away, as `keep clear
+        // of` does (alone, `once you're clear of the gate` keeps nothing).
+        let keeping = first
+            .checked_sub(1)
+            .and_then(|p| units.get(p))
+            .is_some_and(|u| matches!(u.kind, Kind::Keep | Kind::Stay));
+        if let Some(n) = units.get_mut(k + 1).filter(|_| keeping) {
+            if matches!(n.text.as_str(), "clear" | "back" | "well clear" | "well back") {
+                n.kind = Kind::Avoid;
+            }
+        }
     }
 }
 
@@ -415,7 +427,8 @@ pub(super) const GIVE: &[&str] = &["give", "gives", "giving", "allow", "allowing
 
 /// Reads the room given to an object as keeping away from it (`give the cyclists room`,
 /// `give the bins a metre of space`): a word of [`ROOM`] ending its clause after `give`
-/// (or `allow`) and a noun phrase, with only a distance (already glue) and `of` between.
+/// (or `allow`) and a noun phrase, with only glue between (a distance is glue already, and
+/// `of`), and no article right before it.
 /// The phrase stays the object; `give the staff room a wide berth` keeps its name, since
 /// its `room` does not end the clause.
 fn given_room(units: &mut [Unit]) {
@@ -429,19 +442,20 @@ fn given_room(units: &mut [Unit]) {
         if !(ends && room) {
             continue;
         }
+        // `give the cleaners the room` leaves a room to them: no article before it.
+        if units.get(k - 1).is_some_and(|u| u.kind == Kind::Det) {
+            continue;
+        }
+        let giving = |u: &Unit| GIVE.contains(&u.text.as_str());
         let mut p = k - 1;
-        while p > 0
-            && units
-                .get(p)
-                .is_some_and(|u| u.kind == Kind::Glue && !GIVE.contains(&u.text.as_str()))
-        {
+        while p > 0 && units.get(p).is_some_and(|u| u.kind == Kind::Glue && !giving(u)) {
             p -= 1;
         }
         let phrase_end = p;
         while p > 0
             && units
                 .get(p)
-                .is_some_and(|u| matches!(u.kind, Kind::Det | Kind::Object(_) | Kind::Unknown))
+                .is_some_and(|u| matches!(u.kind, Kind::Det | Kind::Object(_) | Kind::Unknown) && !giving(u))
         {
             p -= 1;
         }
@@ -537,7 +551,7 @@ fn phrase_at(units: &[Unit], start: usize, lex: &Lexicon) -> Option<Phrase> {
     }
     let head = match head_unit.kind {
         Kind::Object(_) => Head::Known,
-        _ if compound_verb(words, units, start, end) => return None,
+        _ if compound_verb(words, units, start, end, lex) => return None,
         _ => Head::New(new_name(words, first.kind == Kind::Det, lex)?),
     };
     Some(Phrase { start, end, core, head })
@@ -567,12 +581,24 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
     // `when you see a golfer lining up a putt`: in a condition an unknown word in `-ing`
     // after the noun is what it does (a participle), not part of its name.
     let unknown_ing = |u: &Unit| u.kind == Kind::Unknown && u.text.ends_with("ing");
-    // So is one before another noun (`if you meet a gardener raking leaves`, `a beekeeper
-    // carrying frames`, a known verb too): the phrase ends at the participle.
+    // So is one before another noun (`if you meet a gardener raking leaves`): the phrase
+    // ends at the participle. A known verb in `-ing` is a participle only before what it
+    // acts on, a plural or an article (`a beekeeper carrying frames`); before a singular it
+    // names a kind of thing (`the patient waiting area`, `the visitor parking bay`).
+    let acts_on = |p: usize| {
+        units.get(p + 1).is_some_and(|n| {
+            (n.kind == Kind::Det && ARTICLES.contains(&n.text.as_str()))
+                || (matches!(n.kind, Kind::Object(_) | Kind::Unknown) && lex.singular(&n.text) != n.text)
+        })
+    };
+    let participle_at = |p: usize| {
+        units
+            .get(p)
+            .is_some_and(|u| unknown_ing(u) || (u.is_ing_verb() && acts_on(p)))
+    };
     if in_condition(units, start) {
-        let participle = (start + 1..end).find(|&p| {
-            units.get(p).is_some_and(Unit::is_ing_verb) && units.get(p - 1).is_some_and(|u| u.kind != Kind::Det)
-        });
+        let participle =
+            (start + 1..end).find(|&p| participle_at(p) && units.get(p - 1).is_some_and(|u| u.kind != Kind::Det));
         if let Some(p) = participle {
             end = p;
         }
@@ -686,14 +712,16 @@ fn object_position(units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> b
     has_det || after_cue || subject || existential || listed || heading || after_no || topic(units, start, end, lex)
 }
 
-/// Returns the position of the first pronoun that stands for a thing; one before a noun
-/// is its determiner (`keep them bins on your left`).
+/// Returns the position of the first pronoun that stands for a thing; `them` right before
+/// a noun is its determiner (`keep them bins on your left`), not before an article (`give
+/// them a wide berth`).
 pub(super) fn first_pronoun(units: &[Unit]) -> Option<usize> {
     units.iter().enumerate().position(|(q, u)| {
-        u.kind == Kind::Pronoun
+        let determiner = u.text == "them"
             && units
                 .get(q + 1)
-                .is_none_or(|n| !matches!(n.kind, Kind::Object(_) | Kind::Unknown | Kind::Det))
+                .is_some_and(|n| matches!(n.kind, Kind::Object(_) | Kind::Unknown));
+        u.kind == Kind::Pronoun && !determiner
     })
 }
 
@@ -709,7 +737,9 @@ fn topic(units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> bool {
     let object = rest.iter().position(|u| matches!(u.kind, Kind::Object(_)));
     let before_object = pronoun.is_some_and(|p| object.is_none_or(|o| p < o));
     let words = units.get(start..end).unwrap_or(&[]);
+    // A plural of address (`Lads, keep them on your left`, `Folks, ...`) is no thing either.
     let thing = match words {
+        [one] if super::reread::PLURAL_ADDRESS.contains(&one.text.as_str()) => false,
         [one] if one.kind == Kind::Unknown => lex.singular(&one.text) != one.text,
         _ => true,
     };
@@ -718,11 +748,14 @@ fn topic(units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> bool {
 
 /// A known class followed by an unknown word is a compound (`the dog bowl`) only where a
 /// verb cannot follow a subject: not in a condition, and not before another unknown word.
-fn compound_verb(words: &[Unit], units: &[Unit], start: usize, end: usize) -> bool {
+fn compound_verb(words: &[Unit], units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> bool {
     let known_modifier = words.iter().any(|u| matches!(u.kind, Kind::Object(_)));
-    // After a verb (`once you reach the staff canteen`) the phrase is an object, not a subject.
+    // After a verb (`once you reach the staff canteen`, `when you pass the patient waiting
+    // area`) the phrase is an object, not a subject.
     let after_verb = start.checked_sub(1).and_then(|p| units.get(p)).is_some_and(|p| {
-        matches!(p.kind, Kind::Goal | Kind::Use | Kind::Approach | Kind::Prep) || PERCEIVE.contains(&p.text.as_str())
+        matches!(p.kind, Kind::Goal | Kind::Use | Kind::Approach | Kind::Prep)
+            || PERCEIVE.contains(&p.text.as_str())
+            || (p.kind == Kind::Motion && takes_object(p, lex))
     });
     let subject_here = in_condition(units, start) && !after_verb;
     // `a cleaner mopping the floor`: a word in `-ing` after the noun is what it does.

@@ -20,10 +20,14 @@ use super::nouns::REPORTING;
 /// the lobby`) as a situation no rule can express.
 pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     let mut out = units.to_vec();
+    if retracted_by_tag(&out) {
+        for u in &mut out {
+            u.kind = Kind::Glue;
+        }
+    }
     split_run_on_descriptions(&mut out);
-    // The texts the loop below reads are those of the split sentence.
+    // The loop below reads the texts of the split sentence.
     let split = out.clone();
-    let units = split.as_slice();
     impersonal_conditions(&mut out);
     drop_retracted(&mut out);
     drop_reported(&mut out);
@@ -40,7 +44,7 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     carrying_is_a_task(&mut out);
     not_leaving_is_staying(&mut out, lex);
     letting_is_holding(&mut out);
-    being_is_staying(&mut out);
+    being_is_staying(&mut out, lex);
     drop_destinations(&mut out);
     drop_purposes(&mut out);
     let mut condition = Condition::default();
@@ -56,8 +60,8 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
             before: p.checked_sub(1).and_then(|q| out.get(q)).map(|u| u.kind),
             content_before,
             given,
-            // Rereading changes kinds only, so the texts are the input's.
-            next_text: units.get(p + 1).map_or("", |u| u.text.as_str()),
+            // Rereading after the split changes kinds only, so the texts are the split's.
+            next_text: split.get(p + 1).map_or("", |u| u.text.as_str()),
             after_never,
             negated,
         };
@@ -326,11 +330,15 @@ fn emphatic_no(units: &mut [Unit]) {
 /// Makes glue of a form of address opening a sentence (`Honey, keep to the right on the
 /// driveway`): one new word with no determiner before a comma, singular (or a plural of
 /// address, `lads`), when what follows names an object of its own before any pronoun that
-/// could stand for the word (`cobblestones, avoid them` is a topic).
+/// could stand for the word (`cobblestones, avoid them` is a topic), or when the word is
+/// unknown and a pronoun comes first, which then asks what it stands for (`Tendai, keep it
+/// on your left`: T406).
 fn drop_opening_address(units: &mut [Unit], lex: &Lexicon) {
+    // A plural of address may be a class too (`Folks, slow down near them`).
+    let plural_address = units.first().is_some_and(|u| PLURAL_ADDRESS.contains(&u.text.as_str()));
     let word = units.first().is_some_and(|u| {
         let new = matches!(u.kind, Kind::Unknown) || matches!(u.kind, Kind::Object(c) if c >= lex.class_count());
-        new && addresses(&u.text) && !u.text.contains(' ')
+        (new || plural_address) && addresses(&u.text) && !u.text.contains(' ')
     });
     let comma = units.get(1).is_some_and(|u| u.kind == Kind::Sep(SepWord::Comma));
     let rest = units.get(2..).unwrap_or(&[]);
@@ -338,7 +346,11 @@ fn drop_opening_address(units: &mut [Unit], lex: &Lexicon) {
     let first_pronoun = super::nouns::first_pronoun(rest);
     let own_object =
         first_object.is_some_and(|o| first_pronoun.is_none_or(|p| o < p)) && rest.iter().any(|u| u.kind.is_cue());
-    if word && comma && own_object {
+    // `Tendai, keep it on your left`: an unknown singular word before a pronoun may be a
+    // name or a topic (`nouns::topic` leaves it unknown), so the pronoun is left to ask.
+    let pronoun_first = first_pronoun.is_some_and(|p| first_object.is_none_or(|o| p < o))
+        && (plural_address || units.first().is_some_and(|u| u.kind == Kind::Unknown));
+    if word && comma && (own_object || pronoun_first) {
         if let Some(u) = units.first_mut() {
             u.kind = Kind::Glue;
         }
@@ -356,7 +368,13 @@ fn split_run_on_descriptions(units: &mut Vec<Unit>) {
             .get(k)
             .is_some_and(|u| u.kind == Kind::Pronoun && matches!(u.text.as_str(), "they" | "it"));
         let copula = units.get(k + 1).is_some_and(|u| u.kind == Kind::Copula);
-        let rule_before = units.get(..k).is_some_and(|b| b.iter().any(|u| u.kind.is_cue()));
+        // The rule is in the same sentence: after the last full stop.
+        let rule_before = units.get(..k).is_some_and(|b| {
+            b.iter()
+                .rev()
+                .take_while(|u| u.kind != Kind::Sep(SepWord::Stop))
+                .any(|u| u.kind.is_cue())
+        });
         if after_object && pronoun && copula && rule_before {
             let at = units.get(k).map_or(0, |u| u.start);
             units.insert(
@@ -393,15 +411,26 @@ fn impersonal_conditions(units: &mut [Unit]) {
     }
 }
 
+/// Words that close a sentence by taking it back (`cut across the flower beds, jk`).
+const RETRACTING: &[&str] = &["jk", "jks", "kidding", "psych"];
+
+/// Returns whether a sentence ends with a comma and a word that takes it all back (`cut
+/// across the flower beds, jk`): then it asks nothing.
+fn retracted_by_tag(units: &[Unit]) -> bool {
+    let mut words = units.iter().rev().skip_while(|u| u.kind == Kind::Sep(SepWord::Stop));
+    let last = words.next().is_some_and(|u| RETRACTING.contains(&u.text.as_str()));
+    last && words.next().is_some_and(|u| u.kind == Kind::Sep(SepWord::Comma))
+}
+
 /// Plurals that are forms of address, not a list's next item.
-const PLURAL_ADDRESS: &[&str] = &[
+pub(super) const PLURAL_ADDRESS: &[&str] = &[
     "lads", "guys", "folks", "fellas", "gents", "ladies", "boys", "girls", "mates", "lasses", "peeps", "chaps",
 ];
 
 /// Returns whether a word may be a form of address by its number: a singular, or a plural
 /// that only addresses people (`take it slow in the bay, lads`); any other plural goes on a
 /// list (`slow down near the bins, the cones`).
-fn addresses(word: &str) -> bool {
+pub(super) fn addresses(word: &str) -> bool {
     !word.ends_with('s') || word.ends_with("ss") || PLURAL_ADDRESS.contains(&word)
 }
 
@@ -424,7 +453,10 @@ fn drop_address(units: &mut [Unit]) {
     let Some(rest) = units.get(comma + 1..end) else { return };
     let noun = |u: &Unit| matches!(u.kind, Kind::Unknown | Kind::Object(_) | Kind::Generic | Kind::Glue);
     let address = match rest {
-        [one] => noun(one) && one.kind != Kind::Glue && addresses(&one.text),
+        // `..., jk` takes the sentence back: it is no form of address.
+        [one] => {
+            noun(one) && one.kind != Kind::Glue && addresses(&one.text) && !RETRACTING.contains(&one.text.as_str())
+        }
         [my, name @ ..] => my.text == "my" && (1..=2).contains(&name.len()) && name.iter().all(noun),
         [] => false,
     };
@@ -432,7 +464,11 @@ fn drop_address(units: &mut [Unit]) {
     // side, bike lane`).
     let before = units.get(..comma).unwrap_or(&[]);
     // `don't drive on the lawn, boy`: a negated place is a rule too.
-    let rule_before = before.iter().any(|u| u.kind.is_cue() || u.kind == Kind::Neg)
+    // A contrast (`rather than`, `without`) is no negated place.
+    let negated = |u: &Unit| {
+        u.kind == Kind::Neg && !matches!(u.text.as_str(), "without" | "rather than" | "instead of" | "nor" | "neither")
+    };
+    let rule_before = before.iter().any(|u| u.kind.is_cue() || negated(u))
         && before.iter().any(|u| matches!(u.kind, Kind::Object(_)));
     if address && rule_before {
         for u in units.iter_mut().take(end).skip(comma + 1) {
@@ -519,17 +555,28 @@ fn not_leaving_is_staying(units: &mut [Unit], lex: &Lexicon) {
 }
 
 /// Reads `be on the footpath` (`you should be on the footpath`, `the robot must be in
-/// the bike lane`) as staying there: `be` with no subject but the robot, a modal or
-/// politeness before it in its stretch, then `on`, `in` or `within`. A negation before it
-/// (`shouldn't you be on the footpath?`) may be a question that asks the opposite, so it
-/// is left alone, as is a named subject (`the bins should be on the left` describes).
-fn being_is_staying(units: &mut [Unit]) {
+/// the bike lane`) as staying there: `be` opening its stretch (after politeness), or after
+/// `you` or the robot and a modal of obligation, then `on`, `in` or `within` and a region.
+/// Anything else before it is left alone: a negation (`shouldn't you be on the footpath?`
+/// may ask the opposite), another subject (`we'll be in the garden`, `the bins should be
+/// on the footpath`) or a prediction (`otherwise you'll be on the flower beds`).
+fn being_is_staying(units: &mut [Unit], lex: &Lexicon) {
+    const OBLIGED: &[&str] = &[
+        "should", "must", "need to", "have to", "has to", "got to", "gotta", "ought to",
+    ];
+    const POLITE: &[&str] = &["please", "kindly", "always", "just", "pls", "plz"];
     for p in 0..units.len() {
         let be = units.get(p).is_some_and(|u| u.kind == Kind::Copula && u.text == "be");
         let place = units
             .get(p + 1)
             .is_some_and(|u| u.kind == Kind::Locative && matches!(u.text.as_str(), "on" | "in" | "within"));
-        if !(be && place) {
+        let region = units
+            .get(p + 2..)
+            .unwrap_or(&[])
+            .iter()
+            .find(|u| u.kind != Kind::Det)
+            .is_some_and(|u| matches!(u.kind, Kind::Object(c) if lex.is_region(c)));
+        if !(be && place && region) {
             continue;
         }
         let start = units
@@ -538,12 +585,15 @@ fn being_is_staying(units: &mut [Unit]) {
             .iter()
             .rposition(|u| matches!(u.kind, Kind::Sep(_)))
             .map_or(0, |q| q + 1);
-        let only_the_robot = units
-            .get(start..p)
-            .unwrap_or(&[])
-            .iter()
-            .all(|u| matches!(u.kind, Kind::Glue | Kind::Det) || matches!(u.text.as_str(), "robot" | "bot"));
-        if only_the_robot {
+        let before = units.get(start..p).unwrap_or(&[]);
+        let polite = |u: &Unit| POLITE.contains(&u.text.as_str());
+        let robot = |u: &Unit| ROBOT.contains(&u.text.as_str()) || matches!(u.text.as_str(), "the" | "robot" | "bot");
+        let imperative = before.iter().all(polite);
+        let obliged = before.iter().any(|u| OBLIGED.contains(&u.text.as_str()))
+            && before
+                .iter()
+                .all(|u| polite(u) || robot(u) || OBLIGED.contains(&u.text.as_str()));
+        if imperative || obliged {
             if let Some(u) = units.get_mut(p) {
                 u.kind = Kind::Stay;
             }
@@ -609,8 +659,14 @@ fn carrying_is_a_task(units: &mut [Unit]) {
             seen_object |= matches!(u.kind, Kind::Object(_));
             if seen_object && u.text == "to" {
                 let next = words.find(|n| n.kind != Kind::Det);
-                // `to the side entrance`: a part names a place too.
-                to_place = next.is_some_and(|n| matches!(n.kind, Kind::Object(_) | Kind::Unknown | Kind::Part));
+                // `to the side entrance`: a part before a noun names a place too (not `take
+                // the zebra crossing to the other side`).
+                let noun_after = words
+                    .peek()
+                    .is_some_and(|w| matches!(w.kind, Kind::Object(_) | Kind::Unknown));
+                to_place = next.is_some_and(|n| {
+                    matches!(n.kind, Kind::Object(_) | Kind::Unknown) || (n.kind == Kind::Part && noun_after)
+                });
                 break;
             }
         }
@@ -862,12 +918,11 @@ fn drop_reported(units: &mut [Unit]) {
     }
 }
 
-/// Makes glue of a verb of attention opening a sentence before a comma (`Look, I know
-/// you're new, but ...`, `Listen, ...`): it asks the reader to attend, not to look.
+/// Makes glue of a word opening a sentence before a comma that only gets attention
+/// (`Look, I know you're new, but ...`, `Right, so keep left`): before the other passes,
+/// so a preamble it opens can be dropped too.
 fn drop_discourse_opener(units: &mut [Unit]) {
-    let opener = units
-        .first()
-        .is_some_and(|u| matches!(u.text.as_str(), "look" | "listen" | "see"));
+    let opener = units.first().is_some_and(|u| OPENERS.contains(&u.text.as_str()));
     let comma = units.get(1).is_some_and(|u| u.kind == Kind::Sep(SepWord::Comma));
     if let (true, true, Some(u)) = (opener, comma, units.first_mut()) {
         u.kind = Kind::Glue;
@@ -1260,11 +1315,10 @@ fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon)
             Some(Kind::Pronoun)
         }
         Kind::Goal if around.before == Some(Kind::Copula) => Some(Kind::Det),
-        // `keep right on the bike path, eh`, `stick to your right, hon`: one short new or
-        // unknown word alone after a comma at the end of a sentence is a tag or a form of
-        // address, not an object.
-        Kind::Object(_) | Kind::Unknown
-            if (unit.kind == Kind::Unknown || matches!(unit.kind, Kind::Object(c) if c >= lex.class_count()))
+        // `keep right on the bike path, eh`: one short new word alone after a comma at the
+        // end of a sentence is a tag or a form of address, not an object.
+        Kind::Object(c)
+            if c >= lex.class_count()
                 && around.before == Some(Kind::Sep(SepWord::Comma))
                 && matches!(around.after, None | Some(Kind::Sep(SepWord::Stop)))
                 && !unit.text.contains(' ')
@@ -1336,15 +1390,6 @@ fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon)
         // `hug the left wall of the corridor`, `the right lane of the road`: an object
         // between a side and `of` is a part of what follows.
         Kind::Object(_) if matches!(around.before, Some(Kind::Side(_))) && around.next_text == "of" => Some(Kind::Part),
-        // `Right, so keep left`, `Look, ...`: a word opening the sentence before a comma
-        // only gets attention.
-        Kind::Side(Side::Right) | Kind::Goal
-            if around.before.is_none()
-                && matches!(around.after, Some(Kind::Sep(SepWord::Comma)))
-                && OPENERS.contains(&unit.text.as_str()) =>
-        {
-            Some(Kind::Glue)
-        }
         // `keep the hedge close on your left`: `close` before a place or a side is an adverb.
         Kind::Goal
             if unit.text == "close" && matches!(around.next, Some(Kind::Locative | Kind::Side(_) | Kind::Prep)) =>
@@ -1360,7 +1405,7 @@ fn reread(unit: &Unit, around: &Around<'_>, condition: Condition, lex: &Lexicon)
 const GOING_BY: &[&str] = &["pass", "overtake", "circle", "skirt", "cut", "veer", "steer", "pull"];
 
 /// Words that open a sentence only to get attention (`Right, ...`, `Look, ...`).
-const OPENERS: &[&str] = &["right", "look", "listen"];
+const OPENERS: &[&str] = &["right", "look", "listen", "see"];
 
 /// Words that close a sentence after a comma only as a tag (`keep left, mind`).
 const CLOSERS: &[&str] = &["mind"];

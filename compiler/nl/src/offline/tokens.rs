@@ -651,7 +651,7 @@ fn push_word(tokens: &mut Vec<Token>, raw: &str, start: usize, end: usize, lex: 
 /// where one is an article (`inthe`, `thegrass`) or a verb of keeping or moving runs into
 /// a side, a speed or a preposition (`keepleft`, `goslow`, `stayon`), when only one split
 /// reads so. Two content words are never split (`indoors` is not `in doors`), nor a
-/// common English word into a verb and a preposition (`goat`).
+/// common English word into a verb and a preposition (`walkin`).
 fn run_together(word: &str, lex: &Lexicon) -> Option<(String, String)> {
     if !word.is_ascii() || word.len() < 5 || lex.knows(word) || lex.knows(&lex.lemma(word)) || lex.is_real_word(word) {
         return None;
