@@ -63,6 +63,7 @@ pub const BANK_FILES: &[(&str, &str)] = bank_files![
     "heldout-24.yaml",
     "heldout-25.yaml",
     "heldout-26.yaml",
+    "heldout-27.yaml",
     "dev-11.yaml",
     "dev-12.yaml",
     "dev-13.yaml",
