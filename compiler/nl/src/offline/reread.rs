@@ -466,7 +466,11 @@ fn drop_address(units: &mut [Unit]) {
     // `don't drive on the lawn, boy`: a negated place is a rule too.
     // A contrast (`rather than`, `without`) is no negated place.
     let negated = |u: &Unit| {
-        u.kind == Kind::Neg && !matches!(u.text.as_str(), "without" | "rather than" | "instead of" | "nor" | "neither")
+        u.kind == Kind::Neg
+            && !matches!(
+                u.text.as_str(),
+                "without" | "rather than" | "instead of" | "nor" | "neither"
+            )
     };
     let rule_before = before.iter().any(|u| u.kind.is_cue() || negated(u))
         && before.iter().any(|u| matches!(u.kind, Kind::Object(_)));
