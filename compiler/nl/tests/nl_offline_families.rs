@@ -2098,10 +2098,10 @@ fn what_others_do_after_a_rule_is_a_reason() {
         rules("KEEP OFF THE GRASS IT WAS JUST SEEDED"),
         ["offline grass: traversable no"]
     );
-    // `them` is no subject: `keep them on your left` is still the rule.
+    // Any verb of motion after `they` is theirs, not a rule about where they go.
     assert_eq!(
-        rules("pass the bins and keep them on your left"),
-        ["offline trash can: side right"]
+        rules("Keep to the right of the skaters, they zoom past."),
+        ["offline skater: side right"]
     );
 }
 
