@@ -105,6 +105,14 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     out
 }
 
+/// Returns the index of the first separator at or after `from` (the end of its
+/// stretch), or the sentence's length.
+fn stretch_end(units: &[Unit], from: usize) -> usize {
+    (from..units.len())
+        .find(|&q| units.get(q).is_some_and(|u| matches!(u.kind, Kind::Sep(_))))
+        .unwrap_or(units.len())
+}
+
 /// Makes glue of an aside after a comma that opens with `which` or `who` and asks for no
 /// value, up to the next separator (`, which you'll be doing a lot,`, `, which there
 /// usually is,`): a relative clause between commas describes; it does not ask. One with a
@@ -121,9 +129,7 @@ fn drop_asides(units: &mut [Unit]) {
             p += 1;
             continue;
         }
-        let end = (p + 1..units.len())
-            .find(|&q| units.get(q).is_some_and(|u| matches!(u.kind, Kind::Sep(_))))
-            .unwrap_or(units.len());
+        let end = stretch_end(units, p + 1);
         let asks = units
             .get(p + 1..end)
             .is_some_and(|s| s.iter().any(|u| u.kind.is_cue() || u.kind == Kind::Neg));
@@ -193,9 +199,7 @@ fn predicates_describe(units: &mut [Unit], lex: &Lexicon) {
             && before
                 .iter()
                 .all(|u| matches!(u.kind, Kind::Object(_) | Kind::Det | Kind::Glue));
-        let end = (k + 1..units.len())
-            .find(|&q| units.get(q).is_some_and(|u| matches!(u.kind, Kind::Sep(_))))
-            .unwrap_or(units.len());
+        let end = stretch_end(units, k + 1);
         let after = units.get(k + 1..end).unwrap_or(&[]);
         let new_word =
             |u: &Unit| matches!(u.kind, Kind::Unknown) || matches!(u.kind, Kind::Object(c) if c >= lex.class_count());
@@ -795,9 +799,7 @@ fn drop_purposes(units: &mut [Unit]) {
             p += 1;
             continue;
         }
-        let end = (p..units.len())
-            .find(|&q| units.get(q).is_some_and(|u| matches!(u.kind, Kind::Sep(_))))
-            .unwrap_or(units.len());
+        let end = stretch_end(units, p);
         for u in units.iter_mut().take(end).skip(p) {
             u.kind = Kind::Glue;
         }
