@@ -140,10 +140,7 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
         // A verb in `-ing` before an article is what the named thing does (`a technician
         // carrying a ladder`), not part of its name.
         Kind::Goal | Kind::Unsupported | Kind::Motion | Kind::ToolVerb if after_modifier => {
-            !(u.text.ends_with("ing")
-                && units
-                    .get(k + 1)
-                    .is_some_and(|n| n.kind == Kind::Det && ARTICLES.contains(&n.text.as_str())))
+            !(u.text.ends_with("ing") && units.get(k + 1).is_some_and(is_article))
         }
         // `the bus stop`: a noun of the ontology naming another thing (not `the hedge
         // close on your left`).
@@ -215,6 +212,11 @@ const PERCEIVE: &[&str] = &[
 /// Words of no meaning of their own that are prepositions, so never inside a name (`take
 /// the towels to cabin 4`).
 const GLUE_PREPOSITIONS: &[&str] = &["to", "for", "from", "about", "before", "of"];
+
+/// Returns whether a unit is a determiner that opens a noun phrase ([`ARTICLES`]).
+fn is_article(u: &Unit) -> bool {
+    u.kind == Kind::Det && ARTICLES.contains(&u.text.as_str())
+}
 
 /// Returns whether a determiner unit is a possessive (`'s`).
 fn is_article_end(u: &Unit) -> bool {
@@ -459,7 +461,7 @@ fn given_room(units: &mut [Unit]) {
         {
             p -= 1;
         }
-        let given = p < phrase_end && units.get(p).is_some_and(|u| GIVE.contains(&u.text.as_str()));
+        let given = p < phrase_end && units.get(p).is_some_and(giving);
         if given {
             if let Some(u) = units.get_mut(k) {
                 u.kind = Kind::Avoid;
@@ -570,11 +572,7 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
     // verb after the noun is the subject's, not part of its name.
     // Right after an article it is a noun (`when you pass the queue`).
     let verb = |u: &Unit| matches!(u.kind, Kind::Motion | Kind::Goal | Kind::Unsupported);
-    let after_article = |end: usize| {
-        units
-            .get(end.wrapping_sub(2))
-            .is_some_and(|u| u.kind == Kind::Det && ARTICLES.contains(&u.text.as_str()))
-    };
+    let after_article = |end: usize| units.get(end.wrapping_sub(2)).is_some_and(is_article);
     while end > start + 1 && in_condition(units, start) && units.get(end - 1).is_some_and(verb) && !after_article(end) {
         end -= 1;
     }
@@ -587,8 +585,7 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
     // names a kind of thing (`the patient waiting area`, `the visitor parking bay`).
     let acts_on = |p: usize| {
         units.get(p + 1).is_some_and(|n| {
-            (n.kind == Kind::Det && ARTICLES.contains(&n.text.as_str()))
-                || (matches!(n.kind, Kind::Object(_) | Kind::Unknown) && lex.singular(&n.text) != n.text)
+            is_article(n) || (matches!(n.kind, Kind::Object(_) | Kind::Unknown) && lex.singular(&n.text) != n.text)
         })
     };
     let participle_at = |p: usize| {
@@ -715,7 +712,7 @@ fn object_position(units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> b
 /// Returns the position of the first pronoun that stands for a thing; `them` right before
 /// a noun is its determiner (`keep them bins on your left`), not before an article (`give
 /// them a wide berth`).
-pub(super) fn first_pronoun(units: &[Unit]) -> Option<usize> {
+fn first_pronoun(units: &[Unit]) -> Option<usize> {
     units.iter().enumerate().position(|(q, u)| {
         let determiner = u.text == "them"
             && units
@@ -723,6 +720,13 @@ pub(super) fn first_pronoun(units: &[Unit]) -> Option<usize> {
                 .is_some_and(|n| matches!(n.kind, Kind::Object(_) | Kind::Unknown));
         u.kind == Kind::Pronoun && !determiner
     })
+}
+
+/// Returns whether a pronoun that stands for a thing comes before any object, which could
+/// be its antecedent instead.
+pub(super) fn pronoun_before_object(units: &[Unit]) -> bool {
+    let object = units.iter().position(|u| matches!(u.kind, Kind::Object(_)));
+    first_pronoun(units).is_some_and(|p| object.is_none_or(|o| p < o))
 }
 
 /// `Cobblestones, avoid them`: a phrase opening the sentence before a comma is its topic
@@ -733,9 +737,7 @@ pub(super) fn first_pronoun(units: &[Unit]) -> Option<usize> {
 fn topic(units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> bool {
     let comma = units.get(end).is_some_and(|n| n.kind == Kind::Sep(SepWord::Comma));
     let rest = units.get(end + 1..).unwrap_or(&[]);
-    let pronoun = first_pronoun(rest);
-    let object = rest.iter().position(|u| matches!(u.kind, Kind::Object(_)));
-    let before_object = pronoun.is_some_and(|p| object.is_none_or(|o| p < o));
+    let before_object = pronoun_before_object(rest);
     let words = units.get(start..end).unwrap_or(&[]);
     // A plural of address (`Lads, keep them on your left`, `Folks, ...`) is no thing either.
     let thing = match words {

@@ -346,15 +346,13 @@ fn drop_opening_address(units: &mut [Unit], lex: &Lexicon) {
     });
     let comma = units.get(1).is_some_and(|u| u.kind == Kind::Sep(SepWord::Comma));
     let rest = units.get(2..).unwrap_or(&[]);
-    let first_object = rest.iter().position(|u| matches!(u.kind, Kind::Object(_)));
-    let first_pronoun = super::nouns::first_pronoun(rest);
-    let own_object =
-        first_object.is_some_and(|o| first_pronoun.is_none_or(|p| o < p)) && rest.iter().any(|u| u.kind.is_cue());
+    let pronoun_first = super::nouns::pronoun_before_object(rest);
+    let named = rest.iter().any(|u| matches!(u.kind, Kind::Object(_)));
+    let own_object = named && !pronoun_first && rest.iter().any(|u| u.kind.is_cue());
     // `Tendai, keep it on your left`: an unknown singular word before a pronoun may be a
     // name or a topic (`nouns::topic` leaves it unknown), so the pronoun is left to ask.
-    let pronoun_first = first_pronoun.is_some_and(|p| first_object.is_none_or(|o| p < o))
-        && (plural_address || units.first().is_some_and(|u| u.kind == Kind::Unknown));
-    if word && comma && (own_object || pronoun_first) {
+    let asks = pronoun_first && (plural_address || units.first().is_some_and(|u| u.kind == Kind::Unknown));
+    if word && comma && (own_object || asks) {
         if let Some(u) = units.first_mut() {
             u.kind = Kind::Glue;
         }
