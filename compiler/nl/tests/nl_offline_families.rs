@@ -2145,3 +2145,27 @@ fn others_and_a_title_of_address_name_nothing() {
         ["offline crosswalk: traversable yes"]
     );
 }
+
+#[test]
+fn a_warning_of_what_would_happen_names_no_object() {
+    // `otherwise` / `or` and a subject with a modal of prediction: what would happen.
+    assert_eq!(
+        rules("Slow down near the pond or you'll scare the ducks."),
+        ["offline water: speed slow"]
+    );
+    assert_eq!(
+        rules("Stay off the grass, otherwise the groundsman will shout at me."),
+        ["offline grass: traversable no"]
+    );
+    // The side alone then has nothing to be a side of: asked, not given to the flower beds.
+    refused("Keep right here, otherwise you'll be on the flower beds.", "T406");
+    refused("Keep right here or else you'll hit the kerb.", "T406");
+    // Advice after `or` and an imperative after `otherwise` are read.
+    assert_eq!(
+        rules("Go around the puddle, or you'd better slow down."),
+        ["offline puddle: speed slow, traversable no"]
+    );
+    refused("Go fast on the road, otherwise slow down.", "T408");
+    // An `or` between values stays a choice.
+    refused("Keep left or right of the bins.", "T408");
+}

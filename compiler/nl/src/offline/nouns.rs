@@ -161,7 +161,7 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
         // `the speed bumps`: a word of no meaning of its own between a modifier and a new noun.
         // `the drop kerbs`: a part after an unknown modifier is a thing of its own.
         Kind::Part => prev.is_some_and(|p| p.kind == Kind::Unknown) && k > start,
-        Kind::Glue if GLUE_PREPOSITIONS.contains(&u.text.as_str()) => false,
+        Kind::Glue if GLUE_PREPOSITIONS.contains(&u.text.as_str()) || AUXILIARIES.contains(&u.text.as_str()) => false,
         Kind::Glue => {
             after_modifier
                 && units
@@ -212,6 +212,12 @@ const PERCEIVE: &[&str] = &[
 /// Words of no meaning of their own that are prepositions, so never inside a name (`take
 /// the towels to cabin 4`).
 const GLUE_PREPOSITIONS: &[&str] = &["to", "for", "from", "about", "before", "of"];
+
+/// Auxiliaries and modals, which never join a name either: after a noun they are its verb's
+/// (`otherwise the groundsman will shout`).
+const AUXILIARIES: &[&str] = &[
+    "will", "would", "should", "must", "shall", "can", "could", "may", "might", "do", "does", "did",
+];
 
 /// Returns whether a unit is a determiner that opens a noun phrase ([`ARTICLES`]).
 fn is_article(u: &Unit) -> bool {

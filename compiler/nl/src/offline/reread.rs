@@ -33,6 +33,7 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     drop_reported(&mut out);
     drop_discourse_opener(&mut out);
     drop_preamble(&mut out, lex);
+    drop_warnings(&mut out);
     drop_reasons(&mut out);
     drop_asides(&mut out);
     drop_address(&mut out);
@@ -879,6 +880,54 @@ fn drop_reasons(units: &mut [Unit]) {
     for r in reasons {
         for u in units.iter_mut().take(r.end).skip(r.start) {
             u.kind = Kind::Glue;
+        }
+    }
+}
+
+/// Makes glue of a warning after a rule of what happens if it is not kept (`slow down near
+/// the pond or you'll scare the ducks`, `keep right here, otherwise you'll be on the flower
+/// beds`): `otherwise` or `or` (`or else`) after something the sentence asks, then a
+/// subject of a few words and a modal of prediction, up to the end of its stretch. What it
+/// names is what would happen, not a rule's object. An imperative after it stays (`go fast
+/// on the road, otherwise slow down`), and so does advice (`or you'd better slow down`).
+fn drop_warnings(units: &mut [Unit]) {
+    const PREDICT: &[&str] = &["will", "would", "might", "gonna", "going to"];
+    const ADVICE: &[&str] = &["better", "rather", "prefer", "like", "want", "wanna", "need"];
+    let mut asked = false;
+    for p in 0..units.len() {
+        let Some(u) = units.get(p) else { break };
+        let marker = u.text == "otherwise" || u.kind == Kind::Sep(SepWord::Or);
+        if !marker {
+            asked |= u.kind.is_cue();
+            continue;
+        }
+        if !asked {
+            continue;
+        }
+        let subject = (p + 1..units.len())
+            .take_while(|&q| {
+                units
+                    .get(q)
+                    .is_some_and(|w| w.kind == Kind::Sep(SepWord::Comma) || w.text == "else")
+            })
+            .last()
+            .map_or(p + 1, |q| q + 1);
+        let modal = (subject..units.len().min(subject + 4))
+            .find(|&q| units.get(q).is_some_and(|w| PREDICT.contains(&w.text.as_str())));
+        let Some(modal) = modal.filter(|&m| m > subject) else {
+            continue;
+        };
+        let words = units.get(subject..modal).unwrap_or(&[]);
+        let plain = words
+            .iter()
+            .all(|w| !w.kind.is_cue() && !matches!(w.kind, Kind::Sep(_) | Kind::Neg));
+        let advice = units.get(modal + 1).is_some_and(|w| ADVICE.contains(&w.text.as_str()));
+        if !plain || advice {
+            continue;
+        }
+        let end = stretch_end(units, subject);
+        for w in units.iter_mut().take(end).skip(p) {
+            w.kind = Kind::Glue;
         }
     }
 }
