@@ -294,3 +294,8 @@ fn twenty_sixth_heldout_batch_accuracy_is_reported() {
 fn twenty_seventh_heldout_batch_accuracy_is_reported() {
     heldout_set(27, "twenty-seventh", 168);
 }
+
+#[test]
+fn twenty_eighth_heldout_batch_accuracy_is_reported() {
+    heldout_set(28, "twenty-eighth", 168);
+}
