@@ -255,3 +255,8 @@ fn heldout_26_offline_llm_and_combined() {
 fn heldout_27_offline_llm_and_combined() {
     snapshot(27);
 }
+
+#[test]
+fn heldout_28_offline_llm_and_combined() {
+    snapshot(28);
+}
