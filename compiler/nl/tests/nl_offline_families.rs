@@ -2169,3 +2169,16 @@ fn a_warning_of_what_would_happen_names_no_object() {
     // An `or` between values stays a choice.
     refused("Keep left or right of the bins.", "T408");
 }
+
+#[test]
+fn a_bracketed_aside_is_set_off_as_commas_would_be() {
+    // A reason in brackets is a reason: it says nothing of its own.
+    assert_eq!(
+        rules("Please, please go really slowly near the children (they never look where they're going)."),
+        ["offline child: speed slow"]
+    );
+    // A side in brackets still belongs to the rule before it.
+    assert_eq!(rules("Pass the bins (on the left)."), ["offline trash can: side left"]);
+    // A bracketed rule is a rule.
+    assert_eq!(rules("(Note: slow down near the kids.)"), ["offline child: speed slow"]);
+}

@@ -787,6 +787,13 @@ mod tests {
         assert_eq!(negated, vec![rule("ramp", None, Some(Speed::Normal))]);
         let kept = vec![rule("child", None, Some(Speed::Slow))];
         assert_eq!(ground("Don't rush past the kids.", kept.clone()), kept);
+        // A negation in a reason, after a bracket or `because`, negates no speed word.
+        for reason in [
+            "Go really slowly near the children (they never look where they're going).",
+            "Go really slowly near the children because they never look where they're going.",
+        ] {
+            assert_eq!(ground(reason, kept.clone()), kept, "{reason}");
+        }
     }
 
     #[test]

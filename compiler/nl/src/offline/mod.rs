@@ -136,13 +136,32 @@ fn outside_names(units: Vec<lexicon::Unit>, lex: &Lexicon) -> Vec<lexicon::Unit>
         .collect()
 }
 
+/// Splits a clause before each word that opens a reason (`go slowly near the children
+/// because they never look`): the reason is a clause of its own, so its negation negates
+/// nothing the rule states.
+fn split_at_reasons(clause: &[lexicon::Unit]) -> Vec<&[lexicon::Unit]> {
+    let mut parts = Vec::new();
+    let mut start = 0;
+    for (k, u) in clause.iter().enumerate() {
+        if k > start && reread::REASON_WORDS.contains(&u.text.as_str()) {
+            parts.extend(clause.get(start..k));
+            start = k;
+        }
+    }
+    parts.extend(clause.get(start..));
+    parts
+}
+
 /// Reads where a sentence states sides and speeds (see [`Cues`]).
 pub(crate) fn cues(sentence: &str) -> Cues {
     use lexicon::Kind;
     let lex = embedded_lexicon();
     let units = outside_names(lex.units(&tokens::tokenize(sentence, lex)), lex);
     let mut clauses = Vec::new();
-    for clause in units.split(|u| matches!(u.kind, Kind::Sep(_))) {
+    for clause in units
+        .split(|u| matches!(u.kind, Kind::Sep(_)))
+        .flat_map(split_at_reasons)
+    {
         let (Some(first), Some(last)) = (clause.first(), clause.last()) else {
             continue;
         };

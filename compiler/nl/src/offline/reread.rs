@@ -807,7 +807,7 @@ fn drop_purposes(units: &mut [Unit]) {
 }
 
 /// Words that open only a reason, never a condition or a comparison (unlike `as`, `like`).
-const REASON_WORDS: &[&str] = &["because", "since", "cos", "coz", "cuz", "cause"];
+pub(super) const REASON_WORDS: &[&str] = &["because", "since", "cos", "coz", "cuz", "cause"];
 
 /// Words that open a reason as often as something else (`as`, `so that`, `like`).
 const MAYBE_REASON_WORDS: &[&str] = &["as", "so that", "like"];

@@ -593,7 +593,9 @@ fn is_apostrophe(c: char) -> bool {
 /// Returns the separator a punctuation mark stands for; a hyphen separates only between spaces.
 fn punctuation(c: char, sentence: &str, at: usize) -> Option<SepWord> {
     match c {
-        ',' | '，' | '、' | '•' | '*' | '·' => Some(SepWord::Comma),
+        // A bracket opens or closes an aside as a pair of commas would (`walk on the path
+        // (it's bee season)`).
+        ',' | '，' | '、' | '•' | '*' | '·' | '(' | ')' | '（' | '）' => Some(SepWord::Comma),
         ';' | '；' => Some(SepWord::Semicolon),
         ':' | '：' => Some(SepWord::Colon),
         '.' | '。' | '!' | '！' | '?' | '？' => Some(SepWord::Stop),
