@@ -299,3 +299,8 @@ fn twenty_seventh_heldout_batch_accuracy_is_reported() {
 fn twenty_eighth_heldout_batch_accuracy_is_reported() {
     heldout_set(28, "twenty-eighth", 168);
 }
+
+#[test]
+fn twenty_ninth_heldout_batch_accuracy_is_reported() {
+    heldout_set(29, "twenty-ninth", 168);
+}
