@@ -260,3 +260,8 @@ fn heldout_27_offline_llm_and_combined() {
 fn heldout_28_offline_llm_and_combined() {
     snapshot(28);
 }
+
+#[test]
+fn heldout_29_offline_llm_and_combined() {
+    snapshot(29);
+}
