@@ -130,7 +130,7 @@ phrases:
     stay within, keep within, stick with,
     do not stray from, never stray from, do not stray off, do not wander off, never wander off, prefer, keep to, stick to, tight to, set foot on,
     set foot in,
-    set a wheel on, put a wheel on, let a single wheel touch, let a wheel touch, set wheels on, put wheels on, keep your wheels on,
+    set a wheel on, put a wheel on, set a single wheel on, put a single wheel on, let a single wheel touch, let a wheel touch, set wheels on, put wheels on, keep your wheels on,
     keep the wheels on, fair game to drive across, fair game to drive on, fair game, straight across,
     trespass on, trespass upon, trespass in, trespass onto, trespass]
   # `follow`: using a region, unsupported for anything else.

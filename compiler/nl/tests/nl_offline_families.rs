@@ -2182,3 +2182,85 @@ fn a_bracketed_aside_is_set_off_as_commas_would_be() {
     // A bracketed rule is a rule.
     assert_eq!(rules("(Note: slow down near the kids.)"), ["offline child: speed slow"]);
 }
+
+#[test]
+fn a_side_after_a_list_gone_round_is_the_way_round_for_all() {
+    assert_eq!(
+        rules("Go round vintage cars and coaches on the right."),
+        ["offline car: side right", "offline bus: side right"]
+    );
+    assert_eq!(
+        rules("Go around the cones and the bins on the left."),
+        ["offline traffic cone: side left", "offline trash can: side left"]
+    );
+    // A clause with a verb of its own keeps its side to itself.
+    assert_eq!(
+        rules("Go round the bins and pass the kids on the right."),
+        ["offline trash can: traversable no", "offline child: side right"]
+    );
+    // With no side, going round keeps off every object.
+    assert_eq!(
+        rules("Go round the cones and the bins."),
+        [
+            "offline traffic cone: traversable no",
+            "offline trash can: traversable no"
+        ]
+    );
+}
+
+#[test]
+fn a_replaced_letter_is_a_slip_only_on_a_neighbouring_key() {
+    // `l` and `i` are not neighbours (the row below sits half a key to the right), so
+    // `ladles` is not `ladies`: it stays a new object.
+    assert_eq!(
+        rules("Avoid the casting pit and the ladles."),
+        ["offline casting pit: traversable no", "offline ladle: traversable no"]
+    );
+    // `k` touches `i`.
+    assert_eq!(rules("Pass the cyclkst on the left."), ["offline cyclist: side left"]);
+}
+
+#[test]
+fn a_word_opening_an_instruction_is_its_verb_before_a_preposition() {
+    // `pas` is as close to `pass` as to `past`; opening the sentence, it is the verb.
+    assert_eq!(rules("pas the forklfits on the left"), ["offline forklift: side left"]);
+}
+
+#[test]
+fn a_speed_a_description_compares_asks_nothing() {
+    assert_eq!(
+        rules("Watch out for the tortoises, they're slower than you'd think."),
+        ["offline tortoise: speed slow"]
+    );
+    assert_eq!(
+        rules("Slow down near the tortoises, they're slower than you'd think."),
+        ["offline tortoise: speed slow"]
+    );
+    // A speed a description states outright still asks.
+    assert_eq!(
+        rules("Keep left in the yard, it's slow speed only."),
+        ["offline yard: side left, speed slow"]
+    );
+}
+
+#[test]
+fn not_a_single_wheel_on_a_place_keeps_off_it() {
+    assert_eq!(
+        rules("Don't set a single wheel on the croquet lawn."),
+        ["offline grass: traversable no"]
+    );
+}
+
+#[test]
+fn a_letter_spelt_as_it_sounds_is_corrected_and_an_adjective_fits_after_an_article() {
+    // `k` for `c` sounds the same; `plastic` is an adjective, which may follow `the`.
+    assert_eq!(
+        rules("go thru the plastik curtain"),
+        ["offline strip curtain: traversable yes"]
+    );
+    // A replaced letter that neither sounds the same nor is a neighbouring key is no typo.
+    assert_eq!(
+        rules("Avoid the plastiq sheets."),
+        ["offline plastiq sheet: traversable no"]
+    );
+}

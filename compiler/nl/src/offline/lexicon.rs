@@ -445,6 +445,40 @@ impl Lexicon {
         out
     }
 
+    /// Returns whether `c`, one of the closest known words to `word`, is an edit a typist
+    /// makes: a swap, a missing or an extra letter, or a replaced one on a neighbouring key
+    /// in a long enough word; never a negation, nor a shorter reading of another noun.
+    pub(crate) fn likely_typo(&self, word: &str, c: &str) -> bool {
+        let len = word.chars().count();
+        let n = c.chars().count();
+        let d = vocab::suggest::distance(word, c);
+        let replaced = n == len && d == 1;
+        let slip = !replaced || len >= 8 || (len > 4 && (is_slip(word, c) || sounds_alike(word, c)));
+        // Two replaced letters are another word (`sleeping`, not `speeding`) unless
+        // both are slips of the finger.
+        // Two letters swapped across a third (`bycicles`) are one slip of the mind.
+        let two_replaced = n == len && d == 2 && !is_swap(word, c) && !swapped_at(word, c, 2);
+        let slip = slip && (!two_replaced || all_slips(word, c));
+        // A short word one letter longer than an object's name is more likely another
+        // noun (`bend`, `brush`) than a typo of `bed` or `bush`.
+        // Two extra letters make another word (`streamers`, not `streams`).
+        let two_extra = n + 2 == len;
+        let slip = slip && !two_extra;
+        let object = matches!(self.lookup(c), Some(Kind::Object(_)));
+        // (A doubled letter, `kidss`, `lawwn`, is read before candidates: `tokens::doubled`.)
+        let longer_noun = object && n < len && len <= 6;
+        // A three-letter word with a vowel one letter short of an object's name is more
+        // likely a word of its own (`ski`, `mic`) than `skid` or `mice` mistyped.
+        let shorter_word = object && n > len && len == 3 && has_vowel(word);
+        // A word one letter longer than a word of no meaning is more likely a noun
+        // (`cows`, not `cos`): read as glue, it would vanish from the rule.
+        let longer_glue = n < len && matches!(self.lookup(c), Some(Kind::Glue));
+        slip && !longer_noun
+            && !shorter_word
+            && !longer_glue
+            && !matches!(self.lookup(c), Some(Kind::Neg | Kind::Forbid))
+    }
+
     /// Of the closest known words, returns the one a typo most likely meant: a single swap
     /// of two letters wins; otherwise the one candidate, if its edit is a likely typo. A
     /// second word as close makes the reading ambiguous (`neer` is one edit from `near` and
@@ -455,36 +489,7 @@ impl Lexicon {
         if let [one] = swaps.as_slice() {
             return vec![(*one).clone()];
         }
-        let len = word.chars().count();
-        let likely = |c: &String| {
-            let n = c.chars().count();
-            let d = vocab::suggest::distance(word, c);
-            let replaced = n == len && d == 1;
-            let slip = !replaced || len >= 8 || (len > 4 && is_slip(word, c));
-            // Two replaced letters are another word (`sleeping`, not `speeding`) unless
-            // both are slips of the finger.
-            // Two letters swapped across a third (`bycicles`) are one slip of the mind.
-            let two_replaced = n == len && d == 2 && !is_swap(word, c) && !swapped_at(word, c, 2);
-            let slip = slip && (!two_replaced || all_slips(word, c));
-            // A short word one letter longer than an object's name is more likely another
-            // noun (`bend`, `brush`) than a typo of `bed` or `bush`.
-            // Two extra letters make another word (`streamers`, not `streams`).
-            let two_extra = n + 2 == len;
-            let slip = slip && !two_extra;
-            let object = matches!(self.lookup(c), Some(Kind::Object(_)));
-            // (A doubled letter, `kidss`, `lawwn`, is read before candidates: `tokens::doubled`.)
-            let longer_noun = object && n < len && len <= 6;
-            // A three-letter word with a vowel one letter short of an object's name is more
-            // likely a word of its own (`ski`, `mic`) than `skid` or `mice` mistyped.
-            let shorter_word = object && n > len && len == 3 && has_vowel(word);
-            // A word one letter longer than a word of no meaning is more likely a noun
-            // (`cows`, not `cos`): read as glue, it would vanish from the rule.
-            let longer_glue = n < len && matches!(self.lookup(c), Some(Kind::Glue));
-            slip && !longer_noun
-                && !shorter_word
-                && !longer_glue
-                && !matches!(self.lookup(c), Some(Kind::Neg | Kind::Forbid))
-        };
+        let likely = |c: &String| self.likely_typo(word, c);
         // Several as close that all mean the same (`slowy`: `slow`, `slowly`) are one reading.
         let one_meaning = close
             .first()
@@ -620,22 +625,42 @@ fn key(c: char) -> Option<(usize, usize)> {
         .find_map(|(r, row)| row.find(c).map(|k| (r, k)))
 }
 
+/// Returns whether two letters are neighbouring keys: beside each other in a row, or in
+/// rows next to each other, where each row sits half a key to the right of the one above
+/// (`k` touches `i` and `o`; `l` touches `o` and `p` but not `i`).
+fn neighbouring_keys(x: char, y: char) -> bool {
+    let (Some((r1, c1)), Some((r2, c2))) = (key(x), key(y)) else {
+        return false;
+    };
+    if r1 == r2 {
+        return c1.abs_diff(c2) == 1;
+    }
+    let (upper, lower) = if r1 < r2 { (c1, c2) } else { (c2, c1) };
+    r1.abs_diff(r2) == 1 && (upper == lower || upper == lower + 1)
+}
+
 /// Returns whether two words of one length differ in one letter, and those letters are
-/// neighbours on the keyboard (same row or the row above or below, at most one key apart).
+/// neighbours on the keyboard ([`neighbouring_keys`]).
 fn is_slip(a: &str, b: &str) -> bool {
     let pairs: Vec<(char, char)> = a.chars().zip(b.chars()).filter(|(x, y)| x != y).collect();
     let [(x, y)] = pairs.as_slice() else { return false };
-    match (key(*x), key(*y)) {
-        (Some((r1, c1)), Some((r2, c2))) => r1.abs_diff(r2) <= 1 && c1.abs_diff(c2) <= 1,
-        _ => false,
-    }
+    neighbouring_keys(*x, *y)
+}
+
+/// Returns whether two words of one length differ in one letter that sounds the same in
+/// the other spelling (`plastik` for `plastic`, `realise` for `realize`): `c` and `k`, `s`
+/// and `z`.
+fn sounds_alike(a: &str, b: &str) -> bool {
+    let pairs: Vec<(char, char)> = a.chars().zip(b.chars()).filter(|(x, y)| x != y).collect();
+    matches!(pairs.as_slice(), [('c', 'k') | ('k', 'c') | ('s', 'z') | ('z', 's')])
 }
 
 /// Returns whether every letter two words of one length differ in is a neighbouring key.
 fn all_slips(a: &str, b: &str) -> bool {
-    a.chars().zip(b.chars()).filter(|(x, y)| x != y).all(|(x, y)| {
-        matches!((key(x), key(y)), (Some((r1, c1)), Some((r2, c2))) if r1.abs_diff(r2) <= 1 && c1.abs_diff(c2) <= 1)
-    })
+    a.chars()
+        .zip(b.chars())
+        .filter(|(x, y)| x != y)
+        .all(|(x, y)| neighbouring_keys(x, y))
 }
 
 /// Returns whether a word has a vowel (`y` counting as one): a word without is typed

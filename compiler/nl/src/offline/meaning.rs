@@ -377,6 +377,8 @@ struct ClauseInfo {
     other_word: Option<Word>,
     /// A pronoun standing for an object (`keep them on your left`).
     pronoun: Option<Word>,
+    /// Whether it has no verb: only objects, places and sides (`and coaches on the right`).
+    verbless: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -409,6 +411,12 @@ fn analyse(clause: &Clause, alone: bool) -> Result<ClauseInfo, Problem> {
         condition: units.first().is_some_and(|u| u.kind == Kind::Subordinator),
         topic: clause.topic,
         pronoun: units.iter().find(|u| u.kind == Kind::Pronoun).map(Word::of),
+        verbless: units.iter().all(|u| {
+            matches!(
+                u.kind,
+                Kind::Object(_) | Kind::Det | Kind::Glue | Kind::Side(_) | Kind::Locative | Kind::Prep | Kind::Part
+            )
+        }),
         ..ClauseInfo::default()
     };
     if info.objects.len() > 1 {
@@ -725,6 +733,9 @@ impl Assembly {
 
     fn object_and_cues(&mut self, sep: Option<SepWord>, mut classes: Vec<usize>, info: &ClauseInfo) {
         let fields = self.take_pending(&info.fields);
+        if self.way_round_for_the_list(sep, &classes, &fields, info) {
+            return;
+        }
         let coordinated = matches!(sep, Some(SepWord::And | SepWord::Or | SepWord::Comma));
         if let Some(last) = self.groups.last() {
             if last.fields.is_empty() && !last.subordinate && coordinated {
@@ -739,6 +750,36 @@ impl Assembly {
             fields,
             subordinate: info.subordinate,
         });
+    }
+
+    /// Reads a side after a list that was gone round as the way round for the whole list
+    /// (convention 3), as it is after one object: `go round vintage cars and coaches on the
+    /// right` passes both on the right. Only when the clause with the side has no verb of
+    /// its own (`go round the bins and pass the kids on the right` keeps the bins apart).
+    fn way_round_for_the_list(
+        &mut self,
+        sep: Option<SepWord>,
+        classes: &[usize],
+        fields: &Fields,
+        info: &ClauseInfo,
+    ) -> bool {
+        let Some(last) = self.groups.last() else { return false };
+        let around_only = last.fields.around && last.fields.side.is_none() && last.fields.speed.is_none();
+        let side_only = fields.side.is_some() && fields.speed.is_none() && fields.trav.is_none();
+        let listed = matches!(sep, Some(SepWord::And | SepWord::Or)) && !last.subordinate;
+        if !(around_only && side_only && listed && info.verbless) {
+            return false;
+        }
+        let mut objects = last.objects.clone();
+        objects.extend_from_slice(classes);
+        self.apply_all(&objects, fields);
+        if let Some(group) = self.groups.last_mut() {
+            if let Err(clash) = group.fields.merge(fields) {
+                self.problems.push(Problem::Conflict(None, clash));
+            }
+            group.objects = objects;
+        }
+        true
     }
 
     fn object_only(&mut self, classes: Vec<usize>, info: &ClauseInfo) {

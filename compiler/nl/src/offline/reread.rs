@@ -1070,6 +1070,8 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
             // today`: a side or a time in a description of what `it` / `they` is asks
             // nothing (a scope cue still makes the sentence's rules online).
             let described = describes(words);
+            // `they're slower than you'd think`: nor does a speed a description compares.
+            let compared = described && words.iter().any(|u| u.text == "than");
             // `since the foyer's packed tonight, take it slow`: nor does a time in a reason.
             let reason = words
                 .first()
@@ -1086,6 +1088,7 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
                                 Kind::Side(_) | Kind::Situation | Kind::Unsupported | Kind::Holder | Kind::ScopeCue
                             ))
                         && !(reason && matches!(u.kind, Kind::Situation | Kind::ScopeCue))
+                        && !(compared && matches!(u.kind, Kind::Speed(_)))
                 }),
                 // `not on the rugs`: a negated place is a rule without a verb.
                 rules: words

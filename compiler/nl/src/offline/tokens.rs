@@ -309,6 +309,20 @@ fn correction_at(tokens: &[Token], i: usize, lex: &Lexicon) -> Option<String> {
     if side_context(lex, before, prev, tokens.get(i + 1)) && fitting.iter().any(is_side) {
         fitting.retain(is_side);
     }
+    // `pas the forklifts on the left`: opening a clause, an instruction's verb is likelier
+    // than a preposition as close (`pass`, not `past`), when those two are the only likely
+    // typos of the word.
+    if prev.is_none() {
+        let role = |c: &String| word_role(lex, c, &lex.lemma(c));
+        let likely: Vec<&String> = fitting.iter().filter(|c| lex.likely_typo(&t.norm, c)).collect();
+        if let [a, b] = likely.as_slice() {
+            match (role(a), role(b)) {
+                (Some(Role::Verb), Some(Role::Prep)) => return Some((*a).clone()),
+                (Some(Role::Prep), Some(Role::Verb)) => return Some((*b).clone()),
+                _ => {}
+            }
+        }
+    }
     match lex.likeliest(&t.norm, fitting).as_slice() {
         // Several are left only when they all mean the same (`slowy`: `slow`, `slowly`).
         [first, ..] => Some(first.clone()),
@@ -548,8 +562,9 @@ fn fits(lex: &Lexicon, prev: Option<&Token>, candidate: &str, next: Option<&Toke
     }
     let (before, after) = (token_role(lex, prev), token_role(lex, next));
     match role {
+        // A descriptive adjective is one after a determiner too (`the plastik curtain`).
         Role::Det => {
-            before != Role::Det
+            (before != Role::Det || lex.is_adjective(candidate))
                 && next.is_some()
                 && matches!(
                     after,
