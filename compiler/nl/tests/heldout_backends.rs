@@ -54,15 +54,26 @@ fn replayed_llm(set: &str) -> LlmBackend {
 }
 
 /// Returns the bank files that joined the example bank after a set's requests were
-/// recorded: the held-out sets from that one on (a set joins after its first run).
+/// recorded: the held-out sets after the last one in the bank then (a set joins after its
+/// first run).
 fn joined_bank_after(set: &str) -> Vec<String> {
-    let number = set_number(set);
+    let last = last_in_bank_when_recorded(set_number(set));
     nl::llm::examples::BANK_FILES
         .iter()
         .filter_map(|(name, _)| name.strip_suffix(".yaml"))
-        .filter(|name| name.starts_with("heldout-") && set_number(name) >= number)
+        .filter(|name| name.starts_with("heldout-") && set_number(name) > last)
         .map(|name| format!("{name}.yaml"))
         .collect()
+}
+
+/// Returns the last held-out set in the example bank when set `n`'s requests were
+/// recorded: the one before it, except that sets 28 and 29 were both run before either
+/// joined.
+fn last_in_bank_when_recorded(n: u32) -> u32 {
+    match n {
+        29 => 27,
+        _ => n.saturating_sub(1),
+    }
 }
 
 /// Returns the number of a held-out set named `heldout-N` (0 for `heldout`).

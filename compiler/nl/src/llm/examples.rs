@@ -64,6 +64,8 @@ pub const BANK_FILES: &[(&str, &str)] = bank_files![
     "heldout-25.yaml",
     "heldout-26.yaml",
     "heldout-27.yaml",
+    "heldout-28.yaml",
+    "heldout-29.yaml",
     "dev-11.yaml",
     "dev-12.yaml",
     "dev-13.yaml",
