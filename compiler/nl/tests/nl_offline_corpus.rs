@@ -304,3 +304,8 @@ fn twenty_eighth_heldout_batch_accuracy_is_reported() {
 fn twenty_ninth_heldout_batch_accuracy_is_reported() {
     heldout_set(29, "twenty-ninth", 168);
 }
+
+#[test]
+fn thirtieth_heldout_batch_accuracy_is_reported() {
+    heldout_set(30, "thirtieth", 168);
+}
