@@ -276,3 +276,8 @@ fn heldout_28_offline_llm_and_combined() {
 fn heldout_29_offline_llm_and_combined() {
     snapshot(29);
 }
+
+#[test]
+fn heldout_30_offline_llm_and_combined() {
+    snapshot(30);
+}
