@@ -2168,6 +2168,14 @@ fn a_warning_of_what_would_happen_names_no_object() {
     refused("Go fast on the road, otherwise slow down.", "T408");
     // An `or` between values stays a choice.
     refused("Keep left or right of the bins.", "T408");
+    // After a bare `or`, an object described by a relative clause is listed, not a warning.
+    let listed = rules("Slow down near the cyclists or pedestrians who might step out.");
+    assert!(
+        listed.is_empty() || listed.iter().any(|r| r.contains("pedestrian")),
+        "{listed:?}"
+    );
+    let unsafe_list = rules("Drive fast past the trolleys or the people who will be queuing there.");
+    assert!(unsafe_list.is_empty(), "{unsafe_list:?}");
 }
 
 #[test]
@@ -2181,6 +2189,9 @@ fn a_bracketed_aside_is_set_off_as_commas_would_be() {
     assert_eq!(rules("Pass the bins (on the left)."), ["offline trash can: side left"]);
     // A bracketed rule is a rule.
     assert_eq!(rules("(Note: slow down near the kids.)"), ["offline child: speed slow"]);
+    // Only a bracket that opens a reason is set off: a place in brackets after an object
+    // names where it is, and two objects in one clause still ask which.
+    refused("Avoid the loose cables (on the left side of the corridor).", "T409");
 }
 
 #[test]
@@ -2198,6 +2209,9 @@ fn a_side_after_a_list_gone_round_is_the_way_round_for_all() {
         rules("Go round the bins and pass the kids on the right."),
         ["offline trash can: traversable no", "offline child: side right"]
     );
+    // A side on a region is the part kept to: a list with a region is not read so.
+    let region = rules("Keep off the lawn and the flower beds on the right.");
+    assert!(!region.contains(&"offline grass: side right".to_string()), "{region:?}");
     // With no side, going round keeps off every object.
     assert_eq!(
         rules("Go round the cones and the bins."),
@@ -2236,6 +2250,9 @@ fn a_speed_a_description_compares_asks_nothing() {
         rules("Slow down near the tortoises, they're slower than you'd think."),
         ["offline tortoise: speed slow"]
     );
+    // Said of going, not of others, a compared speed still asks, and is refused near kids.
+    let faster = rules("Pass the kids on the left, it's fine to go faster than normal past them.");
+    assert!(faster.is_empty(), "{faster:?}");
     // A speed a description states outright still asks.
     assert_eq!(
         rules("Keep left in the yard, it's slow speed only."),
@@ -2262,5 +2279,49 @@ fn a_letter_spelt_as_it_sounds_is_corrected_and_an_adjective_fits_after_an_artic
     assert_eq!(
         rules("Avoid the plastiq sheets."),
         ["offline plastiq sheet: traversable no"]
+    );
+}
+
+#[test]
+fn an_adjective_ending_a_new_name_is_its_noun() {
+    assert_eq!(
+        rules("Never drive on the bowling green."),
+        ["offline bowling green: traversable no"]
+    );
+    // Before a noun it still only describes (`green bins` are bins), and a state is no
+    // noun (`the cobbles wet`).
+    assert_eq!(rules("Avoid the green bins."), ["offline trash can: traversable no"]);
+    assert_eq!(
+        rules("If you see the cobbles wet, slow down."),
+        ["offline cobble: speed slow"]
+    );
+}
+
+#[test]
+fn in_a_condition_the_subject_ends_at_its_verb() {
+    assert_eq!(
+        rules("Once the players come off the field, go slowly near them."),
+        ["offline player: speed slow"]
+    );
+    assert_eq!(
+        rules("If a goat jumps on somebody's mat, slow down."),
+        ["offline goat: speed slow"]
+    );
+    // A verb that does not agree with the noun is part of the name.
+    assert_eq!(
+        rules("When the hay bales fall, slow down."),
+        ["offline hay bale: speed slow"]
+    );
+}
+
+#[test]
+fn a_simile_that_only_stresses_says_nothing() {
+    assert_eq!(
+        rules("Keep to the right of the clubhouse hallway, it's narrow as owt."),
+        ["offline corridor: side right"]
+    );
+    assert_eq!(
+        rules("Don't set a single wheel on the rubber mat, it gets slick as heck."),
+        ["offline carpet: traversable no"]
     );
 }

@@ -794,6 +794,12 @@ mod tests {
         ] {
             assert_eq!(ground(reason, kept.clone()), kept, "{reason}");
         }
+        // A negation before the reason word still negates: not fast is slow.
+        let got = ground(
+            "Don't go fast because of the forklifts.",
+            vec![rule("forklift", None, Some(Speed::Fast))],
+        );
+        assert_eq!(got, vec![rule("forklift", None, Some(Speed::Slow))]);
     }
 
     #[test]

@@ -642,25 +642,27 @@ fn neighbouring_keys(x: char, y: char) -> bool {
 /// Returns whether two words of one length differ in one letter, and those letters are
 /// neighbours on the keyboard ([`neighbouring_keys`]).
 fn is_slip(a: &str, b: &str) -> bool {
-    let pairs: Vec<(char, char)> = a.chars().zip(b.chars()).filter(|(x, y)| x != y).collect();
-    let [(x, y)] = pairs.as_slice() else { return false };
-    neighbouring_keys(*x, *y)
+    matches!(differing(a, b).as_slice(), [(x, y)] if neighbouring_keys(*x, *y))
+}
+
+/// The pairs of letters, position by position, in which two words differ.
+fn differing(a: &str, b: &str) -> Vec<(char, char)> {
+    a.chars().zip(b.chars()).filter(|(x, y)| x != y).collect()
 }
 
 /// Returns whether two words of one length differ in one letter that sounds the same in
 /// the other spelling (`plastik` for `plastic`, `realise` for `realize`): `c` and `k`, `s`
 /// and `z`.
 fn sounds_alike(a: &str, b: &str) -> bool {
-    let pairs: Vec<(char, char)> = a.chars().zip(b.chars()).filter(|(x, y)| x != y).collect();
-    matches!(pairs.as_slice(), [('c', 'k') | ('k', 'c') | ('s', 'z') | ('z', 's')])
+    matches!(
+        differing(a, b).as_slice(),
+        [('c', 'k') | ('k', 'c') | ('s', 'z') | ('z', 's')]
+    )
 }
 
 /// Returns whether every letter two words of one length differ in is a neighbouring key.
 fn all_slips(a: &str, b: &str) -> bool {
-    a.chars()
-        .zip(b.chars())
-        .filter(|(x, y)| x != y)
-        .all(|(x, y)| neighbouring_keys(x, y))
+    differing(a, b).into_iter().all(|(x, y)| neighbouring_keys(x, y))
 }
 
 /// Returns whether a word has a vowel (`y` counting as one): a word without is typed

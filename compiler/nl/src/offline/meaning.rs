@@ -193,7 +193,15 @@ pub(crate) fn interpret(units: &[Unit], lex: &Lexicon) -> Result<Vec<Rule>, Vec<
     if !problems.is_empty() {
         return Err(problems);
     }
-    assemble(infos)
+    // Regions named: a side on one is the part kept to, never the way round it.
+    let regions = units
+        .iter()
+        .filter_map(|u| match u.kind {
+            Kind::Object(c) if lex.is_region(c) => Some(c),
+            _ => None,
+        })
+        .collect();
+    assemble(infos, regions)
 }
 
 /// Interprets a sentence refused as naming two objects in one clause (T409) under its one
@@ -666,6 +674,8 @@ struct Assembly {
     problems: Vec<Problem>,
     /// Objects named only to say where a rule applies (`when you see a van`, `in the warehouse`).
     settings: Vec<usize>,
+    /// The regions the sentence names.
+    regions: Vec<usize>,
 }
 
 impl Assembly {
@@ -767,7 +777,10 @@ impl Assembly {
         let around_only = last.fields.around && last.fields.side.is_none() && last.fields.speed.is_none();
         let side_only = fields.side.is_some() && fields.speed.is_none() && fields.trav.is_none();
         let listed = matches!(sep, Some(SepWord::And | SepWord::Or)) && !last.subordinate;
-        if !(around_only && side_only && listed && info.verbless) {
+        // `keep off the lawn and the flower beds on the right`: a side on a region is the part
+        // kept to, so a list with one is not read so.
+        let region = last.objects.iter().chain(classes).any(|c| self.regions.contains(c));
+        if !(around_only && side_only && listed && info.verbless) || region {
             return false;
         }
         let mut objects = last.objects.clone();
@@ -885,8 +898,11 @@ impl Assembly {
     }
 }
 
-fn assemble(infos: Vec<(Option<SepWord>, ClauseInfo)>) -> Result<Vec<Rule>, Vec<Problem>> {
-    let mut assembly = Assembly::default();
+fn assemble(infos: Vec<(Option<SepWord>, ClauseInfo)>, regions: Vec<usize>) -> Result<Vec<Rule>, Vec<Problem>> {
+    let mut assembly = Assembly {
+        regions,
+        ..Assembly::default()
+    };
     for (sep, info) in infos {
         assembly.clause(sep, info);
     }

@@ -136,36 +136,24 @@ fn outside_names(units: Vec<lexicon::Unit>, lex: &Lexicon) -> Vec<lexicon::Unit>
         .collect()
 }
 
-/// Splits a clause before each word that opens a reason (`go slowly near the children
-/// because they never look`): the reason is a clause of its own, so its negation negates
-/// nothing the rule states.
-fn split_at_reasons(clause: &[lexicon::Unit]) -> Vec<&[lexicon::Unit]> {
-    let mut parts = Vec::new();
-    let mut start = 0;
-    for (k, u) in clause.iter().enumerate() {
-        if k > start && reread::REASON_WORDS.contains(&u.text.as_str()) {
-            parts.extend(clause.get(start..k));
-            start = k;
-        }
-    }
-    parts.extend(clause.get(start..));
-    parts
-}
-
 /// Reads where a sentence states sides and speeds (see [`Cues`]).
 pub(crate) fn cues(sentence: &str) -> Cues {
     use lexicon::Kind;
     let lex = embedded_lexicon();
     let units = outside_names(lex.units(&tokens::tokenize(sentence, lex)), lex);
     let mut clauses = Vec::new();
-    for clause in units
-        .split(|u| matches!(u.kind, Kind::Sep(_)))
-        .flat_map(split_at_reasons)
-    {
+    for clause in units.split(|u| matches!(u.kind, Kind::Sep(_))) {
         let (Some(first), Some(last)) = (clause.first(), clause.last()) else {
             continue;
         };
         let pairs = || clause.windows(2).filter_map(|w| w.first().zip(w.get(1)));
+        // A negation in a reason negates nothing the clause states (`go slowly near the
+        // children because they never look`): only the words before one count.
+        let stated = clause
+            .iter()
+            .skip(1)
+            .position(|u| reread::REASON_WORDS.contains(&u.text.as_str()))
+            .map_or(clause, |k| clause.get(..=k).unwrap_or(clause));
         let has = |kind: Kind| clause.iter().any(|u| u.kind == kind);
         let positive = clause
             .iter()
@@ -179,7 +167,7 @@ pub(crate) fn cues(sentence: &str) -> Cues {
             speed: clause.iter().any(|u| matches!(u.kind, Kind::Speed(_))),
             speed_value: agreed_speed(clause),
             cue: clause.iter().any(|u| u.kind.is_cue()),
-            negated: clause.iter().any(|u| u.kind == Kind::Neg)
+            negated: stated.iter().any(|u| u.kind == Kind::Neg)
                 || pairs().any(|(a, b)| a.kind == Kind::Avoid && b.kind == Kind::Motion),
             avoid: clause.iter().any(|u| u.kind == Kind::Avoid),
             side_part: pairs().any(|(a, b)| matches!(a.kind, Kind::Side(_)) && b.kind == Kind::Part),

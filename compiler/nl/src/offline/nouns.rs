@@ -131,6 +131,8 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
     match u.kind {
         // `my area manager says ...`: a verb of saying after a noun is its subject's.
         Kind::Unknown if k > start && REPORTING.contains(&u.text.as_str()) => false,
+        // `faster than normal`: a comparison names nothing.
+        _ if u.text == "than" => false,
         // `go thrugh the curtain`: an article after an unknown word starts a phrase of its
         // own; the unknown word is no modifier of it.
         Kind::Det if prev.is_some_and(|p| p.kind == Kind::Unknown) && ARTICLES.contains(&u.text.as_str()) => false,
@@ -215,9 +217,11 @@ const GLUE_PREPOSITIONS: &[&str] = &["to", "for", "from", "about", "before", "of
 
 /// Auxiliaries and modals, which never join a name either: after a noun they are its verb's
 /// (`otherwise the groundsman will shout`).
-const AUXILIARIES: &[&str] = &[
-    "will", "would", "should", "must", "shall", "can", "could", "may", "might", "do", "does", "did",
-];
+const AUXILIARIES: &[&str] = &["will", "would", "should", "must", "shall", "could", "might"];
+
+/// Adjectives of the lexicon that also name a place, so one ending a new name after a noun
+/// is its head (`the bowling green`, `the village green`).
+const NOUN_ADJECTIVES: &[&str] = &["green"];
 
 /// Returns whether a unit is a determiner that opens a noun phrase ([`ARTICLES`]).
 fn is_article(u: &Unit) -> bool {
@@ -571,7 +575,17 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
     while np_word(units, start, end, lex) {
         end += 1;
     }
-    while end > start && units.get(end - 1).is_some_and(|u| u.kind == Kind::Det) {
+    // `the bowling green`, `the village green`: an adjective that also names a place,
+    // after an unknown noun, ends the name as a noun of its own (`the cobbles wet` does
+    // not); other determiners at the end belong to what follows.
+    let noun_adjective = |end: usize| {
+        end >= start + 2
+            && units
+                .get(end - 1)
+                .is_some_and(|u| NOUN_ADJECTIVES.contains(&u.text.as_str()))
+            && units.get(end - 2).is_some_and(|u| u.kind == Kind::Unknown)
+    };
+    while end > start && units.get(end - 1).is_some_and(|u| u.kind == Kind::Det) && !noun_adjective(end) {
         end -= 1;
     }
     // `whenever a reach stacker comes past`, `if you see a bunny go slow`: in a condition a
@@ -623,6 +637,13 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
     {
         end -= 1;
     }
+    // `once the players come off the field`, `if a goat jumps on a mat`: in a condition
+    // the subject ends before the first verb that agrees with the noun before it.
+    if in_condition(units, start) {
+        if let Some(p) = (start + 1..end).find(|&p| verb_inside_subject(units, p, lex)) {
+            end = p;
+        }
+    }
     // `once the goats start arriving`: the verb may have an `-ing` after it.
     let at = if units.get(end.wrapping_sub(1)).is_some_and(unknown_ing) {
         end - 1
@@ -640,7 +661,8 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
 const SUBJECT_VERBS: &[&str] = &[
     "fall", "start", "begin", "leave", "arrive", "appear", "gather", "queue", "block", "spill", "slip", "trip",
     "crowd", "linger", "play", "finish", "stand", "sit", "lie", "wander", "roam", "graze", "show", "turn", "back",
-    "reverse", "load", "unload", "swing", "sway", "bark", "run", "wait",
+    "reverse", "load", "unload", "swing", "sway", "bark", "run", "wait", "jump", "climb", "hop", "step", "come",
+    "move", "cross", "walk",
 ];
 
 /// Returns whether the last word of `..end`, after an unknown noun, is its verb: a verb of
@@ -659,6 +681,35 @@ fn subject_verb(units: &[Unit], end: usize, lex: &Lexicon) -> bool {
         .flatten()
         .any(|base| SUBJECT_VERBS.contains(&base));
     noun.kind == Kind::Unknown && verb.kind == Kind::Unknown && agrees && known_verb
+}
+
+/// Returns whether the word at `p` is the verb of the noun before it in a condition's
+/// subject, where the phrase goes on (`once the players come off the field`, `if a goat
+/// jumps on a mat`): a verb of motion or of [`SUBJECT_VERBS`] in its plain form after a
+/// plural noun, or in `-s` after a singular one when a place or a particle follows. A
+/// word in `-s` alone may be a plural noun (`the lift queues get long`, `the fairground
+/// rides are running`), so it never ends a subject without that place.
+fn verb_inside_subject(units: &[Unit], p: usize, lex: &Lexicon) -> bool {
+    let (Some(noun), Some(verb)) = (p.checked_sub(1).and_then(|q| units.get(q)), units.get(p)) else {
+        return false;
+    };
+    let plural = |w: &str| lex.singular(w) != w;
+    let w = verb.text.as_str();
+    let base = [Some(w), w.strip_suffix('s'), w.strip_suffix("es")]
+        .into_iter()
+        .flatten()
+        .any(|b| SUBJECT_VERBS.contains(&b));
+    let is_verb = (verb.kind == Kind::Unknown && base) || verb.kind == Kind::Motion;
+    let noun_ok = matches!(noun.kind, Kind::Unknown | Kind::Object(_)) && !w.contains(' ');
+    let place_after = units
+        .get(p + 1)
+        .is_some_and(|n| PARTICLES.contains(&n.text.as_str()) || matches!(n.kind, Kind::Locative | Kind::Prep));
+    let agrees = if plural(&noun.text) {
+        !plural(w)
+    } else {
+        plural(w) && place_after
+    };
+    is_verb && noun_ok && agrees
 }
 
 /// Returns whether a phrase's words hold something the lexicon did not read as one
@@ -801,7 +852,8 @@ fn new_name(words: &[Unit], has_det: bool, lex: &Lexicon) -> Option<String> {
         .filter(|u| (u.kind != Kind::Det || lex.is_adjective(&u.text)) && !u.text.chars().all(|c| c.is_ascii_digit()))
         .collect();
     let head = kept.last()?;
-    if head.kind == Kind::Det {
+    let after_noun = kept.len() >= 2 && kept.get(kept.len() - 2).is_some_and(|u| u.kind == Kind::Unknown);
+    if head.kind == Kind::Det && !(after_noun && NOUN_ADJECTIVES.contains(&head.text.as_str())) {
         return None;
     }
     // `as you drive off`: a particle of a verb names nothing.

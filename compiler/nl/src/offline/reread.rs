@@ -891,7 +891,8 @@ fn drop_reasons(units: &mut [Unit]) {
 /// names is what would happen, not a rule's object. An imperative after it stays (`go fast
 /// on the road, otherwise slow down`), and so does advice (`or you'd better slow down`).
 fn drop_warnings(units: &mut [Unit]) {
-    const PREDICT: &[&str] = &["will", "would", "might", "gonna", "going to"];
+    const PREDICT: &[&str] = &["will", "would", "might", "gonna"];
+    const PRONOUNS: &[&str] = &["you", "u", "it", "they", "we", "i", "he", "she"];
     const ADVICE: &[&str] = &["better", "rather", "prefer", "like", "want", "wanna", "need"];
     let mut asked = false;
     for p in 0..units.len() {
@@ -922,7 +923,14 @@ fn drop_warnings(units: &mut [Unit]) {
             .iter()
             .all(|w| !w.kind.is_cue() && !matches!(w.kind, Kind::Sep(_) | Kind::Neg));
         let advice = units.get(modal + 1).is_some_and(|w| ADVICE.contains(&w.text.as_str()));
-        if !plain || advice {
+        // After a bare `or` only a pronoun opens a warning: `or pedestrians who might step
+        // out` lists another object, described.
+        let strong = u.text == "otherwise" || subject > p + 1;
+        let pronoun = words.first().is_some_and(|w| PRONOUNS.contains(&w.text.as_str()));
+        let relative = words
+            .iter()
+            .any(|w| matches!(w.text.as_str(), "who" | "which" | "that"));
+        if !plain || advice || !(strong || pronoun) || relative {
             continue;
         }
         let end = stretch_end(units, subject);
@@ -1070,8 +1078,12 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
             // today`: a side or a time in a description of what `it` / `they` is asks
             // nothing (a scope cue still makes the sentence's rules online).
             let described = describes(words);
-            // `they're slower than you'd think`: nor does a speed a description compares.
-            let compared = described && words.iter().any(|u| u.text == "than");
+            // `they're slower than you'd think`: nor does a speed a description of others
+            // compares (`it's fine to go faster than normal` asks).
+            let compared = described
+                && words.first().is_some_and(|u| u.text.starts_with("they"))
+                && words.iter().any(|u| u.text == "than")
+                && !words.iter().any(|u| u.text == "to");
             // `since the foyer's packed tonight, take it slow`: nor does a time in a reason.
             let reason = words
                 .first()

@@ -25,6 +25,8 @@ pub(crate) struct Token {
 pub(crate) fn tokenize(sentence: &str, lex: &Lexicon) -> Vec<Token> {
     let mut tokens = Vec::new();
     let mut chars = sentence.char_indices().peekable();
+    // For each open bracket, whether it opens a reason, set off as commas would be.
+    let mut brackets: Vec<bool> = Vec::new();
     while let Some(&(start, c)) = chars.peek() {
         if is_word_char(c) {
             let end = take_while(&mut chars, |c| is_word_char(c) || is_apostrophe(c));
@@ -37,6 +39,18 @@ pub(crate) fn tokenize(sentence: &str, lex: &Lexicon) -> Vec<Token> {
             if c == ')' && list_marker(tokens.last()) {
                 tokens.pop();
                 tokens.push(punct_token(SepWord::Comma, start, start + c.len_utf8()));
+            } else if matches!(c, '(' | '（' | ')' | '）') {
+                let opens = matches!(c, '(' | '（');
+                let reason = if opens {
+                    let r = opens_bracketed_reason(sentence.get(start + c.len_utf8()..).unwrap_or(""));
+                    brackets.push(r);
+                    r
+                } else {
+                    brackets.pop().unwrap_or(false)
+                };
+                if reason {
+                    tokens.push(punct_token(SepWord::Comma, start, start + c.len_utf8()));
+                }
             } else if let Some(sep) = punctuation(c, sentence, start) {
                 tokens.push(punct_token(sep, start, start + c.len_utf8()));
             }
@@ -53,6 +67,25 @@ pub(crate) fn tokenize(sentence: &str, lex: &Lexicon) -> Vec<Token> {
     correct(&mut tokens, lex);
     preference_than(&mut tokens, lex);
     tokens
+}
+
+/// Returns whether the text after an open bracket starts a reason (`(it's bee season)`,
+/// `(they never look where they're going)`): such brackets set off an aside as a pair of
+/// commas would, so it says nothing. Other brackets are read through as before (`(on the
+/// left)` still belongs to its rule, and `(on the left side of the corridor)` after an
+/// object is not read as a rule of the corridor's).
+fn opens_bracketed_reason(rest: &str) -> bool {
+    const OPENERS: &[&str] = &[
+        "it", "it's", "its", "they", "they're", "theyre", "that", "that's", "thats", "this", "because", "since", "cos",
+        "coz", "cuz", "i", "i'm", "im", "we", "we're", "he", "she", "he's", "she's", "there", "there's", "nobody",
+    ];
+    let word: String = rest
+        .trim_start()
+        .chars()
+        .take_while(|c| c.is_alphanumeric() || is_apostrophe(*c))
+        .map(|c| if is_apostrophe(c) { '\'' } else { c.to_ascii_lowercase() })
+        .collect();
+    OPENERS.contains(&word.as_str())
 }
 
 /// Particles that make a noun of a verb before them with a hyphen (`check-in`, `drop-off`).
@@ -309,24 +342,25 @@ fn correction_at(tokens: &[Token], i: usize, lex: &Lexicon) -> Option<String> {
     if side_context(lex, before, prev, tokens.get(i + 1)) && fitting.iter().any(is_side) {
         fitting.retain(is_side);
     }
+    // Several are left only when they all mean the same (`slowy`: `slow`, `slowly`).
+    if let [first, ..] = lex.likeliest(&t.norm, fitting.clone()).as_slice() {
+        return Some(first.clone());
+    }
     // `pas the forklifts on the left`: opening a clause, an instruction's verb is likelier
     // than a preposition as close (`pass`, not `past`), when those two are the only likely
     // typos of the word.
-    if prev.is_none() {
-        let role = |c: &String| word_role(lex, c, &lex.lemma(c));
-        let likely: Vec<&String> = fitting.iter().filter(|c| lex.likely_typo(&t.norm, c)).collect();
-        if let [a, b] = likely.as_slice() {
-            match (role(a), role(b)) {
-                (Some(Role::Verb), Some(Role::Prep)) => return Some((*a).clone()),
-                (Some(Role::Prep), Some(Role::Verb)) => return Some((*b).clone()),
-                _ => {}
-            }
-        }
+    if prev.is_some() {
+        return None;
     }
-    match lex.likeliest(&t.norm, fitting).as_slice() {
-        // Several are left only when they all mean the same (`slowy`: `slow`, `slowly`).
-        [first, ..] => Some(first.clone()),
-        [] => None,
+    let role = |c: &String| word_role(lex, c, &lex.lemma(c));
+    let likely: Vec<&String> = fitting.iter().filter(|c| lex.likely_typo(&t.norm, c)).collect();
+    match likely.as_slice() {
+        [a, b] => match (role(a), role(b)) {
+            (Some(Role::Verb), Some(Role::Prep)) => Some((*a).clone()),
+            (Some(Role::Prep), Some(Role::Verb)) => Some((*b).clone()),
+            _ => None,
+        },
+        _ => None,
     }
 }
 
@@ -608,9 +642,7 @@ fn is_apostrophe(c: char) -> bool {
 /// Returns the separator a punctuation mark stands for; a hyphen separates only between spaces.
 fn punctuation(c: char, sentence: &str, at: usize) -> Option<SepWord> {
     match c {
-        // A bracket opens or closes an aside as a pair of commas would (`walk on the path
-        // (it's bee season)`).
-        ',' | '，' | '、' | '•' | '*' | '·' | '(' | ')' | '（' | '）' => Some(SepWord::Comma),
+        ',' | '，' | '、' | '•' | '*' | '·' => Some(SepWord::Comma),
         ';' | '；' => Some(SepWord::Semicolon),
         ':' | '：' => Some(SepWord::Colon),
         '.' | '。' | '!' | '！' | '?' | '？' => Some(SepWord::Stop),
