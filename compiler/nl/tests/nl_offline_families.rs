@@ -2325,3 +2325,20 @@ fn a_simile_that_only_stresses_says_nothing() {
         ["offline carpet: traversable no"]
     );
 }
+
+#[test]
+fn a_word_before_a_copula_in_a_condition_is_the_subject_not_its_verb() {
+    assert_eq!(
+        rules("When the lift queue is long, slow down."),
+        ["offline lift queue: speed slow"]
+    );
+    assert_eq!(
+        rules("If the fairground rides are running, slow down."),
+        ["offline fairground ride: speed slow"]
+    );
+    // Before a place it is still the verb.
+    assert_eq!(
+        rules("Whenever a reach stacker comes past, slow down."),
+        ["offline reach stacker: speed slow"]
+    );
+}

@@ -593,7 +593,15 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
     // Right after an article it is a noun (`when you pass the queue`).
     let verb = |u: &Unit| matches!(u.kind, Kind::Motion | Kind::Goal | Kind::Unsupported);
     let after_article = |end: usize| units.get(end.wrapping_sub(2)).is_some_and(is_article);
-    while end > start + 1 && in_condition(units, start) && units.get(end - 1).is_some_and(verb) && !after_article(end) {
+    // Right before a copula it is the subject's head (`when the lift queue is long`, `if the
+    // fairground rides are running`), not its verb.
+    let before_copula = |end: usize| units.get(end).is_some_and(|u| u.kind == Kind::Copula);
+    while end > start + 1
+        && in_condition(units, start)
+        && units.get(end - 1).is_some_and(verb)
+        && !after_article(end)
+        && !before_copula(end)
+    {
         end -= 1;
     }
     // `when you see a golfer lining up a putt`: in a condition an unknown word in `-ing`
