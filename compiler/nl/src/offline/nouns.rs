@@ -223,6 +223,11 @@ const AUXILIARIES: &[&str] = &["will", "would", "should", "must", "shall", "coul
 /// is its head (`the bowling green`, `the village green`).
 const NOUN_ADJECTIVES: &[&str] = &["green"];
 
+/// Returns whether an adjective after an unknown noun is the head of their name ([`NOUN_ADJECTIVES`]).
+fn names_with_adjective(noun: &Unit, adjective: &Unit) -> bool {
+    noun.kind == Kind::Unknown && NOUN_ADJECTIVES.contains(&adjective.text.as_str())
+}
+
 /// Returns whether a unit is a determiner that opens a noun phrase ([`ARTICLES`]).
 fn is_article(u: &Unit) -> bool {
     u.kind == Kind::Det && ARTICLES.contains(&u.text.as_str())
@@ -581,9 +586,9 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
     let noun_adjective = |end: usize| {
         end >= start + 2
             && units
-                .get(end - 1)
-                .is_some_and(|u| NOUN_ADJECTIVES.contains(&u.text.as_str()))
-            && units.get(end - 2).is_some_and(|u| u.kind == Kind::Unknown)
+                .get(end - 2)
+                .zip(units.get(end - 1))
+                .is_some_and(|(noun, adjective)| names_with_adjective(noun, adjective))
     };
     while end > start && units.get(end - 1).is_some_and(|u| u.kind == Kind::Det) && !noun_adjective(end) {
         end -= 1;
@@ -683,12 +688,15 @@ fn subject_verb(units: &[Unit], end: usize, lex: &Lexicon) -> bool {
     // A plural by the lexicon's own rule (its singular differs); a verb in `-s` reads so too.
     let plural = |w: &str| lex.singular(w) != w;
     let agrees = plural(&verb.text) != plural(&noun.text);
-    let w = verb.text.as_str();
-    let known_verb = [Some(w), w.strip_suffix('s'), w.strip_suffix("es")]
+    noun.kind == Kind::Unknown && verb.kind == Kind::Unknown && agrees && is_subject_verb(&verb.text)
+}
+
+/// Returns whether a word is a verb of [`SUBJECT_VERBS`] in its plain form or in `-s`.
+fn is_subject_verb(w: &str) -> bool {
+    [Some(w), w.strip_suffix('s'), w.strip_suffix("es")]
         .into_iter()
         .flatten()
-        .any(|base| SUBJECT_VERBS.contains(&base));
-    noun.kind == Kind::Unknown && verb.kind == Kind::Unknown && agrees && known_verb
+        .any(|base| SUBJECT_VERBS.contains(&base))
 }
 
 /// Returns whether the word at `p` is the verb of the noun before it in a condition's
@@ -703,11 +711,7 @@ fn verb_inside_subject(units: &[Unit], p: usize, lex: &Lexicon) -> bool {
     };
     let plural = |w: &str| lex.singular(w) != w;
     let w = verb.text.as_str();
-    let base = [Some(w), w.strip_suffix('s'), w.strip_suffix("es")]
-        .into_iter()
-        .flatten()
-        .any(|b| SUBJECT_VERBS.contains(&b));
-    let is_verb = (verb.kind == Kind::Unknown && base) || verb.kind == Kind::Motion;
+    let is_verb = (verb.kind == Kind::Unknown && is_subject_verb(w)) || verb.kind == Kind::Motion;
     let noun_ok = matches!(noun.kind, Kind::Unknown | Kind::Object(_)) && !w.contains(' ');
     let place_after = units
         .get(p + 1)
@@ -860,8 +864,8 @@ fn new_name(words: &[Unit], has_det: bool, lex: &Lexicon) -> Option<String> {
         .filter(|u| (u.kind != Kind::Det || lex.is_adjective(&u.text)) && !u.text.chars().all(|c| c.is_ascii_digit()))
         .collect();
     let head = kept.last()?;
-    let after_noun = kept.len() >= 2 && kept.get(kept.len() - 2).is_some_and(|u| u.kind == Kind::Unknown);
-    if head.kind == Kind::Det && !(after_noun && NOUN_ADJECTIVES.contains(&head.text.as_str())) {
+    let noun_before = kept.len().checked_sub(2).and_then(|k| kept.get(k));
+    if head.kind == Kind::Det && !noun_before.is_some_and(|noun| names_with_adjective(noun, head)) {
         return None;
     }
     // `as you drive off`: a particle of a verb names nothing.
