@@ -2342,3 +2342,42 @@ fn a_word_before_a_copula_in_a_condition_is_the_subject_not_its_verb() {
         ["offline reach stacker: speed slow"]
     );
 }
+
+#[test]
+fn what_others_do_after_a_rule_asks_nothing() {
+    // A named subject and a verb that agrees with it say what others do.
+    assert_eq!(
+        rules("Keep right on the lane, the cars go fast here."),
+        ["offline road: side right"]
+    );
+    assert_eq!(
+        rules("Keep left on the path, the cyclists pass on the right."),
+        ["offline sidewalk: side left"]
+    );
+    assert_eq!(
+        rules("Go slow near the pond, the ducks cross here."),
+        ["offline water: speed slow"]
+    );
+    assert_eq!(
+        rules("Pass the tractor on the left, the farmer drives slowly."),
+        ["offline tractor: side left"]
+    );
+    assert_eq!(
+        rules("Slow down on the path, the cyclist passes on the left."),
+        ["offline sidewalk: speed slow"]
+    );
+    // A list after a rule has no verb, so it still asks.
+    assert_eq!(
+        rules("Pass the cars on the left, the bikes on the right."),
+        ["offline car: side left", "offline cyclist: side right"]
+    );
+    // The plain verb after a singular (or `-s` after a plural) does not agree: no subject.
+    assert_eq!(
+        rules("Go slow on the road, the cyclists slowly."),
+        ["offline road: speed slow", "offline cyclist: speed slow"]
+    );
+    assert_eq!(
+        rules("Slow down by the petting pen, the kids touch everything."),
+        ["offline petting pen: speed slow"]
+    );
+}

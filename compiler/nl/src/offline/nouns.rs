@@ -651,8 +651,10 @@ fn extent(units: &[Unit], start: usize, lex: &Lexicon) -> usize {
         end -= 1;
     }
     // `once the players come off the field`, `if a goat jumps on a mat`: in a condition
-    // the subject ends before the first verb that agrees with the noun before it.
-    if in_condition(units, start) {
+    // the subject ends before the first verb that agrees with the noun before it. So does
+    // the subject of what others do, after a rule (`pass the tractor on the left, the
+    // farmer drives slowly`).
+    if in_condition(units, start) || opens_description(units, start) {
         if let Some(p) = (start + 1..end).find(|&p| verb_inside_subject(units, p, lex)) {
             end = p;
         }
@@ -711,11 +713,11 @@ fn verb_inside_subject(units: &[Unit], p: usize, lex: &Lexicon) -> bool {
     };
     let plural = |w: &str| lex.singular(w) != w;
     let w = verb.text.as_str();
-    let is_verb = (verb.kind == Kind::Unknown && is_subject_verb(w)) || verb.kind == Kind::Motion;
+    let is_verb = (verb.kind == Kind::Unknown && is_subject_verb(w)) || matches!(verb.kind, Kind::Motion | Kind::Use);
     let noun_ok = matches!(noun.kind, Kind::Unknown | Kind::Object(_)) && !w.contains(' ');
-    let place_after = units
-        .get(p + 1)
-        .is_some_and(|n| PARTICLES.contains(&n.text.as_str()) || matches!(n.kind, Kind::Locative | Kind::Prep));
+    let place_after = units.get(p + 1).is_some_and(|n| {
+        PARTICLES.contains(&n.text.as_str()) || matches!(n.kind, Kind::Locative | Kind::Prep | Kind::Speed(_))
+    });
     let agrees = if plural(&noun.text) {
         !plural(w)
     } else {
@@ -842,6 +844,21 @@ fn compound_verb(words: &[Unit], units: &[Unit], start: usize, end: usize, lex: 
 /// Returns whether a unit is a number (`3`).
 fn is_number(u: &Unit) -> bool {
     !u.text.is_empty() && u.text.chars().all(|c| c.is_ascii_digit())
+}
+
+/// Returns whether the phrase at `start` opens a stretch (after its articles) that
+/// follows a rule, where a subject says what others do (`keep left, the cyclists pass
+/// on the right`).
+fn opens_description(units: &[Unit], start: usize) -> bool {
+    let mut k = start;
+    while k > 0 && units.get(k - 1).is_some_and(|u| u.kind == Kind::Det) {
+        k -= 1;
+    }
+    let after_sep = k
+        .checked_sub(1)
+        .and_then(|q| units.get(q))
+        .is_some_and(|u| matches!(u.kind, Kind::Sep(_)));
+    after_sep && units.get(..k).is_some_and(|b| b.iter().any(|u| u.kind.is_cue()))
 }
 
 /// Returns whether position `at` is inside a condition (`when ...` up to the next separator).

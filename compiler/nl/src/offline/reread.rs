@@ -34,7 +34,7 @@ pub(super) fn refine(units: &[Unit], lex: &Lexicon) -> Vec<Unit> {
     drop_discourse_opener(&mut out);
     drop_preamble(&mut out, lex);
     drop_warnings(&mut out);
-    drop_reasons(&mut out);
+    drop_reasons(&mut out, lex);
     drop_asides(&mut out);
     drop_address(&mut out);
     drop_opening_address(&mut out, lex);
@@ -871,10 +871,10 @@ fn asks(kind: Kind) -> bool {
 /// its subject (`it's quieter for the patients`); `they` points at objects, and
 /// so does `there` unless a rule with its own object came before (`stay on the footpath,
 /// there are kids around`; but `keep left, there are cyclists coming`).
-fn drop_reasons(units: &mut [Unit]) {
+fn drop_reasons(units: &mut [Unit], lex: &Lexicon) {
     let all = stretches(units);
     let reasons: Vec<&Stretch> = (0..all.len())
-        .filter(|&i| is_reason(units, &all, i))
+        .filter(|&i| is_reason(units, &all, i) || others_act(units, &all, i, lex))
         .filter_map(|i| all.get(i))
         .collect();
     for r in reasons {
@@ -1170,6 +1170,38 @@ fn others_move(words: &[Unit]) -> bool {
         .find(|u| u.kind != Kind::Glue)
         .is_some_and(|u| matches!(u.kind, Kind::Motion | Kind::Speed(_)));
     others && moving && !words.iter().any(|u| ROBOT.contains(&u.text.as_str()))
+}
+
+/// Returns whether stretch `i` says what others do, after a stretch with a rule (`slow
+/// down by the pen, the kids touch everything`; `keep left, the cyclists pass on the
+/// right`; `pass the tractor on the left, the farmer drives slowly`): it opens with a named
+/// subject (an article, then objects) and a verb that agrees with it in the present, a
+/// plural with the plain verb and a singular with its `-s` form. The robot is never named
+/// so, and an imperative has no subject, so nothing in it is asked of the robot.
+fn others_act(units: &[Unit], all: &[Stretch], i: usize, lex: &Lexicon) -> bool {
+    let Some(words) = all.get(i).and_then(|s| units.get(s.start..s.end)) else {
+        return false;
+    };
+    let after_rule = all.get(..i).unwrap_or(&[]).iter().any(|b| b.rules);
+    let article = words.first().is_some_and(|u| u.kind == Kind::Det);
+    let named = words
+        .iter()
+        .skip(1)
+        .take_while(|u| matches!(u.kind, Kind::Object(_)))
+        .count();
+    let (Some(noun), Some(verb)) = (words.get(named), words.get(named + 1)) else {
+        return false;
+    };
+    let verb_word = verb.text.split(' ').next().unwrap_or_default();
+    let is_verb = matches!(
+        verb.kind,
+        Kind::Motion | Kind::Use | Kind::Avoid | Kind::Approach | Kind::Trav(_)
+    );
+    let s_form = verb_word.ends_with('s') && !verb_word.ends_with("ss");
+    let plural = lex.singular(&noun.text) != noun.text;
+    let agrees = plural != s_form;
+    let robot = words.iter().any(|u| ROBOT.contains(&u.text.as_str()));
+    after_rule && article && named > 0 && is_verb && agrees && !robot
 }
 
 /// Returns whether stretch `i` gives a reason beside the sentence's rules.
