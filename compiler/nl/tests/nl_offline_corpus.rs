@@ -309,3 +309,8 @@ fn twenty_ninth_heldout_batch_accuracy_is_reported() {
 fn thirtieth_heldout_batch_accuracy_is_reported() {
     heldout_set(30, "thirtieth", 168);
 }
+
+#[test]
+fn thirty_first_heldout_batch_accuracy_is_reported() {
+    heldout_set(31, "thirty-first", 168);
+}
