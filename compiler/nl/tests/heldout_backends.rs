@@ -281,3 +281,8 @@ fn heldout_29_offline_llm_and_combined() {
 fn heldout_30_offline_llm_and_combined() {
     snapshot(30);
 }
+
+#[test]
+fn heldout_31_offline_llm_and_combined() {
+    snapshot(31);
+}
