@@ -18,7 +18,7 @@ phrases:
       right in the middle, right down the middle, slap bang in the middle]
   # Speed classes.
   speed:
-    slow: [slow, slowly, slower, slow down, go easier, go a bit easier, go a little easier, take it easier, slow up, ease off, ease up, decelerate, brake,
+    slow: [slow, slowly, slower, slow down, slow done, go easier, go a bit easier, go a little easier, take it easier, slow up, ease off, ease up, decelerate, brake,
       reduce, lower, cautiously, cautious, carefully, careful, gently, gingerly, crawl,
       creep, leisurely, unhurried, low speed, take it slow, take it easy, go easy,
       walking pace, walking speed, snail 's pace, decrease, cut speed, with care, gentle,
@@ -122,6 +122,7 @@ phrases:
     heaps of room, heaps of space, tons of room, tons of space, them room, steer well away from,
     steer away, stay well away, keep well away,
     it room, them space, it space, them plenty of space, it plenty of space,
+    her room, him room, her space, him space, her plenty of room, him plenty of room,
     keep well out of, keep right out of, stay right out of, keep well back, stay well back,
     a bit of room, a bit of space, a little room, a little space, given a wide berth,
     given a wide birth, given plenty of room, given plenty of space]
@@ -136,7 +137,8 @@ phrases:
   # `follow`: using a region, unsupported for anything else.
   follow: [follow]
   # Prepositions that put the robot on the object (`on`, `along`, `over`).
-  locative: ["on", onto, upon, over, across, along, in, into, inside, within, up, down, via]
+  locative: ["on", onto, upon, over, across, along, in, into, inside, within, up, down, via,
+    straight over, straight onto, straight along, straight into, straight up, straight down]
   # Getting close (`approach`); negated, it keeps the robot off.
   approach: [approach, go near, come near, get near, go close to, get close to,
     come close to, go closer to, get closer to, too close to, get too close to,
@@ -262,7 +264,7 @@ phrases:
     may, might, need, needs, has, had, got, gotta, ought, to, of, for, from, give, allow, about,
     before, please, kindly, pls, plz, always, also, just, only, too,
     as well, so, now, at all times, all the time, whenever possible,
-    if possible, where possible, when possible, really, proper, already, mister robot, mr robot, as owt, as hell, as heck, requested to, asked to, instructed to, obliged to, definitely, absolutely, strictly,
+    if possible, where possible, when possible, really, real, proper, already, mister robot, mr robot, as owt, as hell, as heck, requested to, asked to, instructed to, obliged to, definitely, absolutely, strictly,
     preferably, ideally, generally, usually, typically, in general, ok, okay, um, uh, hey,
     hi, hello, thanks, thank you, make sure, make sure to, be sure, be sure to, ensure,
     remember, remember to, try, try to, i want you to, i would like you to, would like,
@@ -322,7 +324,7 @@ phrases:
     nice job, well done, nice one, good work, great work, you are doing a great job,
     you are doing a good job, you are doing great, keep up the good work, ur a star, ur a legend,
     ur the best, on purpose, deliberately, intentionally, purposely, accordingly,
-    you will want to, you would want to, you will wanna, i would sooner you, i would sooner,
+    you will want to, you would want to, you will wanna, want to, wanna, i would sooner you, i would sooner,
     would sooner you, would sooner,
     brother, sister, boss, chief, sir, madam, maam, love, soldier, friend, darling, hun, hon, luv, sweetie, kuya,
     ey, la, sorry, bravo, would it hurt to, would it hurt you to, you are right to, ya right to,
@@ -675,6 +677,7 @@ dialect:
   inna: in the
   nuh: do not
   guh: go
+  goo: go
   tru: through
   weh: away
   tek: take

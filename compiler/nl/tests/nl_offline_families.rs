@@ -2381,3 +2381,124 @@ fn what_others_do_after_a_rule_asks_nothing() {
         ["offline petting pen: speed slow"]
     );
 }
+
+#[test]
+fn a_greeting_of_unknown_words_before_a_rule_with_its_own_object_says_nothing() {
+    assert_eq!(
+        rules("Kia ora! Keep to the left-hand side of the car park."),
+        ["offline parking lot: side left"]
+    );
+    assert_eq!(
+        rules("Bula vinaka, slow down near the kids."),
+        ["offline child: speed slow"]
+    );
+    // What follows names nothing of its own: the words are what it is about.
+    assert_eq!(rules("Loose gravel! Slow down."), ["offline gravel: speed slow"]);
+}
+
+#[test]
+fn an_unknown_possessor_is_part_of_the_determiner() {
+    assert_eq!(
+        rules("Give the goats' fence a wide berth, my lover."),
+        ["offline fence: traversable no"]
+    );
+    assert_eq!(
+        rules("If the keeper's trolley is in the corridor, pass it on the right."),
+        ["offline cart: side right"]
+    );
+    // A possessive before an unknown head still names a new object.
+    assert_eq!(
+        rules("Keep off the farmer's hay bales."),
+        ["offline hay bale: traversable no"]
+    );
+}
+
+#[test]
+fn centre_after_a_noun_that_is_no_region_names_a_building() {
+    refused("When you get to the visitor centre, go slowly.", "T405");
+    assert_eq!(
+        rules("Slow down near the leisure centre entrance."),
+        ["offline leisure centre entrance: speed slow"]
+    );
+    // After a region it is still the middle.
+    assert_eq!(rules("Keep to the road centre."), ["offline road: side middle"]);
+    assert_eq!(
+        rules("Stay in the centre of the corridor."),
+        ["offline corridor: side middle"]
+    );
+}
+
+#[test]
+fn what_the_writer_has_said_before_a_rule_says_nothing() {
+    assert_eq!(
+        rules("I've told you twice already, stay off my lawn!"),
+        ["offline grass: traversable no"]
+    );
+    assert_eq!(
+        rules("We told you before, keep right on the road."),
+        ["offline road: side right"]
+    );
+    // What is said to the robot after the verb is the rule.
+    assert_eq!(
+        rules("I told you to slow down near the kids."),
+        ["offline child: speed slow"]
+    );
+}
+
+#[test]
+fn dialect_and_real_word_slips_of_common_cues() {
+    assert_eq!(
+        rules("Goo past the lorries on the right, bab."),
+        ["offline truck: side right"]
+    );
+    assert_eq!(rules("slow done near the dogs"), ["offline dog: speed slow"]);
+    assert_eq!(
+        rules("You might maybe want to slow down near the forklifts."),
+        ["offline forklift: speed slow"]
+    );
+    assert_eq!(
+        rules("You can roll straight over the rubber mats."),
+        ["offline carpet: traversable yes"]
+    );
+    assert_eq!(
+        rules("If you meet a picker carrying baskets, give her room."),
+        ["offline pedestrian: traversable no"]
+    );
+}
+
+#[test]
+fn what_they_do_after_a_rule_is_a_reason() {
+    assert_eq!(
+        rules("Slow down near the display cases, they touch everything."),
+        ["offline display case: speed slow"]
+    );
+    assert_eq!(
+        rules("Go slow near the ducks, they cross here all day."),
+        ["offline dog: speed slow"]
+    );
+}
+
+#[test]
+fn a_topic_shares_no_values_as_a_listed_object_would() {
+    assert_eq!(
+        rules("Right, so the thing about the cellar, and I've said this before, is that you keep to the left of the fermenters."),
+        ["offline fermenter: side left"]
+    );
+    // A list after a clause still shares its values.
+    assert_eq!(
+        rules("Avoid the grass, the flower bed and the puddles."),
+        [
+            "offline grass: traversable no",
+            "offline flower bed: traversable no",
+            "offline puddle: traversable no"
+        ]
+    );
+}
+
+#[test]
+fn real_before_a_speed_only_stresses_it() {
+    assert_eq!(
+        rules("Go real slow past the kids, they touch everything."),
+        ["offline child: speed slow"]
+    );
+}

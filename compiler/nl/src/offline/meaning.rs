@@ -408,14 +408,23 @@ struct Cue {
 }
 
 /// Analyses one clause; `alone` says it is the whole sentence.
+/// Words before an object that make it a topic, not a listed object (`the thing about`).
+const TOPIC_WORDS: &[&str] = &["about", "regarding", "concerning"];
+
 fn analyse(clause: &Clause, alone: bool) -> Result<ClauseInfo, Problem> {
     let units = &clause.units;
     let mut info = ClauseInfo {
         objects: objects(units),
         // A condition (`when ...`) or a setting (`in the warehouse, ...`): where the rule applies.
+        // So is a topic (`the thing about the cellar, ... is that you keep left of the
+        // fermenters`): it says where, and shares no values as a listed object would.
         subordinate: units
             .first()
-            .is_some_and(|u| matches!(u.kind, Kind::Subordinator | Kind::Locative | Kind::Prep)),
+            .is_some_and(|u| matches!(u.kind, Kind::Subordinator | Kind::Locative | Kind::Prep))
+            || units
+                .iter()
+                .take_while(|u| !matches!(u.kind, Kind::Object(_)))
+                .any(|u| TOPIC_WORDS.contains(&u.text.as_str())),
         condition: units.first().is_some_and(|u| u.kind == Kind::Subordinator),
         topic: clause.topic,
         pronoun: units.iter().find(|u| u.kind == Kind::Pronoun).map(Word::of),

@@ -130,7 +130,8 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
     let after_modifier = prev.is_some_and(|p| matches!(p.kind, Kind::Det | Kind::Unknown));
     match u.kind {
         // `my area manager says ...`: a verb of saying after a noun is its subject's.
-        Kind::Unknown if k > start && REPORTING.contains(&u.text.as_str()) => false,
+        // Nor does one open a name (`I've told you twice`).
+        Kind::Unknown if REPORTING.contains(&u.text.as_str()) => false,
         // `faster than normal`: a comparison names nothing.
         _ if u.text == "than" => false,
         // `go thrugh the curtain`: an article after an unknown word starts a phrase of its
@@ -169,6 +170,17 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
                 && units
                     .get(k + 1)
                     .is_some_and(|n| matches!(n.kind, Kind::Unknown | Kind::Object(_)))
+        }
+        // `the visitor centre`, `the town centre`: `centre` after a noun that is no region
+        // (and before no `of`) names a building; after a region it is its middle (`the
+        // road centre`).
+        Kind::Side(_) if matches!(u.text.as_str(), "centre" | "center") && k > start => {
+            let noun = prev.is_some_and(|p| match p.kind {
+                Kind::Object(c) => !lex.is_region(c),
+                Kind::Unknown => true,
+                _ => false,
+            });
+            noun && units.get(k + 1).is_none_or(|n| n.text != "of")
         }
         // `the conveyor belts`: a plural of a speed word after an unknown modifier is a noun.
         Kind::Speed(_)
@@ -559,10 +571,11 @@ fn phrase_at(units: &[Unit], start: usize, lex: &Lexicon) -> Option<Phrase> {
         core = core.max(p + 1);
     }
     let words = segment.get(core..)?;
-    // `a cleaner's cart`: an object before a possessive is the possessor, not the object.
+    // `a cleaner's cart`, `the keeper's trolley`: an object (or a word the lexicon does not
+    // know) before a possessive is the possessor, not the object.
     let possessor = segment
         .get(..core)
-        .is_some_and(|before| before.iter().any(|u| matches!(u.kind, Kind::Object(_))));
+        .is_some_and(|before| before.iter().any(|u| matches!(u.kind, Kind::Object(_) | Kind::Unknown)));
     if words.is_empty() || !(needs_reading(words) || possessor) || !object_position(units, start, end, lex) {
         return None;
     }

@@ -345,16 +345,24 @@ fn drop_opening_address(units: &mut [Unit], lex: &Lexicon) {
         let new = matches!(u.kind, Kind::Unknown) || matches!(u.kind, Kind::Object(c) if c >= lex.class_count());
         (new || plural_address) && addresses(&u.text) && !u.text.contains(' ')
     });
+    // `Kia ora! Keep to the left of the car park`: a greeting of two words the parser does
+    // not know, before a comma or a full stop, when what follows names its own object.
+    let unknown = |u: &Unit| u.kind == Kind::Unknown && !u.text.contains(' ');
+    let greeting = units.get(..2).is_some_and(|g| g.iter().all(unknown))
+        && units
+            .get(2)
+            .is_some_and(|u| matches!(u.kind, Kind::Sep(SepWord::Comma | SepWord::Stop)));
+    let n = if greeting { 2 } else { 1 };
     let comma = units.get(1).is_some_and(|u| u.kind == Kind::Sep(SepWord::Comma));
-    let rest = units.get(2..).unwrap_or(&[]);
+    let rest = units.get(n + 1..).unwrap_or(&[]);
     let pronoun_first = super::nouns::pronoun_before_object(rest);
     let named = rest.iter().any(|u| matches!(u.kind, Kind::Object(_)));
     let own_object = named && !pronoun_first && rest.iter().any(|u| u.kind.is_cue());
     // `Tendai, keep it on your left`: an unknown singular word before a pronoun may be a
     // name or a topic (`nouns::topic` leaves it unknown), so the pronoun is left to ask.
     let asks = pronoun_first && (plural_address || units.first().is_some_and(|u| u.kind == Kind::Unknown));
-    if word && comma && (own_object || asks) {
-        if let Some(u) = units.first_mut() {
+    if (word && comma && (own_object || asks)) || (greeting && own_object) {
+        for u in units.iter_mut().take(n) {
             u.kind = Kind::Glue;
         }
     }
@@ -968,7 +976,27 @@ fn drop_reported(units: &mut [Unit]) {
                 Kind::Det | Kind::Object(_) | Kind::Unknown | Kind::Glue | Kind::Generic
             )
         });
-    let end = verb + 1 + usize::from(units.get(verb + 1).is_some_and(|u| u.text == "that"));
+    // `I've told you twice already, stay off my lawn`: what the writer has said before.
+    let writer = subject.first().is_some_and(|u| matches!(u.text.as_str(), "i" | "we"))
+        && subject
+            .iter()
+            .skip(1)
+            .all(|u| matches!(u.kind, Kind::Holder | Kind::Glue | Kind::Copula));
+    let mut end = verb + 1 + usize::from(units.get(verb + 1).is_some_and(|u| u.text == "that"));
+    // Words that only say to whom or how often it was said, up to a separator, go with it.
+    if writer {
+        let rest = units.get(end..).unwrap_or(&[]);
+        if let Some(sep) = rest.iter().position(|u| matches!(u.kind, Kind::Sep(_))) {
+            let said_to = rest.get(..sep).is_some_and(|w| {
+                w.iter()
+                    .all(|u| matches!(u.kind, Kind::Glue | Kind::Unknown | Kind::Pronoun))
+            });
+            if said_to {
+                end += sep;
+            }
+        }
+    }
+    let named = named || writer;
     let asks = units
         .get(end..)
         .is_some_and(|rest| rest.iter().any(|u| u.kind.is_cue()));
@@ -1157,9 +1185,9 @@ fn describes(words: &[Unit]) -> bool {
     pronoun && copula
 }
 
-/// Returns whether a stretch says how others move (`they come flying down from the top
-/// station`): `they`, `he` or `she`, then a verb of motion or speed, with no word for the
-/// robot.
+/// Returns whether a stretch says how others move or what they do (`they come flying down
+/// from the top station`, `they touch everything`): `they`, `he` or `she`, then a verb of
+/// [`others_verb`] or a speed, with no word for the robot.
 fn others_move(words: &[Unit]) -> bool {
     let others = words
         .first()
@@ -1168,8 +1196,17 @@ fn others_move(words: &[Unit]) -> bool {
         .iter()
         .skip(1)
         .find(|u| u.kind != Kind::Glue)
-        .is_some_and(|u| matches!(u.kind, Kind::Motion | Kind::Speed(_)));
+        .is_some_and(|u| others_verb(u.kind) || matches!(u.kind, Kind::Speed(_)));
     others && moving && !words.iter().any(|u| ROBOT.contains(&u.text.as_str()))
+}
+
+/// Returns whether a unit of this kind may be the verb of what others do (`they touch
+/// everything`, `the ducks cross here`, `the cars go fast`).
+fn others_verb(kind: Kind) -> bool {
+    matches!(
+        kind,
+        Kind::Motion | Kind::Use | Kind::Avoid | Kind::Approach | Kind::Trav(_)
+    )
 }
 
 /// Returns whether stretch `i` says what others do, after a stretch with a rule (`slow
@@ -1193,10 +1230,7 @@ fn others_act(units: &[Unit], all: &[Stretch], i: usize, lex: &Lexicon) -> bool 
         return false;
     };
     let verb_word = verb.text.split(' ').next().unwrap_or_default();
-    let is_verb = matches!(
-        verb.kind,
-        Kind::Motion | Kind::Use | Kind::Avoid | Kind::Approach | Kind::Trav(_)
-    );
+    let is_verb = others_verb(verb.kind);
     let s_form = verb_word.ends_with('s') && !verb_word.ends_with("ss");
     let plural = lex.singular(&noun.text) != noun.text;
     let agrees = plural != s_form;
