@@ -314,3 +314,8 @@ fn thirtieth_heldout_batch_accuracy_is_reported() {
 fn thirty_first_heldout_batch_accuracy_is_reported() {
     heldout_set(31, "thirty-first", 168);
 }
+
+#[test]
+fn thirty_second_heldout_batch_accuracy_is_reported() {
+    heldout_set(32, "thirty-second", 168);
+}
