@@ -286,3 +286,8 @@ fn heldout_30_offline_llm_and_combined() {
 fn heldout_31_offline_llm_and_combined() {
     snapshot(31);
 }
+
+#[test]
+fn heldout_32_offline_llm_and_combined() {
+    snapshot(32);
+}
