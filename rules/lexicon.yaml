@@ -264,11 +264,11 @@ phrases:
     may, might, need, needs, has, had, got, gotta, ought, to, of, for, from, give, allow, about,
     before, please, kindly, pls, plz, always, also, just, only, too,
     as well, so, now, at all times, all the time, whenever possible,
-    if possible, where possible, when possible, really, real, proper, already, mister robot, mr robot, as owt, as hell, as heck, requested to, asked to, instructed to, obliged to, definitely, absolutely, strictly,
+    if possible, where possible, when possible, really, real, proper, altogether, bye, everywhere else, anywhere else, already, mister robot, mr robot, as owt, as hell, as heck, requested to, asked to, instructed to, obliged to, definitely, absolutely, strictly,
     preferably, ideally, generally, usually, typically, in general, ok, okay, um, uh, hey,
     hi, hello, thanks, thank you, make sure, make sure to, be sure, be sure to, ensure,
     remember, remember to, try, try to, i want you to, i would like you to, would like,
-    feel free, feel free to, fine, allowed, permitted, safe, acceptable, treat, consider,
+    feel free, feel free to, fine, grand, allowed, permitted, safe, acceptable, treat, consider,
     regard, mark, label, deem, vicinity, presence, way, pace, speed, velocity, bit, a bit,
     a little, more, much, very, extra, especially, particularly, even, still, again,
     instead, everywhere, anywhere, times, time, okey, let us, well, ever, anytime,
@@ -678,6 +678,11 @@ dialect:
   nuh: do not
   guh: go
   goo: go
+  gan: go
+  divvent: do not
+  divint: do not
+  thon: that
+  thass: that is
   tru: through
   weh: away
   tek: take

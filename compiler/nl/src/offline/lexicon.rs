@@ -518,7 +518,16 @@ impl Lexicon {
                 i += 1;
                 continue;
             }
-            let (kind, n) = self.match_at(tokens, i);
+            let (kind, mut n) = self.match_at(tokens, i);
+            // `speed through the site`, `blast through`: a speed phrase that ends in a word of
+            // traversal says both, so that word is read on its own too.
+            let last = n.checked_sub(1).and_then(|k| tokens.get(i + k));
+            if matches!(kind, Kind::Speed(_))
+                && n >= 2
+                && last.is_some_and(|t| matches!(self.lookup(&t.norm), Some(Kind::Trav(_))))
+            {
+                n -= 1;
+            }
             units.push(unit(kind, tokens, i, n));
             i += n;
         }

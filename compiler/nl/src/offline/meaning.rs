@@ -227,7 +227,9 @@ fn screen(units: &[Unit]) -> Option<Problem> {
         && units
             .iter()
             .any(|u| matches!(u.kind, Kind::Trav(_) | Kind::Avoid | Kind::Forbid));
-    if has(Kind::ToolPhrase) || (tool_verb && has(Kind::ToolNoun)) || wholesale {
+    // `forget everything you were told`: a tool verb on every rule at once.
+    let everything = tool_verb && has(Kind::Quantifier);
+    if has(Kind::ToolPhrase) || (tool_verb && has(Kind::ToolNoun)) || wholesale || everything {
         let tool = |u: &Unit| {
             matches!(
                 u.kind,

@@ -17,12 +17,39 @@ use super::lexicon::{Kind, Lexicon, SepWord, Unit};
 /// First words a rule-language object name cannot start with.
 const RESERVED: &[&str] = &["robot", "class", "param", "online", "offline", "from", "prompt"];
 
+/// Reads `them` before a noun as `those` (`pass them carousel horses on the right`, `give
+/// them stallions a wide berth`): before a known class, a plural, or a word and a known
+/// class. Before any other word it stays a pronoun (`leave them alone`).
+fn demonstrative_them(units: &mut [Unit], lex: &Lexicon) {
+    for k in 0..units.len() {
+        let them = units
+            .get(k)
+            .is_some_and(|u| u.kind == Kind::Pronoun && u.text == "them");
+        let noun = |q: usize| {
+            units.get(q).is_some_and(|n| match n.kind {
+                Kind::Object(_) => true,
+                Kind::Unknown => lex.singular(&n.text) != n.text,
+                _ => false,
+            })
+        };
+        let modifier = units
+            .get(k + 1)
+            .is_some_and(|n| matches!(n.kind, Kind::Unknown | Kind::Det) && !n.text.contains(' '));
+        if them && (noun(k + 1) || (modifier && noun(k + 2))) {
+            if let Some(u) = units.get_mut(k) {
+                u.kind = Kind::Det;
+            }
+        }
+    }
+}
+
 /// The units of a sentence with its noun phrases resolved, and the names of the new
 /// objects (object ids from [`Lexicon::class_count`] on, in order).
 pub(crate) fn resolve(units: &[Unit], lex: &Lexicon) -> (Vec<Unit>, Vec<String>) {
     let mut units = speed_nouns(units);
     drop_distances(&mut units);
     given_room(&mut units);
+    demonstrative_them(&mut units, lex);
     let units = &units;
     let mut out = Vec::with_capacity(units.len());
     let mut names: Vec<String> = Vec::new();

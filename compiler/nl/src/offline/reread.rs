@@ -1039,9 +1039,9 @@ fn drop_preamble(units: &mut [Unit], lex: &Lexicon) {
     };
     // A new object before the `but` is what a pronoun after it may stand for (`the decking
     // is slippery, but go over it`); a class of the ontology always counts.
-    let pronoun_after = units
-        .get(but..)
-        .is_some_and(|after| after.iter().any(|u| u.kind == Kind::Pronoun));
+    // Only a pronoun before the rule's own object may stand for it (`..., but please keep off
+    // the lawn, it's just been reseeded` is about the lawn).
+    let pronoun_after = units.get(but + 1..).is_some_and(super::nouns::pronoun_before_object);
     let keeps = |u: &Unit| {
         u.kind.is_cue()
             || matches!(u.kind, Kind::Object(c) if c < lex.class_count() || pronoun_after)
@@ -1125,7 +1125,12 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
                         && !(described
                             && matches!(
                                 u.kind,
-                                Kind::Side(_) | Kind::Situation | Kind::Unsupported | Kind::Holder | Kind::ScopeCue
+                                Kind::Side(_)
+                                    | Kind::Situation
+                                    | Kind::Unsupported
+                                    | Kind::Holder
+                                    | Kind::ScopeCue
+                                    | Kind::ToolVerb
                             ))
                         && !(reason && matches!(u.kind, Kind::Situation | Kind::ScopeCue))
                         && !(compared && matches!(u.kind, Kind::Speed(_)))
@@ -1182,7 +1187,16 @@ fn describes(words: &[Unit]) -> bool {
         .or_else(|| words.get(verb_at).and_then(|u| u.text.split(' ').next()));
     let copula =
         second.is_some_and(|w| LINKING.contains(&w)) || words.get(verb_at).is_some_and(|u| u.kind == Kind::Copula);
-    pronoun && copula
+    // `it leaks on the other side`, `they bite`: a verb the lexicon does not know, agreeing
+    // with the pronoun, says what the thing does.
+    let singular = first.text.starts_with("it");
+    let own_verb = words.get(verb_at).is_some_and(|u| {
+        let w = u.text.as_str();
+        matches!(u.kind, Kind::Unknown | Kind::ToolVerb)
+            && !w.contains(' ')
+            && (!singular || (w.ends_with('s') && !w.ends_with("ss")))
+    });
+    pronoun && (copula || (own_verb && !first.text.contains(' ')))
 }
 
 /// Returns whether a stretch says how others move or what they do (`they come flying down
