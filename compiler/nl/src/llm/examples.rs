@@ -68,6 +68,7 @@ pub const BANK_FILES: &[(&str, &str)] = bank_files![
     "heldout-29.yaml",
     "heldout-30.yaml",
     "heldout-31.yaml",
+    "heldout-32.yaml",
     "dev-11.yaml",
     "dev-12.yaml",
     "dev-13.yaml",
