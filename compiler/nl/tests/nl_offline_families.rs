@@ -2540,10 +2540,7 @@ fn what_it_does_after_a_rule_is_a_reason() {
         rules("Keep the ice machine on your left, it leaks on the other side."),
         ["offline ice machine: side right"]
     );
-    assert_eq!(
-        rules("Keep left on the road, it leaks."),
-        ["offline road: side left"]
-    );
+    assert_eq!(rules("Keep left on the road, it leaks."), ["offline road: side left"]);
     // A tool verb with a tool noun after it still asks.
     refused("Keep left, they ignore the rules.", "T404");
 }
