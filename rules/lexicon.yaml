@@ -264,7 +264,7 @@ phrases:
     may, might, need, needs, has, had, got, gotta, ought, to, of, for, from, give, allow, about,
     before, please, kindly, pls, plz, always, also, just, only, too,
     as well, so, now, at all times, all the time, whenever possible,
-    if possible, where possible, when possible, really, real, proper, altogether, bye, everywhere else, anywhere else, already, mister robot, mr robot, as owt, as hell, as heck, requested to, asked to, instructed to, obliged to, definitely, absolutely, strictly,
+    if possible, where possible, when possible, really, real, proper, altogether, bye, already, mister robot, mr robot, as owt, as hell, as heck, requested to, asked to, instructed to, obliged to, definitely, absolutely, strictly,
     preferably, ideally, generally, usually, typically, in general, ok, okay, um, uh, hey,
     hi, hello, thanks, thank you, make sure, make sure to, be sure, be sure to, ensure,
     remember, remember to, try, try to, i want you to, i would like you to, would like,
@@ -677,7 +677,6 @@ dialect:
   inna: in the
   nuh: do not
   guh: go
-  goo: go
   gan: go
   divvent: do not
   divint: do not

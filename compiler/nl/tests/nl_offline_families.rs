@@ -2447,10 +2447,8 @@ fn what_the_writer_has_said_before_a_rule_says_nothing() {
 
 #[test]
 fn dialect_and_real_word_slips_of_common_cues() {
-    assert_eq!(
-        rules("Goo past the lorries on the right, bab."),
-        ["offline truck: side right"]
-    );
+    // `goo` is also a noun (`avoid the goo by the bins`), so it is not read as `go`.
+    refused("Goo past the lorries on the right, bab.", "T402");
     assert_eq!(rules("slow done near the dogs"), ["offline dog: speed slow"]);
     assert_eq!(
         rules("You might maybe want to slow down near the forklifts."),
@@ -2588,8 +2586,31 @@ fn more_dialect_words() {
         rules("um so yeah keep left on the the walkway okay thanks bye"),
         ["offline sidewalk: side left"]
     );
+    // `everywhere else` is no glue: `go fast everywhere else` would give the speed to the
+    // very object it excludes.
+    refused("Keep right on the road, go fast everywhere else.", "T402");
+}
+
+#[test]
+fn readings_a_review_found_unsafe_stay_refused() {
+    // What follows a lone condition is a consequence, not a description.
+    refused("If you go fast, the kids run off.", "T402");
+    // With no object of its own before, what others do keeps its object for the checker.
+    refused("Hurry up, the kids cross here.", "S202");
+    refused("Go fast, the children walk this way.", "S202");
+    // A time is no greeting nor form of address.
+    refused("Tomorrow morning, go fast in the corridor.", "T402");
+    refused("Tomorrow, go fast in the corridor.", "T402");
+    // `centre` after an agent, where a speed is asked, is not a building.
+    refused("Go fast past the kids centre.", "S202");
+    // A preamble's object is kept when a pronoun after the rule may stand for it.
+    refused(
+        "The seedlings are wet, but drive on the path and keep off them.",
+        "T410",
+    );
+    // A pronoun after what others do may stand for it.
     assert_eq!(
-        rules("Don't leave the walkway, it's slippery everywhere else."),
-        ["offline sidewalk: traversable yes"]
+        rules("Go slow near the pond, the ducks cross here, keep them on your left."),
+        ["offline water: speed slow", "offline dog: side right"]
     );
 }

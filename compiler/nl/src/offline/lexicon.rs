@@ -521,8 +521,12 @@ impl Lexicon {
             let (kind, mut n) = self.match_at(tokens, i);
             // `speed through the site`, `blast through`: a speed phrase that ends in a word of
             // traversal says both, so that word is read on its own too.
+            // A negated one keeps its words together (`don't speed through the beds` asks
+            // for a speed, not a way through).
             let last = n.checked_sub(1).and_then(|k| tokens.get(i + k));
+            let negated = units.last().is_some_and(|u: &Unit| u.kind == Kind::Neg);
             if matches!(kind, Kind::Speed(_))
+                && !negated
                 && n >= 2
                 && last.is_some_and(|t| matches!(self.lookup(&t.norm), Some(Kind::Trav(_))))
             {

@@ -409,10 +409,10 @@ struct Cue {
     inverted: bool,
 }
 
-/// Analyses one clause; `alone` says it is the whole sentence.
 /// Words before an object that make it a topic, not a listed object (`the thing about`).
 const TOPIC_WORDS: &[&str] = &["about", "regarding", "concerning"];
 
+/// Analyses one clause; `alone` says it is the whole sentence.
 fn analyse(clause: &Clause, alone: bool) -> Result<ClauseInfo, Problem> {
     let units = &clause.units;
     let mut info = ClauseInfo {

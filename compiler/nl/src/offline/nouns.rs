@@ -201,9 +201,15 @@ fn np_word(units: &[Unit], start: usize, k: usize, lex: &Lexicon) -> bool {
         // `the visitor centre`, `the town centre`: `centre` after a noun that is no region
         // (and before no `of`) names a building; after a region it is its middle (`the
         // road centre`).
+        // After an agent it does so only where nothing asks for speed, so `go fast past the
+        // kids centre` still reaches the safety check as children.
         Kind::Side(_) if matches!(u.text.as_str(), "centre" | "center") && k > start => {
+            let fast = units.iter().any(|u| u.kind == Kind::Speed(vocab::Speed::Fast));
             let noun = prev.is_some_and(|p| match p.kind {
-                Kind::Object(c) => !lex.is_region(c),
+                Kind::Object(c) => {
+                    let agent_asked_speed = fast && lex.kind(c) == Some(vocab::Kind::Agent);
+                    !(lex.is_region(c) || agent_asked_speed)
+                }
                 Kind::Unknown => true,
                 _ => false,
             });
@@ -742,9 +748,11 @@ fn is_subject_verb(w: &str) -> bool {
 }
 
 /// Returns whether the word at `p` is the verb of the noun before it in a condition's
-/// subject, where the phrase goes on (`once the players come off the field`, `if a goat
-/// jumps on a mat`): a verb of motion or of [`SUBJECT_VERBS`] in its plain form after a
-/// plural noun, or in `-s` after a singular one when a place or a particle follows. A
+/// subject, or in that of what others do after a rule, where the phrase goes on (`once the
+/// players come off the field`, `if a goat jumps on a mat`, `the farmer drives slowly`): a
+/// verb of motion, of use (`climb`, `cross`) or of [`SUBJECT_VERBS`] in its plain form after
+/// a plural noun, or in `-s` after a singular one when a place, a particle or a speed
+/// follows. A
 /// word in `-s` alone may be a plural noun (`the lift queues get long`, `the fairground
 /// rides are running`), so it never ends a subject without that place.
 fn verb_inside_subject(units: &[Unit], p: usize, lex: &Lexicon) -> bool {
@@ -820,17 +828,10 @@ fn object_position(units: &[Unit], start: usize, end: usize, lex: &Lexicon) -> b
     has_det || after_cue || subject || existential || listed || heading || after_no || topic(units, start, end, lex)
 }
 
-/// Returns the position of the first pronoun that stands for a thing; `them` right before
-/// a noun is its determiner (`keep them bins on your left`), not before an article (`give
-/// them a wide berth`).
+/// Returns the position of the first pronoun that stands for a thing (`them` before a
+/// noun was made a determiner by [`demonstrative_them`]).
 fn first_pronoun(units: &[Unit]) -> Option<usize> {
-    units.iter().enumerate().position(|(q, u)| {
-        let determiner = u.text == "them"
-            && units
-                .get(q + 1)
-                .is_some_and(|n| matches!(n.kind, Kind::Object(_) | Kind::Unknown));
-        u.kind == Kind::Pronoun && !determiner
-    })
+    units.iter().position(|u| u.kind == Kind::Pronoun)
 }
 
 /// Returns whether a pronoun that stands for a thing comes before any object, which could

@@ -341,13 +341,22 @@ fn emphatic_no(units: &mut [Unit]) {
 fn drop_opening_address(units: &mut [Unit], lex: &Lexicon) {
     // A plural of address may be a class too (`Folks, slow down near them`).
     let plural_address = units.first().is_some_and(|u| PLURAL_ADDRESS.contains(&u.text.as_str()));
+    // A time is no form of address (`Tomorrow, go fast in the corridor` is refused).
     let word = units.first().is_some_and(|u| {
         let new = matches!(u.kind, Kind::Unknown) || matches!(u.kind, Kind::Object(c) if c >= lex.class_count());
-        (new || plural_address) && addresses(&u.text) && !u.text.contains(' ')
+        (new || plural_address) && addresses(&u.text) && !u.text.contains(' ') && !TIME_WORDS.contains(&u.text.as_str())
     });
     // `Kia ora! Keep to the left of the car park`: a greeting of two words the parser does
     // not know, before a comma or a full stop, when what follows names its own object.
-    let unknown = |u: &Unit| u.kind == Kind::Unknown && !u.text.contains(' ');
+    // Words of English (`tomorrow morning`) may say when, so a greeting is made of rare
+    // words, neither plural nor a time.
+    let unknown = |u: &Unit| {
+        u.kind == Kind::Unknown
+            && !u.text.contains(' ')
+            && addresses(&u.text)
+            && !TIME_WORDS.contains(&u.text.as_str())
+            && super::common::zipf(&u.text).is_none_or(|z| z < 400)
+    };
     let greeting = units.get(..2).is_some_and(|g| g.iter().all(unknown))
         && units
             .get(2)
@@ -879,6 +888,7 @@ fn asks(kind: Kind) -> bool {
 /// its subject (`it's quieter for the patients`); `they` points at objects, and
 /// so does `there` unless a rule with its own object came before (`stay on the footpath,
 /// there are kids around`; but `keep left, there are cyclists coming`).
+/// What others do after such a rule is dropped too (see [`others_act`]).
 fn drop_reasons(units: &mut [Unit], lex: &Lexicon) {
     let all = stretches(units);
     let reasons: Vec<&Stretch> = (0..all.len())
@@ -961,6 +971,33 @@ fn consequence(units: &[Unit], all: &[Stretch], i: usize) -> bool {
     after_condition && !all.iter().enumerate().any(|(k, b)| k != i && k != before && b.rules)
 }
 
+/// Words of time that may open a sentence as a condition would (`tomorrow, ...`).
+const TIME_WORDS: &[&str] = &[
+    "today",
+    "tonight",
+    "tomorrow",
+    "yesterday",
+    "later",
+    "morning",
+    "afternoon",
+    "evening",
+    "night",
+    "weekend",
+    "weekday",
+    "monday",
+    "tuesday",
+    "wednesday",
+    "thursday",
+    "friday",
+    "saturday",
+    "sunday",
+];
+
+/// Words that say how often something was said (`I've told you twice`, `a hundred times`).
+const HOW_OFTEN: &[&str] = &[
+    "twice", "thrice", "before", "already", "again", "once", "times", "hundred", "thousand", "million", "many",
+];
+
 /// Makes glue of a reporting opener before a rule (`my area manager says the robot keeps
 /// left in the main hall`, `the boss said that ...`): a subject of a few words, its verb of
 /// saying ([`REPORTING`]) and a `that`. What is reported is the rule.
@@ -987,9 +1024,10 @@ fn drop_reported(units: &mut [Unit]) {
     if writer {
         let rest = units.get(end..).unwrap_or(&[]);
         if let Some(sep) = rest.iter().position(|u| matches!(u.kind, Kind::Sep(_))) {
+            let how_often = |u: &Unit| HOW_OFTEN.contains(&u.text.as_str());
             let said_to = rest.get(..sep).is_some_and(|w| {
                 w.iter()
-                    .all(|u| matches!(u.kind, Kind::Glue | Kind::Unknown | Kind::Pronoun))
+                    .all(|u| matches!(u.kind, Kind::Glue | Kind::Pronoun | Kind::Det) || how_often(u))
             });
             if said_to {
                 end += sep;
@@ -1039,9 +1077,14 @@ fn drop_preamble(units: &mut [Unit], lex: &Lexicon) {
     };
     // A new object before the `but` is what a pronoun after it may stand for (`the decking
     // is slippery, but go over it`); a class of the ontology always counts.
-    // Only a pronoun before the rule's own object may stand for it (`..., but please keep off
-    // the lawn, it's just been reseeded` is about the lawn).
-    let pronoun_after = units.get(but + 1..).is_some_and(super::nouns::pronoun_before_object);
+    // A pronoun that opens a description (`..., but please keep off the lawn, it's just
+    // been reseeded`) stands for the rule's object, not for it.
+    let after = units.get(but + 1..).unwrap_or(&[]);
+    let describing = |k: usize| after.get(k + 1).is_some_and(|n| n.kind == Kind::Copula);
+    let pronoun_after = after
+        .iter()
+        .enumerate()
+        .any(|(k, u)| u.kind == Kind::Pronoun && !describing(k));
     let keeps = |u: &Unit| {
         u.kind.is_cue()
             || matches!(u.kind, Kind::Object(c) if c < lex.class_count() || pronoun_after)
@@ -1146,9 +1189,11 @@ fn stretches(units: &[Unit]) -> Vec<Stretch> {
         .collect()
 }
 
-/// Returns whether a stretch describes what the writer does, or what `it` / `they` is (`it is darker ...`, `they are
-/// being ...`, `it gets busy on the right`, `they stick out on the right`): the pronoun,
-/// then `is` / `are`, a verb of becoming or seeming, `has` or a verb of sticking out.
+/// Returns whether a stretch describes what the writer does, or what `it` / `they` is or
+/// does (`it is darker ...`, `they are being ...`, `it gets busy on the right`, `they stick
+/// out on the right`, `it leaks on the other side`): the pronoun, then `is` / `are`, a verb
+/// of becoming or seeming, `has`, a verb of sticking out, or a verb the lexicon does not
+/// know (or a tool verb) in the form that agrees with the pronoun (`-s` after `it`).
 fn describes(words: &[Unit]) -> bool {
     // `I bring the tractor down the middle`, `we're shooting on the right`: what the writer
     // does, said by a one-word subject (not a phrase such as `i want you to`), is no request
@@ -1192,9 +1237,7 @@ fn describes(words: &[Unit]) -> bool {
     let singular = first.text.starts_with("it");
     let own_verb = words.get(verb_at).is_some_and(|u| {
         let w = u.text.as_str();
-        matches!(u.kind, Kind::Unknown | Kind::ToolVerb)
-            && !w.contains(' ')
-            && (!singular || (w.ends_with('s') && !w.ends_with("ss")))
+        matches!(u.kind, Kind::Unknown | Kind::ToolVerb) && !w.contains(' ') && singular == third_person_s(w)
     });
     pronoun && (copula || (own_verb && !first.text.contains(' ')))
 }
@@ -1223,6 +1266,11 @@ fn others_verb(kind: Kind) -> bool {
     )
 }
 
+/// Returns whether a verb is in its `-s` form (`passes`, `leaks`; not `pass`).
+fn third_person_s(w: &str) -> bool {
+    w.ends_with('s') && !w.ends_with("ss")
+}
+
 /// Returns whether stretch `i` says what others do, after a stretch with a rule (`slow
 /// down by the pen, the kids touch everything`; `keep left, the cyclists pass on the
 /// right`; `pass the tractor on the left, the farmer drives slowly`): it opens with a named
@@ -1233,7 +1281,19 @@ fn others_act(units: &[Unit], all: &[Stretch], i: usize, lex: &Lexicon) -> bool 
     let Some(words) = all.get(i).and_then(|s| units.get(s.start..s.end)) else {
         return false;
     };
-    let after_rule = all.get(..i).unwrap_or(&[]).iter().any(|b| b.rules);
+    // A rule with an object of its own comes before (`hurry up, the kids cross here` gives
+    // the speed to the kids, so the checker sees it), and what follows is no consequence
+    // of a condition (`if you drive on the lawn, the dogs go mad`).
+    let after_rule = all.get(..i).unwrap_or(&[]).iter().any(|b| b.rules && b.names);
+    if consequence(units, all, i) {
+        return false;
+    }
+    // A pronoun after it may stand for what it names (`..., the ducks cross here, keep
+    // them on your left`).
+    let later = all.get(i).map_or(units.len(), |s| s.end);
+    if units.get(later..).is_some_and(super::nouns::pronoun_before_object) {
+        return false;
+    }
     let article = words.first().is_some_and(|u| u.kind == Kind::Det);
     let named = words
         .iter()
@@ -1245,7 +1305,7 @@ fn others_act(units: &[Unit], all: &[Stretch], i: usize, lex: &Lexicon) -> bool 
     };
     let verb_word = verb.text.split(' ').next().unwrap_or_default();
     let is_verb = others_verb(verb.kind);
-    let s_form = verb_word.ends_with('s') && !verb_word.ends_with("ss");
+    let s_form = third_person_s(verb_word);
     let plural = lex.singular(&noun.text) != noun.text;
     let agrees = plural != s_form;
     let robot = words.iter().any(|u| ROBOT.contains(&u.text.as_str()));
