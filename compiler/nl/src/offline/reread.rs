@@ -344,19 +344,14 @@ fn drop_opening_address(units: &mut [Unit], lex: &Lexicon) {
     // A time is no form of address (`Tomorrow, go fast in the corridor` is refused).
     let word = units.first().is_some_and(|u| {
         let new = matches!(u.kind, Kind::Unknown) || matches!(u.kind, Kind::Object(c) if c >= lex.class_count());
-        (new || plural_address) && addresses(&u.text) && !u.text.contains(' ') && !TIME_WORDS.contains(&u.text.as_str())
+        (new || plural_address) && may_address(u)
     });
     // `Kia ora! Keep to the left of the car park`: a greeting of two words the parser does
     // not know, before a comma or a full stop, when what follows names its own object.
     // Words of English (`tomorrow morning`) may say when, so a greeting is made of rare
     // words, neither plural nor a time.
-    let unknown = |u: &Unit| {
-        u.kind == Kind::Unknown
-            && !u.text.contains(' ')
-            && addresses(&u.text)
-            && !TIME_WORDS.contains(&u.text.as_str())
-            && super::common::zipf(&u.text).is_none_or(|z| z < 400)
-    };
+    let unknown =
+        |u: &Unit| u.kind == Kind::Unknown && may_address(u) && super::common::zipf(&u.text).is_none_or(|z| z < 400);
     let greeting = units.get(..2).is_some_and(|g| g.iter().all(unknown))
         && units
             .get(2)
@@ -446,6 +441,12 @@ fn retracted_by_tag(units: &[Unit]) -> bool {
 pub(super) const PLURAL_ADDRESS: &[&str] = &[
     "lads", "guys", "folks", "fellas", "gents", "ladies", "boys", "girls", "mates", "lasses", "peeps", "chaps",
 ];
+
+/// Returns whether a unit may be a form of address or a greeting: one word, no time (see
+/// [`addresses`]).
+fn may_address(u: &Unit) -> bool {
+    addresses(&u.text) && !u.text.contains(' ') && !TIME_WORDS.contains(&u.text.as_str())
+}
 
 /// Returns whether a word may be a form of address by its number: a singular, or a plural
 /// that only addresses people (`take it slow in the bay, lads`); any other plural goes on a
@@ -971,10 +972,9 @@ fn consequence(units: &[Unit], all: &[Stretch], i: usize) -> bool {
     after_condition && !all.iter().enumerate().any(|(k, b)| k != i && k != before && b.rules)
 }
 
-/// Words of time that may open a sentence as a condition would (`tomorrow, ...`).
+/// Words of time that may open a sentence as a condition would (`tomorrow, ...`); `today`
+/// and `tonight` are scope cues of the lexicon.
 const TIME_WORDS: &[&str] = &[
-    "today",
-    "tonight",
     "tomorrow",
     "yesterday",
     "later",
